@@ -4,12 +4,14 @@
 //! - [`model`]: the instance API ([`model::Config`], [`model::Glider`], inputs/outputs, errors);
 //! - [`physics`]: one module per physical concept (sea water, hull, hydrodynamics, engines,
 //!   currents, dynamics, trim, energy, shifter);
-//! - [`vehicles`]: presets; [`autopilot`]: CGSM/HGSM/external; [`solver`]: RK4.
+//! - [`vehicles`]: presets; [`autopilot`]: CGSM/HGSM/external; [`pitch_control`]: the pitch
+//!   PID designed per vehicle from the linearised plant; [`solver`]: RK4.
 
 pub mod autopilot;
+pub mod fmi;
 pub mod model;
 pub mod physics;
+pub mod pitch_control;
 pub mod solver;
-pub mod vehicles;
-pub mod fmi;
 pub mod variables;
+pub mod vehicles;

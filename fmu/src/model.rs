@@ -24,6 +24,7 @@ use crate::physics::hull::{seed003_hull_drag_ratio, Compression, Hull};
 use crate::physics::seawater::{Water, TABLE_MAX};
 use crate::physics::shifter::Shifter;
 use crate::physics::trim::{self, Trim};
+use crate::pitch_control::{self, Design, PidGains};
 pub use crate::solver::SolverKind;
 pub use crate::vehicles::Preset;
 use crate::vehicles::{EngineType, Vehicle};
@@ -79,6 +80,7 @@ pub struct VehicleOverrides {
     pub k_m0: Option<f64>,
     pub k_m: Option<f64>,
     pub k_q1: Option<f64>,
+    pub k_qv: Option<f64>,
     pub k_q2: Option<f64>,
     pub shifter_travel_m: Option<f64>,
     pub shifter_speed_m_s: Option<f64>,
@@ -238,7 +240,10 @@ pub struct AutopilotConfig {
     pub hgsm_yoyos: u32,
     /// Stop after this many completed cycles (0 = run on).
     pub max_cycles: u32,
-    /// Pitch PID on the movable mass: m/rad, m/(rad·s), m·s/rad.
+    /// Where the pitch-PID gains come from (default: designed for the vehicle).
+    pub gains: GainSource,
+    /// Pitch PID on the movable mass, used when `gains` is [`GainSource::Given`]: m/rad,
+    /// m/(rad·s), m·s/rad.
     pub kp_m_rad: f64,
     pub ki_m_rad_s: f64,
     pub kd_m_s_rad: f64,
@@ -247,6 +252,20 @@ pub struct AutopilotConfig {
     pub stall_time_s: f64,
     /// SteadyGlide mode glides the climb instead of the dive.
     pub steady_glide_climb: bool,
+    /// Refuse at initialisation a configuration the autopilot cannot fly: a pitch loop that is
+    /// unstable or does not recover from a small disturbance (CGSM/HGSM), an open-loop unstable
+    /// trim (steady glide). `false` flies it anyway (the flight envelope then ends the run).
+    pub refuse_unstable: bool,
+}
+
+/// Source of the pitch-PID gains.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum GainSource {
+    /// Designed at initialisation from the linearised plant ([`crate::pitch_control::design`]).
+    #[default]
+    Designed,
+    /// The host's `kp_m_rad`, `ki_m_rad_s`, `kd_m_s_rad`.
+    Given,
 }
 
 /// How the movable-mass energy is booked.
@@ -337,12 +356,14 @@ impl Default for AutopilotConfig {
             hgsm_turn_margin_m: 20.0,
             hgsm_yoyos: 3,
             max_cycles: 0,
+            gains: GainSource::Designed,
             kp_m_rad: 0.05,
             ki_m_rad_s: 0.002,
             kd_m_s_rad: 0.1,
             stall_speed_m_s: 0.01,
             stall_time_s: 600.0,
             steady_glide_climb: false,
+            refuse_unstable: true,
         }
     }
 }
@@ -506,6 +527,14 @@ pub struct Outputs {
     pub trim_speed_m_s: f64,
     pub trim_stable: bool,
     pub trim_max_real_eigenvalue: f64,
+    /// The pitch loop flown: PID gains (designed or given) and its worst closed-loop pole
+    /// (largest real part over the dive and climb trims), 1/s.
+    pub pitch_kp_m_rad: f64,
+    pub pitch_ki_m_rad_s: f64,
+    pub pitch_kd_m_s_rad: f64,
+    pub pitch_loop_max_real_eigenvalue: f64,
+    /// The largest solver substep used, s.
+    pub solver_step_s: f64,
     pub stalled: bool,
 }
 
@@ -545,7 +574,11 @@ pub enum SimError {
     #[error("step size dt = {dt_s} s is invalid: allowed a finite value > 0")]
     BadStep { dt_s: f64 },
     #[error("state became non-finite at t = {time_s} s (phase {phase}): {what}")]
-    NonFinite { time_s: f64, phase: i32, what: String },
+    NonFinite {
+        time_s: f64,
+        phase: i32,
+        what: String,
+    },
 }
 
 /// A failure restoring a saved state.
@@ -565,7 +598,13 @@ pub enum StateError {
 // Validation helpers
 // ---------------------------------------------------------------------------------------------
 
-fn in_range(name: &'static str, v: f64, lo: f64, hi: f64, allowed: &str) -> Result<f64, ConfigError> {
+fn in_range(
+    name: &'static str,
+    v: f64,
+    lo: f64,
+    hi: f64,
+    allowed: &str,
+) -> Result<f64, ConfigError> {
     if v.is_finite() && v >= lo && v <= hi {
         Ok(v)
     } else {
@@ -631,9 +670,16 @@ pub struct Glider {
     state: State,
     time_s: f64,
     trim: Trim,
+    /// The pitch loop flown (gains and poles) and the largest solver substep, s.
+    pitch_loop: Design,
+    step_s: f64,
     inputs: Inputs,
     config_tag: u64,
 }
+
+/// RK4's stability limit on `step · |λ|` (2.78 on the real axis), with a margin for
+/// transients faster than the trims (the speed-proportional damping stiffens with speed).
+pub const RK4_STABLE_STEP_TIMES_RATE: f64 = 1.5;
 
 /// Magic of the saved-state layout.
 pub const STATE_MAGIC: [u8; 8] = *b"GLIDERST";
@@ -676,12 +722,18 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
         30.0,
         "0.1..=30 m/s²",
     )?;
-    v.hull_mass_kg = positive("vehicle.overrides.hull_mass_kg", ov(o.hull_mass_kg, v.hull_mass_kg))?;
+    v.hull_mass_kg = positive(
+        "vehicle.overrides.hull_mass_kg",
+        ov(o.hull_mass_kg, v.hull_mass_kg),
+    )?;
     v.movable_mass_kg = positive(
         "vehicle.overrides.movable_mass_kg",
         ov(o.movable_mass_kg, v.movable_mass_kg),
     )?;
-    v.trim_mass_kg = non_negative("vehicle.overrides.trim_mass_kg", ov(o.trim_mass_kg, v.trim_mass_kg))?;
+    v.trim_mass_kg = non_negative(
+        "vehicle.overrides.trim_mass_kg",
+        ov(o.trim_mass_kg, v.trim_mass_kg),
+    )?;
     v.trim_mass_r1_m = in_range(
         "vehicle.overrides.trim_mass_r1_m",
         ov(o.trim_mass_r1_m, v.trim_mass_r1_m),
@@ -704,7 +756,10 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
         "vehicle.overrides.added_mass_x3_kg",
         ov(o.added_mass_x3_kg, v.added_mass_x3_kg),
     )?;
-    v.inertia_kg_m2 = positive("vehicle.overrides.inertia_kg_m2", ov(o.inertia_kg_m2, v.inertia_kg_m2))?;
+    v.inertia_kg_m2 = positive(
+        "vehicle.overrides.inertia_kg_m2",
+        ov(o.inertia_kg_m2, v.inertia_kg_m2),
+    )?;
     v.r_p3_m = in_range(
         "vehicle.overrides.r_p3_m",
         ov(o.r_p3_m, v.r_p3_m),
@@ -724,6 +779,7 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
     h.k_m0 = finite("vehicle.overrides.k_m0", ov(o.k_m0, h.k_m0))?;
     h.k_m = finite("vehicle.overrides.k_m", ov(o.k_m, h.k_m))?;
     h.k_q1 = finite("vehicle.overrides.k_q1", ov(o.k_q1, h.k_q1))?;
+    h.k_qv = finite("vehicle.overrides.k_qv", ov(o.k_qv, h.k_qv))?;
     h.k_q2 = finite("vehicle.overrides.k_q2", ov(o.k_q2, h.k_q2))?;
     v.shifter_travel_m = in_range(
         "vehicle.overrides.shifter_travel_m",
@@ -736,7 +792,10 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
         "vehicle.overrides.shifter_speed_m_s",
         ov(o.shifter_speed_m_s, v.shifter_speed_m_s),
     )?;
-    v.shifter_tau_s = positive("vehicle.overrides.shifter_tau_s", ov(o.shifter_tau_s, v.shifter_tau_s))?;
+    v.shifter_tau_s = positive(
+        "vehicle.overrides.shifter_tau_s",
+        ov(o.shifter_tau_s, v.shifter_tau_s),
+    )?;
     v.shifter_power_w = non_negative(
         "vehicle.overrides.shifter_power_w",
         ov(o.shifter_power_w, v.shifter_power_w),
@@ -749,7 +808,13 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
         value: hc.shape as f64,
         allowed: "0, 1 or 2 (seed 003 hulls)".into(),
     })?;
-    let share = in_range("hull.hull_drag_share", hc.hull_drag_share, 0.0, 1.0, "0..=1")?;
+    let share = in_range(
+        "hull.hull_drag_share",
+        hc.hull_drag_share,
+        0.0,
+        1.0,
+        "0..=1",
+    )?;
     v.hydro.k_d0 *= 1.0 - share + share * ratio;
     let compression = match hc.compression {
         CompressionKind::Preset => v.compression,
@@ -759,8 +824,20 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
             r2_ml_m: finite("hull.fit_r2_ml_m", hc.fit_r2_ml_m)?,
         },
         CompressionKind::Generic => Compression::Generic {
-            eps_p_per_pa: in_range("hull.eps_p_per_pa", hc.eps_p_per_pa, -1e-8, 1e-8, "-1e-8..=1e-8 1/Pa")?,
-            eps_t_per_k: in_range("hull.eps_t_per_k", hc.eps_t_per_k, -1e-3, 1e-3, "-1e-3..=1e-3 1/K")?,
+            eps_p_per_pa: in_range(
+                "hull.eps_p_per_pa",
+                hc.eps_p_per_pa,
+                -1e-8,
+                1e-8,
+                "-1e-8..=1e-8 1/Pa",
+            )?,
+            eps_t_per_k: in_range(
+                "hull.eps_t_per_k",
+                hc.eps_t_per_k,
+                -1e-3,
+                1e-3,
+                "-1e-3..=1e-3 1/K",
+            )?,
             t0_c: in_range("hull.t0_c", hc.t0_c, -5.0, 50.0, "-5..=50 °C")?,
         },
     };
@@ -777,7 +854,13 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                 1100.0,
                 "950..=1100 kg/m³",
             )?,
-            temperature_c: in_range("water.temperature_c", w.temperature_c, -3.0, 40.0, "-3..=40 °C")?,
+            temperature_c: in_range(
+                "water.temperature_c",
+                w.temperature_c,
+                -3.0,
+                40.0,
+                "-3..=40 °C",
+            )?,
             g_m_s2: g,
         },
         WaterKind::ScsFit => Water::ScsFit {
@@ -811,7 +894,10 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                     return Err(ConfigError::OutOfRange {
                         name: "water.table_depth_m",
                         value: w.table_depth_m[i],
-                        allowed: format!("strictly increasing (row {i} must exceed {})", w.table_depth_m[i - 1]),
+                        allowed: format!(
+                            "strictly increasing (row {i} must exceed {})",
+                            w.table_depth_m[i - 1]
+                        ),
                     });
                 }
                 in_range(
@@ -878,11 +964,21 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                 max_m3: finite("engine.state_max", ov(e.state_max, dmax))?,
                 valve_flow_m3_s: positive(
                     "engine.valve_flow_m3_s",
-                    ov(e.valve_flow_m3_s, if kind_changed { 24e-6 } else { v.valve_flow_m3_s }),
+                    ov(
+                        e.valve_flow_m3_s,
+                        if kind_changed {
+                            24e-6
+                        } else {
+                            v.valve_flow_m3_s
+                        },
+                    ),
                 )?,
                 valve_power_w: non_negative(
                     "engine.valve_power_w",
-                    ov(e.valve_power_w, if kind_changed { 5.0 } else { v.valve_power_w }),
+                    ov(
+                        e.valve_power_w,
+                        if kind_changed { 5.0 } else { v.valve_power_w },
+                    ),
                 )?,
                 tau_s: tau,
                 fit_rho_kg_m3: rho0,
@@ -902,7 +998,10 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
             )?;
             let m_p = non_negative(
                 "engine.piston_mass_kg",
-                ov(e.piston_mass_kg, if kind_changed { 1.0 } else { v.piston_mass_kg }),
+                ov(
+                    e.piston_mass_kg,
+                    if kind_changed { 1.0 } else { v.piston_mass_kg },
+                ),
             )?;
             let m_bi = rho0 * v_hull0 - (m_fixed + m_p);
             if m_bi < 0.0 {
@@ -934,7 +1033,14 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                 speed_m_s: positive("engine.piston_speed_m_s", ov(e.piston_speed_m_s, 0.002))?,
                 motor_power_w: non_negative(
                     "engine.pump_power_w",
-                    ov(e.pump_power_w, if kind_changed { 5.0 } else { v.pump_power_w.max(5.0) }),
+                    ov(
+                        e.pump_power_w,
+                        if kind_changed {
+                            5.0
+                        } else {
+                            v.pump_power_w.max(5.0)
+                        },
+                    ),
                 )?,
                 efficiency: in_range(
                     "engine.piston_efficiency",
@@ -959,11 +1065,21 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                 max_kg: finite("engine.state_max", ov(e.state_max, dmax))?,
                 flow_m3_s: positive(
                     "engine.pump_flow_m3_s",
-                    ov(e.pump_flow_m3_s, if kind_changed { 10e-6 } else { v.pump_flow_m3_s }),
+                    ov(
+                        e.pump_flow_m3_s,
+                        if kind_changed {
+                            10e-6
+                        } else {
+                            v.pump_flow_m3_s
+                        },
+                    ),
                 )?,
                 power_w: non_negative(
                     "engine.pump_power_w",
-                    ov(e.pump_power_w, if kind_changed { 10.0 } else { v.pump_power_w }),
+                    ov(
+                        e.pump_power_w,
+                        if kind_changed { 10.0 } else { v.pump_power_w },
+                    ),
                 )?,
                 r_b1_m: finite("engine.ballast_r1_m", ov(e.ballast_r1_m, v.ballast_r1_m))?,
                 r_b3_m: finite("engine.ballast_r3_m", ov(e.ballast_r3_m, v.ballast_r3_m))?,
@@ -986,8 +1102,20 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
     let current = match c.kind {
         CurrentKind::None => Current::None,
         CurrentKind::Uniform => Current::Uniform {
-            cx_m_s: in_range("current.uniform_x_m_s", c.uniform_x_m_s, -5.0, 5.0, "-5..=5 m/s")?,
-            cz_m_s: in_range("current.uniform_z_m_s", c.uniform_z_m_s, -1.0, 1.0, "-1..=1 m/s")?,
+            cx_m_s: in_range(
+                "current.uniform_x_m_s",
+                c.uniform_x_m_s,
+                -5.0,
+                5.0,
+                "-5..=5 m/s",
+            )?,
+            cz_m_s: in_range(
+                "current.uniform_z_m_s",
+                c.uniform_z_m_s,
+                -1.0,
+                1.0,
+                "-1..=1 m/s",
+            )?,
         },
         CurrentKind::Profile => {
             let n = c.profile_count;
@@ -1010,11 +1138,26 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                     return Err(ConfigError::OutOfRange {
                         name: "current.profile_depth_m",
                         value: c.profile_depth_m[i],
-                        allowed: format!("strictly increasing (row {i} must exceed {})", c.profile_depth_m[i - 1]),
+                        allowed: format!(
+                            "strictly increasing (row {i} must exceed {})",
+                            c.profile_depth_m[i - 1]
+                        ),
                     });
                 }
-                in_range("current.profile_cx_m_s", c.profile_cx_m_s[i], -5.0, 5.0, "-5..=5 m/s")?;
-                in_range("current.profile_cz_m_s", c.profile_cz_m_s[i], -1.0, 1.0, "-1..=1 m/s")?;
+                in_range(
+                    "current.profile_cx_m_s",
+                    c.profile_cx_m_s[i],
+                    -5.0,
+                    5.0,
+                    "-5..=5 m/s",
+                )?;
+                in_range(
+                    "current.profile_cz_m_s",
+                    c.profile_cz_m_s[i],
+                    -1.0,
+                    1.0,
+                    "-1..=1 m/s",
+                )?;
             }
             Current::Profile {
                 n,
@@ -1054,6 +1197,147 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
     Ok((plant, v))
 }
 
+/// The vehicle's name in messages: the preset, with the wing case for the KMOU glider.
+fn vehicle_name(cfg: &Config) -> String {
+    match cfg.vehicle.preset {
+        Preset::Kmou => format!("KMOU wing case {:02}", cfg.vehicle.wing_case),
+        p => p.name().to_string(),
+    }
+}
+
+/// The pitch loop to fly: designed for the vehicle or the host's gains, checked (unless
+/// `autopilot.refuse_unstable` is off) to be stable at the dive and climb trims and to recover
+/// from a small disturbance through the shifter's travel and speed; a steady glide, which holds
+/// the actuators, needs a stable open-loop trim.
+fn resolve_pitch_loop(
+    cfg: &Config,
+    plant: &Plant,
+    t_dive: &Trim,
+    t_climb: &Trim,
+    first: &Trim,
+) -> Result<Design, ConfigError> {
+    let a = &cfg.autopilot;
+    let trims = [*t_dive, *t_climb];
+    let given = PidGains {
+        kp_m_rad: finite("autopilot.kp_m_rad", a.kp_m_rad)?,
+        ki_m_rad_s: finite("autopilot.ki_m_rad_s", a.ki_m_rad_s)?,
+        kd_m_s_rad: finite("autopilot.kd_m_s_rad", a.kd_m_s_rad)?,
+    };
+    let flies_pid = matches!(a.mode, AutopilotMode::Cgsm | AutopilotMode::Hgsm);
+    let design = match a.gains {
+        GainSource::Designed if flies_pid => pitch_control::design(plant, &trims),
+        _ => Design {
+            gains: given,
+            poles: pitch_control::worst_poles(plant, &trims, &given),
+        },
+    };
+    if !a.refuse_unstable {
+        return Ok(design);
+    }
+    let sh = &plant.shifter;
+    let name = vehicle_name(cfg);
+    let who: (&'static str, f64) = if cfg.vehicle.preset == Preset::Kmou {
+        ("vehicle.wing_case", cfg.vehicle.wing_case as f64)
+    } else {
+        ("vehicle.preset", cfg.vehicle.preset.code() as f64)
+    };
+    let escape = "set autopilot.refuse_unstable = false to fly it anyway";
+    if a.mode == AutopilotMode::SteadyGlide && !first.stable {
+        return Err(ConfigError::Unattainable {
+            name: who.0,
+            value: who.1,
+            reason: format!(
+                "{name}: the steady glide holds the actuators, and its trim at {:.1}° pitch is open-loop unstable \
+                 (eigenvalue {:+.4} 1/s); fly it under the pitch autopilot (CGSM/HGSM), or {escape}",
+                first.theta_rad.to_degrees(),
+                first.max_real_eigenvalue
+            ),
+        });
+    }
+    if !flies_pid {
+        return Ok(design);
+    }
+    let g = &design.gains;
+    let gains_text = format!(
+        "kp = {:.4} m/rad, ki = {:.5} m/(rad·s), kd = {:.4} m·s/rad",
+        g.kp_m_rad, g.ki_m_rad_s, g.kd_m_s_rad
+    );
+    let shifter_text = format!("travel ±{} m, speed {} m/s", sh.travel_m, sh.speed_m_s);
+    let open_loop = trims
+        .iter()
+        .max_by(|x, y| x.max_real_eigenvalue.total_cmp(&y.max_real_eigenvalue))
+        .map(|t| (t.theta_rad.to_degrees(), t.max_real_eigenvalue))
+        .unwrap_or_default();
+    let unflyable = |why: String| {
+        match a.gains {
+        GainSource::Designed => ConfigError::Unattainable {
+            name: who.0,
+            value: who.1,
+            reason: format!(
+                "{name} cannot be flown by the pitch autopilot with its shifter ({shifter_text}): its trim at {:.1}° \
+                 has the open-loop eigenvalue {:+.4} 1/s and {why}; {escape}",
+                open_loop.0, open_loop.1
+            ),
+        },
+        GainSource::Given => ConfigError::OutOfRange {
+            name: "autopilot.kp_m_rad",
+            value: g.kp_m_rad,
+            allowed: format!(
+                "gains that fly {name} ({gains_text}: {why}); the designed gains (autopilot.gains = 0) do, or {escape}"
+            ),
+        },
+    }
+    };
+    if design.poles.max_real_1_s >= 0.0 {
+        let best = match a.gains {
+            GainSource::Designed => {
+                "no PID gains within the shifter's box stabilise it: the best closed-loop"
+            }
+            GainSource::Given => "the closed loop is unstable, its",
+        };
+        return Err(unflyable(format!(
+            "{best} eigenvalue is {:+.4} 1/s",
+            design.poles.max_real_1_s
+        )));
+    }
+    let step = cfg
+        .solver
+        .step_s
+        .min(RK4_STABLE_STEP_TIMES_RATE / design.poles.max_abs_1_s);
+    for t in &trims {
+        if let Err(n) = pitch_control::recovers(plant, t, g, step) {
+            return Err(unflyable(format!(
+                "the loop ({gains_text}, stable in the linearisation: {:+.4} 1/s) does not recover a {:+.1}° \
+                 disturbance at the {:.1}° trim within {:.0} s through the shifter's travel and speed \
+                 (error grew to {:.1}°, ended at {:.1}°)",
+                design.poles.max_real_1_s,
+                n.disturbance_rad.to_degrees(),
+                n.trim_theta_rad.to_degrees(),
+                n.duration_s,
+                n.max_error_rad.to_degrees(),
+                n.final_error_rad.to_degrees()
+            )));
+        }
+    }
+    for (from, to) in [(t_dive, t_climb), (t_climb, t_dive)] {
+        if let Err(n) = pitch_control::turns(plant, from, to, g, step) {
+            return Err(unflyable(format!(
+                "the loop ({gains_text}, stable in the linearisation: {:+.4} 1/s) loses the pitch in the turn \
+                 from the {:.1}° to the {:.1}° trim (|pitch| reached {:.1}°, allowed {:.0}°; {:.1}° off at the end \
+                 of {:.0} s)",
+                design.poles.max_real_1_s,
+                n.from_theta_rad.to_degrees(),
+                n.to_theta_rad.to_degrees(),
+                n.max_abs_pitch_rad.to_degrees(),
+                pitch_control::TURN_PITCH_LIMIT_RAD.to_degrees(),
+                n.final_error_rad.to_degrees(),
+                n.duration_s
+            )));
+        }
+    }
+    Ok(design)
+}
+
 impl Glider {
     /// Validate `cfg` and build the instance, initialised as `cfg.init` says.
     pub fn new(cfg: &Config) -> Result<Glider, ConfigError> {
@@ -1081,7 +1365,10 @@ impl Glider {
             surface,
             0.0,
             dive_depth - pump_above,
-            &format!("0..={} m (above the pump start depth)", dive_depth - pump_above),
+            &format!(
+                "0..={} m (above the pump start depth)",
+                dive_depth - pump_above
+            ),
         )?;
         let dive_pitch = ov(a.dive_pitch_rad, -v.pitch_rad);
         let climb_pitch = ov(a.climb_pitch_rad, v.pitch_rad);
@@ -1131,16 +1418,28 @@ impl Glider {
                 "0.. (top + margin above the pump start depth)",
             )?;
         }
-        finite("autopilot.kp_m_rad", a.kp_m_rad)?;
-        finite("autopilot.ki_m_rad_s", a.ki_m_rad_s)?;
-        finite("autopilot.kd_m_s_rad", a.kd_m_s_rad)?;
         positive("autopilot.stall_speed_m_s", a.stall_speed_m_s)?;
         positive("autopilot.stall_time_s", a.stall_time_s)?;
-        in_range("energy.sensor_power_w", en.sensor_power_w, 0.0, 1000.0, "0..=1000 W")?;
+        in_range(
+            "energy.sensor_power_w",
+            en.sensor_power_w,
+            0.0,
+            1000.0,
+            "0..=1000 W",
+        )?;
         non_negative("energy.communication_energy_j", en.communication_energy_j)?;
         positive("energy.communication_time_s", en.communication_time_s)?;
-        non_negative("energy.attitude_energy_per_cycle_j", en.attitude_energy_per_cycle_j)?;
-        in_range("solver.step_s", cfg.solver.step_s, 1e-4, 100.0, "1e-4..=100 s")?;
+        non_negative(
+            "energy.attitude_energy_per_cycle_j",
+            en.attitude_energy_per_cycle_j,
+        )?;
+        in_range(
+            "solver.step_s",
+            cfg.solver.step_s,
+            1e-4,
+            100.0,
+            "1e-4..=100 s",
+        )?;
         let max_start = if matches!(a.mode, AutopilotMode::Cgsm | AutopilotMode::Hgsm) {
             dive_depth
         } else {
@@ -1167,8 +1466,14 @@ impl Glider {
         let neutral_ref = plant.neutral_engine_state(ref_depth);
         let neutral_surface = plant.neutral_engine_state(0.0);
         let hs = plant.engine.heavier_sign();
-        let dive_amount = positive("engine.dive_ballast", ov(cfg.engine.dive_ballast, v.dive_ballast))?;
-        let climb_amount = positive("engine.climb_ballast", ov(cfg.engine.climb_ballast, v.climb_ballast))?;
+        let dive_amount = positive(
+            "engine.dive_ballast",
+            ov(cfg.engine.dive_ballast, v.dive_ballast),
+        )?;
+        let climb_amount = positive(
+            "engine.climb_ballast",
+            ov(cfg.engine.climb_ballast, v.climb_ballast),
+        )?;
         let (lo, hi) = plant.engine.limits();
         let dive_target = neutral_ref + hs * dive_amount;
         let climb_target = neutral_ref - hs * climb_amount;
@@ -1183,7 +1488,11 @@ impl Glider {
                 ),
             });
         }
-        let climb_room = if hs > 0.0 { neutral_ref - lo } else { hi - neutral_ref };
+        let climb_room = if hs > 0.0 {
+            neutral_ref - lo
+        } else {
+            hi - neutral_ref
+        };
         if climb_target < lo - 1e-12 || climb_target > hi + 1e-12 {
             return Err(ConfigError::OutOfRange {
                 name: "engine.climb_ballast",
@@ -1219,8 +1528,10 @@ impl Glider {
         } else {
             trim_at("engine.dive_ballast", dive_pitch, dive_target, start_z)?
         };
-        // Explicit RK4 is stable for step·|λ| ≲ 2.78: check the fastest mode of the trims and of
-        // the actuator laws (rate ≈ err/tau near the target), with a margin.
+        let pitch_loop = resolve_pitch_loop(cfg, &plant, &t_dive, &t_climb, &first)?;
+        // Explicit RK4 is stable for step·|λ| ≲ 2.78: the substep is at most 1.5 over the
+        // fastest mode of the trims, the pitch loop and the actuator laws (rate ≈ err/tau near
+        // the target); `solver.step_s` is the largest substep the host allows.
         let engine_tau = match plant.engine {
             Engine::OilBladder(o) => o.tau_s,
             Engine::Piston(p) => p.tau_s,
@@ -1230,22 +1541,13 @@ impl Glider {
             t_dive.max_abs_eigenvalue,
             t_climb.max_abs_eigenvalue,
             first.max_abs_eigenvalue,
+            pitch_loop.poles.max_abs_1_s,
             1.0 / plant.shifter.tau_s,
             1.0 / engine_tau,
         ]
         .into_iter()
         .fold(0.0, f64::max);
-        let h = cfg.solver.step_s;
-        if fastest * h > 2.5 {
-            return Err(ConfigError::OutOfRange {
-                name: "solver.step_s",
-                value: h,
-                allowed: format!(
-                    "at most {:.3} s for this vehicle (fastest mode {fastest:.3} 1/s; RK4 needs step·|λ| ≤ 2.5)",
-                    2.5 / fastest
-                ),
-            });
-        }
+        let step_s = cfg.solver.step_s.min(RK4_STABLE_STEP_TIMES_RATE / fastest);
         for (t, name) in [
             (&t_dive, "autopilot.dive_pitch_rad"),
             (&t_climb, "autopilot.climb_pitch_rad"),
@@ -1271,9 +1573,9 @@ impl Glider {
             hgsm_turn_depth_m: a.hgsm_top_depth_m + a.hgsm_turn_margin_m,
             hgsm_yoyos: a.hgsm_yoyos,
             max_cycles: a.max_cycles,
-            kp_m_rad: a.kp_m_rad,
-            ki_m_rad_s: a.ki_m_rad_s,
-            kd_m_s_rad: a.kd_m_s_rad,
+            kp_m_rad: pitch_loop.gains.kp_m_rad,
+            ki_m_rad_s: pitch_loop.gains.ki_m_rad_s,
+            kd_m_s_rad: pitch_loop.gains.kd_m_s_rad,
             stall_speed_m_s: a.stall_speed_m_s,
             stall_time_s: a.stall_time_s,
             neutral_engine: neutral_surface,
@@ -1346,6 +1648,8 @@ impl Glider {
             state: s,
             time_s: 0.0,
             trim: first,
+            pitch_loop,
+            step_s,
             inputs: Inputs::default(),
             config_tag,
         })
@@ -1373,6 +1677,15 @@ impl Glider {
     pub fn trim(&self) -> &Trim {
         &self.trim
     }
+    /// The pitch loop flown: its gains (designed or given) and worst poles over the trims.
+    pub fn pitch_loop(&self) -> &Design {
+        &self.pitch_loop
+    }
+    /// The largest solver substep used, s (`solver.step_s`, or less where the fastest mode
+    /// needs it).
+    pub fn step_s(&self) -> f64 {
+        self.step_s
+    }
     /// The current phase.
     pub fn phase(&self) -> Phase {
         self.aps.phase
@@ -1384,12 +1697,14 @@ impl Glider {
             return Err(SimError::BadStep { dt_s });
         }
         self.inputs = *inputs;
-        let n = crate::solver::substeps(dt_s, self.cfg.solver.step_s);
+        let n = crate::solver::substeps(dt_s, self.step_s);
         let h = dt_s / n as f64;
         let t0 = self.time_s;
         let mut report = StepReport::default();
         for i in 0..n {
-            let cmd = self.ap.commands(&self.aps, &self.plant, &self.state, inputs);
+            let cmd = self
+                .ap
+                .commands(&self.aps, &self.plant, &self.state, inputs);
             let old = self.state;
             let mut s = crate::solver::rk4_step(&self.plant, &old, &cmd, h);
             if !s.is_finite() {
@@ -1400,10 +1715,10 @@ impl Glider {
                 });
             }
             let time = t0 + (i + 1) as f64 * h;
-            let c = self
-                .plant
-                .current
-                .at(s.z_m, inputs.current_add_x_m_s, inputs.current_add_z_m_s);
+            let c =
+                self.plant
+                    .current
+                    .at(s.z_m, inputs.current_add_x_m_s, inputs.current_add_z_m_s);
             let (st, ct) = s.theta_rad.sin_cos();
             let z_dot = if cmd.hold {
                 0.0
@@ -1422,7 +1737,9 @@ impl Glider {
 
     /// Evaluate the right-hand side at the current state (for outputs and tests).
     pub fn evaluate(&self) -> (State, Aux) {
-        let cmd = self.ap.commands(&self.aps, &self.plant, &self.state, &self.inputs);
+        let cmd = self
+            .ap
+            .commands(&self.aps, &self.plant, &self.state, &self.inputs);
         self.plant.derivative(&self.state, &cmd)
     }
 
@@ -1484,7 +1801,10 @@ impl Glider {
             cycle_range_m: aps.last_cycle_range_m,
             cycle_energy_j: aps.last_cycle_energy_j,
             cycle_time_s: aps.last_cycle_time_s,
-            range_per_energy_m_j: range_per_energy_m_j(aps.last_cycle_range_m, aps.last_cycle_energy_j),
+            range_per_energy_m_j: range_per_energy_m_j(
+                aps.last_cycle_range_m,
+                aps.last_cycle_energy_j,
+            ),
             trim_r_p1_m: self.trim.r_p1_m,
             trim_ballast: self.trim.engine_state,
             trim_theta_rad: self.trim.theta_rad,
@@ -1492,6 +1812,11 @@ impl Glider {
             trim_speed_m_s: self.trim.speed_m_s,
             trim_stable: self.trim.stable,
             trim_max_real_eigenvalue: self.trim.max_real_eigenvalue,
+            pitch_kp_m_rad: self.pitch_loop.gains.kp_m_rad,
+            pitch_ki_m_rad_s: self.pitch_loop.gains.ki_m_rad_s,
+            pitch_kd_m_s_rad: self.pitch_loop.gains.kd_m_s_rad,
+            pitch_loop_max_real_eigenvalue: self.pitch_loop.poles.max_real_1_s,
+            solver_step_s: self.step_s,
             stalled: aps.stalled,
         }
     }

@@ -40,6 +40,7 @@ fn units() -> Vec<Unit> {
         Unit::si("N.s2/m2", [1, -1, 0, 0, 0, 0, 0, 0]),
         Unit::si("N.m.s", [1, 2, -1, 0, 0, 0, 0, 0]),
         Unit::si("N.m.s2", [1, 2, 0, 0, 0, 0, 0, 0]),
+        Unit::si("N.s2", [1, 1, 0, 0, 0, 0, 0, 0]),
         Unit::si("Pa", [1, -1, -2, 0, 0, 0, 0, 0])
             .with_display("MPa", 1e-6, 0.0)
             .with_display("dbar", 1e-4, 0.0),
@@ -182,7 +183,15 @@ impl T {
             Self::real_kind(r, get, Some(set)),
         );
     }
-    fn ipar(&mut self, name: &str, desc: &str, min: i32, max: i32, get: fn(&S) -> i32, set: fn(&mut S, i32)) {
+    fn ipar(
+        &mut self,
+        name: &str,
+        desc: &str,
+        min: i32,
+        max: i32,
+        get: fn(&S) -> i32,
+        set: fn(&mut S, i32),
+    ) {
         let vr = self.next_par;
         self.next_par += 1;
         self.push(
@@ -210,7 +219,10 @@ impl T {
             Causality::Parameter,
             Variability::Fixed,
             Some(Initial::Exact),
-            Kind::Boolean { get, set: Some(set) },
+            Kind::Boolean {
+                get,
+                set: Some(set),
+            },
         );
     }
     fn input(&mut self, name: &str, desc: &str, r: R, get: Get, set: Set) {
@@ -329,12 +341,19 @@ fn set_preset(s: &mut S, code: i32) {
         }
         match v.kind {
             Kind::Real {
-                get, set: Some(set), ..
+                get,
+                set: Some(set),
+                ..
             } if get(s).to_bits() != get(&start).to_bits() => set(&mut fresh, get(s)),
             Kind::Integer {
-                get, set: Some(set), ..
+                get,
+                set: Some(set),
+                ..
             } if get(s) != get(&start) => set(&mut fresh, get(s)),
-            Kind::Boolean { get, set: Some(set) } if get(s) != get(&start) => set(&mut fresh, get(s)),
+            Kind::Boolean {
+                get,
+                set: Some(set),
+            } if get(s) != get(&start) => set(&mut fresh, get(s)),
             _ => {}
         }
     }
@@ -378,19 +397,27 @@ pub fn variables() -> Vec<Variable<S>> {
         u("m"),
         |s| s.out.x_m,
     );
-    t.out("depth", "Depth z (positive down)", u("m"), |s| s.out.depth_m);
+    t.out("depth", "Depth z (positive down)", u("m"), |s| {
+        s.out.depth_m
+    });
     t.out(
         "attitude.pitch",
         "Pitch angle theta (positive nose up)",
         u("rad").disp("deg"),
         |s| s.out.pitch_rad,
     );
-    t.out("attitude.pitch_rate", "Pitch rate q", u("rad/s").disp("deg/s"), |s| {
-        s.out.pitch_rate_rad_s
-    });
-    t.out("flow.speed", "Speed relative to the water |v|", u("m/s"), |s| {
-        s.out.speed_m_s
-    });
+    t.out(
+        "attitude.pitch_rate",
+        "Pitch rate q",
+        u("rad/s").disp("deg/s"),
+        |s| s.out.pitch_rate_rad_s,
+    );
+    t.out(
+        "flow.speed",
+        "Speed relative to the water |v|",
+        u("m/s"),
+        |s| s.out.speed_m_s,
+    );
     t.out(
         "flow.angle_of_attack",
         "Angle of attack alpha = atan2(v3, v1)",
@@ -412,9 +439,12 @@ pub fn variables() -> Vec<Variable<S>> {
     t.out("velocity.horizontal", "dx/dt over ground", u("m/s"), |s| {
         s.out.horizontal_speed_m_s
     });
-    t.out("buoyancy.net", "Net buoyancy -m0 g (positive = buoyant)", u("N"), |s| {
-        s.out.net_buoyancy_n
-    });
+    t.out(
+        "buoyancy.net",
+        "Net buoyancy -m0 g (positive = buoyant)",
+        u("N"),
+        |s| s.out.net_buoyancy_n,
+    );
     t.out("engine.state", "Buoyancy-engine state in the engine unit: oil bladder m3 of external oil, piston m of displacement, water pump kg of ballast water", NOUNIT, |s| s.out.engine_state);
     t.out(
         "engine.offset",
@@ -464,16 +494,21 @@ pub fn variables() -> Vec<Variable<S>> {
         u("m/s"),
         |s| s.out.current_z_m_s,
     );
-    t.out("power.drag", "Drag power D*V", u("W"), |s| s.out.drag_power_w);
+    t.out("power.drag", "Drag power D*V", u("W"), |s| {
+        s.out.drag_power_w
+    });
     t.out(
         "power.pump",
         "Electrical power of the pump (oil-bladder pump, piston motor or water pump)",
         u("W"),
         |s| s.out.pump_power_w,
     );
-    t.out("power.valve", "Electrical power of the solenoid valve", u("W"), |s| {
-        s.out.valve_power_w
-    });
+    t.out(
+        "power.valve",
+        "Electrical power of the solenoid valve",
+        u("W"),
+        |s| s.out.valve_power_w,
+    );
     t.out(
         "power.movable_mass",
         "Electrical power of the movable-mass shifter",
@@ -528,9 +563,12 @@ pub fn variables() -> Vec<Variable<S>> {
         u("J").disp("kJ"),
         |s| s.out.cycle_energy_j,
     );
-    t.out("cycle.time", "Duration of the last completed cycle", u("s"), |s| {
-        s.out.cycle_time_s
-    });
+    t.out(
+        "cycle.time",
+        "Duration of the last completed cycle",
+        u("s"),
+        |s| s.out.cycle_time_s,
+    );
     t.out(
         "range_per_energy",
         "Figure of merit range/energy of the last completed cycle (seed 000 objective)",
@@ -538,10 +576,14 @@ pub fn variables() -> Vec<Variable<S>> {
         |s| s.out.range_per_energy_m_j,
     );
     t.iout("phase", "Autopilot phase: 0 external, 1 communication, 2 vent, 3 dive, 4 pump, 5 climb, 6 mission complete, 7 steady glide", |s| s.out.phase);
-    t.iout("cycle.count", "Completed dive-climb cycles", |s| s.out.cycle_count);
-    t.bout("stalled", "A stall (no vertical progress) has been detected", |s| {
-        s.out.stalled
+    t.iout("cycle.count", "Completed dive-climb cycles", |s| {
+        s.out.cycle_count
     });
+    t.bout(
+        "stalled",
+        "A stall (no vertical progress) has been detected",
+        |s| s.out.stalled,
+    );
 
     // ---- inputs
     t.input(
@@ -603,8 +645,18 @@ pub fn variables() -> Vec<Variable<S>> {
             );
         };
     }
-    ov!("g", "Gravitational acceleration", u("m/s2").range(0.0, 30.0), g_m_s2);
-    ov!("hull_mass", "Hull mass m_h", u("kg").range(0.0, 1e4), hull_mass_kg);
+    ov!(
+        "g",
+        "Gravitational acceleration",
+        u("m/s2").range(0.0, 30.0),
+        g_m_s2
+    );
+    ov!(
+        "hull_mass",
+        "Hull mass m_h",
+        u("kg").range(0.0, 1e4),
+        hull_mass_kg
+    );
     ov!(
         "movable_mass",
         "Movable mass m_mm",
@@ -662,7 +714,12 @@ pub fn variables() -> Vec<Variable<S>> {
     ov!("k_l0", "Lift coefficient K_L0", u("N.s2/m2"), k_l0);
     ov!("k_l", "Lift coefficient K_L per rad", u("N.s2/m2"), k_l);
     ov!("k_d0", "Drag coefficient K_D0", u("N.s2/m2").min(0.0), k_d0);
-    ov!("k_d", "Drag coefficient K_D per rad2", u("N.s2/m2").min(0.0), k_d);
+    ov!(
+        "k_d",
+        "Drag coefficient K_D per rad2",
+        u("N.s2/m2").min(0.0),
+        k_d
+    );
     ov!("k_m0", "Pitch-moment coefficient K_M0", u("N.m.s2"), k_m0);
     ov!(
         "k_m",
@@ -670,7 +727,18 @@ pub fn variables() -> Vec<Variable<S>> {
         u("N.m.s2"),
         k_m
     );
-    ov!("k_q1", "Linear pitch damping K_q1", u("N.m.s"), k_q1);
+    ov!(
+        "k_q1",
+        "Linear pitch damping K_q1 (constant part)",
+        u("N.m.s"),
+        k_q1
+    );
+    ov!(
+        "k_qv",
+        "Speed-proportional pitch damping K_qV: moment K_qV V q (lifting surfaces, -K_L l^2)",
+        u("N.s2"),
+        k_qv
+    );
     ov!("k_q2", "Quadratic pitch damping K_q2", u("N.m.s2"), k_q2);
     ov!(
         "shifter_travel",
@@ -1049,23 +1117,39 @@ pub fn variables() -> Vec<Variable<S>> {
         |s| s.config.autopilot.max_cycles as i32,
         |s, v| s.config.autopilot.max_cycles = v.max(0) as u32,
     );
+    t.ipar(
+        "autopilot.gains",
+        "Pitch-PID gains: 0 designed for the vehicle from its linearised plant at initialisation (see pitch.kp etc.), 1 the given autopilot.kp/ki/kd",
+        0,
+        1,
+        |s| s.config.autopilot.gains as i32,
+        |s, v| {
+            s.config.autopilot.gains = if v == 1 { GainSource::Given } else { GainSource::Designed }
+        },
+    );
+    t.bpar(
+        "autopilot.refuse_unstable",
+        "Refuse at initialisation what the autopilot cannot fly (an unstable or non-recovering pitch loop; an open-loop unstable steady glide); false flies it anyway and the flight envelope ends the run",
+        |s| s.config.autopilot.refuse_unstable,
+        |s, v| s.config.autopilot.refuse_unstable = v,
+    );
     t.par(
         "autopilot.kp",
-        "Pitch PID proportional gain on the movable mass",
+        "Pitch PID proportional gain on the movable mass (used with autopilot.gains = 1)",
         u("m/rad").range(0.0, 10.0),
         |s| s.config.autopilot.kp_m_rad,
         |s, v| s.config.autopilot.kp_m_rad = v,
     );
     t.par(
         "autopilot.ki",
-        "Pitch PID integral gain",
+        "Pitch PID integral gain (used with autopilot.gains = 1)",
         u("m/(rad.s)").range(0.0, 10.0),
         |s| s.config.autopilot.ki_m_rad_s,
         |s, v| s.config.autopilot.ki_m_rad_s = v,
     );
     t.par(
         "autopilot.kd",
-        "Pitch PID derivative gain",
+        "Pitch PID derivative gain (used with autopilot.gains = 1)",
         u("m.s/rad").range(0.0, 100.0),
         |s| s.config.autopilot.kd_m_s_rad,
         |s, v| s.config.autopilot.kd_m_s_rad = v,
@@ -1211,6 +1295,36 @@ pub fn variables() -> Vec<Variable<S>> {
         "Trim of the first glide is stable (all eigenvalues in the left half-plane)",
         |s| s.out.trim_stable,
     );
+    t.calc(
+        "pitch.kp",
+        "Pitch PID flown: proportional gain (designed, or autopilot.kp)",
+        u("m/rad"),
+        |s| s.out.pitch_kp_m_rad,
+    );
+    t.calc(
+        "pitch.ki",
+        "Pitch PID flown: integral gain",
+        u("m/(rad.s)"),
+        |s| s.out.pitch_ki_m_rad_s,
+    );
+    t.calc(
+        "pitch.kd",
+        "Pitch PID flown: derivative gain",
+        u("m.s/rad"),
+        |s| s.out.pitch_kd_m_s_rad,
+    );
+    t.calc(
+        "pitch.loop_max_real_eigenvalue",
+        "Pitch loop flown: largest real part of its closed-loop eigenvalues at the dive and climb trims (< 0: stable), 1/s",
+        NOUNIT,
+        |s| s.out.pitch_loop_max_real_eigenvalue,
+    );
+    t.calc(
+        "solver.step_used",
+        "Largest solver substep used: solver.step, or less where the fastest mode of the trims and the pitch loop needs it (RK4 stability)",
+        u("s"),
+        |s| s.out.solver_step_s,
+    );
 
     std::mem::take(&mut t.vars)
 }
@@ -1218,7 +1332,11 @@ pub fn variables() -> Vec<Variable<S>> {
 /// The FMU's documentation page: the physics references and the variable list from the table.
 pub fn documentation_html(model: &Model<S>) -> String {
     use std::fmt::Write;
-    let esc = |s: &str| s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
+    let esc = |s: &str| {
+        s.replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+    };
     let mut h = String::new();
     let _ = write!(
         h,
@@ -1248,7 +1366,11 @@ pub fn documentation_html(model: &Model<S>) -> String {
     for v in &model.variables {
         let (ty, start, unit, min, max) = match &v.kind {
             Kind::Real {
-                get, unit, min, max, ..
+                get,
+                unit,
+                min,
+                max,
+                ..
             } => (
                 "Real",
                 v.has_start().then(|| format!("{}", get(&d))),
@@ -1263,7 +1385,13 @@ pub fn documentation_html(model: &Model<S>) -> String {
                 min.map(|x| x.to_string()),
                 max.map(|x| x.to_string()),
             ),
-            Kind::Boolean { get, .. } => ("Boolean", v.has_start().then(|| get(&d).to_string()), "", None, None),
+            Kind::Boolean { get, .. } => (
+                "Boolean",
+                v.has_start().then(|| get(&d).to_string()),
+                "",
+                None,
+                None,
+            ),
         };
         let _ = writeln!(
             h,
@@ -1300,8 +1428,8 @@ pub fn fmi_parameter_for_config_path(path: &str) -> Option<&'static str> {
         }
     }
     const SUFFIXES: &[&str] = &[
-        "_m3_s", "_kg_m3", "_kg_m2", "_kg_m", "_m_s2", "_m_s", "_g_kg", "_per_pa", "_per_k", "_rad", "_kg", "_m", "_s",
-        "_w", "_j", "_c",
+        "_m3_s", "_kg_m3", "_kg_m2", "_kg_m", "_m_s2", "_m_s", "_g_kg", "_per_pa", "_per_k",
+        "_rad", "_kg", "_m", "_s", "_w", "_j", "_c",
     ];
     for c in candidates.clone() {
         for suf in SUFFIXES {
@@ -1312,7 +1440,9 @@ pub fn fmi_parameter_for_config_path(path: &str) -> Option<&'static str> {
         }
     }
     candidates.iter().find_map(|c| {
-        let v = model.by_name(c).or_else(|| model.by_name(&format!("{c}[1]")))?;
+        let v = model
+            .by_name(c)
+            .or_else(|| model.by_name(&format!("{c}[1]")))?;
         (v.causality == Causality::Parameter).then_some(v.name.as_str())
     })
 }

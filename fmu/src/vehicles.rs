@@ -9,6 +9,10 @@
 
 use crate::physics::hull::{Compression, PETREL_R1_ML_M2, PETREL_R2_ML_M};
 use crate::physics::hydrodynamics::{seed001_case, HydroCoeffs};
+use crate::physics::pitch_damping::{
+    hull_crossflow_damping_n_m_s2, lifting_surface_damping_n_s2, neutral_point_arm_m,
+    seed001_wing_damping_n_s2,
+};
 
 /// Which vehicle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -83,6 +87,9 @@ pub struct Vehicle {
     pub r_p3_m: f64,
     /// Hull volume at the surface `V0`, m³.
     pub hull_volume_m3: f64,
+    /// Hull length and diameter, m (designer: they set the cross-flow pitch damping).
+    pub hull_length_m: f64,
+    pub hull_diameter_m: f64,
     pub compression: Compression,
     pub hydro: HydroCoeffs,
     /// Movable-mass travel, speed, smoothing time constant, motor power.
@@ -118,14 +125,7 @@ pub struct Vehicle {
 }
 
 /// Hydrodynamic set of seed 000 (Petrel-L), per radian; seed 000's "311.53" is `K_M = -311.53`.
-///
-/// Seed 000 publishes no pitch damping. `K_q1 = -5 N·m·s` is a designer's value (Leonard–Graver's
-/// Slocum-sized reference has `-50`, PHYSICS.md §4, which would make the pitch mode too fast for a
-/// 2 s RK4 step: the step limit is 2.33 s with -5). Without any damping the hull is an undamped
-/// pendulum at the slow bottom turnaround of a light-ballast HGSM yo-yo (speed → 0, so
-/// `K_M alpha V^2` vanishes), and the pitch PID acting through the 2 mm/s shifter lags enough to
-/// pump it over the top (full loops; -2 is the least that prevents them over seed 000's HGSM
-/// ballast ranges). Steady glides (`q = 0`) and all trims are unchanged.
+/// Seed 000 publishes no pitch damping: the preset derives it ([`derived_damping`]).
 pub const PETREL_HYDRO: HydroCoeffs = HydroCoeffs {
     k_l0: 0.0,
     k_l: 604.2496,
@@ -133,7 +133,8 @@ pub const PETREL_HYDRO: HydroCoeffs = HydroCoeffs {
     k_d: 553.1856,
     k_m0: 0.0,
     k_m: -311.53,
-    k_q1: -5.0,
+    k_q1: 0.0,
+    k_qv: 0.0,
     k_q2: 0.0,
 };
 /// Seed 002 (SJTU lab glider) set, per radian.
@@ -145,6 +146,7 @@ pub const SJTU_HYDRO: HydroCoeffs = HydroCoeffs {
     k_m0: 0.0,
     k_m: -328.0,
     k_q1: 0.0,
+    k_qv: 0.0,
     k_q2: 0.0,
 };
 /// Seed 004 (UTP) set, units unstated, treated as per radian N·s²/m².
@@ -156,6 +158,7 @@ pub const UTP_HYDRO: HydroCoeffs = HydroCoeffs {
     k_m0: 0.01575,
     k_m: 2.442,
     k_q1: 0.0,
+    k_qv: 0.0,
     k_q2: 0.0,
 };
 /// Leonard–Graver reference set.
@@ -167,8 +170,30 @@ pub const LG_HYDRO: HydroCoeffs = HydroCoeffs {
     k_m0: 0.0,
     k_m: -100.0,
     k_q1: -50.0,
+    k_qv: 0.0,
     k_q2: -50.0,
 };
+
+/// Pitch damping derived from the vehicle where its paper publishes none
+/// ([`crate::physics::pitch_damping`]): the lift acts at `lift_arm_m` (`None`: at the neutral
+/// point `-K_M/K_L`, capped at the hull's half-length), giving `K_qV = -K_L l²`; the hull's
+/// cross-flow gives `K_q2`. `K_q1` stays zero (no published value).
+pub fn derived_damping(
+    mut h: HydroCoeffs,
+    k_qv_n_s2: Option<f64>,
+    hull_length_m: f64,
+    hull_diameter_m: f64,
+    rho_kg_m3: f64,
+) -> HydroCoeffs {
+    h.k_qv = k_qv_n_s2.unwrap_or_else(|| {
+        lifting_surface_damping_n_s2(
+            h.k_l,
+            neutral_point_arm_m(h.k_m, h.k_l, 0.5 * hull_length_m),
+        )
+    });
+    h.k_q2 = hull_crossflow_damping_n_m_s2(rho_kg_m3, hull_length_m, hull_diameter_m);
+    h
+}
 
 /// Surface density the designer volumes of the weight-varied presets were sized for, kg/m³.
 pub const DESIGN_RHO_KG_M3: f64 = 1025.0;
@@ -193,11 +218,14 @@ impl Vehicle {
                 inertia_kg_m2: 28.2689,
                 r_p3_m: 0.02,
                 hull_volume_m3: 0.091,
+                // designer: a 2.0 m hull of 0.25 m diameter (91 L)
+                hull_length_m: 2.0,
+                hull_diameter_m: 0.25,
                 compression: Compression::Fit {
                     r1_ml_m2: PETREL_R1_ML_M2,
                     r2_ml_m: PETREL_R2_ML_M,
                 },
-                hydro: PETREL_HYDRO,
+                hydro: derived_damping(PETREL_HYDRO, None, 2.0, 0.25, 1021.6),
                 // designer: ±4 cm battery travel at 2 mm/s, 6 W motor
                 shifter_travel_m: 0.04,
                 shifter_speed_m_s: 0.002,
@@ -245,8 +273,18 @@ impl Vehicle {
                     inertia_kg_m2: 15.0,
                     r_p3_m: 0.05,
                     hull_volume_m3: (m_h + m_mm + m_p + m_bi) / DESIGN_RHO_KG_M3,
+                    // designer: 1.8 m long, 0.24 m diameter (≈71 L)
+                    hull_length_m: 1.8,
+                    hull_diameter_m: 0.24,
                     compression: Compression::None,
-                    hydro,
+                    // the wing's damping at the seed-001 lift-centre arm of this case
+                    hydro: derived_damping(
+                        hydro,
+                        seed001_wing_damping_n_s2(wing_case),
+                        1.8,
+                        0.24,
+                        DESIGN_RHO_KG_M3,
+                    ),
                     shifter_travel_m: 0.08, // seed 001
                     shifter_speed_m_s: 0.005,
                     shifter_tau_s: 1.0,
@@ -286,8 +324,11 @@ impl Vehicle {
                 inertia_kg_m2: 3.0, // designer: ≈ m L²/12 of a 1.5 m hull, plus added inertia
                 r_p3_m: 0.01,
                 hull_volume_m3: (9.6 + 2.4 + 0.3) / 998.2,
+                // designer: 1.5 m long, 0.11 m diameter (≈12 L)
+                hull_length_m: 1.5,
+                hull_diameter_m: 0.11,
                 compression: Compression::None,
-                hydro: SJTU_HYDRO,
+                hydro: derived_damping(SJTU_HYDRO, None, 1.5, 0.11, 998.2),
                 shifter_travel_m: 0.1,
                 shifter_speed_m_s: 0.005,
                 shifter_tau_s: 0.5,
@@ -326,8 +367,11 @@ impl Vehicle {
                 inertia_kg_m2: 0.5,
                 r_p3_m: 0.01,
                 hull_volume_m3: (4.0 + 1.0 + 0.1) / DESIGN_RHO_KG_M3,
+                // designer: 1.0 m long, 0.085 m diameter (≈5 L)
+                hull_length_m: 1.0,
+                hull_diameter_m: 0.085,
                 compression: Compression::None,
-                hydro: UTP_HYDRO,
+                hydro: derived_damping(UTP_HYDRO, None, 1.0, 0.085, DESIGN_RHO_KG_M3),
                 shifter_travel_m: 0.03,
                 shifter_speed_m_s: 0.005,
                 shifter_tau_s: 0.5,
@@ -366,6 +410,9 @@ impl Vehicle {
                 r_p3_m: 0.05,
                 // m_displaced = 50 kg at the design density
                 hull_volume_m3: 50.0 / DESIGN_RHO_KG_M3,
+                // Slocum-sized (seed 003: 1.42 m, 0.16 m); the damping is Leonard–Graver's own
+                hull_length_m: 1.42,
+                hull_diameter_m: 0.16,
                 compression: Compression::None,
                 hydro: LG_HYDRO,
                 shifter_travel_m: 0.1,

@@ -3,7 +3,8 @@
 //! save/restore, determinism.
 
 use glider::model::{
-    AutopilotMode, CompressionKind, Config, CurrentKind, DynamicsKind, Glider, Inputs, StateError, WaterKind,
+    AutopilotMode, CompressionKind, Config, CurrentKind, DynamicsKind, Glider, Inputs, StateError,
+    WaterKind,
 };
 use glider::physics::dynamics::{solve_arrow3, Commands, Plant, ShifterCommand, State};
 use glider::physics::hydrodynamics::HydroCoeffs;
@@ -44,7 +45,20 @@ fn released_off_trim_settles_on_trim_for_stable_presets() {
     let mut checked = 0;
     for (preset, case) in cases {
         let cfg = steady(preset, case, 5.0);
-        let mut g = Glider::new(&cfg).unwrap();
+        let mut g = match Glider::new(&cfg) {
+            Ok(g) => g,
+            Err(e) => {
+                // a steady glide holds the actuators: an open-loop unstable trim is refused
+                let mut fly = cfg.clone();
+                fly.autopilot.refuse_unstable = false;
+                let t = *Glider::new(&fly).unwrap().trim();
+                assert!(
+                    !t.stable && e.to_string().contains("open-loop unstable"),
+                    "{preset:?}/{case}: {e}"
+                );
+                continue;
+            }
+        };
         let t = *g.trim();
         eprintln!(
             "{preset:?} case {case}: trim theta {:.3}° V {:.3} m/s stable {} max Re {:.4}",
@@ -85,7 +99,11 @@ fn released_off_trim_settles_on_trim_for_stable_presets() {
 /// identical by construction, so the transient is what makes this comparison able to fail.
 #[test]
 fn full_and_simplified_dynamics_agree_on_steady_glides() {
-    for (preset, case) in [(Preset::PetrelL, 1u8), (Preset::LeonardGraver, 1), (Preset::Kmou, 6)] {
+    for (preset, case) in [
+        (Preset::PetrelL, 1u8),
+        (Preset::LeonardGraver, 1),
+        (Preset::Kmou, 6),
+    ] {
         let mut a = steady(preset, case, 0.0);
         a.autopilot.mode = AutopilotMode::External;
         a.dynamics = DynamicsKind::Full;
@@ -110,7 +128,10 @@ fn full_and_simplified_dynamics_agree_on_steady_glides() {
             oa.pitch_rad.to_degrees(),
             t.theta_rad.to_degrees()
         );
-        assert!(max_dq > 1e-7, "{preset:?}: the r_p1' terms left no trace ({max_dq:e})");
+        assert!(
+            max_dq > 1e-7,
+            "{preset:?}: the r_p1' terms left no trace ({max_dq:e})"
+        );
         assert!(
             (oa.movable_mass_m - inp.movable_mass_cmd_m).abs() < 1e-9,
             "{preset:?}: shifter did not reach its command"
@@ -174,6 +195,7 @@ fn full_dynamics_conserve_impulse_without_external_forces() {
         k_m0: 0.0,
         k_m: 0.0,
         k_q1: 0.0,
+        k_qv: 0.0,
         k_q2: 0.0,
     };
     let start = State {
@@ -288,7 +310,12 @@ fn uniform_current_changes_ground_velocity_only() {
         assert_eq!(s.v1_m_s, s0.v1_m_s);
         assert_eq!(s.v3_m_s, s0.v3_m_s);
         assert_eq!(s.q_rad_s, s0.q_rad_s);
-        assert!((s.x_m - s0.x_m - 0.2 * t).abs() < 1e-6, "x {} vs {}", s.x_m, s0.x_m);
+        assert!(
+            (s.x_m - s0.x_m - 0.2 * t).abs() < 1e-6,
+            "x {} vs {}",
+            s.x_m,
+            s0.x_m
+        );
         assert!((s.z_m - s0.z_m - 0.05 * t).abs() < 1e-6);
     }
     let o = g1.outputs();
@@ -317,9 +344,13 @@ fn shear_profile_changes_the_relative_flow_as_section_5_says() {
     };
     let (d_flat, _) = flat.plant().derivative(&s, &cmd);
     let (d_shear, aux) = p.derivative(&s, &cmd);
-    assert!((aux.current.cx_m_s - 0.15).abs() < 1e-12 && (aux.current.dcx_dz_1_s - 1e-3).abs() < 1e-15);
+    assert!(
+        (aux.current.cx_m_s - 0.15).abs() < 1e-12 && (aux.current.dcx_dz_1_s - 1e-3).abs() < 1e-15
+    );
     // on the trim the no-shear accelerations vanish
-    assert!(d_flat.v1_m_s.abs() < 1e-9 && d_flat.v3_m_s.abs() < 1e-9 && d_flat.q_rad_s.abs() < 1e-9);
+    assert!(
+        d_flat.v1_m_s.abs() < 1e-9 && d_flat.v3_m_s.abs() < 1e-9 && d_flat.q_rad_s.abs() < 1e-9
+    );
     // expected: forces -m_v s z_r', pitch -m_mm z_r' (r_p3 s1 - r_p1 s3), s = R^T (dcx/dz, 0)
     let (st, ct) = s.theta_rad.sin_cos();
     let shear = 1e-3;
@@ -329,9 +360,12 @@ fn shear_profile_changes_the_relative_flow_as_section_5_says() {
     let m_v = m_rigid + p.m_mm_kg;
     let (m1, m3) = (m_rigid + p.m_f1_kg, m_rigid + p.m_f3_kg);
     let mm = p.m_mm_kg;
-    let j2 = p.j2_kg_m2 + p.trim_mass.mass_kg * (p.trim_mass.r1_m.powi(2) + p.trim_mass.r3_m.powi(2));
-    // pitch damping on q - ½ dcx/dz (zero K_q for Petrel-L)
-    let dm = p.hydro.k_q1 * (-0.5 * shear);
+    let j2 =
+        p.j2_kg_m2 + p.trim_mass.mass_kg * (p.trim_mass.r1_m.powi(2) + p.trim_mass.r3_m.powi(2));
+    // pitch damping (K_q1 + K_qV V) on q - ½ dcx/dz, q = 0 on the trim
+    let speed = s.v1_m_s.hypot(s.v3_m_s);
+    let q_rel = -0.5 * shear;
+    let dm = (p.hydro.k_q1 + p.hydro.k_qv * speed) * q_rel + p.hydro.k_q2 * q_rel * q_rel.abs();
     let x = solve_arrow3(
         m1 + mm,
         mm * p.r_p3_m,
@@ -393,7 +427,9 @@ fn vertical_current_through_shear_adds_water_acceleration_and_relative_damping()
     let cmd = Commands::held(ShifterCommand::Fixed(s.r_p1_m), s.engine);
     let (d_flat, _) = flat.plant().derivative(&s, &cmd);
     let (d_cur, aux) = p.derivative(&s, &cmd);
-    assert!((aux.current.dcx_dz_1_s - shear).abs() < 1e-15 && (aux.current.cz_m_s - w).abs() < 1e-15);
+    assert!(
+        (aux.current.dcx_dz_1_s - shear).abs() < 1e-15 && (aux.current.cz_m_s - w).abs() < 1e-15
+    );
     let (st, ct) = s.theta_rad.sin_cos();
     let m0 = p.net_mass_kg(s.z_m, s.engine);
     let mp = p.mass_props(s.z_m, 1.0, 0.0, 0.0, s.engine); // m_v and offsets do not depend on rho
@@ -528,11 +564,12 @@ fn step_advances_exactly_dt_in_equal_substeps() {
     assert!((g.time_s() - 2.0).abs() < 1e-15);
     // the same interval in one call or many calls of the same substep length agree
     let mut cfg = steady(Preset::LeonardGraver, 1, 2.0);
-    cfg.solver.step_s = 0.5;
+    cfg.solver.step_s = 0.25; // below LG's RK4 limit (1.5 over its fastest mode): used as is
     let (mut a, mut b) = (Glider::new(&cfg).unwrap(), Glider::new(&cfg).unwrap());
+    assert_eq!(a.step_s(), 0.25);
     a.step(10.0, &Inputs::default()).unwrap();
-    for _ in 0..20 {
-        b.step(0.5, &Inputs::default()).unwrap();
+    for _ in 0..40 {
+        b.step(0.25, &Inputs::default()).unwrap();
     }
     assert!((a.state().theta_rad - b.state().theta_rad).abs() < 1e-13);
 }

@@ -11,13 +11,21 @@ use glider::fmi::*;
 fn a_default_run_steps_and_reports_sensible_outputs() {
     let mut h = Host::new("default");
     h.init();
-    assert!(h.real("trim.speed") > 0.1, "trim speed {}", h.real("trim.speed"));
+    assert!(
+        h.real("trim.speed") > 0.1,
+        "trim speed {}",
+        h.real("trim.speed")
+    );
     for _ in 0..600 {
         let s = h.step(1.0);
         h.ok(s, "fmi2DoStep");
     }
     assert_eq!(h.real("time"), 600.0);
-    assert!(h.real("depth") > 10.0, "the glider dives: depth {}", h.real("depth"));
+    assert!(
+        h.real("depth") > 10.0,
+        "the glider dives: depth {}",
+        h.real("depth")
+    );
     assert!(h.real("energy.total") > 0.0);
     // Variable communication steps: 0.25 + 2.75 + 7 = 10 s.
     for dt in [0.25, 2.75, 7.0] {
@@ -31,14 +39,17 @@ fn a_default_run_steps_and_reports_sensible_outputs() {
 fn wrong_call_order_is_an_error_naming_the_function_and_state() {
     let mut h = Host::new("order");
     assert_eq!(h.step(1.0), fmi2Error);
-    h.log.assert_has(&["fmi2DoStep", "not allowed in state instantiated"]);
+    h.log
+        .assert_has(&["fmi2DoStep", "not allowed in state instantiated"]);
     assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK);
     assert_eq!(unsafe { fmi2ExitInitializationMode(h.c) }, fmi2Error);
-    h.log.assert_has(&["fmi2ExitInitializationMode", "instantiated"]);
+    h.log
+        .assert_has(&["fmi2ExitInitializationMode", "instantiated"]);
     assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK);
     h.init();
     assert_eq!(unsafe { fmi2EnterInitializationMode(h.c) }, fmi2Error);
-    h.log.assert_has(&["fmi2EnterInitializationMode", "stepComplete"]);
+    h.log
+        .assert_has(&["fmi2EnterInitializationMode", "stepComplete"]);
     assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK);
     h.init();
     assert_eq!(unsafe { fmi2Terminate(h.c) }, fmi2OK);
@@ -60,7 +71,11 @@ fn bad_step_sizes_and_communication_points() {
     ] {
         let mut h = Host::new("steps");
         h.init();
-        assert_eq!(unsafe { fmi2DoStep(h.c, t, dt, 1) }, fmi2Error, "t={t} dt={dt}");
+        assert_eq!(
+            unsafe { fmi2DoStep(h.c, t, dt, 1) },
+            fmi2Error,
+            "t={t} dt={dt}"
+        );
         h.log.assert_has(&["fmi2DoStep", needle]);
         assert_eq!(h.log.last().unwrap().category, "logStatusError");
     }
@@ -92,7 +107,10 @@ fn non_finite_inputs_and_out_of_range_parameters_are_rejected_and_nothing_is_wri
     let vrs = [vr(&p), vr(&p)];
     let vals = [before + 0.25 * (max - _min), max * 2.0 + 1.0];
     let before = 0.5 * (_min + max);
-    assert_eq!(unsafe { fmi2SetReal(h.c, vrs.as_ptr(), 2, vals.as_ptr()) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2SetReal(h.c, vrs.as_ptr(), 2, vals.as_ptr()) },
+        fmi2Error
+    );
     h.log.assert_has(&[
         "fmi2SetReal",
         &format!("`{p}`"),
@@ -117,7 +135,8 @@ fn non_finite_inputs_and_out_of_range_parameters_are_rejected_and_nothing_is_wri
     ]);
     let h = Host::new("output");
     assert_eq!(h.set_real("depth", 1.0), fmi2Error);
-    h.log.assert_has(&["fmi2SetReal", "`depth`", "causality output"]);
+    h.log
+        .assert_has(&["fmi2SetReal", "`depth`", "causality output"]);
 }
 
 #[test]
@@ -183,8 +202,13 @@ fn instantiate_checks_guid_resources_and_type() {
     ]);
     let h = Host::try_new("nores", model().guid(), None);
     assert!(h.c.is_null());
-    h.log.assert_has(&["fmi2Instantiate", "fmuResourceLocation", "NULL"]);
-    let h = Host::try_new("badres", model().guid(), Some("file:///definitely/not/here"));
+    h.log
+        .assert_has(&["fmi2Instantiate", "fmuResourceLocation", "NULL"]);
+    let h = Host::try_new(
+        "badres",
+        model().guid(),
+        Some("file:///definitely/not/here"),
+    );
     assert!(h.c.is_null());
     h.log
         .assert_has(&["fmi2Instantiate", "/definitely/not/here", "does not exist"]);
@@ -194,7 +218,10 @@ fn instantiate_checks_guid_resources_and_type() {
     let h = Host::try_new(
         "spaced",
         model().guid(),
-        Some(&format!("file://{}", spaced.display().to_string().replace(' ', "%20"))),
+        Some(&format!(
+            "file://{}",
+            spaced.display().to_string().replace(' ', "%20")
+        )),
     );
     assert!(!h.c.is_null(), "{:?}", h.log.take());
     // Model Exchange is refused.
@@ -203,9 +230,23 @@ fn instantiate_checks_guid_resources_and_type() {
     let n = std::ffi::CString::new("me").unwrap();
     let g = std::ffi::CString::new(model().guid()).unwrap();
     let u = std::ffi::CString::new(uri).unwrap();
-    let c = unsafe { fmi2Instantiate(n.as_ptr(), fmi2ModelExchange, g.as_ptr(), u.as_ptr(), &cb, 0, 0) };
+    let c = unsafe {
+        fmi2Instantiate(
+            n.as_ptr(),
+            fmi2ModelExchange,
+            g.as_ptr(),
+            u.as_ptr(),
+            &cb,
+            0,
+            0,
+        )
+    };
     assert!(c.is_null());
-    log.assert_has(&["fmi2Instantiate", "fmi2ModelExchange", "only fmi2CoSimulation"]);
+    log.assert_has(&[
+        "fmi2Instantiate",
+        "fmi2ModelExchange",
+        "only fmi2CoSimulation",
+    ]);
 }
 
 #[test]
@@ -216,13 +257,20 @@ fn null_pointers_and_lengths_from_the_host_are_errors() {
         unsafe { fmi2GetReal(h.c, std::ptr::null(), 3, std::ptr::null_mut()) },
         fmi2Error
     );
-    h.log.assert_has(&["fmi2GetReal", "`vr` is NULL but 3 elements"]);
+    h.log
+        .assert_has(&["fmi2GetReal", "`vr` is NULL but 3 elements"]);
     let mut h = Host::new("nulls2");
     h.init();
     let r = vr("depth");
-    assert_eq!(unsafe { fmi2GetReal(h.c, &r, 1, std::ptr::null_mut()) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2GetReal(h.c, &r, 1, std::ptr::null_mut()) },
+        fmi2Error
+    );
     h.log.assert_has(&["fmi2GetReal", "`value` is NULL"]);
-    assert_eq!(unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 1.0, 0) }, fmi2Error);
+    assert_eq!(
+        unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 1.0, 0) },
+        fmi2Error
+    );
     let mut st: fmi2FMUstate = std::ptr::null_mut();
     assert_eq!(unsafe { fmi2SetFMUstate(h.c, st) }, fmi2Error);
     assert_eq!(
@@ -238,11 +286,22 @@ fn unsupported_functions_and_status_queries() {
     let mut h = Host::new("unsupported");
     h.init();
     assert_eq!(
-        unsafe { fmi2SetRealInputDerivatives(h.c, std::ptr::null(), 0, std::ptr::null(), std::ptr::null()) },
+        unsafe {
+            fmi2SetRealInputDerivatives(
+                h.c,
+                std::ptr::null(),
+                0,
+                std::ptr::null(),
+                std::ptr::null(),
+            )
+        },
         fmi2Error
     );
-    h.log
-        .assert_has(&["fmi2SetRealInputDerivatives", "not provided", "canInterpolateInputs"]);
+    h.log.assert_has(&[
+        "fmi2SetRealInputDerivatives",
+        "not provided",
+        "canInterpolateInputs",
+    ]);
     let mut h = Host::new("status");
     h.init();
     h.run(3, 1.0);
@@ -253,11 +312,18 @@ fn unsupported_functions_and_status_queries() {
     );
     assert_eq!(t, 3.0);
     let mut b = 1;
-    assert_eq!(unsafe { fmi2GetBooleanStatus(h.c, fmi2Terminated, &mut b) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2GetBooleanStatus(h.c, fmi2Terminated, &mut b) },
+        fmi2OK
+    );
     assert_eq!(b, 0);
     let mut st = fmi2Status::fmi2OK;
-    assert_eq!(unsafe { fmi2GetStatus(h.c, fmi2DoStepStatus, &mut st) }, fmi2Discard);
-    h.log.assert_has(&["fmi2GetStatus", "never returns fmi2Pending"]);
+    assert_eq!(
+        unsafe { fmi2GetStatus(h.c, fmi2DoStepStatus, &mut st) },
+        fmi2Discard
+    );
+    h.log
+        .assert_has(&["fmi2GetStatus", "never returns fmi2Pending"]);
     assert_eq!(unsafe { fmi2CancelStep(h.c) }, fmi2Error);
     h.log.assert_has(&["fmi2CancelStep", "not provided"]);
 }
@@ -277,16 +343,33 @@ fn mission_end_sets_the_terminated_status() {
             break;
         }
         h.ok(s, "fmi2DoStep");
-        assert_eq!(unsafe { fmi2GetBooleanStatus(h.c, fmi2Terminated, &mut b) }, fmi2OK);
-        assert_eq!(b, 0, "fmi2Terminated only after the step that returned fmi2Discard");
+        assert_eq!(
+            unsafe { fmi2GetBooleanStatus(h.c, fmi2Terminated, &mut b) },
+            fmi2OK
+        );
+        assert_eq!(
+            b, 0,
+            "fmi2Terminated only after the step that returned fmi2Discard"
+        );
     }
-    h.log.assert_has(&["fmi2DoStep", "wants to terminate", "mission complete"]);
-    assert_eq!(unsafe { fmi2GetBooleanStatus(h.c, fmi2Terminated, &mut b) }, fmi2OK);
+    h.log
+        .assert_has(&["fmi2DoStep", "wants to terminate", "mission complete"]);
+    assert_eq!(
+        unsafe { fmi2GetBooleanStatus(h.c, fmi2Terminated, &mut b) },
+        fmi2OK
+    );
     assert_eq!(b, 1);
     let mut t_last = 0.0;
-    assert_eq!(unsafe { fmi2GetRealStatus(h.c, fmi2LastSuccessfulTime, &mut t_last) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2GetRealStatus(h.c, fmi2LastSuccessfulTime, &mut t_last) },
+        fmi2OK
+    );
     assert_eq!(t_last, 500.0 * steps as f64);
-    assert_eq!(h.step(500.0), fmi2Error, "no step after the slave asked to terminate");
+    assert_eq!(
+        h.step(500.0),
+        fmi2Error,
+        "no step after the slave asked to terminate"
+    );
     h.log.assert_has(&["fmi2DoStep", "stepFailed"]);
     assert_eq!(
         unsafe { glider::fmi::fmi2GetReal(h.c, &vr("range_per_energy"), 1, &mut 0.0) },
@@ -307,7 +390,10 @@ fn debug_logging_categories() {
     h.ok(s, "step");
     h.log
         .assert_has(&["fmi2DoStep(currentCommunicationPoint=0, communicationStepSize=1)"]);
-    assert_eq!(unsafe { fmi2SetDebugLogging(h.c, 0, 0, std::ptr::null()) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(h.c, 0, 0, std::ptr::null()) },
+        fmi2OK
+    );
     h.log.take();
     let s = h.step(1.0);
     h.ok(s, "step");
@@ -315,11 +401,32 @@ fn debug_logging_categories() {
 }
 
 #[test]
-fn a_solver_step_the_plant_cannot_integrate_stably_is_refused_naming_the_parameter() {
-    // The plant refuses RK4 substeps beyond its stability limit (so a step cannot diverge):
-    // fmi2Error at initialisation with the reason and the FMI parameter; reset recovers.
+fn a_solver_step_beyond_rk4_stability_is_shortened_and_reported() {
+    // The plant never takes an RK4 substep beyond 1.5 over its fastest mode (so a step cannot
+    // diverge numerically): solver.step is the largest substep allowed, solver.step_used the one
+    // taken.
     let mut h = Host::new("diverge");
     assert_eq!(h.set_real("solver.step", 60.0), fmi2OK);
+    h.init();
+    let used = h.real("solver.step_used");
+    assert!(
+        used > 0.1 && used < 1.5,
+        "Petrel-L's fastest mode is ≈2.6 1/s: {used}"
+    );
+    for _ in 0..600 {
+        let s = h.step(10.0);
+        h.ok(s, "step");
+    }
+    assert!(h.real("depth") > 100.0, "dives: {}", h.real("depth"));
+}
+
+#[test]
+fn a_vehicle_the_autopilot_cannot_fly_is_refused_at_initialisation_with_the_reason() {
+    // KMOU wing case 03: the wing's lift centre on the centre of buoyancy leaves the hull's
+    // destabilising moment undamped; no gains within the shifter's travel and speed stabilise it.
+    let mut h = Host::new("unflyable");
+    assert_eq!(h.set_int("vehicle.preset", 1), fmi2OK);
+    assert_eq!(h.set_int("vehicle.wing_case", 3), fmi2OK);
     unsafe {
         h.ok(fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0), "setup");
         h.ok(fmi2EnterInitializationMode(h.c), "enter");
@@ -327,16 +434,19 @@ fn a_solver_step_the_plant_cannot_integrate_stably_is_refused_naming_the_paramet
     }
     h.log.assert_has(&[
         "fmi2ExitInitializationMode",
-        "solver.step_s",
-        "= 60",
-        "RK4",
-        "(FMI parameter `solver.step`)",
+        "KMOU wing case 03 cannot be flown",
+        "open-loop eigenvalue +",
+        "no PID gains",
+        "autopilot.refuse_unstable = false",
+        "(FMI parameter `vehicle.wing_case`)",
     ]);
     assert_eq!(h.step(1.0), fmi2Error, "error state");
     assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK, "reset recovers");
+    assert_eq!(h.set_int("vehicle.preset", 1), fmi2OK);
+    assert_eq!(h.set_int("vehicle.wing_case", 3), fmi2OK);
+    assert_eq!(h.set_bool("autopilot.refuse_unstable", false), fmi2OK);
     h.init();
-    let s = h.step(1.0);
-    h.ok(s, "fmi2DoStep after reset");
+    assert!(h.real("pitch.loop_max_real_eigenvalue") > 0.0);
 }
 
 #[test]
@@ -362,7 +472,10 @@ fn every_preset_initialises_with_its_natural_environment_and_keeps_explicit_para
         let mut st: fmi2FMUstate = std::ptr::null_mut();
         h.ok(unsafe { fmi2GetFMUstate(h.c, &mut st) }, "fmi2GetFMUstate");
         let mut n = 0usize;
-        h.ok(unsafe { fmi2SerializedFMUstateSize(h.c, st, &mut n) }, "size");
+        h.ok(
+            unsafe { fmi2SerializedFMUstateSize(h.c, st, &mut n) },
+            "size",
+        );
         let mut buf = vec![0 as fmi2Byte; n];
         h.ok(
             unsafe { fmi2SerializeFMUstate(h.c, st, buf.as_mut_ptr(), n) },

@@ -18,7 +18,10 @@ fn leonard_graver_reference_trims() {
     for (xi_deg, sign) in [(-25.0f64, 1.0f64), (25.0, -1.0)] {
         let t = trim::trim_for_glide(p, xi_deg.to_radians(), 0.3, 0.0).unwrap();
         let r_cm = t.r_p1_m * 100.0;
-        assert!((r_cm - sign * 1.983).abs() < 0.01, "r_p1 = {r_cm} cm at xi {xi_deg}");
+        assert!(
+            (r_cm - sign * 1.983).abs() < 0.01,
+            "r_p1 = {r_cm} cm at xi {xi_deg}"
+        );
         // water-pump engine state is the ballast mass m_b
         assert!(
             (t.engine_state - (1.0 + sign * 0.0473)).abs() < 5e-4,
@@ -36,7 +39,11 @@ fn leonard_graver_reference_trims() {
             "alpha = {}",
             t.alpha_rad.to_degrees()
         );
-        assert!(t.stable, "LG trim must be stable, max Re = {}", t.max_real_eigenvalue);
+        assert!(
+            t.stable,
+            "LG trim must be stable, max Re = {}",
+            t.max_real_eigenvalue
+        );
     }
 }
 
@@ -56,6 +63,7 @@ fn seed001_table5_speeds() {
     for (case, d_p1, xi_deg, v_pub) in rows {
         let mut cfg = Config::for_preset(Preset::Kmou);
         cfg.vehicle.wing_case = case;
+        cfg.autopilot.refuse_unstable = false; // the trim statics only
         let g = Glider::new(&cfg).unwrap();
         let p = g.plant();
         let h = seed001_case(case).unwrap();
@@ -79,8 +87,13 @@ fn seed001_table5_speeds() {
 fn petrel_glide_at_17_deg_pitch() {
     let g = Glider::new(&Config::default()).unwrap();
     for sign in [-1.0f64, 1.0] {
-        let (xi, alpha) = trim::glide_for_pitch(&g.plant().hydro, sign * 17f64.to_radians()).unwrap();
-        assert!((xi.to_degrees().abs() - 19.8).abs() < 0.1, "xi = {}", xi.to_degrees());
+        let (xi, alpha) =
+            trim::glide_for_pitch(&g.plant().hydro, sign * 17f64.to_radians()).unwrap();
+        assert!(
+            (xi.to_degrees().abs() - 19.8).abs() < 0.1,
+            "xi = {}",
+            xi.to_degrees()
+        );
         assert!(
             (alpha.to_degrees().abs() - 2.8).abs() < 0.1,
             "alpha = {}",
@@ -105,7 +118,13 @@ fn petrel_buoyancy_gain_and_pump_power() {
     let v0 = h.volume_m3(0.0, 0.0, w.temperature_c(0.0));
     let v1000 = h.volume_m3(1000.0, w.gauge_pressure_pa(1000.0), w.temperature_c(1000.0));
     let db_paper = buoyancy_change_n(p.g_m_s2, w.density_kg_m3(1000.0), v1000, 1021.8, v0);
-    let db_fit = buoyancy_change_n(p.g_m_s2, w.density_kg_m3(1000.0), v1000, w.density_kg_m3(0.0), v0);
+    let db_fit = buoyancy_change_n(
+        p.g_m_s2,
+        w.density_kg_m3(1000.0),
+        v1000,
+        w.density_kg_m3(0.0),
+        v0,
+    );
     assert!((db_paper - 6.4).abs() < 0.05, "dB = {db_paper}");
     assert!((db_fit - 6.6).abs() < 0.05, "dB = {db_fit}");
     // the same from the plant's net mass at fixed bladder volume
@@ -136,6 +155,7 @@ fn trim_stability_is_reported() {
         cfg.autopilot.mode = glider::model::AutopilotMode::SteadyGlide;
         cfg.init.start_depth_m = 50.0;
         cfg.init.pitch_offset_rad = 0.1f64.to_radians();
+        cfg.autopilot.refuse_unstable = false; // the trim statics only
         let mut g = Glider::new(&cfg).unwrap();
         let t = *g.trim();
         let k_m = g.plant().hydro.k_m;
@@ -172,7 +192,10 @@ fn trim_stability_is_reported() {
                 "case {case}: stable trim but pitch is {off} rad off after {t_end} s"
             );
         } else {
-            assert!(off > 0.01, "case {case}: unstable trim but pitch only {off} rad off");
+            assert!(
+                off > 0.01,
+                "case {case}: unstable trim but pitch only {off} rad off"
+            );
         }
     }
 }
@@ -187,6 +210,7 @@ fn seed001_table4_piston_inputs() {
     for case in 1..=6u8 {
         let mut cfg = Config::for_preset(Preset::Kmou);
         cfg.vehicle.wing_case = case;
+        cfg.autopilot.refuse_unstable = false; // the trim statics only
         let g = Glider::new(&cfg).unwrap();
         let i = (case - 1) as usize;
         for (xi_deg, want) in [(-25.0f64, dive_dp1[i]), (25.0, climb_dp1[i])] {

@@ -246,6 +246,19 @@ impl Engine {
         }
     }
 
+    /// Time the engine needs to move from state `from` to `to` at its slowest nominal rate
+    /// (the Petrel-L pump at 10 MPa), plus five smoothing time constants, s.
+    pub fn travel_time_s(&self, from: f64, to: f64) -> f64 {
+        let d = (to - from).abs();
+        let (rate, tau) = match self {
+            Engine::OilBladder(o) if to > from => (petrel_pump_flow_m3_s(10.0), o.tau_s),
+            Engine::OilBladder(o) => (o.valve_flow_m3_s, o.tau_s),
+            Engine::Piston(p) => (p.speed_m_s, p.tau_s),
+            Engine::WaterPump(w) => (w.rho_ref_kg_m3 * w.flow_m3_s, w.tau_s),
+        };
+        d / rate + 5.0 * tau
+    }
+
     /// Engine state change (from neutral) that makes the vehicle `dm0_kg` heavier in water,
     /// so autopilot amounts can be given as "heavier by" (dive) or "lighter by" (climb).
     pub fn heavier_sign(&self) -> f64 {
@@ -291,10 +304,16 @@ mod tests {
             let l = e.load(d);
             let k = p.mass_per_stroke_kg_m;
             // eq. 27 numerator of the ballast term
-            let eq27 = p.m_bi_kg * p.r_bi1_m + k * d * p.r_bi1_m + 0.5 * d * p.m_bi_kg + 0.5 * d * d * k;
-            assert!((l.ballast.mass_kg * l.ballast.r1_m - eq27).abs() < 1e-12, "d {d}");
+            let eq27 =
+                p.m_bi_kg * p.r_bi1_m + k * d * p.r_bi1_m + 0.5 * d * p.m_bi_kg + 0.5 * d * d * k;
+            assert!(
+                (l.ballast.mass_kg * l.ballast.r1_m - eq27).abs() < 1e-12,
+                "d {d}"
+            );
             assert!((l.ballast.mass_kg - (p.m_bi_kg + k * d)).abs() < 1e-12);
-            assert!((l.piston.r1_m - (p.r_pi1_m + d)).abs() < 1e-15 && l.piston.mass_kg == p.m_p_kg);
+            assert!(
+                (l.piston.r1_m - (p.r_pi1_m + d)).abs() < 1e-15 && l.piston.mass_kg == p.m_p_kg
+            );
             assert_eq!(l.v_ext_m3, 0.0);
         }
         assert_eq!(e.dm0_ds(1025.0), 17.67);
@@ -315,7 +334,10 @@ mod tests {
         let e = Engine::OilBladder(o);
         let vent = e.rate(2e-3, 0.0, 0.0, 9.8, 0.0);
         // 2 L from target the smooth law runs within 0.1 % of full speed
-        assert!((vent.rate / -24e-6 - 1.0).abs() < 1e-3 && (vent.valve_power_w / 5.0 - 1.0).abs() < 1e-3);
+        assert!(
+            (vent.rate / -24e-6 - 1.0).abs() < 1e-3
+                && (vent.valve_power_w / 5.0 - 1.0).abs() < 1e-3
+        );
         assert!((vent.valve_power_w / vent.rate.abs() - 5.0 / 24e-6).abs() < 1e-6 * 5.0 / 24e-6);
         assert_eq!(vent.pump_power_w, 0.0);
         // at 998.0 m, rho0 g z = 10 MPa: 88.9 mL/min and 41.9 W

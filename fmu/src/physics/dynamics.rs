@@ -122,8 +122,8 @@ impl State {
 pub enum ShifterCommand {
     /// A fixed position command, m.
     Fixed(f64),
-    /// Pitch PID on the movable mass (seed 001): `cmd = ff - kp e - ki ∫e + kd q`, `e = set - theta`
-    /// (moving the mass forward pitches the nose down).
+    /// Pitch PID on the movable mass (seed 001): `cmd = ff - kp e - ki ∫e + kd q`,
+    /// `e = wrap(set - theta)` (moving the mass forward pitches the nose down).
     Pid {
         setpoint_rad: f64,
         feedforward_m: f64,
@@ -227,7 +227,14 @@ pub struct MassProps {
 impl Plant {
     /// Mass properties at depth `z_m` (density `rho`, gauge pressure, temperature) and engine state.
     #[inline]
-    pub fn mass_props(&self, z_m: f64, rho: f64, p_gauge_pa: f64, t_c: f64, engine_state: f64) -> MassProps {
+    pub fn mass_props(
+        &self,
+        z_m: f64,
+        rho: f64,
+        p_gauge_pa: f64,
+        t_c: f64,
+        engine_state: f64,
+    ) -> MassProps {
         let load = self.engine.load(engine_state);
         let offsets = [self.trim_mass, load.ballast, load.piston];
         let m_offsets: f64 = offsets.iter().map(|m| m.mass_kg).sum();
@@ -305,7 +312,9 @@ impl Plant {
         };
 
         // Current and its shear (PHYSICS.md §5)
-        let c = self.current.at(z, cmd.current_add_x_m_s, cmd.current_add_z_m_s);
+        let c = self
+            .current
+            .at(z, cmd.current_add_x_m_s, cmd.current_add_z_m_s);
         let zr_dot = -v1 * st + v3 * ct; // z_r' = z' - c_z
         let (ax, az) = (c.cz_m_s * c.dcx_dz_1_s, c.cz_m_s * c.dcz_dz_1_s); // a_w = c_z ∂c/∂z
         let (a1, a3) = (ax * ct - az * st, ax * st + az * ct);
@@ -327,9 +336,10 @@ impl Plant {
                 ki_m_rad_s,
                 kd_m_s_rad,
             } => {
-                let e = setpoint_rad - s.theta_rad;
+                let e = wrap_angle_rad(setpoint_rad - s.theta_rad);
                 (
-                    feedforward_m - kp_m_rad * e - ki_m_rad_s * s.pid_integral_rad_s + kd_m_s_rad * q,
+                    feedforward_m - kp_m_rad * e - ki_m_rad_s * s.pid_integral_rad_s
+                        + kd_m_s_rad * q,
                     Some((e, kp_m_rad, ki_m_rad_s, kd_m_s_rad)),
                 )
             }
@@ -353,9 +363,13 @@ impl Plant {
         if !cmd.hold {
             let p1 = m_mm * (v1 + q * r_p3 + rd);
             let p3 = m_mm * (v3 - q * r_p1);
-            let f1 = -m0 * g * st + hf.lift_n * sa - hf.drag_n * ca - m0 * a1 - mp.m_v_kg * s1 * zr_dot;
-            let f3 = m0 * g * ct - hf.lift_n * ca - hf.drag_n * sa - m0 * a3 - mp.m_v_kg * s3 * zr_dot;
-            let mut m_q = (m3 - m1) * v1 * v3 - (r_p1 * p1 + r_p3 * p3) * q - m_mm * g * (r_p1 * ct + r_p3 * st)
+            let f1 =
+                -m0 * g * st + hf.lift_n * sa - hf.drag_n * ca - m0 * a1 - mp.m_v_kg * s1 * zr_dot;
+            let f3 =
+                m0 * g * ct - hf.lift_n * ca - hf.drag_n * sa - m0 * a3 - mp.m_v_kg * s3 * zr_dot;
+            let mut m_q = (m3 - m1) * v1 * v3
+                - (r_p1 * p1 + r_p3 * p3) * q
+                - m_mm * g * (r_p1 * ct + r_p3 * st)
                 + hf.moment_nm
                 - m_mm * (r_p3 * a1 - r_p1 * a3)
                 - m_mm * zr_dot * (r_p3 * s1 - r_p1 * s3);
@@ -420,6 +434,18 @@ impl Plant {
     }
 }
 
+/// `a` wrapped into `[-π, π)`: the pitch error of a hull that has looped is its error modulo a
+/// turn (otherwise one loop commands full travel for ever).
+#[inline]
+pub fn wrap_angle_rad(a: f64) -> f64 {
+    use std::f64::consts::{PI, TAU};
+    if (-PI..PI).contains(&a) {
+        a
+    } else {
+        (a + PI).rem_euclid(TAU) - PI
+    }
+}
+
 /// Solve `[[a11, 0, a13], [0, a22, a23], [a31, a32, a33]] x = r` (the structure of the
 /// vertical-plane mass matrix) by elimination. Returns NaN when singular.
 #[inline]
@@ -455,7 +481,10 @@ mod tests {
         let m = Matrix3::new(a11, 0.0, a13, 0.0, a22, a23, a31, a32, a33);
         let y = m.lu().solve(&Vector3::new(r1, r2, r3)).unwrap();
         for i in 0..3 {
-            assert!((x[i] - y[i]).abs() < 1e-14 * (1.0 + y[i].abs()), "{x:?} vs {y:?}");
+            assert!(
+                (x[i] - y[i]).abs() < 1e-14 * (1.0 + y[i].abs()),
+                "{x:?} vs {y:?}"
+            );
         }
     }
 }

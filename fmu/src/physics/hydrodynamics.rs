@@ -1,11 +1,14 @@
 //! Hydrodynamic forces and moment in the vertical plane (PHYSICS.md §4, Leonard–Graver model).
 //!
 //! `L = (K_L0 + K_L alpha) V^2`, `D = (K_D0 + K_D alpha^2) V^2`,
-//! `M_DL = (K_M0 + K_M alpha) V^2 + K_q1 q + K_q2 q|q|`, alpha in rad, V in m/s.
+//! `M_DL = (K_M0 + K_M alpha) V^2 + (K_q1 + K_qV V) q + K_q2 q|q|`, alpha in rad, V in m/s.
+//! `K_qV V q` is the damping of the lifting surfaces, proportional to speed
+//! ([`super::pitch_damping`]); `K_q1` a constant (published, Leonard–Graver) linear damping.
 //! A statically stable hull has `K_M < 0`. Per-degree sets (seed 001) are converted once by
 //! [`HydroCoeffs::from_per_degree`].
 
-/// Hydrodynamic coefficients, per radian (N·s²/m², N·s²/(m²·rad) …; `K_q1` N·m·s, `K_q2` N·m·s²).
+/// Hydrodynamic coefficients, per radian (N·s²/m², N·s²/(m²·rad) …; `K_q1` N·m·s, `K_qV` N·s²,
+/// `K_q2` N·m·s²).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct HydroCoeffs {
     pub k_l0: f64,
@@ -15,6 +18,8 @@ pub struct HydroCoeffs {
     pub k_m0: f64,
     pub k_m: f64,
     pub k_q1: f64,
+    /// Speed-proportional pitch damping: the moment is `K_qV V q`, N·s².
+    pub k_qv: f64,
     pub k_q2: f64,
 }
 
@@ -29,7 +34,14 @@ pub struct HydroForces {
 impl HydroCoeffs {
     /// Convert a seed-001 per-degree set (alpha in degrees): `K_L/rad = K_L/deg · 180/π`,
     /// `K_D/rad² = K_D/deg² · (180/π)²`, `K_M/rad = K_M/deg · 180/π`; constant terms unchanged.
-    pub fn from_per_degree(k_l0: f64, k_l_deg: f64, k_d0: f64, k_d_deg2: f64, k_m0: f64, k_m_deg: f64) -> Self {
+    pub fn from_per_degree(
+        k_l0: f64,
+        k_l_deg: f64,
+        k_d0: f64,
+        k_d_deg2: f64,
+        k_m0: f64,
+        k_m_deg: f64,
+    ) -> Self {
         let d = 180.0 / std::f64::consts::PI;
         HydroCoeffs {
             k_l0,
@@ -39,6 +51,7 @@ impl HydroCoeffs {
             k_m0,
             k_m: k_m_deg * d,
             k_q1: 0.0,
+            k_qv: 0.0,
             k_q2: 0.0,
         }
     }
@@ -63,7 +76,7 @@ impl HydroCoeffs {
             lift_n: self.lift_coeff(alpha_rad) * v2,
             drag_n: self.drag_coeff(alpha_rad) * v2,
             moment_nm: (self.k_m0 + self.k_m * alpha_rad) * v2
-                + self.k_q1 * q_rad_s
+                + (self.k_q1 + self.k_qv * v_m_s) * q_rad_s
                 + self.k_q2 * q_rad_s * q_rad_s.abs(),
         }
     }
@@ -87,7 +100,9 @@ pub fn seed001_case(case: u8) -> Option<HydroCoeffs> {
         return None;
     }
     let c = SEED001_CASES_PER_DEG[(case - 1) as usize];
-    Some(HydroCoeffs::from_per_degree(c[0], c[1], c[2], c[3], c[4], c[5]))
+    Some(HydroCoeffs::from_per_degree(
+        c[0], c[1], c[2], c[3], c[4], c[5],
+    ))
 }
 
 #[cfg(test)]

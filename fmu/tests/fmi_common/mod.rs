@@ -99,6 +99,12 @@ impl Host {
         let r = vr(name);
         unsafe { fmi2SetInteger(self.c, &r, 1, &v) }
     }
+    #[allow(dead_code)]
+    pub fn set_bool(&self, name: &str, v: bool) -> fmi2Status {
+        let r = vr(name);
+        let b: fmi2Boolean = v.into();
+        unsafe { fmi2SetBoolean(self.c, &r, 1, &b) }
+    }
     pub fn real(&self, name: &str) -> f64 {
         let r = vr(name);
         let mut v = f64::NAN;
@@ -107,9 +113,18 @@ impl Host {
     }
     pub fn init(&mut self) {
         unsafe {
-            self.ok(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), "fmi2SetupExperiment");
-            self.ok(fmi2EnterInitializationMode(self.c), "fmi2EnterInitializationMode");
-            self.ok(fmi2ExitInitializationMode(self.c), "fmi2ExitInitializationMode");
+            self.ok(
+                fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0),
+                "fmi2SetupExperiment",
+            );
+            self.ok(
+                fmi2EnterInitializationMode(self.c),
+                "fmi2EnterInitializationMode",
+            );
+            self.ok(
+                fmi2ExitInitializationMode(self.c),
+                "fmi2ExitInitializationMode",
+            );
         }
         self.t = 0.0;
     }

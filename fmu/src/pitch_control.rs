@@ -1,0 +1,359 @@
+//! Pitch controller designed per vehicle from the model's own linearisation (docs/physics.md,
+//! "Pitch control").
+//!
+//! The autopilot holds pitch with a PID on the movable mass (seed 001):
+//! `cmd = r_p1,trim - kp e - ki ∫e + kd q`, `e = wrap(theta_set - theta)`. Its gains are not one
+//! set for every vehicle: [`design`] linearises the closed loop of the plant, the shifter law and
+//! the PID at the dive and the climb trim (states `theta, q, v1, v3, r_p1, ∫e`, a numerical
+//! Jacobian of [`Plant::derivative`] itself, so it carries the servo-mass coupling too) and picks
+//! the gains that place its slowest pole furthest left, with every pole damped at least
+//! [`ZETA_MIN`], within a box the shifter allows:
+//! - `kp ≤ travel / 5°`: a 5° pitch error commands the full travel;
+//! - the loop need not be faster than `sigma* = v_mm / travel`, the rate at which the shifter
+//!   crosses its travel (a faster loop only saturates the rate limit);
+//! - `kd ≤ kp_max / sigma*`, `ki ≤ kp_max sigma*`.
+//!
+//! The shifter's rate limit is not in the linearisation, so [`recovers`] flies the designed loop
+//! through the nonlinear plant (travel clamp, speed limit, servo-mass dynamics) from a
+//! [`RECOVERY_TEST_RAD`] pitch disturbance at each trim. A vehicle whose best loop is unstable,
+//! or that does not recover, cannot be flown by this autopilot with its shifter.
+
+use nalgebra::Matrix6;
+
+use crate::physics::dynamics::{Commands, Plant, ShifterCommand, State};
+use crate::physics::shifter::Shifter;
+use crate::physics::trim::Trim;
+use crate::solver::rk4_step;
+
+/// Least damping ratio the design accepts for any closed-loop pole.
+pub const ZETA_MIN: f64 = 0.5;
+/// The pitch error that commands the full travel at the largest proportional gain, rad (5°).
+pub const FULL_TRAVEL_ERROR_RAD: f64 = 5.0 * std::f64::consts::PI / 180.0;
+/// Pitch disturbance of the recovery test, rad (3°).
+pub const RECOVERY_TEST_RAD: f64 = 3.0 * std::f64::consts::PI / 180.0;
+
+/// PID gains on the movable mass: m/rad, m/(rad·s), m·s/rad.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PidGains {
+    pub kp_m_rad: f64,
+    pub ki_m_rad_s: f64,
+    pub kd_m_s_rad: f64,
+}
+
+/// The box of gains the shifter allows (module docs) and the decay rate it can follow.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GainBounds {
+    pub kp_max_m_rad: f64,
+    pub ki_max_m_rad_s: f64,
+    pub kd_max_m_s_rad: f64,
+    /// `sigma* = v_mm / travel`, 1/s.
+    pub sigma_target_1_s: f64,
+}
+
+/// The shifter's gain box.
+pub fn gain_bounds(sh: &Shifter) -> GainBounds {
+    let kp_max = sh.travel_m / FULL_TRAVEL_ERROR_RAD;
+    let sigma = sh.speed_m_s / sh.travel_m;
+    GainBounds {
+        kp_max_m_rad: kp_max,
+        ki_max_m_rad_s: kp_max * sigma,
+        kd_max_m_s_rad: kp_max / sigma,
+        sigma_target_1_s: sigma,
+    }
+}
+
+/// Eigenvalue summary of a linearised loop.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LoopPoles {
+    /// Largest real part, 1/s (< 0: stable).
+    pub max_real_1_s: f64,
+    /// Largest modulus, 1/s (the fastest mode: bounds the explicit step).
+    pub max_abs_1_s: f64,
+    /// Least damping ratio `-Re/|λ|` over the poles.
+    pub min_damping: f64,
+}
+
+fn pid(t: &Trim, g: &PidGains) -> ShifterCommand {
+    ShifterCommand::Pid {
+        setpoint_rad: t.theta_rad,
+        feedforward_m: t.r_p1_m,
+        kp_m_rad: g.kp_m_rad,
+        ki_m_rad_s: g.ki_m_rad_s,
+        kd_m_s_rad: g.kd_m_s_rad,
+    }
+}
+
+fn trim_state(t: &Trim) -> State {
+    State {
+        z_m: t.depth_m,
+        theta_rad: t.theta_rad,
+        v1_m_s: t.v1_m_s,
+        v3_m_s: t.v3_m_s,
+        r_p1_m: t.r_p1_m,
+        engine: t.engine_state,
+        ..Default::default()
+    }
+}
+
+/// Jacobian of the closed loop (plant, shifter, PID) at trim `t`, states
+/// `theta, q, v1, v3, r_p1, ∫e`, by central differences of [`Plant::derivative`].
+pub fn closed_loop_jacobian(p: &Plant, t: &Trim, g: &PidGains) -> Matrix6<f64> {
+    let cmd = Commands::held(pid(t, g), t.engine_state);
+    let base = trim_state(t);
+    let get = |d: &State| {
+        [
+            d.theta_rad,
+            d.q_rad_s,
+            d.v1_m_s,
+            d.v3_m_s,
+            d.r_p1_m,
+            d.pid_integral_rad_s,
+        ]
+    };
+    let set = |s: &mut State, i: usize, v: f64| match i {
+        0 => s.theta_rad += v,
+        1 => s.q_rad_s += v,
+        2 => s.v1_m_s += v,
+        3 => s.v3_m_s += v,
+        4 => s.r_p1_m += v,
+        _ => s.pid_integral_rad_s += v,
+    };
+    let mut jac = Matrix6::<f64>::zeros();
+    for j in 0..6 {
+        let h = 1e-6
+            * match j {
+                2 | 3 => t.speed_m_s.max(1e-3),
+                4 => 0.01,
+                _ => 1.0,
+            };
+        let (mut sp, mut sm) = (base, base);
+        set(&mut sp, j, h);
+        set(&mut sm, j, -h);
+        let (fp, fm) = (
+            get(&p.derivative(&sp, &cmd).0),
+            get(&p.derivative(&sm, &cmd).0),
+        );
+        for i in 0..6 {
+            jac[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
+        }
+    }
+    jac
+}
+
+/// Poles of the closed loop at trim `t` with gains `g`.
+pub fn loop_poles(p: &Plant, t: &Trim, g: &PidGains) -> LoopPoles {
+    let ev = closed_loop_jacobian(p, t, g).complex_eigenvalues();
+    let mut lp = LoopPoles {
+        max_real_1_s: f64::NEG_INFINITY,
+        max_abs_1_s: 0.0,
+        min_damping: f64::INFINITY,
+    };
+    for c in ev.iter() {
+        lp.max_real_1_s = lp.max_real_1_s.max(c.re);
+        lp.max_abs_1_s = lp.max_abs_1_s.max(c.norm());
+        if c.norm() > 0.0 {
+            lp.min_damping = lp.min_damping.min(-c.re / c.norm());
+        }
+    }
+    lp
+}
+
+/// Design cost of gains `g` over the trims: the worst pole's real part, floored at
+/// `-sigma*`, plus how far any pole lies outside the `ZETA_MIN` sector; a small preference for
+/// small gains breaks ties.
+fn cost(p: &Plant, trims: &[Trim], g: &PidGains, b: &GainBounds) -> f64 {
+    let mut worst = f64::NEG_INFINITY;
+    for t in trims {
+        for c in closed_loop_jacobian(p, t, g).complex_eigenvalues().iter() {
+            let sector = (c.re + ZETA_MIN * c.norm()).max(0.0);
+            worst = worst.max(c.re.max(-b.sigma_target_1_s) + sector);
+        }
+    }
+    let size = g.kp_m_rad / b.kp_max_m_rad
+        + g.ki_m_rad_s / b.ki_max_m_rad_s
+        + g.kd_m_s_rad / b.kd_max_m_s_rad;
+    worst + 1e-4 * b.sigma_target_1_s * size
+}
+
+/// A designed loop: the gains and its worst poles over the trims.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Design {
+    pub gains: PidGains,
+    pub poles: LoopPoles,
+}
+
+/// Worst poles of gains `g` over `trims`.
+pub fn worst_poles(p: &Plant, trims: &[Trim], g: &PidGains) -> LoopPoles {
+    trims.iter().map(|t| loop_poles(p, t, g)).fold(
+        LoopPoles {
+            max_real_1_s: f64::NEG_INFINITY,
+            max_abs_1_s: 0.0,
+            min_damping: f64::INFINITY,
+        },
+        |a, l| LoopPoles {
+            max_real_1_s: a.max_real_1_s.max(l.max_real_1_s),
+            max_abs_1_s: a.max_abs_1_s.max(l.max_abs_1_s),
+            min_damping: a.min_damping.min(l.min_damping),
+        },
+    )
+}
+
+/// Design the PID gains for `trims` (module docs): a logarithmic grid over the box, then a
+/// compass search from the best grid point. Deterministic.
+pub fn design(p: &Plant, trims: &[Trim]) -> Design {
+    let b = gain_bounds(&p.shifter);
+    let frac = |i: usize, n: usize| {
+        if i == 0 {
+            0.0
+        } else {
+            10f64.powf(-3.0 * (n - 1 - i) as f64 / (n - 1) as f64)
+        }
+    };
+    let mut best = (f64::INFINITY, [0.0; 3]);
+    let (np, nd, ni) = (9, 7, 4);
+    for ip in 1..np {
+        for id in 0..nd {
+            for ii in 0..ni {
+                let x = [frac(ip, np), frac(id, nd), frac(ii, ni)];
+                let c = cost(p, trims, &gains_at(&x, &b), &b);
+                if c < best.0 {
+                    best = (c, x);
+                }
+            }
+        }
+    }
+    // compass search in the unit box
+    let mut step = 0.25;
+    let (mut c0, mut x) = best;
+    while step > 1e-3 {
+        let mut improved = false;
+        for k in 0..3 {
+            for dir in [-1.0, 1.0] {
+                let mut y = x;
+                y[k] = (y[k] * (1.0 + dir * step)).clamp(0.0, 1.0);
+                if y[k] == x[k] {
+                    continue;
+                }
+                let c = cost(p, trims, &gains_at(&y, &b), &b);
+                if c < c0 {
+                    (c0, x, improved) = (c, y, true);
+                }
+            }
+        }
+        if !improved {
+            step *= 0.5;
+        }
+    }
+    let gains = gains_at(&x, &b);
+    Design {
+        gains,
+        poles: worst_poles(p, trims, &gains),
+    }
+}
+
+fn gains_at(x: &[f64; 3], b: &GainBounds) -> PidGains {
+    PidGains {
+        kp_m_rad: x[0] * b.kp_max_m_rad,
+        kd_m_s_rad: x[1] * b.kd_max_m_s_rad,
+        ki_m_rad_s: x[2] * b.ki_max_m_rad_s,
+    }
+}
+
+/// Largest |pitch| the autopilot may reach while it turns from the dive to the climb (and
+/// back), rad (60°).
+pub const TURN_PITCH_LIMIT_RAD: f64 = 60.0 * std::f64::consts::PI / 180.0;
+
+/// What the turn test saw when the loop lost the pitch.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BadTurn {
+    pub from_theta_rad: f64,
+    pub to_theta_rad: f64,
+    /// Largest |pitch| seen and the error to the new trim at the end, rad.
+    pub max_abs_pitch_rad: f64,
+    pub final_error_rad: f64,
+    pub duration_s: f64,
+}
+
+/// Fly the turn from trim `from` to trim `to` (pitch setpoint, feed-forward and engine target
+/// of `to`, the engine moving at its own rate) through the nonlinear plant, for `20 / sigma*`
+/// (at least 600 s) plus the engine's travel time. Flown: |pitch| stays below
+/// [`TURN_PITCH_LIMIT_RAD`] and ends within 2° of the new trim.
+pub fn turns(p: &Plant, from: &Trim, to: &Trim, g: &PidGains, step_s: f64) -> Result<(), BadTurn> {
+    let b = gain_bounds(&p.shifter);
+    let engine_time = p.engine.travel_time_s(from.engine_state, to.engine_state);
+    let duration = (20.0 / b.sigma_target_1_s).max(600.0) + engine_time;
+    let n = crate::solver::substeps(duration, step_s);
+    let h = duration / n as f64;
+    let cmd = Commands::held(pid(to, g), to.engine_state);
+    let mut s = trim_state(from);
+    let mut max_abs: f64 = from.theta_rad.abs();
+    for _ in 0..n {
+        s = rk4_step(p, &s, &cmd, h);
+        let a = s.theta_rad.abs();
+        max_abs = max_abs.max(if a.is_finite() { a } else { f64::INFINITY });
+        if max_abs > TURN_PITCH_LIMIT_RAD {
+            break;
+        }
+    }
+    let fin = (s.theta_rad - to.theta_rad).abs();
+    if max_abs > TURN_PITCH_LIMIT_RAD || fin.is_nan() || fin > 2f64.to_radians() {
+        return Err(BadTurn {
+            from_theta_rad: from.theta_rad,
+            to_theta_rad: to.theta_rad,
+            max_abs_pitch_rad: max_abs,
+            final_error_rad: fin,
+            duration_s: duration,
+        });
+    }
+    Ok(())
+}
+
+/// What the recovery test saw when the loop did not bring the pitch back.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NoRecovery {
+    pub trim_theta_rad: f64,
+    pub disturbance_rad: f64,
+    /// Largest pitch error seen and the error at the end, rad.
+    pub max_error_rad: f64,
+    pub final_error_rad: f64,
+    pub duration_s: f64,
+}
+
+/// Fly the loop through the nonlinear plant from the trim with the pitch offset by
+/// `±RECOVERY_TEST_RAD`, engine held, for `10 / sigma*` (at least 60 s) in steps of at most
+/// `step_s`. Recovered: the error never exceeds ten times the disturbance (nor 30°) and ends
+/// below half of it.
+pub fn recovers(p: &Plant, t: &Trim, g: &PidGains, step_s: f64) -> Result<(), NoRecovery> {
+    let b = gain_bounds(&p.shifter);
+    let duration = (10.0 / b.sigma_target_1_s).max(60.0);
+    let n = crate::solver::substeps(duration, step_s);
+    let h = duration / n as f64;
+    let cmd = Commands::held(pid(t, g), t.engine_state);
+    for d0 in [RECOVERY_TEST_RAD, -RECOVERY_TEST_RAD] {
+        let mut s = trim_state(t);
+        s.theta_rad += d0;
+        let mut max_err: f64 = d0.abs();
+        let bound = (10.0 * d0.abs()).min(30f64.to_radians());
+        let mut ok = true;
+        for _ in 0..n {
+            s = rk4_step(p, &s, &cmd, h);
+            let e = (s.theta_rad - t.theta_rad).abs();
+            max_err = max_err.max(if e.is_finite() { e } else { f64::INFINITY });
+            if max_err > bound {
+                ok = false;
+                break;
+            }
+        }
+        let fin = (s.theta_rad - t.theta_rad).abs();
+        if !ok || fin.is_nan() || fin > 0.5 * d0.abs() {
+            return Err(NoRecovery {
+                trim_theta_rad: t.theta_rad,
+                disturbance_rad: d0,
+                max_error_rad: max_err,
+                final_error_rad: fin,
+                duration_s: duration,
+            });
+        }
+    }
+    Ok(())
+}
