@@ -463,8 +463,9 @@ impl Report {
             if !c.failed_wing_cases.is_empty() {
                 let _ = writeln!(
                     s,
-                    "Failed cases are all of wing case(s) {:?}: with K_M > 0 (a destabilising wing moment, seed 001 Table 2 cases 02–04) the closed \
-                     pitch loop diverges in the plant. First error: `{}`\n",
+                    "Failed cases are all of wing case(s) {:?}, refused by the FMU at initialisation: with K_M > 0 (a destabilising wing moment, \
+                     seed 001 Table 2 cases 02–04) and the wing's lift centre near the centre of buoyancy (little pitch damping), no pitch \
+                     controller within the shifter's travel and speed flies them (docs/physics.md, pitch control). First error: `{}`\n",
                     c.failed_wing_cases,
                     c.first_error.as_deref().map(short_error).unwrap_or_default()
                 );

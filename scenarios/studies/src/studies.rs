@@ -39,6 +39,7 @@ pub fn wing_inputs(case: u8) -> Result<WingInputs> {
     cfg.vehicle.wing_case = case;
     cfg.solver.step_s = 0.05;
     cfg.water.kind = WaterKind::Constant; // as env.water_model: 0 in the scenario
+    cfg.autopilot.refuse_unstable = false; // the trims only: also of the cases it cannot fly
     let g = Glider::new(&cfg).map_err(|e| anyhow!("KMOU wing case {case}: {e}"))?;
     let p = g.plant();
     let n = p.neutral_engine_state(0.0);
