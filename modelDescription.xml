@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{b035226d-44e8-fea9-c73b-0356c0618a89}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-fmu gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{3e3c099e-188f-024d-4aa1-eeecfe39951f}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-fmu gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -911,30 +911,46 @@
       <Real unit="s" min="0.0001" max="60" start="0.5"/>
     </ScalarVariable>
     <!-- 202 -->
+    <ScalarVariable name="envelope.max_pitch" valueReference="1160" description="Flight envelope: |pitch| limit (wrapped pitch), 0 &lt; limit &lt;= pi; leaving the envelope ends the run with fmi2Error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="3.141592653589793" start="1.3089969389957472"/>
+    </ScalarVariable>
+    <!-- 203 -->
+    <ScalarVariable name="envelope.max_depth" valueReference="1161" description="Flight envelope: deepest allowed depth (0 = 1.25 x the dive depth in CGSM/HGSM, 11000 m in the external and steady-glide modes)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 204 -->
+    <ScalarVariable name="envelope.max_speed" valueReference="1162" description="Flight envelope: speed limit through the water" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" start="3"/>
+    </ScalarVariable>
+    <!-- 205 -->
+    <ScalarVariable name="envelope.min_depth" valueReference="1163" description="Flight envelope: shallowest allowed depth, &lt; 0 (above the surface; shallower is out of the water)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" max="0" start="-1"/>
+    </ScalarVariable>
+    <!-- 206 -->
     <ScalarVariable name="trim.movable_mass" valueReference="3000" description="Trim of the first glide: movable-mass position r_p1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 203 -->
+    <!-- 207 -->
     <ScalarVariable name="trim.ballast" valueReference="3001" description="Trim of the first glide: engine state, engine unit" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 204 -->
+    <!-- 208 -->
     <ScalarVariable name="trim.pitch" valueReference="3002" description="Trim of the first glide: pitch theta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 205 -->
+    <!-- 209 -->
     <ScalarVariable name="trim.angle_of_attack" valueReference="3003" description="Trim of the first glide: angle of attack alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 206 -->
+    <!-- 210 -->
     <ScalarVariable name="trim.speed" valueReference="3004" description="Trim of the first glide: speed through the water" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 207 -->
+    <!-- 211 -->
     <ScalarVariable name="trim.max_real_eigenvalue" valueReference="3005" description="Trim of the first glide: largest real part of the linearisation's eigenvalues (&gt; 0: unstable)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 208 -->
+    <!-- 212 -->
     <ScalarVariable name="trim.stable" valueReference="3006" description="Trim of the first glide is stable (all eigenvalues in the left half-plane)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Boolean/>
     </ScalarVariable>
@@ -1015,13 +1031,13 @@
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
-      <Unknown index="202"/>
-      <Unknown index="203"/>
-      <Unknown index="204"/>
-      <Unknown index="205"/>
       <Unknown index="206"/>
       <Unknown index="207"/>
       <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -81,6 +81,8 @@ impl Fmi2Slave for GliderSlave {
             .ok_or_else(|| StepError::Error("the plant was not initialised".into()))?;
         let was_stalled = self.out.stalled;
         // A failed plant step may have advanced some substeps: the state is not kept (fmi2Error).
+        // Leaving the flight envelope is such a failure: FMI 2.0's fmi2Error, "the simulation
+        // cannot be continued with this FMU instance", with the breach as the logged message.
         let report = g.step(h_s, &self.inputs).map_err(|e| StepError::Error(e.to_string()))?;
         self.out = g.outputs();
         let stall = (report.stalled && !was_stalled).then(|| {
@@ -168,6 +170,29 @@ pub fn documentation_html() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Leaving the flight envelope fails the step (fmi2Error) with the breach as its message;
+    /// the outputs stay at the last communication point.
+    #[test]
+    fn leaving_the_envelope_fails_the_step_with_the_breach() {
+        let mut s = GliderSlave::new();
+        s.config.envelope.max_depth_m = Some(5.0);
+        s.exit_initialization(0.0).unwrap();
+        let mut t = 0.0;
+        let msg = loop {
+            match s.do_step(t, 10.0) {
+                Ok(_) => t += 10.0,
+                Err(StepError::Error(msg)) => break msg,
+                Err(e) => panic!("{e:?}"),
+            }
+        };
+        assert!(
+            msg.starts_with("flight envelope left at t = ") && msg.contains("exceeds envelope.max_depth = 5 m"),
+            "{msg}"
+        );
+        assert_eq!(s.out.time_s, t, "outputs of the last good communication point");
+        assert!(s.out.depth_m <= 5.0);
+    }
 
     /// A step that both detects a stall and ends the mission reports the end (fmi2Discard with
     /// fmi2Terminated), not only the stall warning: the host would otherwise step on past the end.

@@ -4,9 +4,11 @@
 //! - [`model`]: the instance API ([`model::Config`], [`model::Glider`], inputs/outputs, errors);
 //! - [`physics`]: one module per physical concept (sea water, hull, hydrodynamics, engines,
 //!   currents, dynamics, trim, energy, shifter);
-//! - [`vehicles`]: presets; [`autopilot`]: CGSM/HGSM/external; [`solver`]: RK4.
+//! - [`vehicles`]: presets; [`autopilot`]: CGSM/HGSM/external; [`solver`]: RK4;
+//! - [`envelope`]: the flight envelope every solver substep is checked against.
 
 pub mod autopilot;
+pub mod envelope;
 pub mod model;
 pub mod physics;
 pub mod solver;

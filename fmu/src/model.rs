@@ -14,6 +14,8 @@
 use thiserror::Error;
 
 use crate::autopilot::{Autopilot, AutopilotState, Phase};
+pub use crate::envelope::EnvelopeQuantity;
+use crate::envelope::{self, Envelope};
 use crate::physics::buoyancy_engine::{Engine, OilBladder, Piston, PointMass, WaterPump};
 use crate::physics::currents::{Current, PROFILE_MAX};
 pub use crate::physics::dynamics::DynamicsKind;
@@ -44,6 +46,7 @@ pub struct Config {
     pub energy: EnergyConfig,
     pub init: InitConfig,
     pub solver: SolverConfig,
+    pub envelope: EnvelopeConfig,
     /// Full Leonard–Graver dynamics or the simplified seed-001 form.
     pub dynamics: DynamicsKind,
 }
@@ -283,6 +286,32 @@ pub struct InitConfig {
     pub pitch_offset_rad: f64,
 }
 
+/// Flight envelope (see [`crate::envelope`]): leaving it ends the run with
+/// [`SimError::Envelope`]. Every limit must be finite and nonzero, of the sign shown.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnvelopeConfig {
+    /// |pitch| limit (wrapped pitch), rad, in (0, π]. Default 75°.
+    pub max_pitch_rad: f64,
+    /// Deepest allowed depth, m, > 0. None = 1.25 × the dive depth in CGSM/HGSM, 11000 m in the
+    /// external and steady-glide modes.
+    pub max_depth_m: Option<f64>,
+    /// Speed limit through the water, m/s, > 0. Default 3 m/s.
+    pub max_speed_m_s: f64,
+    /// Shallowest allowed depth, m, < 0 (above the surface: out of the water). Default -1 m.
+    pub min_depth_m: f64,
+}
+
+impl Default for EnvelopeConfig {
+    fn default() -> Self {
+        EnvelopeConfig {
+            max_pitch_rad: envelope::DEFAULT_MAX_PITCH_RAD,
+            max_depth_m: None,
+            max_speed_m_s: envelope::DEFAULT_MAX_SPEED_M_S,
+            min_depth_m: envelope::DEFAULT_MIN_DEPTH_M,
+        }
+    }
+}
+
 /// Integrator.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverConfig {
@@ -396,6 +425,7 @@ impl Default for Config {
             energy: EnergyConfig::default(),
             init: InitConfig::default(),
             solver: SolverConfig::default(),
+            envelope: EnvelopeConfig::default(),
             dynamics: DynamicsKind::Full,
         }
     }
@@ -546,6 +576,16 @@ pub enum SimError {
     BadStep { dt_s: f64 },
     #[error("state became non-finite at t = {time_s} s (phase {phase}): {what}")]
     NonFinite { time_s: f64, phase: i32, what: String },
+    /// The state left the flight envelope at the end of the substep ending at `time_s`, in the
+    /// autopilot phase (code) of that substep; `value` and `limit` in SI (rad, m, m/s).
+    #[error("{}", envelope::message(*quantity, *value, *limit, *time_s, *phase))]
+    Envelope {
+        quantity: EnvelopeQuantity,
+        value: f64,
+        limit: f64,
+        time_s: f64,
+        phase: i32,
+    },
 }
 
 /// A failure restoring a saved state.
@@ -617,6 +657,34 @@ fn ov(o: Option<f64>, d: f64) -> f64 {
     o.unwrap_or(d)
 }
 
+/// Validate the envelope limits and fill in the mode's default depth limit (see
+/// [`crate::envelope`]): every limit finite and nonzero, pitch in (0, π], depth and speed > 0,
+/// the shallowest depth < 0 (above the surface).
+fn resolve_envelope(e: &EnvelopeConfig, mode: AutopilotMode, dive_depth_m: f64) -> Result<Envelope, ConfigError> {
+    let default_depth_m = match mode {
+        AutopilotMode::Cgsm | AutopilotMode::Hgsm => envelope::DIVE_DEPTH_FACTOR * dive_depth_m,
+        AutopilotMode::External | AutopilotMode::SteadyGlide => envelope::FULL_OCEAN_DEPTH_M,
+    };
+    Ok(Envelope {
+        max_pitch_rad: in_range(
+            "envelope.max_pitch_rad",
+            e.max_pitch_rad,
+            f64::MIN_POSITIVE,
+            std::f64::consts::PI,
+            "a finite value > 0 and <= π rad (180°)",
+        )?,
+        max_depth_m: positive("envelope.max_depth_m", ov(e.max_depth_m, default_depth_m))?,
+        max_speed_m_s: positive("envelope.max_speed_m_s", e.max_speed_m_s)?,
+        min_depth_m: in_range(
+            "envelope.min_depth_m",
+            e.min_depth_m,
+            f64::MIN,
+            -f64::MIN_POSITIVE,
+            "a finite value < 0 m (above the surface: out of the water)",
+        )?,
+    })
+}
+
 // ---------------------------------------------------------------------------------------------
 // The glider
 // ---------------------------------------------------------------------------------------------
@@ -632,6 +700,7 @@ pub struct Glider {
     time_s: f64,
     trim: Trim,
     inputs: Inputs,
+    envelope: Envelope,
     config_tag: u64,
 }
 
@@ -1161,6 +1230,7 @@ impl Glider {
             0.5,
             "-0.5..=0.5 rad",
         )?;
+        let flight_envelope = resolve_envelope(&cfg.envelope, a.mode, dive_depth)?;
 
         // Ballast targets relative to neutral (surface; HGSM: top depth)
         let ref_depth = if hgsm { a.hgsm_top_depth_m } else { 0.0 };
@@ -1347,6 +1417,7 @@ impl Glider {
             time_s: 0.0,
             trim: first,
             inputs: Inputs::default(),
+            envelope: flight_envelope,
             config_tag,
         })
     }
@@ -1377,8 +1448,17 @@ impl Glider {
     pub fn phase(&self) -> Phase {
         self.aps.phase
     }
+    /// The resolved flight envelope.
+    pub fn envelope(&self) -> &Envelope {
+        &self.envelope
+    }
 
     /// Advance time by exactly `dt_s` in `n = ceil(dt / step_s)` equal RK4 substeps.
+    ///
+    /// Every substep's result is checked against the flight envelope (after the non-finite
+    /// check, before the autopilot acts on it). Leaving it returns [`SimError::Envelope`] and
+    /// keeps the breaching substep's state and time (so [`Glider::outputs`] shows the breach);
+    /// the run cannot go on from there in any meaningful way.
     pub fn step(&mut self, dt_s: f64, inputs: &Inputs) -> Result<StepReport, SimError> {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(SimError::BadStep { dt_s });
@@ -1400,6 +1480,18 @@ impl Glider {
                 });
             }
             let time = t0 + (i + 1) as f64 * h;
+            if let Some(b) = self.envelope.check(&s) {
+                let phase = self.aps.phase.code();
+                self.state = s;
+                self.time_s = time;
+                return Err(SimError::Envelope {
+                    quantity: b.quantity,
+                    value: b.value,
+                    limit: b.limit,
+                    time_s: time,
+                    phase,
+                });
+            }
             let c = self
                 .plant
                 .current

@@ -128,6 +128,10 @@ impl R {
         self.min = Some(min);
         self
     }
+    const fn max(mut self, max: f64) -> R {
+        self.max = Some(max);
+        self
+    }
 }
 
 impl T {
@@ -1167,6 +1171,36 @@ pub fn variables() -> Vec<Variable<S>> {
         u("s").range(1e-4, 60.0),
         |s| s.config.solver.step_s,
         |s, v| s.config.solver.step_s = v,
+    );
+
+    // ---- parameters: flight envelope (leaving it ends the run with fmi2Error)
+    t.par(
+        "envelope.max_pitch",
+        "Flight envelope: |pitch| limit (wrapped pitch), 0 < limit <= pi; leaving the envelope ends the run with fmi2Error",
+        u("rad").disp("deg").range(0.0, std::f64::consts::PI),
+        |s| s.config.envelope.max_pitch_rad,
+        |s, v| s.config.envelope.max_pitch_rad = v,
+    );
+    t.par(
+        "envelope.max_depth",
+        "Flight envelope: deepest allowed depth (0 = 1.25 x the dive depth in CGSM/HGSM, 11000 m in the external and steady-glide modes)",
+        u("m").min(0.0),
+        |s| opt_get(s.config.envelope.max_depth_m),
+        |s, v| s.config.envelope.max_depth_m = opt_set(v),
+    );
+    t.par(
+        "envelope.max_speed",
+        "Flight envelope: speed limit through the water",
+        u("m/s").min(0.0),
+        |s| s.config.envelope.max_speed_m_s,
+        |s, v| s.config.envelope.max_speed_m_s = v,
+    );
+    t.par(
+        "envelope.min_depth",
+        "Flight envelope: shallowest allowed depth, < 0 (above the surface; shallower is out of the water)",
+        u("m").max(0.0),
+        |s| s.config.envelope.min_depth_m,
+        |s, v| s.config.envelope.min_depth_m = v,
     );
 
     // ---- calculated parameters: the trim of the first glide

@@ -144,3 +144,57 @@ fn every_preset_builds_with_its_defaults() {
         assert!(g.is_ok(), "{p:?}: {:?}", g.err());
     }
 }
+
+/// Every flight-envelope limit that is zero, of the wrong sign or not finite is refused when
+/// initialisation ends, naming the parameter, its value and what is allowed.
+#[test]
+fn envelope_limits_must_be_finite_and_nonzero() {
+    use glider::model::EnvelopeConfig;
+    type Set = fn(&mut EnvelopeConfig, f64);
+    let limits: [(&str, Set, &[f64]); 4] = [
+        (
+            "envelope.max_pitch_rad",
+            |e, v| e.max_pitch_rad = v,
+            &[0.0, -0.5, 3.5, f64::NAN, f64::INFINITY],
+        ),
+        (
+            "envelope.max_depth_m",
+            |e, v| e.max_depth_m = Some(v),
+            &[0.0, -10.0, f64::NAN, f64::INFINITY],
+        ),
+        (
+            "envelope.max_speed_m_s",
+            |e, v| e.max_speed_m_s = v,
+            &[0.0, -1.0, f64::NAN, f64::INFINITY],
+        ),
+        (
+            "envelope.min_depth_m",
+            |e, v| e.min_depth_m = v,
+            &[0.0, 2.0, f64::NAN, f64::NEG_INFINITY],
+        ),
+    ];
+    for (name, set, values) in limits {
+        for &v in values {
+            let mut c = Config::default();
+            set(&mut c.envelope, v);
+            let e = err(&c);
+            assert_names(&e, name, &v.to_string());
+            assert!(matches!(e, ConfigError::OutOfRange { .. }), "{e}");
+        }
+    }
+    // the FMI layer names its parameter
+    let mut s = glider::fmi::GliderSlave::new();
+    s.config.envelope.max_speed_m_s = 0.0;
+    let msg = fmi2_export::Fmi2Slave::exit_initialization(&mut s, 0.0).unwrap_err();
+    assert!(msg.contains("FMI parameter `envelope.max_speed`"), "{msg}");
+    // the defaults resolve as documented: 1.25 × the dive depth for the missions, 11000 m else
+    let g = Glider::new(&Config::default()).unwrap();
+    assert_eq!(g.envelope().max_depth_m, 1250.0);
+    assert!((g.envelope().max_pitch_rad - 75f64.to_radians()).abs() < 1e-15);
+    assert_eq!((g.envelope().max_speed_m_s, g.envelope().min_depth_m), (3.0, -1.0));
+    let mut c = Config::for_preset(Preset::Kmou);
+    c.autopilot.dive_depth_m = Some(80.0);
+    assert_eq!(Glider::new(&c).unwrap().envelope().max_depth_m, 100.0);
+    c.autopilot.mode = glider::model::AutopilotMode::SteadyGlide;
+    assert_eq!(Glider::new(&c).unwrap().envelope().max_depth_m, 11_000.0);
+}
