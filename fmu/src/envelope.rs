@@ -107,15 +107,24 @@ impl Envelope {
     }
 }
 
-/// `x` with at most three decimals, trailing zeros dropped (`60`, `61.234`, `-1.5`).
-fn short(x: f64) -> String {
-    let t = format!("{x:.3}");
+/// `x` with at most `decimals` decimals, trailing zeros dropped (`60`, `61.234`, `-1.5`).
+fn short(x: f64, decimals: usize) -> String {
+    let t = format!("{x:.decimals$}");
     let t = t.trim_end_matches('0').trim_end_matches('.');
     if t == "-0" {
         "0".into()
     } else {
         t.to_string()
     }
+}
+
+/// `value` and `limit` as [`short`] text with three decimals, or more until they read apart
+/// (a breach by less than the last shown digit must not read "0.6 exceeds 0.6").
+fn value_and_limit(value: f64, limit: f64) -> (String, String) {
+    (3..=12)
+        .map(|d| (short(value, d), short(limit, d)))
+        .find(|(v, l)| v != l)
+        .unwrap_or_else(|| (format!("{value:e}"), format!("{limit:e}")))
 }
 
 /// The phase label used in messages (codes of [`crate::autopilot::Phase`]).
@@ -137,23 +146,15 @@ pub fn phase_label(code: i32) -> &'static str {
 /// envelope.max_pitch = 60°" and the like for the other quantities.
 pub fn message(quantity: EnvelopeQuantity, value: f64, limit: f64, time_s: f64, phase: i32) -> String {
     let p = quantity.parameter();
+    let (v, l) = match quantity {
+        EnvelopeQuantity::Pitch => value_and_limit(value.to_degrees(), limit.to_degrees()),
+        _ => value_and_limit(value, limit),
+    };
     let what = match quantity {
-        EnvelopeQuantity::Pitch => format!(
-            "|pitch| = {}° exceeds {p} = {}°",
-            short(value.to_degrees()),
-            short(limit.to_degrees())
-        ),
-        EnvelopeQuantity::Speed => format!(
-            "speed through the water = {} m/s exceeds {p} = {} m/s",
-            short(value),
-            short(limit)
-        ),
-        EnvelopeQuantity::Depth => format!("depth = {} m exceeds {p} = {} m", short(value), short(limit)),
-        EnvelopeQuantity::LeftWater => format!(
-            "depth = {} m is above {p} = {} m (out of the water)",
-            short(value),
-            short(limit)
-        ),
+        EnvelopeQuantity::Pitch => format!("|pitch| = {v}° exceeds {p} = {l}°"),
+        EnvelopeQuantity::Speed => format!("speed through the water = {v} m/s exceeds {p} = {l} m/s"),
+        EnvelopeQuantity::Depth => format!("depth = {v} m exceeds {p} = {l} m"),
+        EnvelopeQuantity::LeftWater => format!("depth = {v} m is above {p} = {l} m (out of the water)"),
     };
     format!(
         "flight envelope left at t = {time_s:.1} s (phase {phase} {}): {what}",
@@ -236,6 +237,9 @@ mod tests {
         );
         assert!(message(EnvelopeQuantity::Depth, 1000.5, 1000.0, 1.0, 4)
             .ends_with("depth = 1000.5 m exceeds envelope.max_depth = 1000 m"));
+        // a breach below the third decimal shows the digits that tell value and limit apart
+        assert!(message(EnvelopeQuantity::Speed, 0.6000042, 0.6, 1.0, 5)
+            .ends_with("= 0.600004 m/s exceeds envelope.max_speed = 0.6 m/s"));
         assert!(message(EnvelopeQuantity::Speed, 3.5, 3.0, 1.0, 7)
             .contains("(phase 7 steady glide): speed through the water = 3.5 m/s exceeds envelope.max_speed = 3 m/s"));
     }
