@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{3e3c099e-188f-024d-4aa1-eeecfe39951f}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-fmu gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{3cd8d0ee-9427-ccea-b92f-96a6afc5719f}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-fmu gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -227,7 +227,7 @@
       <Real unit="J" displayUnit="kJ"/>
     </ScalarVariable>
     <!-- 31 -->
-    <ScalarVariable name="cycle.range" valueReference="30" description="Horizontal range of the last completed cycle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="cycle.range" valueReference="30" description="Horizontal range of the last completed cycle: the signed displacement along the track (negative when a current sets the glider back), surface drift included" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 32 -->
@@ -239,7 +239,7 @@
       <Real unit="s"/>
     </ScalarVariable>
     <!-- 34 -->
-    <ScalarVariable name="range_per_energy" valueReference="33" description="Figure of merit range/energy of the last completed cycle (seed 000 objective)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="range_per_energy" valueReference="33" description="Figure of merit range/energy of the last completed cycle (seed 000 objective), signed like cycle.range" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/J"/>
     </ScalarVariable>
     <!-- 35 -->

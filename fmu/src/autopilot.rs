@@ -226,7 +226,8 @@ impl Autopilot {
         let e = e_old + f * (e_new - e_old);
         let x = old.x_m + f * (s.x_m - old.x_m);
         let t = time_s - h_s + f * h_s;
-        aps.last_cycle_range_m = (x - aps.cycle_start_x_m).abs();
+        // signed: a glider set back by a current has a negative range (docs/physics §8)
+        aps.last_cycle_range_m = x - aps.cycle_start_x_m;
         aps.last_cycle_energy_j = e - aps.cycle_start_energy_j;
         aps.last_cycle_time_s = t - aps.cycle_start_time_s;
         aps.cycle_start_x_m = x;

@@ -523,7 +523,8 @@ pub struct Outputs {
     pub pump_power_w: f64,
     pub valve_power_w: f64,
     pub movable_mass_power_w: f64,
-    /// Last completed cycle: range (m), energy (J), duration (s), range per energy (m/J).
+    /// Last completed cycle: range (m, the signed displacement along the track, surface drift
+    /// included), energy (J), duration (s), range per energy (m/J, signed like the range).
     pub cycle_range_m: f64,
     pub cycle_energy_j: f64,
     pub cycle_time_s: f64,

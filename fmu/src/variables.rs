@@ -522,7 +522,7 @@ pub fn variables() -> Vec<Variable<S>> {
     );
     t.out(
         "cycle.range",
-        "Horizontal range of the last completed cycle",
+        "Horizontal range of the last completed cycle: the signed displacement along the track (negative when a current sets the glider back), surface drift included",
         u("m"),
         |s| s.out.cycle_range_m,
     );
@@ -537,7 +537,7 @@ pub fn variables() -> Vec<Variable<S>> {
     });
     t.out(
         "range_per_energy",
-        "Figure of merit range/energy of the last completed cycle (seed 000 objective)",
+        "Figure of merit range/energy of the last completed cycle (seed 000 objective), signed like cycle.range",
         u("m/J"),
         |s| s.out.range_per_energy_m_j,
     );

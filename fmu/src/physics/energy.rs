@@ -4,7 +4,9 @@
 //! `P_sensor` all the time) and communication (seed 000: 1.244 kJ per surfacing, spread over
 //! the communication time). Pump, valve, motor and hotel energies are integrated with the
 //! dynamics as ODE states (`W = ∫ P dt`); the figure of merit is `F = range / energy` per
-//! completed cycle (seed 000's objective), both taken from the dynamics.
+//! completed cycle (seed 000's objective), both taken from the dynamics. The range is the signed
+//! displacement along the track, so `F < 0` for a cycle that ends behind its start; a maximiser
+//! of `F` ranks such a cycle below every one that makes way.
 
 /// Energy used so far, by subsystem, J.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -35,7 +37,8 @@ pub enum EnergyBooking {
     Paper,
 }
 
-/// Range per energy, m/J; 0 when no energy was used.
+/// Range per energy, m/J, signed like the range (negative for a glider set back by a current);
+/// 0 when no energy was used.
 pub fn range_per_energy_m_j(range_m: f64, energy_j: f64) -> f64 {
     if energy_j > 0.0 {
         range_m / energy_j
