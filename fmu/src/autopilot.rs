@@ -5,8 +5,11 @@
 //! CGSM: at the surface communication (`t_com`, 1.244 kJ) → vent to `-m_b1` → dive under the
 //! pitch PID → start pumping to `+m_b2` `pump_start_above_m` above the target depth → climb once
 //! `z' < 0` → surface at `z ≤ z_s`. There is no free-surface model: at the surface the vehicle is
-//! held at rest (velocities zero) while the engine and shifter work; at release it starts at
-//! rest at the dive pitch (the pitch-over at the surface is not modelled).
+//! held at rest in the water (velocities zero, depth held) and drifts with the surface current
+//! `c_x(0)` while the engine and shifter work; at release it starts at rest at the dive pitch
+//! (the pitch-over at the surface is not modelled). A cycle's range is the signed displacement
+//! along the track from one surfacing to the next, the surface drift included: a glider set
+//! back by a current has a negative range, and so a negative range per energy.
 //! HGSM: neutral at its top depth; after the first dive it turns at `top + margin` (vent while
 //! still climbing, dive once `z' > 0`) for `hgsm_yoyos` yo-yos, then climbs to the surface.
 //! A stall is no vertical progress (`|z'|` below `stall_speed_m_s` in the glide direction) for

@@ -139,7 +139,8 @@ pub struct Commands {
     pub shifter: ShifterCommand,
     /// Engine target in the engine's absolute unit.
     pub engine_target: f64,
-    /// Hold the vehicle at rest (at the surface: there is no free-surface model).
+    /// Hold the vehicle at the surface (there is no free-surface model): at rest in the water,
+    /// depth held, drifting with the surface current.
     pub hold: bool,
     pub hotel_power_w: f64,
     pub communication_power_w: f64,
@@ -384,6 +385,8 @@ impl Plant {
             d.q_rad_s = acc[2];
             d.v1_m_s = acc[0];
             d.v3_m_s = acc[1];
+        } else {
+            d.x_m = surface_drift_m_s(&self.current, cmd);
         }
         d.r_p1_m = sh.rate_m_s;
         let er = self.engine.rate(s.engine, cmd.engine_target, p_gauge, g, z);
@@ -418,6 +421,14 @@ impl Plant {
         };
         (d, aux)
     }
+}
+
+/// Ground speed of a vehicle held at the surface (docs/physics §8: there is no free-surface
+/// model): the depth is held and the vehicle drifts with the surface current `c_x(0)`, the
+/// host's added current included.
+#[inline]
+pub fn surface_drift_m_s(current: &Current, cmd: &Commands) -> f64 {
+    current.at(0.0, cmd.current_add_x_m_s, cmd.current_add_z_m_s).cx_m_s
 }
 
 /// Solve `[[a11, 0, a13], [0, a22, a23], [a31, a32, a33]] x = r` (the structure of the
