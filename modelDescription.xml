@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{3cd8d0ee-9427-ccea-b92f-96a6afc5719f}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-fmu gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{2a7da939-aa0f-7228-3ed7-8aecda8fca2a}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-fmu gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -407,7 +407,7 @@
       <Real unit="m3/s" displayUnit="mL/s" min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="engine.pump_power" valueReference="1034" description="Water-pump or piston-motor power (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.pump_power" valueReference="1034" description="Water-pump fixed power P_0 (at full flow, no head) or piston-motor power (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="W" min="0" max="10000" start="0"/>
     </ScalarVariable>
     <!-- 77 -->
@@ -431,526 +431,530 @@
       <Real min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="engine.ballast_r1" valueReference="1040" description="Ballast-water centre, body x1 (weight-varied engines) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-5" max="5" start="0"/>
+    <ScalarVariable name="engine.pump_efficiency" valueReference="1040" description="Water-pump efficiency eta in (0, 1]: draining against the sea pressure draws P = P_0 + p Q / eta, taking water in only P_0 (designer: 0.5)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- 83 -->
-    <ScalarVariable name="engine.ballast_r3" valueReference="1041" description="Ballast-water centre, body x3 (weight-varied engines) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.ballast_r1" valueReference="1041" description="Ballast-water centre, body x1 (weight-varied engines) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="engine.tau" valueReference="1042" description="Smoothing time constant of the engine rate law (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="10000" start="0"/>
+    <ScalarVariable name="engine.ballast_r3" valueReference="1042" description="Ballast-water centre, body x3 (weight-varied engines) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="hull.shape" valueReference="1043" description="Seed-003 hull shape: 0 Slocum-like, 1 exponents 1.7/1.7 (-6.8 % hull drag), 2 exponents 1.5/1.5 (-7.2 %); displacement is not re-derived" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
+    <ScalarVariable name="engine.tau" valueReference="1043" description="Smoothing time constant of the engine rate law (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="10000" start="0"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="hull.drag_share" valueReference="1044" description="Share of K_D0 due to the hull alone (scaled by the shape's drag ratio)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0.5"/>
+    <ScalarVariable name="hull.shape" valueReference="1044" description="Seed-003 hull shape: 0 Slocum-like, 1 exponents 1.7/1.7 (-6.8 % hull drag), 2 exponents 1.5/1.5 (-7.2 %); displacement is not re-derived" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="hull.compression" valueReference="1045" description="Hull compression: 0 the preset's, 1 rigid, 2 seed-000 fit dV = r1 z^2 + r2 z, 3 generic V0 (1 - eps_p p + eps_T (T - T0))" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="3" start="0"/>
+    <ScalarVariable name="hull.drag_share" valueReference="1045" description="Share of K_D0 due to the hull alone (scaled by the shape's drag ratio)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="hull.fit_r1" valueReference="1046" description="Compression fit r1 (seed 000: -1.384e-4 mL/m2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mL/m2" start="-0.0001384"/>
+    <ScalarVariable name="hull.compression" valueReference="1046" description="Hull compression: 0 the preset's, 1 rigid, 2 seed-000 fit dV = r1 z^2 + r2 z, 3 generic V0 (1 - eps_p p + eps_T (T - T0))" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="hull.fit_r2" valueReference="1047" description="Compression fit r2 (seed 000: 0.386675 mL/m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="mL/m" start="0.386675"/>
+    <ScalarVariable name="hull.fit_r1" valueReference="1047" description="Compression fit r1 (seed 000: -1.384e-4 mL/m2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mL/m2" start="-0.0001384"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="hull.eps_p" valueReference="1048" description="Generic compressibility eps_p" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/Pa" min="-0.00000001" max="0.00000001" start="0.0000000003"/>
+    <ScalarVariable name="hull.fit_r2" valueReference="1048" description="Compression fit r2 (seed 000: 0.386675 mL/m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="mL/m" start="0.386675"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="hull.eps_t" valueReference="1049" description="Generic thermal expansion eps_T" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/K" min="-0.001" max="0.001" start="0"/>
+    <ScalarVariable name="hull.eps_p" valueReference="1049" description="Generic compressibility eps_p" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/Pa" min="-0.00000001" max="0.00000001" start="0.0000000003"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="hull.t0" valueReference="1050" description="Generic reference temperature T0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="degC" min="-5" max="50" start="20"/>
+    <ScalarVariable name="hull.eps_t" valueReference="1050" description="Generic thermal expansion eps_T" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/K" min="-0.001" max="0.001" start="0"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="env.water_model" valueReference="1051" description="Sea water: 0 constant (env.constant_density, env.constant_temperature), 1 seed-000 South China Sea fits, 2 TEOS-10 depth table (env.table.*)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="1"/>
+    <ScalarVariable name="hull.t0" valueReference="1051" description="Generic reference temperature T0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="degC" min="-5" max="50" start="20"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="env.constant_density" valueReference="1052" description="Density of the constant water model" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="950" max="1100" start="1025"/>
+    <ScalarVariable name="env.water_model" valueReference="1052" description="Sea water: 0 constant (env.constant_density, env.constant_temperature), 1 seed-000 South China Sea fits, 2 TEOS-10 depth table (env.table.*)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="1"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="env.constant_temperature" valueReference="1053" description="Temperature of the constant water model" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="degC" min="-3" max="40" start="10"/>
+    <ScalarVariable name="env.constant_density" valueReference="1053" description="Density of the constant water model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="950" max="1100" start="1025"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="env.fit_valid_to" valueReference="1054" description="SCS fit: depth beyond which the fit is held (the fit's density peaks at 1000 m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="1000" start="1000"/>
+    <ScalarVariable name="env.constant_temperature" valueReference="1054" description="Temperature of the constant water model" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="degC" min="-3" max="40" start="10"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="env.table.count" valueReference="1055" description="TEOS-10 table: number of rows in use" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="16" start="0"/>
+    <ScalarVariable name="env.fit_valid_to" valueReference="1055" description="SCS fit: depth beyond which the fit is held (the fit's density peaks at 1000 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1000" start="1000"/>
     </ScalarVariable>
     <!-- 98 -->
-    <ScalarVariable name="env.table.depth[1]" valueReference="1056" description="TEOS-10 table depth (increasing) (breakpoint 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="11000" start="0"/>
+    <ScalarVariable name="env.table.count" valueReference="1056" description="TEOS-10 table: number of rows in use" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="16" start="0"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="env.table.depth[2]" valueReference="1057" description="TEOS-10 table depth (increasing) (breakpoint 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[1]" valueReference="1057" description="TEOS-10 table depth (increasing) (breakpoint 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="env.table.depth[3]" valueReference="1058" description="TEOS-10 table depth (increasing) (breakpoint 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[2]" valueReference="1058" description="TEOS-10 table depth (increasing) (breakpoint 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="env.table.depth[4]" valueReference="1059" description="TEOS-10 table depth (increasing) (breakpoint 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[3]" valueReference="1059" description="TEOS-10 table depth (increasing) (breakpoint 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 102 -->
-    <ScalarVariable name="env.table.depth[5]" valueReference="1060" description="TEOS-10 table depth (increasing) (breakpoint 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[4]" valueReference="1060" description="TEOS-10 table depth (increasing) (breakpoint 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 103 -->
-    <ScalarVariable name="env.table.depth[6]" valueReference="1061" description="TEOS-10 table depth (increasing) (breakpoint 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[5]" valueReference="1061" description="TEOS-10 table depth (increasing) (breakpoint 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 104 -->
-    <ScalarVariable name="env.table.depth[7]" valueReference="1062" description="TEOS-10 table depth (increasing) (breakpoint 7)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[6]" valueReference="1062" description="TEOS-10 table depth (increasing) (breakpoint 6)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 105 -->
-    <ScalarVariable name="env.table.depth[8]" valueReference="1063" description="TEOS-10 table depth (increasing) (breakpoint 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[7]" valueReference="1063" description="TEOS-10 table depth (increasing) (breakpoint 7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 106 -->
-    <ScalarVariable name="env.table.depth[9]" valueReference="1064" description="TEOS-10 table depth (increasing) (breakpoint 9)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[8]" valueReference="1064" description="TEOS-10 table depth (increasing) (breakpoint 8)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 107 -->
-    <ScalarVariable name="env.table.depth[10]" valueReference="1065" description="TEOS-10 table depth (increasing) (breakpoint 10)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[9]" valueReference="1065" description="TEOS-10 table depth (increasing) (breakpoint 9)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 108 -->
-    <ScalarVariable name="env.table.depth[11]" valueReference="1066" description="TEOS-10 table depth (increasing) (breakpoint 11)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[10]" valueReference="1066" description="TEOS-10 table depth (increasing) (breakpoint 10)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 109 -->
-    <ScalarVariable name="env.table.depth[12]" valueReference="1067" description="TEOS-10 table depth (increasing) (breakpoint 12)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[11]" valueReference="1067" description="TEOS-10 table depth (increasing) (breakpoint 11)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 110 -->
-    <ScalarVariable name="env.table.depth[13]" valueReference="1068" description="TEOS-10 table depth (increasing) (breakpoint 13)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[12]" valueReference="1068" description="TEOS-10 table depth (increasing) (breakpoint 12)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 111 -->
-    <ScalarVariable name="env.table.depth[14]" valueReference="1069" description="TEOS-10 table depth (increasing) (breakpoint 14)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[13]" valueReference="1069" description="TEOS-10 table depth (increasing) (breakpoint 13)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 112 -->
-    <ScalarVariable name="env.table.depth[15]" valueReference="1070" description="TEOS-10 table depth (increasing) (breakpoint 15)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[14]" valueReference="1070" description="TEOS-10 table depth (increasing) (breakpoint 14)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 113 -->
-    <ScalarVariable name="env.table.depth[16]" valueReference="1071" description="TEOS-10 table depth (increasing) (breakpoint 16)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.depth[15]" valueReference="1071" description="TEOS-10 table depth (increasing) (breakpoint 15)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 114 -->
-    <ScalarVariable name="env.table.temperature[1]" valueReference="1072" description="TEOS-10 table Conservative Temperature (breakpoint 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="degC" min="-3" max="40" start="0"/>
+    <ScalarVariable name="env.table.depth[16]" valueReference="1072" description="TEOS-10 table depth (increasing) (breakpoint 16)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 115 -->
-    <ScalarVariable name="env.table.temperature[2]" valueReference="1073" description="TEOS-10 table Conservative Temperature (breakpoint 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[1]" valueReference="1073" description="TEOS-10 table Conservative Temperature (breakpoint 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 116 -->
-    <ScalarVariable name="env.table.temperature[3]" valueReference="1074" description="TEOS-10 table Conservative Temperature (breakpoint 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[2]" valueReference="1074" description="TEOS-10 table Conservative Temperature (breakpoint 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 117 -->
-    <ScalarVariable name="env.table.temperature[4]" valueReference="1075" description="TEOS-10 table Conservative Temperature (breakpoint 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[3]" valueReference="1075" description="TEOS-10 table Conservative Temperature (breakpoint 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 118 -->
-    <ScalarVariable name="env.table.temperature[5]" valueReference="1076" description="TEOS-10 table Conservative Temperature (breakpoint 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[4]" valueReference="1076" description="TEOS-10 table Conservative Temperature (breakpoint 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 119 -->
-    <ScalarVariable name="env.table.temperature[6]" valueReference="1077" description="TEOS-10 table Conservative Temperature (breakpoint 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[5]" valueReference="1077" description="TEOS-10 table Conservative Temperature (breakpoint 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 120 -->
-    <ScalarVariable name="env.table.temperature[7]" valueReference="1078" description="TEOS-10 table Conservative Temperature (breakpoint 7)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[6]" valueReference="1078" description="TEOS-10 table Conservative Temperature (breakpoint 6)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 121 -->
-    <ScalarVariable name="env.table.temperature[8]" valueReference="1079" description="TEOS-10 table Conservative Temperature (breakpoint 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[7]" valueReference="1079" description="TEOS-10 table Conservative Temperature (breakpoint 7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 122 -->
-    <ScalarVariable name="env.table.temperature[9]" valueReference="1080" description="TEOS-10 table Conservative Temperature (breakpoint 9)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[8]" valueReference="1080" description="TEOS-10 table Conservative Temperature (breakpoint 8)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 123 -->
-    <ScalarVariable name="env.table.temperature[10]" valueReference="1081" description="TEOS-10 table Conservative Temperature (breakpoint 10)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[9]" valueReference="1081" description="TEOS-10 table Conservative Temperature (breakpoint 9)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 124 -->
-    <ScalarVariable name="env.table.temperature[11]" valueReference="1082" description="TEOS-10 table Conservative Temperature (breakpoint 11)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[10]" valueReference="1082" description="TEOS-10 table Conservative Temperature (breakpoint 10)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 125 -->
-    <ScalarVariable name="env.table.temperature[12]" valueReference="1083" description="TEOS-10 table Conservative Temperature (breakpoint 12)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[11]" valueReference="1083" description="TEOS-10 table Conservative Temperature (breakpoint 11)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 126 -->
-    <ScalarVariable name="env.table.temperature[13]" valueReference="1084" description="TEOS-10 table Conservative Temperature (breakpoint 13)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[12]" valueReference="1084" description="TEOS-10 table Conservative Temperature (breakpoint 12)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 127 -->
-    <ScalarVariable name="env.table.temperature[14]" valueReference="1085" description="TEOS-10 table Conservative Temperature (breakpoint 14)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[13]" valueReference="1085" description="TEOS-10 table Conservative Temperature (breakpoint 13)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 128 -->
-    <ScalarVariable name="env.table.temperature[15]" valueReference="1086" description="TEOS-10 table Conservative Temperature (breakpoint 15)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[14]" valueReference="1086" description="TEOS-10 table Conservative Temperature (breakpoint 14)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 129 -->
-    <ScalarVariable name="env.table.temperature[16]" valueReference="1087" description="TEOS-10 table Conservative Temperature (breakpoint 16)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.temperature[15]" valueReference="1087" description="TEOS-10 table Conservative Temperature (breakpoint 15)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 130 -->
-    <ScalarVariable name="env.table.salinity[1]" valueReference="1088" description="TEOS-10 table Absolute Salinity (breakpoint 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="g/kg" min="0" max="42" start="0"/>
+    <ScalarVariable name="env.table.temperature[16]" valueReference="1088" description="TEOS-10 table Conservative Temperature (breakpoint 16)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="degC" min="-3" max="40" start="0"/>
     </ScalarVariable>
     <!-- 131 -->
-    <ScalarVariable name="env.table.salinity[2]" valueReference="1089" description="TEOS-10 table Absolute Salinity (breakpoint 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[1]" valueReference="1089" description="TEOS-10 table Absolute Salinity (breakpoint 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 132 -->
-    <ScalarVariable name="env.table.salinity[3]" valueReference="1090" description="TEOS-10 table Absolute Salinity (breakpoint 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[2]" valueReference="1090" description="TEOS-10 table Absolute Salinity (breakpoint 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 133 -->
-    <ScalarVariable name="env.table.salinity[4]" valueReference="1091" description="TEOS-10 table Absolute Salinity (breakpoint 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[3]" valueReference="1091" description="TEOS-10 table Absolute Salinity (breakpoint 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 134 -->
-    <ScalarVariable name="env.table.salinity[5]" valueReference="1092" description="TEOS-10 table Absolute Salinity (breakpoint 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[4]" valueReference="1092" description="TEOS-10 table Absolute Salinity (breakpoint 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 135 -->
-    <ScalarVariable name="env.table.salinity[6]" valueReference="1093" description="TEOS-10 table Absolute Salinity (breakpoint 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[5]" valueReference="1093" description="TEOS-10 table Absolute Salinity (breakpoint 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 136 -->
-    <ScalarVariable name="env.table.salinity[7]" valueReference="1094" description="TEOS-10 table Absolute Salinity (breakpoint 7)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[6]" valueReference="1094" description="TEOS-10 table Absolute Salinity (breakpoint 6)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 137 -->
-    <ScalarVariable name="env.table.salinity[8]" valueReference="1095" description="TEOS-10 table Absolute Salinity (breakpoint 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[7]" valueReference="1095" description="TEOS-10 table Absolute Salinity (breakpoint 7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 138 -->
-    <ScalarVariable name="env.table.salinity[9]" valueReference="1096" description="TEOS-10 table Absolute Salinity (breakpoint 9)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[8]" valueReference="1096" description="TEOS-10 table Absolute Salinity (breakpoint 8)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 139 -->
-    <ScalarVariable name="env.table.salinity[10]" valueReference="1097" description="TEOS-10 table Absolute Salinity (breakpoint 10)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[9]" valueReference="1097" description="TEOS-10 table Absolute Salinity (breakpoint 9)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 140 -->
-    <ScalarVariable name="env.table.salinity[11]" valueReference="1098" description="TEOS-10 table Absolute Salinity (breakpoint 11)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[10]" valueReference="1098" description="TEOS-10 table Absolute Salinity (breakpoint 10)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 141 -->
-    <ScalarVariable name="env.table.salinity[12]" valueReference="1099" description="TEOS-10 table Absolute Salinity (breakpoint 12)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[11]" valueReference="1099" description="TEOS-10 table Absolute Salinity (breakpoint 11)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 142 -->
-    <ScalarVariable name="env.table.salinity[13]" valueReference="1100" description="TEOS-10 table Absolute Salinity (breakpoint 13)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[12]" valueReference="1100" description="TEOS-10 table Absolute Salinity (breakpoint 12)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 143 -->
-    <ScalarVariable name="env.table.salinity[14]" valueReference="1101" description="TEOS-10 table Absolute Salinity (breakpoint 14)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[13]" valueReference="1101" description="TEOS-10 table Absolute Salinity (breakpoint 13)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 144 -->
-    <ScalarVariable name="env.table.salinity[15]" valueReference="1102" description="TEOS-10 table Absolute Salinity (breakpoint 15)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[14]" valueReference="1102" description="TEOS-10 table Absolute Salinity (breakpoint 14)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 145 -->
-    <ScalarVariable name="env.table.salinity[16]" valueReference="1103" description="TEOS-10 table Absolute Salinity (breakpoint 16)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="env.table.salinity[15]" valueReference="1103" description="TEOS-10 table Absolute Salinity (breakpoint 15)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 146 -->
-    <ScalarVariable name="current.kind" valueReference="1104" description="Current model: 0 none, 1 uniform (current.uniform_*), 2 depth profile (current.depth[i], current.cx[i], current.cz[i])" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
+    <ScalarVariable name="env.table.salinity[16]" valueReference="1104" description="TEOS-10 table Absolute Salinity (breakpoint 16)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="g/kg" min="0" max="42" start="0"/>
     </ScalarVariable>
     <!-- 147 -->
-    <ScalarVariable name="current.uniform_x" valueReference="1105" description="Uniform current, inertial x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-5" max="5" start="0"/>
+    <ScalarVariable name="current.kind" valueReference="1105" description="Current model: 0 none, 1 uniform (current.uniform_*), 2 depth profile (current.depth[i], current.cx[i], current.cz[i])" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <!-- 148 -->
-    <ScalarVariable name="current.uniform_z" valueReference="1106" description="Uniform current, inertial z (positive down)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-1" max="1" start="0"/>
+    <ScalarVariable name="current.uniform_x" valueReference="1106" description="Uniform current, inertial x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 149 -->
-    <ScalarVariable name="current.count" valueReference="1107" description="Current profile: number of breakpoints in use" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="8" start="0"/>
+    <ScalarVariable name="current.uniform_z" valueReference="1107" description="Uniform current, inertial z (positive down)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- 150 -->
-    <ScalarVariable name="current.depth[1]" valueReference="1108" description="Current profile depth (increasing) (breakpoint 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="11000" start="0"/>
+    <ScalarVariable name="current.count" valueReference="1108" description="Current profile: number of breakpoints in use" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="8" start="0"/>
     </ScalarVariable>
     <!-- 151 -->
-    <ScalarVariable name="current.depth[2]" valueReference="1109" description="Current profile depth (increasing) (breakpoint 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.depth[1]" valueReference="1109" description="Current profile depth (increasing) (breakpoint 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 152 -->
-    <ScalarVariable name="current.depth[3]" valueReference="1110" description="Current profile depth (increasing) (breakpoint 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.depth[2]" valueReference="1110" description="Current profile depth (increasing) (breakpoint 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 153 -->
-    <ScalarVariable name="current.depth[4]" valueReference="1111" description="Current profile depth (increasing) (breakpoint 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.depth[3]" valueReference="1111" description="Current profile depth (increasing) (breakpoint 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 154 -->
-    <ScalarVariable name="current.depth[5]" valueReference="1112" description="Current profile depth (increasing) (breakpoint 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.depth[4]" valueReference="1112" description="Current profile depth (increasing) (breakpoint 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 155 -->
-    <ScalarVariable name="current.depth[6]" valueReference="1113" description="Current profile depth (increasing) (breakpoint 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.depth[5]" valueReference="1113" description="Current profile depth (increasing) (breakpoint 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 156 -->
-    <ScalarVariable name="current.depth[7]" valueReference="1114" description="Current profile depth (increasing) (breakpoint 7)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.depth[6]" valueReference="1114" description="Current profile depth (increasing) (breakpoint 6)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 157 -->
-    <ScalarVariable name="current.depth[8]" valueReference="1115" description="Current profile depth (increasing) (breakpoint 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.depth[7]" valueReference="1115" description="Current profile depth (increasing) (breakpoint 7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 158 -->
-    <ScalarVariable name="current.cx[1]" valueReference="1116" description="Current profile inertial x component (breakpoint 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-5" max="5" start="0"/>
+    <ScalarVariable name="current.depth[8]" valueReference="1116" description="Current profile depth (increasing) (breakpoint 8)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 159 -->
-    <ScalarVariable name="current.cx[2]" valueReference="1117" description="Current profile inertial x component (breakpoint 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cx[1]" valueReference="1117" description="Current profile inertial x component (breakpoint 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 160 -->
-    <ScalarVariable name="current.cx[3]" valueReference="1118" description="Current profile inertial x component (breakpoint 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cx[2]" valueReference="1118" description="Current profile inertial x component (breakpoint 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 161 -->
-    <ScalarVariable name="current.cx[4]" valueReference="1119" description="Current profile inertial x component (breakpoint 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cx[3]" valueReference="1119" description="Current profile inertial x component (breakpoint 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 162 -->
-    <ScalarVariable name="current.cx[5]" valueReference="1120" description="Current profile inertial x component (breakpoint 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cx[4]" valueReference="1120" description="Current profile inertial x component (breakpoint 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 163 -->
-    <ScalarVariable name="current.cx[6]" valueReference="1121" description="Current profile inertial x component (breakpoint 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cx[5]" valueReference="1121" description="Current profile inertial x component (breakpoint 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 164 -->
-    <ScalarVariable name="current.cx[7]" valueReference="1122" description="Current profile inertial x component (breakpoint 7)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cx[6]" valueReference="1122" description="Current profile inertial x component (breakpoint 6)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 165 -->
-    <ScalarVariable name="current.cx[8]" valueReference="1123" description="Current profile inertial x component (breakpoint 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cx[7]" valueReference="1123" description="Current profile inertial x component (breakpoint 7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 166 -->
-    <ScalarVariable name="current.cz[1]" valueReference="1124" description="Current profile inertial z component (positive down) (breakpoint 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="-1" max="1" start="0"/>
+    <ScalarVariable name="current.cx[8]" valueReference="1124" description="Current profile inertial x component (breakpoint 8)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 167 -->
-    <ScalarVariable name="current.cz[2]" valueReference="1125" description="Current profile inertial z component (positive down) (breakpoint 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cz[1]" valueReference="1125" description="Current profile inertial z component (positive down) (breakpoint 1)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- 168 -->
-    <ScalarVariable name="current.cz[3]" valueReference="1126" description="Current profile inertial z component (positive down) (breakpoint 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cz[2]" valueReference="1126" description="Current profile inertial z component (positive down) (breakpoint 2)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- 169 -->
-    <ScalarVariable name="current.cz[4]" valueReference="1127" description="Current profile inertial z component (positive down) (breakpoint 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cz[3]" valueReference="1127" description="Current profile inertial z component (positive down) (breakpoint 3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- 170 -->
-    <ScalarVariable name="current.cz[5]" valueReference="1128" description="Current profile inertial z component (positive down) (breakpoint 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cz[4]" valueReference="1128" description="Current profile inertial z component (positive down) (breakpoint 4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- 171 -->
-    <ScalarVariable name="current.cz[6]" valueReference="1129" description="Current profile inertial z component (positive down) (breakpoint 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cz[5]" valueReference="1129" description="Current profile inertial z component (positive down) (breakpoint 5)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- 172 -->
-    <ScalarVariable name="current.cz[7]" valueReference="1130" description="Current profile inertial z component (positive down) (breakpoint 7)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cz[6]" valueReference="1130" description="Current profile inertial z component (positive down) (breakpoint 6)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- 173 -->
-    <ScalarVariable name="current.cz[8]" valueReference="1131" description="Current profile inertial z component (positive down) (breakpoint 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="current.cz[7]" valueReference="1131" description="Current profile inertial z component (positive down) (breakpoint 7)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- 174 -->
-    <ScalarVariable name="autopilot.mode" valueReference="1132" description="Autopilot: 0 external (actuators follow control.*), 1 CGSM (seed 000), 2 HGSM (seed 000), 3 steady glide at the trim" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="3" start="1"/>
+    <ScalarVariable name="current.cz[8]" valueReference="1132" description="Current profile inertial z component (positive down) (breakpoint 8)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- 175 -->
-    <ScalarVariable name="autopilot.dive_pitch" valueReference="1133" description="Dive pitch setpoint (negative) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1.5" max="0" start="0"/>
+    <ScalarVariable name="autopilot.mode" valueReference="1133" description="Autopilot: 0 external (actuators follow control.*), 1 CGSM (seed 000), 2 HGSM (seed 000), 3 steady glide at the trim" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="1"/>
     </ScalarVariable>
     <!-- 176 -->
-    <ScalarVariable name="autopilot.climb_pitch" valueReference="1134" description="Climb pitch setpoint (positive) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0" max="1.5" start="0"/>
+    <ScalarVariable name="autopilot.dive_pitch" valueReference="1134" description="Dive pitch setpoint (negative) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1.5" max="0" start="0"/>
     </ScalarVariable>
     <!-- 177 -->
-    <ScalarVariable name="autopilot.dive_depth" valueReference="1135" description="Target (bottom) depth of the dive (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="11000" start="0"/>
+    <ScalarVariable name="autopilot.climb_pitch" valueReference="1135" description="Climb pitch setpoint (positive) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="1.5" start="0"/>
     </ScalarVariable>
     <!-- 178 -->
-    <ScalarVariable name="autopilot.pump_start_above" valueReference="1136" description="Start the climb ballast this far above the target depth (seed 000: 50 m) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="autopilot.dive_depth" valueReference="1136" description="Target (bottom) depth of the dive (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 179 -->
-    <ScalarVariable name="autopilot.surface_depth" valueReference="1137" description="The climb ends at depth &lt;= this (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="100" start="0"/>
+    <ScalarVariable name="autopilot.pump_start_above" valueReference="1137" description="Start the climb ballast this far above the target depth (seed 000: 50 m) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 180 -->
-    <ScalarVariable name="autopilot.hgsm_top_depth" valueReference="1138" description="HGSM top depth (Petrel-L: 331 m, neutral there)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="11000" start="331"/>
+    <ScalarVariable name="autopilot.surface_depth" valueReference="1138" description="The climb ends at depth &lt;= this (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="100" start="0"/>
     </ScalarVariable>
     <!-- 181 -->
-    <ScalarVariable name="autopilot.hgsm_turn_margin" valueReference="1139" description="HGSM: start the dive ballast this far below the top depth" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="1000" start="20"/>
+    <ScalarVariable name="autopilot.hgsm_top_depth" valueReference="1139" description="HGSM top depth (Petrel-L: 331 m, neutral there)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="11000" start="331"/>
     </ScalarVariable>
     <!-- 182 -->
-    <ScalarVariable name="autopilot.hgsm_yoyos" valueReference="1140" description="HGSM: yo-yos between surfacings" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="1000" start="3"/>
+    <ScalarVariable name="autopilot.hgsm_turn_margin" valueReference="1140" description="HGSM: start the dive ballast this far below the top depth" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="1000" start="20"/>
     </ScalarVariable>
     <!-- 183 -->
-    <ScalarVariable name="autopilot.max_cycles" valueReference="1141" description="Mission length in completed cycles (0 = run on)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="100000" start="0"/>
+    <ScalarVariable name="autopilot.hgsm_yoyos" valueReference="1141" description="HGSM: yo-yos between surfacings" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="1000" start="3"/>
     </ScalarVariable>
     <!-- 184 -->
-    <ScalarVariable name="autopilot.kp" valueReference="1142" description="Pitch PID proportional gain on the movable mass" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/rad" min="0" max="10" start="0.05"/>
+    <ScalarVariable name="autopilot.max_cycles" valueReference="1142" description="Mission length in completed cycles (0 = run on)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="100000" start="0"/>
     </ScalarVariable>
     <!-- 185 -->
-    <ScalarVariable name="autopilot.ki" valueReference="1143" description="Pitch PID integral gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/(rad.s)" min="0" max="10" start="0.002"/>
+    <ScalarVariable name="autopilot.kp" valueReference="1143" description="Pitch PID proportional gain on the movable mass" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/rad" min="0" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- 186 -->
-    <ScalarVariable name="autopilot.kd" valueReference="1144" description="Pitch PID derivative gain" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m.s/rad" min="0" max="100" start="0.1"/>
+    <ScalarVariable name="autopilot.ki" valueReference="1144" description="Pitch PID integral gain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/(rad.s)" min="0" max="10" start="0.002"/>
     </ScalarVariable>
     <!-- 187 -->
-    <ScalarVariable name="autopilot.stall_speed" valueReference="1145" description="Stall detection: vertical speed below this..." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" max="1" start="0.01"/>
+    <ScalarVariable name="autopilot.kd" valueReference="1145" description="Pitch PID derivative gain" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m.s/rad" min="0" max="100" start="0.1"/>
     </ScalarVariable>
     <!-- 188 -->
-    <ScalarVariable name="autopilot.stall_time" valueReference="1146" description="...for longer than this" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="1000000" start="600"/>
+    <ScalarVariable name="autopilot.stall_speed" valueReference="1146" description="Stall detection: vertical speed below this..." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="1" start="0.01"/>
     </ScalarVariable>
     <!-- 189 -->
-    <ScalarVariable name="autopilot.steady_glide_climb" valueReference="1147" description="Steady-glide mode glides the climb instead of the dive" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="autopilot.stall_time" valueReference="1147" description="...for longer than this" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000000" start="600"/>
     </ScalarVariable>
     <!-- 190 -->
-    <ScalarVariable name="energy.sensor_power" valueReference="1148" description="Hotel load: sensors + control (seed 000: 0.75 W sea trial, 0.2-3.4 W sweep)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W" min="0" max="1000" start="0.75"/>
+    <ScalarVariable name="autopilot.steady_glide_climb" valueReference="1148" description="Steady-glide mode glides the climb instead of the dive" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- 191 -->
-    <ScalarVariable name="energy.communication_energy" valueReference="1149" description="Communication energy per surfacing (seed 000: 1.244 kJ)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="J" displayUnit="kJ" min="0" max="10000000" start="1244"/>
+    <ScalarVariable name="energy.sensor_power" valueReference="1149" description="Hotel load: sensors + control (seed 000: 0.75 W sea trial, 0.2-3.4 W sweep)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0" max="1000" start="0.75"/>
     </ScalarVariable>
     <!-- 192 -->
-    <ScalarVariable name="energy.communication_time" valueReference="1150" description="Communication time at the surface" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="1000000" start="300"/>
+    <ScalarVariable name="energy.communication_energy" valueReference="1150" description="Communication energy per surfacing (seed 000: 1.244 kJ)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J" displayUnit="kJ" min="0" max="10000000" start="1244"/>
     </ScalarVariable>
     <!-- 193 -->
-    <ScalarVariable name="energy.booking" valueReference="1151" description="Buoyancy-engine energy booking: 0 physical (what is pumped and vented), 1 paper (seed 000: m_b1 through the valve, m_b2 through the pump)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="energy.communication_time" valueReference="1151" description="Communication time at the surface" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000000" start="300"/>
     </ScalarVariable>
     <!-- 194 -->
-    <ScalarVariable name="energy.attitude" valueReference="1152" description="Attitude (movable-mass) energy: 0 motor power from the dynamics, 1 a fixed charge per cycle (energy.attitude_per_cycle)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="energy.booking" valueReference="1152" description="Buoyancy-engine energy booking: 0 physical (what is pumped and vented), 1 paper (seed 000: m_b1 through the valve, m_b2 through the pump)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 195 -->
-    <ScalarVariable name="energy.attitude_per_cycle" valueReference="1153" description="Attitude energy per completed cycle (seed 000: 3.08 kJ per 1000 m cycle)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="J" displayUnit="kJ" min="0" max="100000000" start="3080"/>
+    <ScalarVariable name="energy.attitude" valueReference="1153" description="Attitude (movable-mass) energy: 0 motor power from the dynamics, 1 a fixed charge per cycle (energy.attitude_per_cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 196 -->
-    <ScalarVariable name="init.x" valueReference="1154" description="Initial horizontal position" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="energy.attitude_per_cycle" valueReference="1154" description="Attitude energy per completed cycle (seed 000: 3.08 kJ per 1000 m cycle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="J" displayUnit="kJ" min="0" max="100000000" start="3080"/>
     </ScalarVariable>
     <!-- 197 -->
-    <ScalarVariable name="init.depth" valueReference="1155" description="Initial depth" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="11000" start="0"/>
+    <ScalarVariable name="init.x" valueReference="1155" description="Initial horizontal position" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 198 -->
-    <ScalarVariable name="init.on_trim" valueReference="1156" description="Start on the trim of the first glide (else at rest)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="init.depth" valueReference="1156" description="Initial depth" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="11000" start="0"/>
     </ScalarVariable>
     <!-- 199 -->
-    <ScalarVariable name="init.pitch_offset" valueReference="1157" description="Release this far off the trim pitch" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0"/>
+    <ScalarVariable name="init.on_trim" valueReference="1157" description="Start on the trim of the first glide (else at rest)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- 200 -->
-    <ScalarVariable name="solver.kind" valueReference="1158" description="Integrator: 0 classical RK4 with fixed substeps" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="0" start="0"/>
+    <ScalarVariable name="init.pitch_offset" valueReference="1158" description="Release this far off the trim pitch" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- 201 -->
-    <ScalarVariable name="solver.step" valueReference="1159" description="Largest internal substep (each communication step is split into equal substeps no longer than this)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0001" max="60" start="0.5"/>
+    <ScalarVariable name="solver.kind" valueReference="1159" description="Integrator: 0 classical RK4 with fixed substeps" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="0" start="0"/>
     </ScalarVariable>
     <!-- 202 -->
-    <ScalarVariable name="envelope.max_pitch" valueReference="1160" description="Flight envelope: |pitch| limit (wrapped pitch), 0 &lt; limit &lt;= pi; leaving the envelope ends the run with fmi2Error" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0" max="3.141592653589793" start="1.3089969389957472"/>
+    <ScalarVariable name="solver.step" valueReference="1160" description="Largest internal substep (each communication step is split into equal substeps no longer than this)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0001" max="60" start="0.5"/>
     </ScalarVariable>
     <!-- 203 -->
-    <ScalarVariable name="envelope.max_depth" valueReference="1161" description="Flight envelope: deepest allowed depth (0 = 1.25 x the dive depth in CGSM/HGSM, 11000 m in the external and steady-glide modes)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0"/>
+    <ScalarVariable name="envelope.max_pitch" valueReference="1161" description="Flight envelope: |pitch| limit (wrapped pitch), 0 &lt; limit &lt;= pi; leaving the envelope ends the run with fmi2Error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="3.141592653589793" start="1.3089969389957472"/>
     </ScalarVariable>
     <!-- 204 -->
-    <ScalarVariable name="envelope.max_speed" valueReference="1162" description="Flight envelope: speed limit through the water" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" start="3"/>
+    <ScalarVariable name="envelope.max_depth" valueReference="1162" description="Flight envelope: deepest allowed depth (0 = 1.25 x the dive depth in CGSM/HGSM, 11000 m in the external and steady-glide modes)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0"/>
     </ScalarVariable>
     <!-- 205 -->
-    <ScalarVariable name="envelope.min_depth" valueReference="1163" description="Flight envelope: shallowest allowed depth, &lt; 0 (above the surface; shallower is out of the water)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" max="0" start="-1"/>
+    <ScalarVariable name="envelope.max_speed" valueReference="1163" description="Flight envelope: speed limit through the water" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" start="3"/>
     </ScalarVariable>
     <!-- 206 -->
+    <ScalarVariable name="envelope.min_depth" valueReference="1164" description="Flight envelope: shallowest allowed depth, &lt; 0 (above the surface; shallower is out of the water)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" max="0" start="-1"/>
+    </ScalarVariable>
+    <!-- 207 -->
     <ScalarVariable name="trim.movable_mass" valueReference="3000" description="Trim of the first glide: movable-mass position r_p1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 207 -->
+    <!-- 208 -->
     <ScalarVariable name="trim.ballast" valueReference="3001" description="Trim of the first glide: engine state, engine unit" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 208 -->
+    <!-- 209 -->
     <ScalarVariable name="trim.pitch" valueReference="3002" description="Trim of the first glide: pitch theta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 209 -->
+    <!-- 210 -->
     <ScalarVariable name="trim.angle_of_attack" valueReference="3003" description="Trim of the first glide: angle of attack alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 210 -->
+    <!-- 211 -->
     <ScalarVariable name="trim.speed" valueReference="3004" description="Trim of the first glide: speed through the water" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 211 -->
+    <!-- 212 -->
     <ScalarVariable name="trim.max_real_eigenvalue" valueReference="3005" description="Trim of the first glide: largest real part of the linearisation's eigenvalues (&gt; 0: unstable)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 212 -->
+    <!-- 213 -->
     <ScalarVariable name="trim.stable" valueReference="3006" description="Trim of the first glide is stable (all eigenvalues in the left half-plane)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Boolean/>
     </ScalarVariable>
@@ -1031,13 +1035,13 @@
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
-      <Unknown index="206"/>
       <Unknown index="207"/>
       <Unknown index="208"/>
       <Unknown index="209"/>
       <Unknown index="210"/>
       <Unknown index="211"/>
       <Unknown index="212"/>
+      <Unknown index="213"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

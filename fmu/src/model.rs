@@ -104,7 +104,7 @@ pub enum EngineKind {
 /// magnitudes from neutral in the engine unit (module docs): the dive makes the vehicle heavier
 /// by `dive_ballast`, the climb lighter by `climb_ballast` (seed 000 `m_b1`, `m_b2`; for the oil
 /// bladder given as oil volume, 1 g of seed-000 oil mass ≙ 1 mL).
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EngineConfig {
     pub kind: EngineKind,
     pub dive_ballast: Option<f64>,
@@ -125,6 +125,9 @@ pub struct EngineConfig {
     pub piston_mass_kg: Option<f64>,
     pub piston_r1_m: Option<f64>,
     pub piston_efficiency: Option<f64>,
+    /// Water pump: efficiency `η` in (0, 1] of draining against the sea pressure, which draws
+    /// `P_0 + p Q / η` (designer: 0.5; seed 002 publishes none).
+    pub pump_efficiency: f64,
     /// Ballast-water centre (weight-varied engines), body x1/x3, m.
     pub ballast_r1_m: Option<f64>,
     pub ballast_r3_m: Option<f64>,
@@ -322,6 +325,34 @@ pub struct SolverConfig {
 
 /// Default internal substep, s (see `fmu/tests/convergence.rs`).
 pub const DEFAULT_STEP_S: f64 = 0.5;
+
+/// Designer's water-pump efficiency (seed 002 publishes none).
+pub const DEFAULT_PUMP_EFFICIENCY: f64 = 0.5;
+
+impl Default for EngineConfig {
+    fn default() -> Self {
+        EngineConfig {
+            kind: EngineKind::Preset,
+            dive_ballast: None,
+            climb_ballast: None,
+            state_min: None,
+            state_max: None,
+            valve_flow_m3_s: None,
+            valve_power_w: None,
+            pump_flow_m3_s: None,
+            pump_power_w: None,
+            piston_speed_m_s: None,
+            piston_mass_per_stroke_kg_m: None,
+            piston_mass_kg: None,
+            piston_r1_m: None,
+            piston_efficiency: None,
+            pump_efficiency: DEFAULT_PUMP_EFFICIENCY,
+            ballast_r1_m: None,
+            ballast_r3_m: None,
+            tau_s: None,
+        }
+    }
+}
 
 impl Default for WaterConfig {
     fn default() -> Self {
@@ -1034,6 +1065,13 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                 power_w: non_negative(
                     "engine.pump_power_w",
                     ov(e.pump_power_w, if kind_changed { 10.0 } else { v.pump_power_w }),
+                )?,
+                efficiency: in_range(
+                    "engine.pump_efficiency",
+                    e.pump_efficiency,
+                    f64::MIN_POSITIVE,
+                    1.0,
+                    "a finite value > 0 and <= 1",
                 )?,
                 r_b1_m: finite("engine.ballast_r1_m", ov(e.ballast_r1_m, v.ballast_r1_m))?,
                 r_b3_m: finite("engine.ballast_r3_m", ov(e.ballast_r3_m, v.ballast_r3_m))?,

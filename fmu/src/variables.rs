@@ -767,7 +767,7 @@ pub fn variables() -> Vec<Variable<S>> {
     );
     en!(
         "pump_power",
-        "Water-pump or piston-motor power",
+        "Water-pump fixed power P_0 (at full flow, no head) or piston-motor power",
         u("W").range(0.0, 1e4),
         pump_power_w
     );
@@ -800,6 +800,13 @@ pub fn variables() -> Vec<Variable<S>> {
         "Piston drive efficiency",
         NOUNIT.range(0.0, 1.0),
         piston_efficiency
+    );
+    t.par(
+        "engine.pump_efficiency",
+        "Water-pump efficiency eta in (0, 1]: draining against the sea pressure draws P = P_0 + p Q / eta, taking water in only P_0 (designer: 0.5)",
+        NOUNIT.range(0.0, 1.0),
+        |s| s.config.engine.pump_efficiency,
+        |s, v| s.config.engine.pump_efficiency = v,
     );
     en!(
         "ballast_r1",

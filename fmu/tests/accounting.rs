@@ -3,6 +3,7 @@
 
 use glider::autopilot::Phase;
 use glider::model::{Config, CurrentKind, Glider, Inputs, Outputs};
+use glider::physics::buoyancy_engine::Engine;
 
 /// Fly `cfg` one solver substep per call until the mission ends; the outputs after every
 /// substep (the first row is the initial state).
@@ -112,4 +113,103 @@ fn a_glider_against_a_faster_current_has_negative_range() {
         "{} vs {from_trace}",
         a.cycle_range_m
     );
+}
+
+/// Volume pushed out against the sea between two rows, m³ (negative: taken in), from the
+/// engine-state change: oil into the bladder, water out of the piston tank or the pump's tank.
+fn volume_out_m3(engine: &Engine, from: &Outputs, to: &Outputs) -> f64 {
+    let ds = to.engine_state - from.engine_state;
+    match engine {
+        Engine::OilBladder(_) => ds,
+        Engine::Piston(p) => -ds * p.mass_per_stroke_kg_m / p.rho_ref_kg_m3,
+        Engine::WaterPump(w) => -ds / w.rho_ref_kg_m3,
+    }
+}
+
+/// `∫ p dV` over the volume pushed out against the sea, from the trace: the gauge pressure of
+/// the water model at each substep's mean depth times the volume pushed out in it. With
+/// `first_m3`, only the first that much volume pushed out counts.
+fn hydraulic_work_j(g: &Glider, rows: &[Outputs], first_m3: Option<f64>) -> f64 {
+    let water = &g.plant().water;
+    let mut left = first_m3.unwrap_or(f64::INFINITY);
+    let mut w = 0.0;
+    for r in rows.windows(2) {
+        let dv = volume_out_m3(&g.plant().engine, &r[0], &r[1]).max(0.0).min(left);
+        left -= dv;
+        w += water.gauge_pressure_pa(0.5 * (r[0].depth_m + r[1].depth_m)) * dv;
+    }
+    w
+}
+
+/// No engine books less electrical energy than the hydraulic work `∫ p dV` it does against the
+/// sea over a cycle (the pump phase near the bottom is where it is done): the oil bladder
+/// (Petrel-L), the piston (KMOU) and the water pump (SJTU lab glider, Leonard–Graver), under
+/// both energy bookings.
+///
+/// The "paper" booking (seed 000, oil bladder only) books the pump only for the first `m_b2` of
+/// oil it pumps in a cycle, though an oil-balanced cycle pumps `m_b1 + m_b2`: its inequality
+/// compares against the work of that first `m_b2`, pumped where the paper books it. The
+/// weight-varied engines book physically under either option.
+#[test]
+fn every_engine_books_at_least_the_hydraulic_work() {
+    use glider::model::EnergyBooking;
+    use glider::vehicles::Preset;
+    for preset in [Preset::PetrelL, Preset::Kmou, Preset::SjtuLab, Preset::LeonardGraver] {
+        let mut booked = Vec::new();
+        for booking in [EnergyBooking::Physical, EnergyBooking::Paper] {
+            let mut cfg = Config::for_preset(preset);
+            cfg.autopilot.max_cycles = 1;
+            cfg.energy.booking = booking;
+            if preset == Preset::SjtuLab {
+                // its release from rest swings to 82° (see missions.rs): not what this test is about
+                cfg.envelope.max_pitch_rad = std::f64::consts::FRAC_PI_2;
+            }
+            let (g, rows) = trace(&cfg, &Inputs::default());
+            let o = g.outputs();
+            let paper_oil = booking == EnergyBooking::Paper && matches!(g.plant().engine, Engine::OilBladder(_));
+            let first = paper_oil.then_some(g.autopilot().climb_amount);
+            let work = hydraulic_work_j(&g, &rows, first);
+            let pushed_out_m3: f64 = rows
+                .windows(2)
+                .map(|r| volume_out_m3(&g.plant().engine, &r[0], &r[1]).max(0.0))
+                .sum();
+            eprintln!(
+                "{preset:?} {booking:?}: pump energy {:.1} J >= hydraulic work {work:.1} J ({:.2}x), {:.1} mL pushed out",
+                o.energy_pump_j,
+                o.energy_pump_j / work,
+                pushed_out_m3 * 1e6
+            );
+            assert!(work > 0.0 && pushed_out_m3 > 0.0, "{preset:?}: the cycle must pump");
+            assert!(
+                o.energy_pump_j >= work,
+                "{preset:?} {booking:?}: {} J < {work} J",
+                o.energy_pump_j
+            );
+            booked.push(o.energy_pump_j);
+            if let (Engine::WaterPump(w), EnergyBooking::Physical) = (g.plant().engine, booking) {
+                // the electrical model exactly: P_0 for every kg moved at full flow, plus p dV / η
+                let moved_kg: f64 = rows
+                    .windows(2)
+                    .map(|r| (r[1].engine_state - r[0].engine_state).abs())
+                    .sum();
+                let fixed_j = w.power_w * moved_kg / (w.rho_ref_kg_m3 * w.flow_m3_s);
+                let want = fixed_j + work / w.efficiency;
+                assert!(
+                    ((o.energy_pump_j - want) / want).abs() < 2e-3,
+                    "{} J vs {want} J",
+                    o.energy_pump_j
+                );
+                if preset == Preset::LeonardGraver {
+                    // 20 mL/s against 1 MPa is 20 W, twice its fixed 10 W draw: a pump booked at
+                    // a constant power would fail the inequality here
+                    assert!(fixed_j < work, "fixed draw {fixed_j} J vs work {work} J");
+                }
+            }
+        }
+        if matches!(preset, Preset::PetrelL) {
+            assert!(booked[1] < booked[0], "paper books less pumping than physical");
+        } else {
+            assert_eq!(booked[0], booked[1], "{preset:?} books physically under both options");
+        }
+    }
 }

@@ -115,6 +115,11 @@ fn other_bad_values_are_rejected_without_panics() {
     let mut c = Config::default();
     c.solver.step_s = 5.0; // beyond RK4's stability limit for Petrel-L's actuator laws
     bad.push((c, "solver.step_s"));
+    for eta in [0.0, 1.5, f64::NAN] {
+        let mut c = Config::for_preset(Preset::SjtuLab);
+        c.engine.pump_efficiency = eta;
+        bad.push((c, "engine.pump_efficiency"));
+    }
     for (c, name) in bad {
         let e = err(&c);
         assert!(e.to_string().contains(name), "expected {name}: {e}");

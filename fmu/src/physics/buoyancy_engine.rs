@@ -11,6 +11,13 @@
 //! law `rate_max σ(err / (rate_max tau))` with the algebraic sigmoid `σ(x) = x / sqrt(1 + x²)`
 //! (like `tanh`: slope 1 at 0, limits ±1; a quarter of its cost), so the ODE stays smooth. Weight-varied engines
 //! change `m_b`; like Leonard–Graver we neglect the momentum flux of the water taken in.
+//!
+//! Energy: no engine books less electrical energy than the hydraulic work `∫ p dV` it does
+//! against the sea's gauge pressure `p` (docs/physics §7). The oil pump books seed 000's power
+//! fit, floored at `p Q`; the piston books its motor plus `p Q / η` while expelling water; the
+//! water pump books its fixed `P_0` plus `p Q / η` while draining. Flow driven in by the sea
+//! (the valve venting oil back, a piston or pump taking water in) does no work against it and
+//! books only the fixed draw.
 
 /// Seed 000 eq. 28 pump flow fit, `P = rho0 g z / 1e6` gauge in MPa: `Q = 0.0158 P^3 - 0.2536 P^2 - 0.3487 P + 101.9852`
 /// mL/min (1.70 mL/s at 0 MPa, 1.48 mL/s at 10 MPa). Returned in m³/s.
@@ -24,6 +31,14 @@ pub fn petrel_pump_flow_m3_s(p_mpa: f64) -> f64 {
 /// (22.7 W at the surface, 41.9 W at 10 MPa).
 pub fn petrel_pump_power_w(p_mpa: f64) -> f64 {
     1.9168 * p_mpa.max(0.0) + 22.7191
+}
+
+/// Electrical power of the Petrel-L oil pump at full flow `q_m3_s`: the seed-000 fit (at the fit
+/// pressure `p_mpa`), but never less than the hydraulic power `p Q` against the sea's gauge
+/// pressure `p_gauge_pa`. The fits extrapolate below it beyond about 24 MPa (2.4 km, where the
+/// cubic flow fit grows fast), far outside the 1000 m (10 MPa) vehicle they were fitted for.
+pub fn oil_pump_power_w(p_mpa: f64, q_m3_s: f64, p_gauge_pa: f64) -> f64 {
+    petrel_pump_power_w(p_mpa).max(p_gauge_pa * q_m3_s)
 }
 
 /// Algebraic sigmoid `σ(x) = x / sqrt(1 + x²)`: odd, `σ'(0) = 1`, `σ(±∞) = ±1`,
@@ -119,15 +134,20 @@ pub struct Piston {
 }
 
 /// Water-ballast pump (seed 002): a unidirectional pump with a three-position valve takes in or
-/// drains water, `m_b' = ± rho Q`.
+/// drains water, `m_b' = ± rho Q`. Draining pushes the water out against the sea pressure and
+/// draws `P = P_0 + p Q / η` (gauge `p`); taking water in, the sea pressure drives the flow
+/// through the valve and the pump draws only its fixed `P_0` (both scaled by the share of full
+/// flow the smooth rate law runs at).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WaterPump {
     pub min_kg: f64,
     pub max_kg: f64,
     /// Pump volume flow, m³/s.
     pub flow_m3_s: f64,
-    /// Pump power while running, W.
+    /// Fixed pump power `P_0` while running at full flow (motor and electronics, no head), W.
     pub power_w: f64,
+    /// Efficiency `η` in (0, 1] of the work against the sea pressure.
+    pub efficiency: f64,
     /// Ballast water centre, body frame, m.
     pub r_b1_m: f64,
     pub r_b3_m: f64,
@@ -200,7 +220,7 @@ impl Engine {
                     let rate = smooth_rate(err, q, o.tau_s);
                     EngineRate {
                         rate,
-                        pump_power_w: petrel_pump_power_w(p_mpa) * rate / q,
+                        pump_power_w: oil_pump_power_w(p_mpa, q, p_gauge_pa) * rate / q,
                         valve_power_w: 0.0,
                     }
                 } else {
@@ -217,7 +237,7 @@ impl Engine {
                 let rate = smooth_rate(err, p.speed_m_s, p.tau_s);
                 let area_m2 = p.mass_per_stroke_kg_m / p.rho_ref_kg_m3;
                 // expelling water (rate < 0) works against the sea pressure
-                let hydraulic_w = (-rate).max(0.0) * area_m2 * p_gauge_pa / p.efficiency;
+                let hydraulic_w = (-rate).max(0.0) * area_m2 * p_gauge_pa.max(0.0) / p.efficiency;
                 EngineRate {
                     rate,
                     pump_power_w: p.motor_power_w * rate.abs() / p.speed_m_s + hydraulic_w,
@@ -227,9 +247,11 @@ impl Engine {
             Engine::WaterPump(w) => {
                 let mdot = w.rho_ref_kg_m3 * w.flow_m3_s;
                 let rate = smooth_rate(err, mdot, w.tau_s);
+                // draining (rate < 0) pushes the water out against the sea pressure
+                let drained_m3_s = (-rate).max(0.0) / w.rho_ref_kg_m3;
                 EngineRate {
                     rate,
-                    pump_power_w: w.power_w * rate.abs() / mdot,
+                    pump_power_w: w.power_w * rate.abs() / mdot + p_gauge_pa.max(0.0) * drained_m3_s / w.efficiency,
                     valve_power_w: 0.0,
                 }
             }
@@ -298,6 +320,53 @@ mod tests {
             assert_eq!(l.v_ext_m3, 0.0);
         }
         assert_eq!(e.dm0_ds(1025.0), 17.67);
+    }
+
+    /// The water pump draws `P_0 + p Q / η` draining against the sea pressure and only `P_0`
+    /// taking water in (both at full flow); scaled by the share of full flow it runs at.
+    #[test]
+    fn water_pump_pays_the_sea_pressure_only_when_draining() {
+        let w = WaterPump {
+            min_kg: 0.0,
+            max_kg: 2.0,
+            flow_m3_s: 20e-6,
+            power_w: 10.0,
+            efficiency: 0.5,
+            r_b1_m: 0.0,
+            r_b3_m: 0.0,
+            tau_s: 1.0,
+            rho_ref_kg_m3: 1025.0,
+        };
+        let e = Engine::WaterPump(w);
+        let p_pa = 1e6; // ≈ 100 m
+        let drain = e.rate(1.5, 0.0, p_pa, 9.81, 100.0);
+        let full = 1025.0 * 20e-6;
+        assert!((drain.rate / -full - 1.0).abs() < 1e-3);
+        let want = (10.0 + p_pa * 20e-6 / 0.5) * drain.rate.abs() / full; // 10 W + 40 W
+        assert!((drain.pump_power_w - want).abs() < 1e-9 * want && drain.pump_power_w > 49.9);
+        let intake = e.rate(0.5, 2.0, p_pa, 9.81, 100.0);
+        assert!((intake.pump_power_w - 10.0 * intake.rate / full).abs() < 1e-12 && intake.rate > 0.0);
+        // at the surface draining costs only the fixed draw
+        let surface = e.rate(1.5, 0.0, 0.0, 9.81, 0.0);
+        assert!((surface.pump_power_w - 10.0 * surface.rate.abs() / full).abs() < 1e-12);
+    }
+
+    /// Beyond about 2.4 km the seed-000 fits would book less than the hydraulic power `p Q`; the
+    /// oil pump is then booked at `p Q`. At 1000 m the fit stands (41.9 W against ≈15 W of `p Q`).
+    #[test]
+    fn oil_pump_never_books_less_than_the_hydraulic_power() {
+        for (p_mpa, fit_wins) in [(0.0, true), (10.0, true), (20.0, true), (30.0, false), (50.0, false)] {
+            let p_pa = p_mpa * 1e6;
+            let q = petrel_pump_flow_m3_s(p_mpa);
+            let w = oil_pump_power_w(p_mpa, q, p_pa);
+            assert!(w >= p_pa * q && w >= petrel_pump_power_w(p_mpa), "{p_mpa} MPa");
+            assert_eq!(
+                w == petrel_pump_power_w(p_mpa),
+                fit_wins,
+                "{p_mpa} MPa: {w} W vs p Q = {} W",
+                p_pa * q
+            );
+        }
     }
 
     /// Oil bladder (seed 000): venting at 24 mL/s draws 5 W, so `W_valve = P_valve |ΔV| / Q_valve`;
