@@ -1,5 +1,7 @@
-//! Plant speed: one derivative evaluation, one RK4 step, one full Petrel-L 1000 m CGSM cycle at
-//! the default accuracy (`cargo bench -p glider-fmu --bench plant`).
+//! Plant speed: one derivative evaluation, one RK4 step, one flight-envelope check, one full
+//! Petrel-L 1000 m CGSM cycle at the default accuracy (`cargo bench -p glider-fmu --bench plant`).
+//! The cycle checks the envelope after every one of its ~29 000 substeps; the envelope check
+//! against the RK4 step is its share of the cycle.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use glider::model::{Config, Glider, Inputs};
@@ -44,6 +46,8 @@ fn bench(c: &mut Criterion) {
     c.bench_function("rk4_step", |b| {
         b.iter(|| rk4_step(p, black_box(&s), black_box(&cmd), 0.5))
     });
+    let envelope = *g.envelope();
+    c.bench_function("envelope_check", |b| b.iter(|| envelope.check(black_box(&s))));
     let mut cfg = Config::default();
     cfg.autopilot.max_cycles = 1;
     let mut group = c.benchmark_group("cycle");

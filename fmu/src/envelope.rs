@@ -89,7 +89,23 @@ pub fn water_speed_m_s(s: &State) -> f64 {
 
 impl Envelope {
     /// The first limit `s` breaks, in the order pitch, speed, depth, out of the water.
+    #[inline]
     pub fn check(&self, s: &State) -> Option<Breach> {
+        // the usual case, without the wrap and the square root: |theta| bounds the wrapped
+        // |pitch| from above, and the squared speed agrees with the exact one to the last bit
+        let v2 = s.v1_m_s * s.v1_m_s + s.v3_m_s * s.v3_m_s;
+        if s.theta_rad.abs() <= self.max_pitch_rad
+            && v2 <= self.max_speed_m_s * self.max_speed_m_s
+            && s.z_m <= self.max_depth_m
+            && s.z_m >= self.min_depth_m
+        {
+            return None;
+        }
+        self.breach(s)
+    }
+
+    /// The exact check behind [`Envelope::check`].
+    fn breach(&self, s: &State) -> Option<Breach> {
         let pitch = wrapped_pitch_rad(s.theta_rad).abs();
         let speed = water_speed_m_s(s);
         let breach = |quantity, value, limit| Some(Breach { quantity, value, limit });
