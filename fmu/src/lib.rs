@@ -5,9 +5,11 @@
 //! - [`physics`]: one module per physical concept (sea water, hull, hydrodynamics, engines,
 //!   currents, dynamics, trim, energy, shifter);
 //! - [`vehicles`]: presets; [`autopilot`]: CGSM/HGSM/external; [`pitch_control`]: the pitch
-//!   PID designed per vehicle from the linearised plant; [`solver`]: RK4.
+//!   PID designed per vehicle from the linearised plant; [`solver`]: RK4;
+//! - [`envelope`]: the flight envelope every solver substep is checked against.
 
 pub mod autopilot;
+pub mod envelope;
 pub mod fmi;
 pub mod model;
 pub mod physics;

@@ -14,6 +14,8 @@
 use thiserror::Error;
 
 use crate::autopilot::{Autopilot, AutopilotState, Phase};
+pub use crate::envelope::EnvelopeQuantity;
+use crate::envelope::{self, Envelope};
 use crate::physics::buoyancy_engine::{Engine, OilBladder, Piston, PointMass, WaterPump};
 use crate::physics::currents::{Current, PROFILE_MAX};
 pub use crate::physics::dynamics::DynamicsKind;
@@ -45,6 +47,7 @@ pub struct Config {
     pub energy: EnergyConfig,
     pub init: InitConfig,
     pub solver: SolverConfig,
+    pub envelope: EnvelopeConfig,
     /// Full Leonard–Graver dynamics or the simplified seed-001 form.
     pub dynamics: DynamicsKind,
 }
@@ -103,7 +106,7 @@ pub enum EngineKind {
 /// magnitudes from neutral in the engine unit (module docs): the dive makes the vehicle heavier
 /// by `dive_ballast`, the climb lighter by `climb_ballast` (seed 000 `m_b1`, `m_b2`; for the oil
 /// bladder given as oil volume, 1 g of seed-000 oil mass ≙ 1 mL).
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EngineConfig {
     pub kind: EngineKind,
     pub dive_ballast: Option<f64>,
@@ -124,6 +127,9 @@ pub struct EngineConfig {
     pub piston_mass_kg: Option<f64>,
     pub piston_r1_m: Option<f64>,
     pub piston_efficiency: Option<f64>,
+    /// Water pump: efficiency `η` in (0, 1] of draining against the sea pressure, which draws
+    /// `P_0 + p Q / η` (designer: 0.5; seed 002 publishes none).
+    pub pump_efficiency: f64,
     /// Ballast-water centre (weight-varied engines), body x1/x3, m.
     pub ballast_r1_m: Option<f64>,
     pub ballast_r3_m: Option<f64>,
@@ -302,6 +308,32 @@ pub struct InitConfig {
     pub pitch_offset_rad: f64,
 }
 
+/// Flight envelope (see [`crate::envelope`]): leaving it ends the run with
+/// [`SimError::Envelope`]. Every limit must be finite and nonzero, of the sign shown.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnvelopeConfig {
+    /// |pitch| limit (wrapped pitch), rad, in (0, π]. Default 75°.
+    pub max_pitch_rad: f64,
+    /// Deepest allowed depth, m, > 0. None = 1.25 × the dive depth in CGSM/HGSM, 11000 m in the
+    /// external and steady-glide modes.
+    pub max_depth_m: Option<f64>,
+    /// Speed limit through the water, m/s, > 0. Default 3 m/s.
+    pub max_speed_m_s: f64,
+    /// Shallowest allowed depth, m, < 0 (above the surface: out of the water). Default -1 m.
+    pub min_depth_m: f64,
+}
+
+impl Default for EnvelopeConfig {
+    fn default() -> Self {
+        EnvelopeConfig {
+            max_pitch_rad: envelope::DEFAULT_MAX_PITCH_RAD,
+            max_depth_m: None,
+            max_speed_m_s: envelope::DEFAULT_MAX_SPEED_M_S,
+            min_depth_m: envelope::DEFAULT_MIN_DEPTH_M,
+        }
+    }
+}
+
 /// Integrator.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SolverConfig {
@@ -312,6 +344,34 @@ pub struct SolverConfig {
 
 /// Default internal substep, s (see `fmu/tests/convergence.rs`).
 pub const DEFAULT_STEP_S: f64 = 0.5;
+
+/// Designer's water-pump efficiency (seed 002 publishes none).
+pub const DEFAULT_PUMP_EFFICIENCY: f64 = 0.5;
+
+impl Default for EngineConfig {
+    fn default() -> Self {
+        EngineConfig {
+            kind: EngineKind::Preset,
+            dive_ballast: None,
+            climb_ballast: None,
+            state_min: None,
+            state_max: None,
+            valve_flow_m3_s: None,
+            valve_power_w: None,
+            pump_flow_m3_s: None,
+            pump_power_w: None,
+            piston_speed_m_s: None,
+            piston_mass_per_stroke_kg_m: None,
+            piston_mass_kg: None,
+            piston_r1_m: None,
+            piston_efficiency: None,
+            pump_efficiency: DEFAULT_PUMP_EFFICIENCY,
+            ballast_r1_m: None,
+            ballast_r3_m: None,
+            tau_s: None,
+        }
+    }
+}
 
 impl Default for WaterConfig {
     fn default() -> Self {
@@ -417,6 +477,7 @@ impl Default for Config {
             energy: EnergyConfig::default(),
             init: InitConfig::default(),
             solver: SolverConfig::default(),
+            envelope: EnvelopeConfig::default(),
             dynamics: DynamicsKind::Full,
         }
     }
@@ -514,7 +575,8 @@ pub struct Outputs {
     pub pump_power_w: f64,
     pub valve_power_w: f64,
     pub movable_mass_power_w: f64,
-    /// Last completed cycle: range (m), energy (J), duration (s), range per energy (m/J).
+    /// Last completed cycle: range (m, the signed displacement along the track, surface drift
+    /// included), energy (J), duration (s), range per energy (m/J, signed like the range).
     pub cycle_range_m: f64,
     pub cycle_energy_j: f64,
     pub cycle_time_s: f64,
@@ -574,10 +636,16 @@ pub enum SimError {
     #[error("step size dt = {dt_s} s is invalid: allowed a finite value > 0")]
     BadStep { dt_s: f64 },
     #[error("state became non-finite at t = {time_s} s (phase {phase}): {what}")]
-    NonFinite {
+    NonFinite { time_s: f64, phase: i32, what: String },
+    /// The state left the flight envelope at the end of the substep ending at `time_s`, in the
+    /// autopilot phase (code) of that substep; `value` and `limit` in SI (rad, m, m/s).
+    #[error("{}", envelope::message(*quantity, *value, *limit, *time_s, *phase))]
+    Envelope {
+        quantity: EnvelopeQuantity,
+        value: f64,
+        limit: f64,
         time_s: f64,
         phase: i32,
-        what: String,
     },
 }
 
@@ -656,6 +724,34 @@ fn ov(o: Option<f64>, d: f64) -> f64 {
     o.unwrap_or(d)
 }
 
+/// Validate the envelope limits and fill in the mode's default depth limit (see
+/// [`crate::envelope`]): every limit finite and nonzero, pitch in (0, π], depth and speed > 0,
+/// the shallowest depth < 0 (above the surface).
+fn resolve_envelope(e: &EnvelopeConfig, mode: AutopilotMode, dive_depth_m: f64) -> Result<Envelope, ConfigError> {
+    let default_depth_m = match mode {
+        AutopilotMode::Cgsm | AutopilotMode::Hgsm => envelope::DIVE_DEPTH_FACTOR * dive_depth_m,
+        AutopilotMode::External | AutopilotMode::SteadyGlide => envelope::FULL_OCEAN_DEPTH_M,
+    };
+    Ok(Envelope {
+        max_pitch_rad: in_range(
+            "envelope.max_pitch_rad",
+            e.max_pitch_rad,
+            f64::MIN_POSITIVE,
+            std::f64::consts::PI,
+            "a finite value > 0 and <= π rad (180°)",
+        )?,
+        max_depth_m: positive("envelope.max_depth_m", ov(e.max_depth_m, default_depth_m))?,
+        max_speed_m_s: positive("envelope.max_speed_m_s", e.max_speed_m_s)?,
+        min_depth_m: in_range(
+            "envelope.min_depth_m",
+            e.min_depth_m,
+            f64::MIN,
+            -f64::MIN_POSITIVE,
+            "a finite value < 0 m (above the surface: out of the water)",
+        )?,
+    })
+}
+
 // ---------------------------------------------------------------------------------------------
 // The glider
 // ---------------------------------------------------------------------------------------------
@@ -674,6 +770,7 @@ pub struct Glider {
     pitch_loop: Design,
     step_s: f64,
     inputs: Inputs,
+    envelope: Envelope,
     config_tag: u64,
 }
 
@@ -1081,6 +1178,13 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                         if kind_changed { 10.0 } else { v.pump_power_w },
                     ),
                 )?,
+                efficiency: in_range(
+                    "engine.pump_efficiency",
+                    e.pump_efficiency,
+                    f64::MIN_POSITIVE,
+                    1.0,
+                    "a finite value > 0 and <= 1",
+                )?,
                 r_b1_m: finite("engine.ballast_r1_m", ov(e.ballast_r1_m, v.ballast_r1_m))?,
                 r_b3_m: finite("engine.ballast_r3_m", ov(e.ballast_r3_m, v.ballast_r3_m))?,
                 tau_s: tau,
@@ -1460,6 +1564,7 @@ impl Glider {
             0.5,
             "-0.5..=0.5 rad",
         )?;
+        let flight_envelope = resolve_envelope(&cfg.envelope, a.mode, dive_depth)?;
 
         // Ballast targets relative to neutral (surface; HGSM: top depth)
         let ref_depth = if hgsm { a.hgsm_top_depth_m } else { 0.0 };
@@ -1651,6 +1756,7 @@ impl Glider {
             pitch_loop,
             step_s,
             inputs: Inputs::default(),
+            envelope: flight_envelope,
             config_tag,
         })
     }
@@ -1690,8 +1796,17 @@ impl Glider {
     pub fn phase(&self) -> Phase {
         self.aps.phase
     }
+    /// The resolved flight envelope.
+    pub fn envelope(&self) -> &Envelope {
+        &self.envelope
+    }
 
     /// Advance time by exactly `dt_s` in `n = ceil(dt / step_s)` equal RK4 substeps.
+    ///
+    /// Every substep's result is checked against the flight envelope (after the non-finite
+    /// check, before the autopilot acts on it). Leaving it returns [`SimError::Envelope`] and
+    /// keeps the breaching substep's state and time (so [`Glider::outputs`] shows the breach);
+    /// the run cannot go on from there in any meaningful way.
     pub fn step(&mut self, dt_s: f64, inputs: &Inputs) -> Result<StepReport, SimError> {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(SimError::BadStep { dt_s });
@@ -1715,10 +1830,22 @@ impl Glider {
                 });
             }
             let time = t0 + (i + 1) as f64 * h;
-            let c =
-                self.plant
-                    .current
-                    .at(s.z_m, inputs.current_add_x_m_s, inputs.current_add_z_m_s);
+            if let Some(b) = self.envelope.check(&s) {
+                let phase = self.aps.phase.code();
+                self.state = s;
+                self.time_s = time;
+                return Err(SimError::Envelope {
+                    quantity: b.quantity,
+                    value: b.value,
+                    limit: b.limit,
+                    time_s: time,
+                    phase,
+                });
+            }
+            let c = self
+                .plant
+                .current
+                .at(s.z_m, inputs.current_add_x_m_s, inputs.current_add_z_m_s);
             let (st, ct) = s.theta_rad.sin_cos();
             let z_dot = if cmd.hold {
                 0.0

@@ -129,6 +129,10 @@ impl R {
         self.min = Some(min);
         self
     }
+    const fn max(mut self, max: f64) -> R {
+        self.max = Some(max);
+        self
+    }
 }
 
 impl T {
@@ -553,7 +557,7 @@ pub fn variables() -> Vec<Variable<S>> {
     );
     t.out(
         "cycle.range",
-        "Horizontal range of the last completed cycle",
+        "Horizontal range of the last completed cycle: the signed displacement along the track (negative when a current sets the glider back), surface drift included",
         u("m"),
         |s| s.out.cycle_range_m,
     );
@@ -571,7 +575,7 @@ pub fn variables() -> Vec<Variable<S>> {
     );
     t.out(
         "range_per_energy",
-        "Figure of merit range/energy of the last completed cycle (seed 000 objective)",
+        "Figure of merit range/energy of the last completed cycle (seed 000 objective), signed like cycle.range",
         u("m/J"),
         |s| s.out.range_per_energy_m_j,
     );
@@ -831,7 +835,7 @@ pub fn variables() -> Vec<Variable<S>> {
     );
     en!(
         "pump_power",
-        "Water-pump or piston-motor power",
+        "Water-pump fixed power P_0 (at full flow, no head) or piston-motor power",
         u("W").range(0.0, 1e4),
         pump_power_w
     );
@@ -864,6 +868,13 @@ pub fn variables() -> Vec<Variable<S>> {
         "Piston drive efficiency",
         NOUNIT.range(0.0, 1.0),
         piston_efficiency
+    );
+    t.par(
+        "engine.pump_efficiency",
+        "Water-pump efficiency eta in (0, 1]: draining against the sea pressure draws P = P_0 + p Q / eta, taking water in only P_0 (designer: 0.5)",
+        NOUNIT.range(0.0, 1.0),
+        |s| s.config.engine.pump_efficiency,
+        |s, v| s.config.engine.pump_efficiency = v,
     );
     en!(
         "ballast_r1",
@@ -1251,6 +1262,36 @@ pub fn variables() -> Vec<Variable<S>> {
         u("s").range(1e-4, 60.0),
         |s| s.config.solver.step_s,
         |s, v| s.config.solver.step_s = v,
+    );
+
+    // ---- parameters: flight envelope (leaving it ends the run with fmi2Error)
+    t.par(
+        "envelope.max_pitch",
+        "Flight envelope: |pitch| limit (wrapped pitch), 0 < limit <= pi; leaving the envelope ends the run with fmi2Error",
+        u("rad").disp("deg").range(0.0, std::f64::consts::PI),
+        |s| s.config.envelope.max_pitch_rad,
+        |s, v| s.config.envelope.max_pitch_rad = v,
+    );
+    t.par(
+        "envelope.max_depth",
+        "Flight envelope: deepest allowed depth (0 = 1.25 x the dive depth in CGSM/HGSM, 11000 m in the external and steady-glide modes)",
+        u("m").min(0.0),
+        |s| opt_get(s.config.envelope.max_depth_m),
+        |s, v| s.config.envelope.max_depth_m = opt_set(v),
+    );
+    t.par(
+        "envelope.max_speed",
+        "Flight envelope: speed limit through the water",
+        u("m/s").min(0.0),
+        |s| s.config.envelope.max_speed_m_s,
+        |s, v| s.config.envelope.max_speed_m_s = v,
+    );
+    t.par(
+        "envelope.min_depth",
+        "Flight envelope: shallowest allowed depth, < 0 (above the surface; shallower is out of the water)",
+        u("m").max(0.0),
+        |s| s.config.envelope.min_depth_m,
+        |s, v| s.config.envelope.min_depth_m = v,
     );
 
     // ---- calculated parameters: the trim of the first glide
