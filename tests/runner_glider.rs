@@ -62,3 +62,60 @@ fn smoke_scenario_on_the_glider_is_deterministic() {
     let again = run(&plan, &a, 2);
     assert!(again.results.iter().all(|r| r.reused));
 }
+
+/// A case whose glider leaves the flight envelope fails honestly: the FMU's fmi2Error with the
+/// breach as its message makes a `failed` row whose error carries that message, with no metric
+/// values (none is computed from a run that ended in a breach), and the case log has it too. The
+/// flyable case beside it passes with its metrics.
+#[test]
+fn a_glider_that_leaves_the_flight_envelope_is_a_failed_case() {
+    let d = tempfile::tempdir().unwrap();
+    // KMOU with seed 001's wing case 04 (K_M > 0), a much larger positive moment slope and no
+    // pitch damping (0 is the preset's value at the FMI, so "none" is 1e-12): it pitches over
+    // within seconds of its release. (Negative PID gains would make it worse, but the FMI
+    // declares them >= 0.)
+    let yaml = format!(
+        "fmu: {}\nstop_time: 1500.0\nstep: 1.0\noutput_interval: 1.0\ntimeout_s: 120\n\
+         parameters:\n  vehicle.preset: 1\n  autopilot.max_cycles: 1\n\
+         matrix:\n  cases:\n    - name: flyable\n      set: {{vehicle.wing_case: 1}}\n\
+         \x20   - name: unflyable\n      set: {{vehicle.wing_case: 4, vehicle.k_m: 200.0, vehicle.k_q1: 1.0e-12, vehicle.k_q2: 1.0e-12}}\n\
+         metrics:\n  depth: [max]\n  attitude.pitch: [min, max]\n",
+        glider_fmu().display()
+    );
+    let s = d.path().join("envelope.yaml");
+    std::fs::write(&s, yaml).unwrap();
+    let plan = Plan::from_yaml_file(&s).unwrap_or_else(|e| panic!("{e}"));
+    let out = d.path().join("out");
+    let report = run(&plan, &out, 2);
+    let (ok, bad) = (&report.results[0], &report.results[1]);
+    assert_eq!(ok.status, CaseStatus::Passed, "{:?}", ok.error);
+    assert!(ok.metric("depth.max").unwrap() > 150.0 && ok.metric("attitude.pitch.max").unwrap() < 1.0);
+
+    assert_eq!(bad.status, CaseStatus::Failed);
+    let error = bad.error.clone().unwrap();
+    eprintln!("{error}");
+    assert!(error.contains("fmi2DoStep returned fmi2Error"), "{error}");
+    assert!(error.contains("flight envelope left at t = ") && error.contains("exceeds envelope.max_pitch = 75°"), "{error}");
+    assert!(bad.metrics.is_empty(), "a failed case has no metrics: {:?}", bad.metrics);
+    // released after 300 s of communication and the vent, it pitches out in its first dive
+    assert!(bad.final_time_s > 300.0 && bad.final_time_s < 400.0, "{}", bad.final_time_s);
+
+    // summary.csv: the failed row, its error, and empty metric cells
+    let mut rows = csv::Reader::from_path(out.join("summary.csv")).unwrap();
+    let header = rows.headers().unwrap().clone();
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name}"));
+    let rows: Vec<csv::StringRecord> = rows.records().map(|r| r.unwrap()).collect();
+    let row = rows.iter().find(|r| &r[col("name")] == "unflyable").unwrap();
+    assert_eq!(&row[col("status")], "failed");
+    assert!(row[col("error")].contains("flight envelope left at t = "), "{}", &row[col("error")]);
+    for m in ["depth.max", "attitude.pitch.min", "attitude.pitch.max"] {
+        assert_eq!(&row[col(m)], "", "{m} of the failed case");
+    }
+    let flyable = rows.iter().find(|r| &r[col("name")] == "flyable").unwrap();
+    assert!(!flyable[col("depth.max")].is_empty());
+
+    // the case log has the FMU's message and the runner's verdict
+    let log = std::fs::read_to_string(out.join(format!("{}.log", bad.id))).unwrap();
+    assert!(log.contains("[Error] [logStatusError]") && log.contains("flight envelope left at t = "), "{log}");
+    assert!(log.contains(&format!("[fmurunner] case {} failed", bad.id)), "{log}");
+}
