@@ -3,7 +3,9 @@
 //! This is the API the FMI layer binds to. [`Config`] holds every parameter a trade study may
 //! vary (SI units, small enums, fixed-size arrays so it stays cheap to clone); [`Glider::new`]
 //! validates it and resolves the preset into a [`Plant`]; [`Glider::step`] advances time by
-//! exactly `dt_s`; [`Glider::outputs`] reports everything; [`Glider::save_state`] /
+//! exactly `dt_s`, checking every solver substep against the flight envelope
+//! ([`crate::envelope`]; leaving it ends the run with [`SimError::Envelope`]);
+//! [`Glider::outputs`] reports everything; [`Glider::save_state`] /
 //! [`Glider::restore_state`] give a versioned, pointer-free little-endian byte layout.
 //!
 //! Units of the engine quantities ("engine unit"):
