@@ -5,7 +5,7 @@
 //! last communication point. The generic machinery (C ABI, call-state machine, checks, logging,
 //! FMU state) is the `fmi2-export` crate; `fmi2_export!` below emits the `fmi2*` symbols.
 
-use crate::model::{Config, ConfigError, Glider, Inputs, Outputs};
+use crate::model::{Config, ConfigError, Glider, Inputs, Outputs, SimError};
 use fmi2_export::{Fmi2Slave, InstantiateContext, Model, StepError, StepOutcome};
 use std::sync::OnceLock;
 
@@ -83,7 +83,10 @@ impl Fmi2Slave for GliderSlave {
         // A failed plant step may have advanced some substeps: the state is not kept (fmi2Error).
         // Leaving the flight envelope is such a failure: FMI 2.0's fmi2Error, "the simulation
         // cannot be continued with this FMU instance", with the breach as the logged message.
-        let report = g.step(h_s, &self.inputs).map_err(|e| StepError::Error(e.to_string()))?;
+        let start = self.start_time_s;
+        let report = g
+            .step(h_s, &self.inputs)
+            .map_err(|e| StepError::Error(on_fmi_clock(e, start).to_string()))?;
         self.out = g.outputs();
         let stall = (report.stalled && !was_stalled).then(|| {
             format!(
@@ -147,6 +150,32 @@ impl Fmi2Slave for GliderSlave {
     }
 }
 
+/// `e` with its time on the FMI clock (the plant's own clock starts at 0 at `start_time_s`), so a
+/// message's `t` is the host's time, like the rest of the log.
+fn on_fmi_clock(e: SimError, start_time_s: f64) -> SimError {
+    match e {
+        SimError::Envelope {
+            quantity,
+            value,
+            limit,
+            time_s,
+            phase,
+        } => SimError::Envelope {
+            quantity,
+            value,
+            limit,
+            time_s: start_time_s + time_s,
+            phase,
+        },
+        SimError::NonFinite { time_s, phase, what } => SimError::NonFinite {
+            time_s: start_time_s + time_s,
+            phase,
+            what,
+        },
+        other => other,
+    }
+}
+
 /// The plant's configuration error, with the FMI parameter it concerns where it can be found.
 fn config_error_text(e: ConfigError) -> String {
     let path = match &e {
@@ -177,8 +206,9 @@ mod tests {
     fn leaving_the_envelope_fails_the_step_with_the_breach() {
         let mut s = GliderSlave::new();
         s.config.envelope.max_depth_m = Some(5.0);
-        s.exit_initialization(0.0).unwrap();
-        let mut t = 0.0;
+        // on the FMI clock, which here starts at 10000 s
+        s.exit_initialization(10_000.0).unwrap();
+        let mut t = 10_000.0;
         let msg = loop {
             match s.do_step(t, 10.0) {
                 Ok(_) => t += 10.0,
@@ -190,7 +220,18 @@ mod tests {
             msg.starts_with("flight envelope left at t = ") && msg.contains("exceeds envelope.max_depth = 5 m"),
             "{msg}"
         );
-        assert_eq!(s.out.time_s, t, "outputs of the last good communication point");
+        let t_breach: f64 = msg["flight envelope left at t = ".len()..]
+            .split(' ')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap();
+        assert!(t_breach > t && t_breach <= t + 10.0, "{msg} (step from {t})");
+        assert_eq!(
+            s.out.time_s + 10_000.0,
+            t,
+            "outputs of the last good communication point"
+        );
         assert!(s.out.depth_m <= 5.0);
     }
 
