@@ -185,3 +185,28 @@ fn the_default_envelope_leaves_a_normal_mission_alone() {
     let g = fly(&cfg, 10.0, 80_000.0).unwrap_or_else(|b| panic!("{}", b.0));
     assert_eq!(g.outputs().cycle_count, 2);
 }
+
+/// The presets whose default CGSM cycle stays inside the default envelope.
+#[test]
+fn petrel_kmou_and_leonard_graver_fly_their_default_mission_inside_the_default_envelope() {
+    for p in [Preset::PetrelL, Preset::Kmou, Preset::LeonardGraver] {
+        let mut cfg = Config::for_preset(p);
+        cfg.autopilot.max_cycles = 1;
+        let g = fly(&cfg, 10.0, 100_000.0).unwrap_or_else(|b| panic!("{p:?}: {}", b.0));
+        assert_eq!(g.outputs().cycle_count, 1, "{p:?}");
+    }
+}
+
+/// Not yet: released from rest, the SJTU lab glider swings to 82° before its PID settles it, and
+/// the UTP preset (unstable trim, K_M > 0) loops at its bottom turn. Both need a pitch design of
+/// their own (damping, gains), not a wider envelope.
+#[test]
+#[ignore = "the SJTU lab and UTP presets leave the default envelope until their pitch control is designed"]
+fn sjtu_and_utp_fly_their_default_mission_inside_the_default_envelope() {
+    for p in [Preset::SjtuLab, Preset::Utp] {
+        let mut cfg = Config::for_preset(p);
+        cfg.autopilot.max_cycles = 1;
+        let g = fly(&cfg, 10.0, 100_000.0).unwrap_or_else(|b| panic!("{p:?}: {}", b.0));
+        assert_eq!(g.outputs().cycle_count, 1, "{p:?}");
+    }
+}
