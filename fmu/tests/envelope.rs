@@ -201,11 +201,10 @@ fn petrel_kmou_and_leonard_graver_fly_their_default_mission_inside_the_default_e
     }
 }
 
-/// Not yet: released from rest, the SJTU lab glider swings to 82° before its PID settles it, and
-/// the UTP preset (unstable trim, K_M > 0) loops at its bottom turn. Both need a pitch design of
-/// their own (damping, gains), not a wider envelope.
+/// With the derived pitch damping and their designed pitch loops, the SJTU lab glider (once
+/// swinging to 82° at its release) and the UTP preset (an unstable trim, once looping at its
+/// bottom turn) fly their default missions inside the default envelope.
 #[test]
-#[ignore = "the SJTU lab and UTP presets leave the default envelope until their pitch control is designed"]
 fn sjtu_and_utp_fly_their_default_mission_inside_the_default_envelope() {
     for p in [Preset::SjtuLab, Preset::Utp] {
         let mut cfg = Config::for_preset(p);

@@ -455,10 +455,6 @@ fn every_preset_initialises_with_its_natural_environment_and_keeps_explicit_para
         let mut h = Host::new(&format!("preset{preset}"));
         assert_eq!(h.set_real("energy.sensor_power", 2.5), fmi2OK);
         assert_eq!(h.set_int("vehicle.preset", preset), fmi2OK);
-        // This test is about initialisation and the state, not the flight: the SJTU lab glider
-        // swings past 75° at its release and the UTP preset loops at its bottom turn (an unstable
-        // trim the default PID cannot hold), both outside the default flight envelope.
-        assert_eq!(h.set_real("envelope.max_pitch", std::f64::consts::PI), fmi2OK);
         h.init();
         assert_eq!(
             h.real("energy.sensor_power"),

@@ -179,8 +179,8 @@ fn too_little_dive_ballast_stalls() {
 }
 
 /// Every preset with a statically stable trim flies its own default CGSM cycle (its engine
-/// kind, depth and setpoints). The UTP set (seed 004, K_M > 0) has an unstable trim that the
-/// default PID on a 5 mm/s shifter cannot hold: that is reported, not flown.
+/// kind, depth and setpoints). The UTP set (seed 004, K_M > 0) has an unstable open-loop trim,
+/// reported as such; its designed pitch loop flies it (fmu/tests/every_preset_flies.rs).
 #[test]
 fn every_stable_preset_completes_a_cgsm_cycle() {
     use glider::vehicles::Preset;
@@ -189,12 +189,6 @@ fn every_stable_preset_completes_a_cgsm_cycle() {
     for p in [Preset::PetrelL, Preset::Kmou, Preset::SjtuLab, Preset::LeonardGraver] {
         let mut cfg = Config::for_preset(p);
         cfg.autopilot.max_cycles = 1;
-        if p == Preset::SjtuLab {
-            // Released at rest (no hydrodynamic moment, no pitch damping at zero speed), the SJTU
-            // lab glider swings to 82° nose down before its PID settles it: inside this test's
-            // 90° tumble check, outside the default 75° flight envelope (see envelope.rs).
-            cfg.envelope.max_pitch_rad = std::f64::consts::FRAC_PI_2;
-        }
         let (g, phases, _, zmax) = run(&cfg, 5.0, 100_000.0);
         let o = g.outputs();
         eprintln!(
