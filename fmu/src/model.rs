@@ -776,6 +776,9 @@ pub struct Glider {
     config_tag: u64,
 }
 
+/// How many of the best linear pitch designs the flight tests try before the vehicle is refused.
+pub const DESIGN_CANDIDATES: usize = 16;
+
 /// RK4's stability limit on `step · |λ|` (2.78 on the real axis), with a margin for
 /// transients faster than the trims (the speed-proportional damping stiffens with speed).
 pub const RK4_STABLE_STEP_TIMES_RATE: f64 = 1.5;
@@ -1330,15 +1333,19 @@ fn resolve_pitch_loop(
         kd_m_s_rad: finite("autopilot.kd_m_s_rad", a.kd_m_s_rad)?,
     };
     let flies_pid = matches!(a.mode, AutopilotMode::Cgsm | AutopilotMode::Hgsm);
-    let design = match a.gains {
-        GainSource::Designed if flies_pid => pitch_control::design(plant, &trims),
-        _ => Design {
-            gains: given,
-            poles: pitch_control::worst_poles(plant, &trims, &given),
-        },
+    let given_design = Design {
+        gains: given,
+        poles: pitch_control::worst_poles(plant, &trims, &given),
+    };
+    let designed = a.gains == GainSource::Designed && flies_pid;
+    // the best few linear designs; the flight tests below take the first that flies
+    let candidates = if designed {
+        pitch_control::design_candidates(plant, &trims, DESIGN_CANDIDATES)
+    } else {
+        vec![given_design]
     };
     if !a.refuse_unstable {
-        return Ok(design);
+        return Ok(candidates[0]);
     }
     let sh = &plant.shifter;
     let name = vehicle_name(cfg);
@@ -1361,9 +1368,20 @@ fn resolve_pitch_loop(
         });
     }
     if !flies_pid {
-        return Ok(design);
+        return Ok(candidates[0]);
     }
-    let g = &design.gains;
+    let step_for = |d: &Design| cfg.solver.step_s.min(RK4_STABLE_STEP_TIMES_RATE / d.poles.max_abs_1_s);
+    let mut first_failure = None;
+    for d in &candidates {
+        match pitch_control::flight_check(plant, t_dive, t_climb, d, step_for(d)) {
+            Ok(()) => return Ok(*d),
+            Err(f) => {
+                first_failure.get_or_insert((*d, f));
+            }
+        }
+    }
+    let (d, why) = first_failure.expect("at least one candidate");
+    let g = &d.gains;
     let gains_text = format!(
         "kp = {:.4} m/rad, ki = {:.5} m/(rad·s), kd = {:.4} m·s/rad",
         g.kp_m_rad, g.ki_m_rad_s, g.kd_m_s_rad
@@ -1374,74 +1392,37 @@ fn resolve_pitch_loop(
         .max_by(|x, y| x.max_real_eigenvalue.total_cmp(&y.max_real_eigenvalue))
         .map(|t| (t.theta_rad.to_degrees(), t.max_real_eigenvalue))
         .unwrap_or_default();
-    let unflyable = |why: String| {
-        match a.gains {
-        GainSource::Designed => ConfigError::Unattainable {
-            name: who.0,
-            value: who.1,
-            reason: format!(
-                "{name} cannot be flown by the pitch autopilot with its shifter ({shifter_text}): its trim at {:.1}° \
-                 has the open-loop eigenvalue {:+.4} 1/s and {why}; {escape}",
-                open_loop.0, open_loop.1
-            ),
-        },
+    Err(match a.gains {
+        GainSource::Designed => {
+            let what = match why {
+                pitch_control::FlightFailure::Unstable(_) => {
+                    "no PID gains within the shifter's box stabilise it: with the best".to_string()
+                }
+                _ => format!(
+                    "none of the {} best designs flies it: the best ({gains_text}, linear poles down to {:+.4} 1/s)",
+                    candidates.len(),
+                    d.poles.max_real_1_s
+                ),
+            };
+            ConfigError::Unattainable {
+                name: who.0,
+                value: who.1,
+                reason: format!(
+                    "{name} cannot be flown by the pitch autopilot with its shifter ({shifter_text}): its trim at {:.1}° \
+                     has the open-loop eigenvalue {:+.4} 1/s and {what}, {why}; {escape}",
+                    open_loop.0, open_loop.1
+                ),
+            }
+        }
         GainSource::Given => ConfigError::OutOfRange {
             name: "autopilot.kp_m_rad",
             value: g.kp_m_rad,
             allowed: format!(
-                "gains that fly {name} ({gains_text}: {why}); the designed gains (autopilot.gains = 0) do, or {escape}"
+                "gains that fly {name} ({gains_text}: the closed loop fails, {why}); the designed gains \
+                 (autopilot.gains = 0) do, or {escape}"
             ),
         },
-    }
-    };
-    if design.poles.max_real_1_s >= 0.0 {
-        let best = match a.gains {
-            GainSource::Designed => {
-                "no PID gains within the shifter's box stabilise it: the best closed-loop"
-            }
-            GainSource::Given => "the closed loop is unstable, its",
-        };
-        return Err(unflyable(format!(
-            "{best} eigenvalue is {:+.4} 1/s",
-            design.poles.max_real_1_s
-        )));
-    }
-    let step = cfg
-        .solver
-        .step_s
-        .min(RK4_STABLE_STEP_TIMES_RATE / design.poles.max_abs_1_s);
-    for t in &trims {
-        if let Err(n) = pitch_control::recovers(plant, t, g, step) {
-            return Err(unflyable(format!(
-                "the loop ({gains_text}, stable in the linearisation: {:+.4} 1/s) does not recover a {:+.1}° \
-                 disturbance at the {:.1}° trim within {:.0} s through the shifter's travel and speed \
-                 (error grew to {:.1}°, ended at {:.1}°)",
-                design.poles.max_real_1_s,
-                n.disturbance_rad.to_degrees(),
-                n.trim_theta_rad.to_degrees(),
-                n.duration_s,
-                n.max_error_rad.to_degrees(),
-                n.final_error_rad.to_degrees()
-            )));
-        }
-    }
-    for (from, to) in [(t_dive, t_climb), (t_climb, t_dive)] {
-        if let Err(n) = pitch_control::turns(plant, from, to, g, step) {
-            return Err(unflyable(format!(
-                "the loop ({gains_text}, stable in the linearisation: {:+.4} 1/s) loses the pitch in the turn \
-                 from the {:.1}° to the {:.1}° trim (|pitch| reached {:.1}°, allowed {:.0}°; {:.1}° off at the end \
-                 of {:.0} s)",
-                design.poles.max_real_1_s,
-                n.from_theta_rad.to_degrees(),
-                n.to_theta_rad.to_degrees(),
-                n.max_abs_pitch_rad.to_degrees(),
-                pitch_control::TURN_PITCH_LIMIT_RAD.to_degrees(),
-                n.final_error_rad.to_degrees(),
-                n.duration_s
-            )));
-        }
-    }
-    Ok(design)
+    })
 }
 
 impl Glider {

@@ -140,9 +140,21 @@ pub fn closed_loop_jacobian(p: &Plant, t: &Trim, g: &PidGains) -> Matrix6<f64> {
     jac
 }
 
+/// Eigenvalues of the closed loop at trim `t`. Without integral action (`ki = 0`) the integral
+/// state feeds nothing back (its column of the Jacobian is zero): it is left out, so its
+/// eigenvalue 0 is not mistaken for a marginally stable loop.
+fn eigenvalues(p: &Plant, t: &Trim, g: &PidGains) -> Vec<nalgebra::Complex<f64>> {
+    let j = closed_loop_jacobian(p, t, g);
+    if g.ki_m_rad_s == 0.0 {
+        j.fixed_view::<5, 5>(0, 0).into_owned().complex_eigenvalues().iter().copied().collect()
+    } else {
+        j.complex_eigenvalues().iter().copied().collect()
+    }
+}
+
 /// Poles of the closed loop at trim `t` with gains `g`.
 pub fn loop_poles(p: &Plant, t: &Trim, g: &PidGains) -> LoopPoles {
-    let ev = closed_loop_jacobian(p, t, g).complex_eigenvalues();
+    let ev = eigenvalues(p, t, g);
     let mut lp = LoopPoles {
         max_real_1_s: f64::NEG_INFINITY,
         max_abs_1_s: 0.0,
@@ -164,7 +176,7 @@ pub fn loop_poles(p: &Plant, t: &Trim, g: &PidGains) -> LoopPoles {
 fn cost(p: &Plant, trims: &[Trim], g: &PidGains, b: &GainBounds) -> f64 {
     let mut worst = f64::NEG_INFINITY;
     for t in trims {
-        for c in closed_loop_jacobian(p, t, g).complex_eigenvalues().iter() {
+        for c in eigenvalues(p, t, g).iter() {
             let sector = (c.re + ZETA_MIN * c.norm()).max(0.0);
             worst = worst.max(c.re.max(-b.sigma_target_1_s) + sector);
         }
@@ -198,9 +210,15 @@ pub fn worst_poles(p: &Plant, trims: &[Trim], g: &PidGains) -> LoopPoles {
     )
 }
 
-/// Design the PID gains for `trims` (module docs): a logarithmic grid over the box, then a
-/// compass search from the best grid point. Deterministic.
+/// Design the PID gains for `trims` (module docs): the best of [`design_candidates`].
 pub fn design(p: &Plant, trims: &[Trim]) -> Design {
+    design_candidates(p, trims, 1)[0]
+}
+
+/// Up to `n` designs, best (lowest cost) first: a logarithmic grid over the box (with integral
+/// action), a compass search from its best point, then the next `n - 1` grid points by cost. Deterministic. The flight tests ([`flight_check`])
+/// pick the first that flies.
+pub fn design_candidates(p: &Plant, trims: &[Trim], n: usize) -> Vec<Design> {
     let b = gain_bounds(&p.shifter);
     let frac = |i: usize, n: usize| {
         if i == 0 {
@@ -209,22 +227,37 @@ pub fn design(p: &Plant, trims: &[Trim]) -> Design {
             10f64.powf(-3.0 * (n - 1 - i) as f64 / (n - 1) as f64)
         }
     };
-    let mut best = (f64::INFINITY, [0.0; 3]);
+    let mut grid: Vec<(f64, [f64; 3])> = Vec::new();
+    // integral action is always on (ii ≥ 1): the feed-forward is the trim at the reference
+    // depth, and the integral removes the offset the density profile puts on it elsewhere
     let (np, nd, ni) = (9, 7, 4);
     for ip in 1..np {
         for id in 0..nd {
-            for ii in 0..ni {
+            for ii in 1..ni {
                 let x = [frac(ip, np), frac(id, nd), frac(ii, ni)];
-                let c = cost(p, trims, &gains_at(&x, &b), &b);
-                if c < best.0 {
-                    best = (c, x);
-                }
+                grid.push((cost(p, trims, &gains_at(&x, &b), &b), x));
             }
         }
     }
-    // compass search in the unit box
+    grid.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let design_at = |x: &[f64; 3]| {
+        let gains = gains_at(x, &b);
+        Design {
+            gains,
+            poles: worst_poles(p, trims, &gains),
+        }
+    };
+    // the refined optimum first, then the other grid points in order of cost: distinct designs,
+    // for when the linear optimum does not survive the nonlinear flight tests
+    let (_, x0) = compass(p, trims, &b, grid[0].0, grid[0].1);
+    let mut out = vec![design_at(&x0)];
+    out.extend(grid.iter().skip(1).take(n.max(1) - 1).map(|(_, x)| design_at(x)));
+    out
+}
+
+/// Compass search in the unit box from `x` (cost `c0`): the best point and its cost.
+fn compass(p: &Plant, trims: &[Trim], b: &GainBounds, mut c0: f64, mut x: [f64; 3]) -> (f64, [f64; 3]) {
     let mut step = 0.25;
-    let (mut c0, mut x) = best;
     while step > 1e-3 {
         let mut improved = false;
         for k in 0..3 {
@@ -234,7 +267,7 @@ pub fn design(p: &Plant, trims: &[Trim]) -> Design {
                 if y[k] == x[k] {
                     continue;
                 }
-                let c = cost(p, trims, &gains_at(&y, &b), &b);
+                let c = cost(p, trims, &gains_at(&y, b), b);
                 if c < c0 {
                     (c0, x, improved) = (c, y, true);
                 }
@@ -244,11 +277,61 @@ pub fn design(p: &Plant, trims: &[Trim]) -> Design {
             step *= 0.5;
         }
     }
-    let gains = gains_at(&x, &b);
-    Design {
-        gains,
-        poles: worst_poles(p, trims, &gains),
+    (c0, x)
+}
+
+/// Why a loop cannot fly the vehicle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FlightFailure {
+    /// Unstable in the linearisation (its largest real part, 1/s).
+    Unstable(f64),
+    NoRecovery(NoRecovery),
+    BadTurn(BadTurn),
+}
+
+impl std::fmt::Display for FlightFailure {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FlightFailure::Unstable(re) => write!(f, "its closed-loop eigenvalue is {re:+.4} 1/s"),
+            FlightFailure::NoRecovery(n) => write!(
+                f,
+                "it does not recover a {:+.1}° disturbance at the {:.1}° trim within {:.0} s through the shifter's \
+                 travel and speed (error grew to {:.1}°, ended at {:.1}°)",
+                n.disturbance_rad.to_degrees(),
+                n.trim_theta_rad.to_degrees(),
+                n.duration_s,
+                n.max_error_rad.to_degrees(),
+                n.final_error_rad.to_degrees()
+            ),
+            FlightFailure::BadTurn(n) => write!(
+                f,
+                "it loses the pitch in the turn from the {:.1}° to the {:.1}° trim (|pitch| reached {:.1}°, allowed \
+                 {:.0}°; {:.1}° off at the end of {:.0} s)",
+                n.from_theta_rad.to_degrees(),
+                n.to_theta_rad.to_degrees(),
+                n.max_abs_pitch_rad.to_degrees(),
+                TURN_PITCH_LIMIT_RAD.to_degrees(),
+                n.final_error_rad.to_degrees(),
+                n.duration_s
+            ),
+        }
     }
+}
+
+/// The flight tests of a loop at the dive and climb trims: stable in the linearisation,
+/// recovers a disturbance at each trim ([`recovers`]), flies the turn both ways ([`turns`]);
+/// substeps of at most `step_s`.
+pub fn flight_check(p: &Plant, dive: &Trim, climb: &Trim, d: &Design, step_s: f64) -> Result<(), FlightFailure> {
+    if d.poles.max_real_1_s >= 0.0 {
+        return Err(FlightFailure::Unstable(d.poles.max_real_1_s));
+    }
+    for t in [dive, climb] {
+        recovers(p, t, &d.gains, step_s).map_err(FlightFailure::NoRecovery)?;
+    }
+    for (from, to) in [(dive, climb), (climb, dive)] {
+        turns(p, from, to, &d.gains, step_s).map_err(FlightFailure::BadTurn)?;
+    }
+    Ok(())
 }
 
 fn gains_at(x: &[f64; 3], b: &GainBounds) -> PidGains {
@@ -276,7 +359,7 @@ pub struct BadTurn {
 
 /// Fly the turn from trim `from` to trim `to` (pitch setpoint, feed-forward and engine target
 /// of `to`, the engine moving at its own rate) through the nonlinear plant, for `20 / sigma*`
-/// (at least 600 s) plus the engine's travel time. Flown: |pitch| stays below
+/// (at least 600 s) plus the engine's travel time, the depth held at the trims'. Flown: |pitch| stays below
 /// [`TURN_PITCH_LIMIT_RAD`] and ends within 2° of the new trim.
 pub fn turns(p: &Plant, from: &Trim, to: &Trim, g: &PidGains, step_s: f64) -> Result<(), BadTurn> {
     let b = gain_bounds(&p.shifter);
@@ -289,6 +372,7 @@ pub fn turns(p: &Plant, from: &Trim, to: &Trim, g: &PidGains, step_s: f64) -> Re
     let mut max_abs: f64 = from.theta_rad.abs();
     for _ in 0..n {
         s = rk4_step(p, &s, &cmd, h);
+        s.z_m = from.depth_m; // the trims' depth: the loop's attitude, not the water's gradient
         let a = s.theta_rad.abs();
         max_abs = max_abs.max(if a.is_finite() { a } else { f64::INFINITY });
         if max_abs > TURN_PITCH_LIMIT_RAD {
@@ -321,7 +405,8 @@ pub struct NoRecovery {
 
 /// Fly the loop through the nonlinear plant from the trim with the pitch offset by
 /// `±RECOVERY_TEST_RAD`, engine held, for `10 / sigma*` (at least 60 s) in steps of at most
-/// `step_s`. Recovered: the error never exceeds ten times the disturbance (nor 30°) and ends
+/// `step_s`, the depth held at the trim's (so the test sees the loop, not the trim drifting with
+/// the density gradient the glider sinks through). Recovered: the error never exceeds ten times the disturbance (nor 30°) and ends
 /// below half of it.
 pub fn recovers(p: &Plant, t: &Trim, g: &PidGains, step_s: f64) -> Result<(), NoRecovery> {
     let b = gain_bounds(&p.shifter);
@@ -337,6 +422,7 @@ pub fn recovers(p: &Plant, t: &Trim, g: &PidGains, step_s: f64) -> Result<(), No
         let mut ok = true;
         for _ in 0..n {
             s = rk4_step(p, &s, &cmd, h);
+            s.z_m = t.depth_m; // the trim's depth: the loop's attitude, not the water's gradient
             let e = (s.theta_rad - t.theta_rad).abs();
             max_err = max_err.max(if e.is_finite() { e } else { f64::INFINITY });
             if max_err > bound {

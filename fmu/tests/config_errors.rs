@@ -203,3 +203,29 @@ fn envelope_limits_must_be_finite_and_nonzero() {
     c.autopilot.mode = glider::model::AutopilotMode::SteadyGlide;
     assert_eq!(Glider::new(&c).unwrap().envelope().max_depth_m, 11_000.0);
 }
+
+/// Given pitch gains (`autopilot.gains = 1`) that make the loop unstable are refused when
+/// initialisation ends, naming `autopilot.kp_m_rad`, its value and what is allowed; the same gains
+/// fly when the host switches the refusal off (the envelope then ends the run).
+#[test]
+fn given_gains_that_make_the_pitch_loop_unstable_are_refused() {
+    let mut c = Config::default();
+    c.autopilot.gains = glider::model::GainSource::Given;
+    c.autopilot.kp_m_rad = -0.5; // moves the mass aft when the nose is high
+    c.autopilot.ki_m_rad_s = 0.0;
+    c.autopilot.kd_m_s_rad = 0.0;
+    let e = Glider::new(&c).unwrap_err().to_string();
+    assert!(
+        e.contains("autopilot.kp_m_rad") && e.contains("-0.5") && e.contains("the closed loop fails, its closed-loop eigenvalue is +"),
+        "{e}"
+    );
+    assert!(e.contains("designed gains (autopilot.gains = 0)"), "{e}");
+    // sensible given gains are accepted and flown as given
+    c.autopilot.kp_m_rad = 0.05;
+    let g = Glider::new(&c).unwrap();
+    assert_eq!(g.outputs().pitch_kp_m_rad, 0.05);
+    assert!(g.outputs().pitch_loop_max_real_eigenvalue < 0.0);
+    c.autopilot.kp_m_rad = -0.5;
+    c.autopilot.refuse_unstable = false;
+    assert!(Glider::new(&c).unwrap().outputs().pitch_loop_max_real_eigenvalue > 0.0);
+}

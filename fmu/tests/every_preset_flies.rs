@@ -140,3 +140,33 @@ fn every_preset_flies_its_missions_or_is_refused_with_the_reason() {
     }
     assert!(flown >= 60, "only {flown} flown");
 }
+
+/// Petrel-L's HGSM over the corners of seed 000's HGSM side bounds (dive ballast 290–600 mL,
+/// climb 390–700 mL, pitch 10–30°): the slow, light-ballast turns at the bottom (where the
+/// speed-proportional damping fades) never loop; |pitch| stays below 60°. A surfacing climb with
+/// too little ballast may stall: that ends the run as a stall, not as lost control.
+#[test]
+fn petrel_hgsm_never_loops_over_seed_000_ballast_bounds() {
+    for dive_ml in [290.0, 600.0] {
+        for climb_ml in [390.0, 700.0] {
+            for pitch_deg in [10.0f64, 30.0] {
+                let mut c = Config::default();
+                c.autopilot.mode = AutopilotMode::Hgsm;
+                c.autopilot.max_cycles = 4;
+                c.engine.dive_ballast = Some(dive_ml * 1e-6);
+                c.engine.climb_ballast = Some(climb_ml * 1e-6);
+                c.autopilot.dive_pitch_rad = Some(-pitch_deg.to_radians());
+                c.autopilot.climb_pitch_rad = Some(pitch_deg.to_radians());
+                let what = format!("HGSM {dive_ml} / {climb_ml} mL at {pitch_deg}°");
+                match fly(&c) {
+                    Ok((max_pitch, cycles)) => {
+                        eprintln!("{what}: max |pitch| {max_pitch:.1}°, {cycles} cycles");
+                        assert!(cycles >= 4, "{what}");
+                    }
+                    Err(e) if e.starts_with("stalled") => eprintln!("{what}: {e}"),
+                    Err(e) => panic!("{what}: {e}"),
+                }
+            }
+        }
+    }
+}
