@@ -59,7 +59,7 @@ metrics:
   trim.stable: [final]
   flow.speed: [final]
   flow.glide_angle: [final]
-  attitude.pitch: [final]
+  attitude.pitch: [final, min, max]
   movable_mass.position: [final]
   engine.offset: [final]
   depth: [max, final]

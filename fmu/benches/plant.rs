@@ -1,7 +1,8 @@
 //! Plant speed: one derivative evaluation, one RK4 step, one flight-envelope check, one full
 //! Petrel-L 1000 m CGSM cycle at the default accuracy (`cargo bench -p glider-fmu --bench plant`).
 //! The cycle checks the envelope after every one of its ~29 000 substeps; the envelope check
-//! against the RK4 step is its share of the cycle.
+//! against the RK4 step is its share of the cycle. The cycle includes the initialisation (trims,
+//! the pitch-loop design and its flight tests), also benched alone.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use glider::model::{Config, Glider, Inputs};
@@ -50,11 +51,26 @@ fn bench(c: &mut Criterion) {
     c.bench_function("envelope_check", |b| b.iter(|| envelope.check(black_box(&s))));
     let mut cfg = Config::default();
     cfg.autopilot.max_cycles = 1;
+    // initialisation alone: trims, the pitch-loop design and its flight tests
+    c.bench_function("petrel_initialisation", |b| b.iter(|| Glider::new(black_box(&cfg)).unwrap()));
     let mut group = c.benchmark_group("cycle");
     group.sample_size(20);
     group.bench_function("petrel_cgsm_1000m_cycle", |b| {
         b.iter(|| {
             let mut g = Glider::new(&cfg).unwrap();
+            loop {
+                if g.step(10.0, &Inputs::default()).unwrap().finished {
+                    break;
+                }
+            }
+            black_box(g.outputs().cycle_range_m)
+        })
+    });
+    // the same cycle from an initialised glider: the stepping alone
+    let initialised = Glider::new(&cfg).unwrap();
+    group.bench_function("petrel_cgsm_1000m_cycle_stepping", |b| {
+        b.iter(|| {
+            let mut g = initialised.clone();
             loop {
                 if g.step(10.0, &Inputs::default()).unwrap().finished {
                     break;

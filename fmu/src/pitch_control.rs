@@ -359,7 +359,8 @@ pub struct BadTurn {
 
 /// Fly the turn from trim `from` to trim `to` (pitch setpoint, feed-forward and engine target
 /// of `to`, the engine moving at its own rate) through the nonlinear plant, for `20 / sigma*`
-/// (at least 600 s) plus the engine's travel time, the depth held at the trims'. Flown: |pitch| stays below
+/// (at least 600 s) plus the engine's travel time, the depth held at the trims', or until it has
+/// settled on the new trim. Flown: |pitch| stays below
 /// [`TURN_PITCH_LIMIT_RAD`] and ends within 2° of the new trim.
 pub fn turns(p: &Plant, from: &Trim, to: &Trim, g: &PidGains, step_s: f64) -> Result<(), BadTurn> {
     let b = gain_bounds(&p.shifter);
@@ -375,7 +376,7 @@ pub fn turns(p: &Plant, from: &Trim, to: &Trim, g: &PidGains, step_s: f64) -> Re
         s.z_m = from.depth_m; // the trims' depth: the loop's attitude, not the water's gradient
         let a = s.theta_rad.abs();
         max_abs = max_abs.max(if a.is_finite() { a } else { f64::INFINITY });
-        if max_abs > TURN_PITCH_LIMIT_RAD {
+        if max_abs > TURN_PITCH_LIMIT_RAD || settled(&s, to, 0.1f64.to_radians()) {
             break;
         }
     }
@@ -390,6 +391,18 @@ pub fn turns(p: &Plant, from: &Trim, to: &Trim, g: &PidGains, step_s: f64) -> Re
         });
     }
     Ok(())
+}
+
+/// The flight tests end early once the state has settled on trim `t`: pitch within `tol_rad`,
+/// pitch rate below 1e-4 rad/s, speed within 0.1 % and the engine within 1e-6 of its (relative)
+/// travel of the trim. Only a state near the trim in every component counts, so a slow unstable
+/// mode passing through the pitch setpoint does not.
+fn settled(s: &State, t: &Trim, tol_rad: f64) -> bool {
+    let speed = s.v1_m_s.hypot(s.v3_m_s);
+    (s.theta_rad - t.theta_rad).abs() < tol_rad
+        && s.q_rad_s.abs() < 1e-4
+        && (speed - t.speed_m_s).abs() < 1e-3 * t.speed_m_s
+        && (s.engine - t.engine_state).abs() <= 1e-6 * t.engine_state.abs().max(1e-3)
 }
 
 /// What the recovery test saw when the loop did not bring the pitch back.
@@ -427,6 +440,9 @@ pub fn recovers(p: &Plant, t: &Trim, g: &PidGains, step_s: f64) -> Result<(), No
             max_err = max_err.max(if e.is_finite() { e } else { f64::INFINITY });
             if max_err > bound {
                 ok = false;
+                break;
+            }
+            if settled(&s, t, 0.05 * d0.abs()) {
                 break;
             }
         }

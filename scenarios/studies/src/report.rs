@@ -114,10 +114,23 @@ fn f(v: f64, d: usize) -> String {
 }
 
 /// A failed case's error in a few words: where a divergence happened, else the start of the text.
+/// Seed 001 Table 4's ordering of the shifter travel, least first.
+const SEED001_TRAVEL_ORDER: [u8; 6] = [6, 5, 1, 2, 3, 4];
+
+/// An open-loop run that started on an unstable trim: what it did instead of a steady glide.
+fn departs(pitch_range_deg: (f64, f64)) -> String {
+    format!("departs (unstable trim; pitch {}° to {}°)", f(pitch_range_deg.0, 1), f(pitch_range_deg.1, 1))
+}
+
 fn short_error(e: &str) -> String {
     if let Some(i) = e.find("non-finite at t = ") {
         let t: String = e[i + 18..].chars().take_while(|c| c.is_ascii_digit() || *c == '.').collect();
         return format!("diverged (state non-finite at t = {t} s)");
+    }
+    // a refusal at initialisation: its reason, without the FMI call and log prefixes
+    if let Some(i) = e.find("is not attainable: ") {
+        let reason = &e[i + 19..];
+        return reason.split("; set autopilot.refuse_unstable").next().unwrap_or(reason).to_string();
     }
     e.chars().take(100).collect()
 }
@@ -129,6 +142,13 @@ fn pct(a: f64, b: f64) -> f64 {
 impl Report {
     fn travel(&self, case: u8) -> f64 {
         self.wing.iter().find(|w| w.case == case).map_or(f64::NAN, |w| w.travel)
+    }
+
+    /// Wing cases 01–06 by shifter travel, least first.
+    fn travel_order(&self) -> Vec<u8> {
+        let mut c: Vec<u8> = (1..=6).collect();
+        c.sort_by(|a, b| self.travel(*a).total_cmp(&self.travel(*b)));
+        c
     }
 
     /// The best range per energy known at each power: every optimum's trajectory re-priced at
@@ -204,13 +224,26 @@ impl Report {
                 f(w.travel * 1e3, 2),
                 f(st / t04s, 3),
                 f(w.travel / t04m, 3),
-                if w.dive_glide_deg.abs() <= 90.0 { f(w.dive_speed, 4) } else { "diverged".into() },
-                if w.dive_glide_deg.abs() <= 90.0 { f(w.dive_glide_deg, 2) } else { "—".into() },
+                if w.dive_error.is_some() {
+                    "refused (open-loop unstable)".into()
+                } else if w.dive_glide_deg.abs() <= 90.0 {
+                    f(w.dive_speed, 4)
+                } else {
+                    "diverged".into()
+                },
+                if w.dive_error.is_none() && w.dive_glide_deg.abs() <= 90.0 { f(w.dive_glide_deg, 2) } else { "—".into() },
                 if w.stable_dive { "yes" } else { "no" }
             );
         }
         let m06 = self.travel(6) / t04m;
         let least = (1..=6u8).min_by(|a, b| self.travel(*a).total_cmp(&self.travel(*b))).unwrap_or(0);
+        let order = self.travel_order();
+        let order_text = order.iter().map(|c| format!("{c:02} ({} mm)", f(self.travel(*c) * 1e3, 2))).collect::<Vec<_>>().join(" < ");
+        let _ = writeln!(
+            s,
+            "\n**Travel ordering.** Seed 001 Table 4 [T]: 06 < 05 < 01 < 02 < 03 < 04. Model: {order_text} — {}.",
+            if order == SEED001_TRAVEL_ORDER { "the same order" } else { "a different order" }
+        );
         let _ = writeln!(
             s,
             "\n**Shifter travel.** Seed 001 (eq. 35 [X], Table 4 [C]): case 06 needs ≈ 51 % less travel than case 04 \
@@ -247,6 +280,7 @@ impl Report {
                 if w.fast_saturated { "yes" } else { "no" },
                 match &w.fast_error {
                     Some(e) => short_error(e),
+                    None if !w.fast_stable => departs(w.fast_pitch_range_deg),
                     None => format!("{}, {}", f(w.fast_glide_deg, 2), f(w.fast_speed, 4)),
                 }
             );
@@ -259,12 +293,15 @@ impl Report {
                 Some(e) => {
                     let _ = writeln!(s, "| {:02} | {} | | | |", w.case, short_error(e));
                 }
+                None if !w.equal_stable => {
+                    let _ = writeln!(s, "| {:02} | {} | | | |", w.case, departs(w.equal_pitch_range_deg));
+                }
                 None => {
                     let _ = writeln!(s, "| {:02} | {} | {} | {} | {} |", w.case, f(w.equal_speed, 4), f(w.equal_glide_deg, 2), f(w.equal_depth, 1), f(w.equal_x, 1));
                 }
             }
         }
-        let ok: Vec<&WingRow> = self.wing.iter().filter(|w| w.equal_error.is_none() && w.equal_speed.is_finite()).collect();
+        let ok: Vec<&WingRow> = self.wing.iter().filter(|w| w.equal_error.is_none() && w.equal_stable && w.equal_speed.is_finite()).collect();
         let fastest = ok.iter().max_by(|a, b| a.equal_speed.total_cmp(&b.equal_speed)).map_or(0, |w| w.case);
         let deepest = ok.iter().max_by(|a, b| a.equal_depth.total_cmp(&b.equal_depth)).map_or(0, |w| w.case);
         let sat: Vec<String> = self.wing.iter().filter(|w| w.case <= 6 && w.fast_saturated).map(|w| format!("{:02}", w.case)).collect();
@@ -274,8 +311,11 @@ impl Report {
             "\nWith equal inputs the fastest case is {fastest:02} and the deepest {deepest:02} (seed: case 06 for both [F]). \
              Table 5's saturation of cases 03/04 (both actuators at their limits) {}: the model's movable-mass positions are about half \
              the seed's (designer mass geometry), so no case needs more than the 0.08 m travel. \
-             Cases {} have an unstable trim (K_M > 0 in seed 001 Table 2: the wing moment is destabilising); seed 001 reports that the \
-             open-loop responses settle (Figs 18–19 [F]), in this plant they diverge — a finding for the plant, not for the study.\n",
+             Cases {} have an open-loop unstable trim (K_M > 0 in seed 001 Table 2: the wing moment is destabilising, and the wing \
+             sits too close to the centre of buoyancy to damp it, docs/physics.md); seed 001 reports that the open-loop responses \
+             settle (Figs 18–19 [F]). In this plant the FMU refuses their steady glides (which hold the actuators), their open-loop \
+             runs depart from the trim (no steady glide to report, their pitch range is given instead) and they are left out of \
+             the fastest/deepest comparison; under the pitch autopilot case 02 flies and 03/04 are refused (§6).\n",
             if sat.is_empty() { "does not occur in the model".to_string() } else { format!("occurs in the model for cases {}", sat.join(", ")) },
             unstable.join(", ")
         );
@@ -461,14 +501,18 @@ impl Report {
         if let Some(c) = &self.combined {
             let _ = writeln!(s, "KMOU wing cases 01–06 × sensor powers × current profiles, CGSM, two cycles: {} cases, {} passed.\n", c.cases, c.passed);
             if !c.failed_wing_cases.is_empty() {
-                let _ = writeln!(
-                    s,
-                    "Failed cases are all of wing case(s) {:?}, refused by the FMU at initialisation: with K_M > 0 (a destabilising wing moment, \
-                     seed 001 Table 2 cases 02–04) and the wing's lift centre near the centre of buoyancy (little pitch damping), no pitch \
-                     controller within the shifter's travel and speed flies them (docs/physics.md, pitch control). First error: `{}`\n",
-                    c.failed_wing_cases,
-                    c.first_error.as_deref().map(short_error).unwrap_or_default()
-                );
+                let first = c.first_error.as_deref().unwrap_or_default();
+                if first.contains("is not attainable: ") {
+                    let _ = writeln!(
+                        s,
+                        "Failed cases are of wing case(s) {:?}, refused by the FMU at initialisation (docs/physics.md, pitch control). \
+                         First refusal: {}\n",
+                        c.failed_wing_cases,
+                        short_error(first)
+                    );
+                } else {
+                    let _ = writeln!(s, "Failed cases are of wing case(s) {:?}. First error: `{}`\n", c.failed_wing_cases, short_error(first));
+                }
             }
             let _ = writeln!(s, "| wing case | mean range per energy over the powers, no current (m/J) | cases |\n|---|---|---|");
             for (w, v, n) in &c.by_wing {
@@ -607,6 +651,9 @@ impl Report {
             let least = (0..6).min_by(|&a, &b| t[a].total_cmp(&t[b])).unwrap_or(0) + 1;
             if least != 6 {
                 bad.push(format!("the least shifter travel of cases 01-06 is case {least:02}, not the aft wing 06 (travels {t:?})"));
+            }
+            if self.travel_order() != SEED001_TRAVEL_ORDER {
+                bad.push(format!("shifter travel order of cases 01-06 is {:?}, seed 001 Table 4 has {SEED001_TRAVEL_ORDER:?}", self.travel_order()));
             }
             let r = t[5] / t[3];
             if !(r < 0.75) {

@@ -28,6 +28,10 @@ pub struct WingInputs {
     pub fast_ballast_m: f64,
     pub fast_r_p1_m: f64,
     pub fast_pitch_rad: f64,
+    /// Open-loop stability of the -25° steady dive and of the -35° maximum-speed glide (the
+    /// linearisation's eigenvalues at the trim, actuators held).
+    pub dive_stable: bool,
+    pub fast_stable: bool,
     /// Table 4: the movable-mass positions of the steady dive and surfacing glides.
     pub dive_r_p1_m: f64,
     pub surf_r_p1_m: f64,
@@ -57,6 +61,8 @@ pub fn wing_inputs(case: u8) -> Result<WingInputs> {
         fast_pitch_rad: fast.theta_rad,
         dive_r_p1_m: dive.r_p1_m,
         surf_r_p1_m: surf.r_p1_m,
+        dive_stable: dive.stable,
+        fast_stable: fast.stable,
     })
 }
 
@@ -106,7 +112,7 @@ pub fn wing_yaml() -> Result<String> {
     }
     s.push_str(
         "metrics:\n  trim.movable_mass: [final]\n  trim.ballast: [final]\n  trim.pitch: [final]\n  trim.speed: [final]\n  trim.stable: [final]\n\
-         \x20 flow.speed: [final]\n  flow.glide_angle: [final]\n  attitude.pitch: [final]\n  movable_mass.position: [final]\n  engine.offset: [final]\n\
+         \x20 flow.speed: [final]\n  flow.glide_angle: [final]\n  attitude.pitch: [final, min, max]\n  movable_mass.position: [final]\n  engine.offset: [final]\n\
          \x20 depth: [max, final]\n  position.x: [final]\n",
     );
     Ok(s)
@@ -136,6 +142,15 @@ pub struct WingRow {
     pub fast_speed: f64,
     pub fast_glide_deg: f64,
     pub fast_error: Option<String>,
+    /// The open-loop runs' pitch range over the 600 s, deg, and whether the trim they start on
+    /// is stable (if not, the run departs and its end values are not a steady glide).
+    pub fast_pitch_range_deg: (f64, f64),
+    pub fast_stable: bool,
+    pub equal_pitch_range_deg: (f64, f64),
+    /// Taken from the -35° trim of the same wing: the equal inputs fly near it.
+    pub equal_stable: bool,
+    /// The steady-dive run was refused by the FMU (its error).
+    pub dive_error: Option<String>,
     pub equal_speed: f64,
     pub equal_glide_deg: f64,
     pub equal_depth: f64,
@@ -168,7 +183,11 @@ pub fn wing_rows(run: &Run) -> Result<Vec<WingRow>> {
         r.dive_pitch_deg = run.metric(dive, "attitude.pitch.final") / DEG;
         r.surf_speed = run.metric(surf, "flow.speed.final");
         r.surf_glide_deg = run.metric(surf, "flow.glide_angle.final") / DEG;
-        r.stable_dive = run.metric(dive, "trim.stable.final") > 0.5;
+        r.stable_dive = w.dive_stable;
+        r.dive_error = dive.error.clone();
+        r.fast_stable = w.fast_stable;
+        // the equal inputs (case 01's max-speed inputs) fly near the same -35° glide
+        r.equal_stable = w.fast_stable;
         r.fast_d_p1_needed = w.fast_ballast_m;
         r.fast_d_m1_needed = w.fast_r_p1_m;
         r.fast_saturated = w.fast_ballast_m > crate::seeds::KMOU_PISTON_STROKE_M || w.fast_r_p1_m.abs() > crate::seeds::KMOU_SHIFTER_TRAVEL_M;
@@ -176,6 +195,7 @@ pub fn wing_rows(run: &Run) -> Result<Vec<WingRow>> {
             r.fast_speed = run.metric(f, "flow.speed.final");
             r.fast_glide_deg = run.metric(f, "flow.glide_angle.final") / DEG;
             r.fast_error = f.error.clone();
+            r.fast_pitch_range_deg = (run.metric(f, "attitude.pitch.min") / DEG, run.metric(f, "attitude.pitch.max") / DEG);
         }
         if let Some(f) = by(&format!("case{c:02}-equal")) {
             r.equal_speed = run.metric(f, "flow.speed.final");
@@ -183,6 +203,7 @@ pub fn wing_rows(run: &Run) -> Result<Vec<WingRow>> {
             r.equal_depth = run.metric(f, "depth.max");
             r.equal_x = run.metric(f, "position.x.final");
             r.equal_error = f.error.clone();
+            r.equal_pitch_range_deg = (run.metric(f, "attitude.pitch.min") / DEG, run.metric(f, "attitude.pitch.max") / DEG);
         }
         rows.push(r);
     }
