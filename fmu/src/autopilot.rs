@@ -11,7 +11,16 @@
 //! along the track from one surfacing to the next, the surface drift included: a glider set
 //! back by a current has a negative range, and so a negative range per energy.
 //! HGSM: neutral at its top depth; after the first dive it turns at `top + margin` (vent while
-//! still climbing, dive once `z' > 0`) for `hgsm_yoyos` yo-yos, then climbs to the surface.
+//! still climbing, dive once `z' > 0`) `hgsm_yoyos` times, then climbs to the surface with its
+//! own, surface-referenced climb target (the yo-yo target, referenced to neutral at the top
+//! depth, leaves the glider heavy at the surface).
+//!
+//! Cycles ([`CycleKind`]): a CGSM cycle runs surface to surface (closed at the surface
+//! crossing); an HGSM mission is a descent leg (surface → bottom → top), `hgsm_yoyos − 1` yo-yos
+//! (top → bottom → top) and a surfacing leg (top → bottom → surface, closed when the
+//! communication at the surface is done, so that it carries the communication charge). The
+//! mission ends after `max_cycles` completed cycles of the kind `count_kind` (any kind if
+//! `None`), wherever that cycle ends: at the surface or at a yo-yo turn.
 //! A stall is no vertical progress (`|z'|` below `stall_speed_m_s` in the glide direction) for
 //! longer than `stall_time_s` in a dive or climb.
 
@@ -50,6 +59,45 @@ impl Phase {
     }
 }
 
+/// What a completed cycle was; the `i32` code is the FMU output `cycle.kind`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum CycleKind {
+    /// No cycle completed yet.
+    #[default]
+    None = 0,
+    /// Surface to surface (CGSM; an HGSM without turns at depth).
+    SurfaceToSurface = 1,
+    /// HGSM: surface → bottom → top depth.
+    Descent = 2,
+    /// HGSM: top → bottom → top depth.
+    Yoyo = 3,
+    /// HGSM: top → bottom → surface, and the communication there.
+    Surfacing = 4,
+}
+
+/// Number of [`CycleKind`] codes.
+pub const CYCLE_KINDS: usize = 5;
+
+impl CycleKind {
+    pub fn code(self) -> i32 {
+        self as i32
+    }
+    pub fn from_code(c: i32) -> Option<CycleKind> {
+        use CycleKind::*;
+        [None, SurfaceToSurface, Descent, Yoyo, Surfacing]
+            .get(usize::try_from(c).ok()?)
+            .copied()
+    }
+}
+
+/// Range (signed, m), energy (J) and duration (s) of one completed cycle.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Leg {
+    pub range_m: f64,
+    pub energy_j: f64,
+    pub time_s: f64,
+}
+
 /// Resolved autopilot parameters (fixed for a run).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Autopilot {
@@ -61,6 +109,10 @@ pub struct Autopilot {
     pub hgsm_turn_depth_m: f64,
     pub hgsm_yoyos: u32,
     pub max_cycles: u32,
+    /// The kind `max_cycles` counts (`None`: every completed cycle).
+    pub count_kind: Option<CycleKind>,
+    /// Yo-yos in one deployment between surfacings, for the deployment figure of merit.
+    pub deployment_yoyos: u32,
     pub kp_m_rad: f64,
     pub ki_m_rad_s: f64,
     pub kd_m_s_rad: f64,
@@ -71,12 +123,16 @@ pub struct Autopilot {
     /// Engine targets of dive and climb (absolute engine unit).
     pub dive_target: f64,
     pub climb_target: f64,
+    /// HGSM: the climb that surfaces, referenced to neutral at the surface.
+    pub surfacing_climb_target: f64,
     /// Amounts (magnitudes) for the "paper" booking, engine unit.
     pub dive_amount: f64,
     pub climb_amount: f64,
+    pub surfacing_climb_amount: f64,
     /// Trim movable-mass positions used as PID feed-forward, m.
     pub ff_dive_m: f64,
     pub ff_climb_m: f64,
+    pub ff_surfacing_climb_m: f64,
     /// SteadyGlide: held actuators.
     pub steady_r_p1_m: f64,
     pub steady_engine: f64,
@@ -112,6 +168,20 @@ pub struct AutopilotState {
     pub pumped: f64,
     /// Per-cycle attitude charges booked so far, J.
     pub attitude_charged_j: f64,
+    /// Kind of the last completed cycle, completed cycles of each kind, and the last completed
+    /// cycle of each kind (indexed by [`CycleKind::code`]).
+    pub last_kind: CycleKind,
+    pub kind_counts: [u32; CYCLE_KINDS],
+    pub legs: [Leg; CYCLE_KINDS],
+    /// HGSM: surfaced, the surfacing leg closes when the communication is done.
+    pub surfacing_pending: bool,
+}
+
+impl AutopilotState {
+    /// The last completed cycle of kind `k` (zero if none yet).
+    pub fn leg(&self, k: CycleKind) -> Leg {
+        self.legs[k.code() as usize]
+    }
 }
 
 /// Energy booked so far under the autopilot's options.
@@ -138,12 +208,30 @@ impl Autopilot {
         }
     }
 
+    /// This climb surfaces: an HGSM that has made its turns at depth (or makes none).
+    fn climb_surfaces(&self, aps: &AutopilotState) -> bool {
+        self.mode == AutopilotMode::Hgsm && aps.yoyo_count >= self.hgsm_yoyos
+    }
+
+    /// Engine target, feed-forward and paper-booking amount of the climb now flown.
+    fn climb(&self, aps: &AutopilotState) -> (f64, f64, f64) {
+        if self.climb_surfaces(aps) {
+            (
+                self.surfacing_climb_target,
+                self.ff_surfacing_climb_m,
+                self.surfacing_climb_amount,
+            )
+        } else {
+            (self.climb_target, self.ff_climb_m, self.climb_amount)
+        }
+    }
+
     /// PID toward the dive pitch while heavy, the climb pitch once buoyant.
-    fn pid_by_buoyancy(&self, plant: &Plant, s: &State) -> ShifterCommand {
+    fn pid_by_buoyancy(&self, aps: &AutopilotState, plant: &Plant, s: &State) -> ShifterCommand {
         if plant.net_mass_kg(s.z_m, s.engine) > 0.0 {
             self.pid(self.dive_pitch_rad, self.ff_dive_m)
         } else {
-            self.pid(self.climb_pitch_rad, self.ff_climb_m)
+            self.pid(self.climb_pitch_rad, self.climb(aps).1)
         }
     }
 
@@ -178,7 +266,7 @@ impl Autopilot {
             Phase::Vent => {
                 c.engine_target = self.dive_target;
                 if turning_at_depth {
-                    c.shifter = self.pid_by_buoyancy(plant, s);
+                    c.shifter = self.pid_by_buoyancy(aps, plant, s);
                 } else {
                     c.hold = true;
                     c.shifter = ShifterCommand::Fixed(self.ff_dive_m);
@@ -189,12 +277,13 @@ impl Autopilot {
                 c.shifter = self.pid(self.dive_pitch_rad, self.ff_dive_m);
             }
             Phase::Pump => {
-                c.engine_target = self.climb_target;
-                c.shifter = self.pid_by_buoyancy(plant, s);
+                c.engine_target = self.climb(aps).0;
+                c.shifter = self.pid_by_buoyancy(aps, plant, s);
             }
             Phase::Climb => {
-                c.engine_target = self.climb_target;
-                c.shifter = self.pid(self.climb_pitch_rad, self.ff_climb_m);
+                let (target, ff, _) = self.climb(aps);
+                c.engine_target = target;
+                c.shifter = self.pid(self.climb_pitch_rad, ff);
             }
             Phase::Finished => {
                 c.hold = true;
@@ -202,7 +291,7 @@ impl Autopilot {
         }
         if self.booking == EnergyBooking::Paper && self.oil_engine {
             c.book_valve = if aps.vented < self.dive_amount { 1.0 } else { 0.0 };
-            c.book_pump = if aps.pumped < self.climb_amount { 1.0 } else { 0.0 };
+            c.book_pump = if aps.pumped < self.climb(aps).2 { 1.0 } else { 0.0 };
         }
         c
     }
@@ -215,7 +304,17 @@ impl Autopilot {
 
     /// Close the cycle at the crossing of depth `z_cross_m` inside the last step (linear
     /// interpolation between `old` and `s`, so range and time do not carry the step's overshoot).
-    fn complete_cycle(&self, aps: &mut AutopilotState, old: &State, s: &State, z_cross_m: f64, h_s: f64, time_s: f64) {
+    #[allow(clippy::too_many_arguments)]
+    fn complete_cycle(
+        &self,
+        aps: &mut AutopilotState,
+        kind: CycleKind,
+        old: &State,
+        s: &State,
+        z_cross_m: f64,
+        h_s: f64,
+        time_s: f64,
+    ) {
         if self.attitude == AttitudeEnergy::PerCycle {
             aps.attitude_charged_j += self.attitude_energy_per_cycle_j;
         }
@@ -239,6 +338,28 @@ impl Autopilot {
         aps.cycle_count += 1;
         aps.vented = 0.0;
         aps.pumped = 0.0;
+        aps.last_kind = kind;
+        aps.kind_counts[kind.code() as usize] += 1;
+        aps.legs[kind.code() as usize] = Leg {
+            range_m: aps.last_cycle_range_m,
+            energy_j: aps.last_cycle_energy_j,
+            time_s: aps.last_cycle_time_s,
+        };
+    }
+
+    /// The mission is complete: `max_cycles` cycles of the counted kind are done.
+    fn mission_complete(&self, aps: &AutopilotState) -> bool {
+        let done = match self.count_kind {
+            None => aps.cycle_count,
+            Some(k) => aps.kind_counts[k.code() as usize],
+        };
+        self.max_cycles > 0 && done >= self.max_cycles
+    }
+
+    fn finish(&self, aps: &mut AutopilotState, s: &mut State) {
+        Self::surface_hold(s);
+        aps.finished = true;
+        self.enter(aps, Phase::Finished);
     }
 
     fn surface_hold(s: &mut State) {
@@ -274,6 +395,15 @@ impl Autopilot {
             Phase::External | Phase::SteadyGlide | Phase::Finished => {}
             Phase::Communication => {
                 if aps.phase_time_s >= self.communication_time_s - 1e-9 {
+                    if aps.surfacing_pending {
+                        // the HGSM's surfacing leg ends with its communication
+                        aps.surfacing_pending = false;
+                        self.complete_cycle(aps, CycleKind::Surfacing, old, s, s.z_m, h_s, time_s);
+                        if self.mission_complete(aps) {
+                            self.finish(aps, s);
+                            return aps.cycle_count - before;
+                        }
+                    }
                     self.enter(aps, Phase::Vent);
                 }
             }
@@ -303,18 +433,40 @@ impl Autopilot {
             }
             Phase::Climb => {
                 if hgsm && aps.yoyo_count < self.hgsm_yoyos && s.z_m <= self.hgsm_turn_depth_m {
-                    aps.yoyo_count += 1;
-                    self.complete_cycle(aps, old, s, self.hgsm_turn_depth_m, h_s, time_s);
-                    self.enter(aps, Phase::Vent);
-                } else if s.z_m <= self.surface_depth_m {
-                    aps.yoyo_count = 0;
-                    self.complete_cycle(aps, old, s, self.surface_depth_m, h_s, time_s);
-                    Self::surface_hold(s);
-                    if self.max_cycles > 0 && aps.cycle_count >= self.max_cycles {
-                        aps.finished = true;
-                        self.enter(aps, Phase::Finished);
+                    let kind = if aps.yoyo_count == 0 {
+                        CycleKind::Descent
                     } else {
+                        CycleKind::Yoyo
+                    };
+                    aps.yoyo_count += 1;
+                    self.complete_cycle(aps, kind, old, s, self.hgsm_turn_depth_m, h_s, time_s);
+                    if self.mission_complete(aps) {
+                        self.finish(aps, s);
+                    } else {
+                        self.enter(aps, Phase::Vent);
+                    }
+                } else if s.z_m <= self.surface_depth_m {
+                    let surfacing_leg = hgsm && self.hgsm_yoyos > 0;
+                    aps.yoyo_count = 0;
+                    Self::surface_hold(s);
+                    if surfacing_leg {
+                        aps.surfacing_pending = true;
                         self.enter(aps, Phase::Communication);
+                    } else {
+                        self.complete_cycle(
+                            aps,
+                            CycleKind::SurfaceToSurface,
+                            old,
+                            s,
+                            self.surface_depth_m,
+                            h_s,
+                            time_s,
+                        );
+                        if self.mission_complete(aps) {
+                            self.finish(aps, s);
+                        } else {
+                            self.enter(aps, Phase::Communication);
+                        }
                     }
                 } else {
                     self.track_stall(aps, -z_dot_m_s, h_s);

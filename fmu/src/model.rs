@@ -15,7 +15,8 @@
 
 use thiserror::Error;
 
-use crate::autopilot::{Autopilot, AutopilotState, Phase};
+pub use crate::autopilot::CycleKind;
+use crate::autopilot::{Autopilot, AutopilotState, Leg, Phase, CYCLE_KINDS};
 pub use crate::envelope::EnvelopeQuantity;
 use crate::envelope::{self, Envelope};
 use crate::physics::buoyancy_engine::{Engine, OilBladder, Piston, PointMass, WaterPump};
@@ -113,6 +114,9 @@ pub struct EngineConfig {
     pub kind: EngineKind,
     pub dive_ballast: Option<f64>,
     pub climb_ballast: Option<f64>,
+    /// HGSM: the climb that surfaces, lighter than neutral *at the surface* by this amount
+    /// (None = `climb_ballast`); the yo-yo climbs are referenced to neutral at the top depth.
+    pub surfacing_ballast: Option<f64>,
     /// Engine-state limits (absolute engine unit).
     pub state_min: Option<f64>,
     pub state_max: Option<f64>,
@@ -246,8 +250,13 @@ pub struct AutopilotConfig {
     pub hgsm_top_depth_m: f64,
     pub hgsm_turn_margin_m: f64,
     pub hgsm_yoyos: u32,
-    /// Stop after this many completed cycles (0 = run on).
+    /// Stop after this many completed cycles of the kind `count_kind` (0 = run on), wherever
+    /// the last one ends (at the surface or at a yo-yo turn).
     pub max_cycles: u32,
+    /// The cycle kind `max_cycles` counts: `None` every completed cycle.
+    pub count_kind: Option<CycleKind>,
+    /// Yo-yos of one HGSM deployment between surfacings, for `deployment.range_per_energy`.
+    pub deployment_yoyos: u32,
     /// Where the pitch-PID gains come from (default: designed for the vehicle).
     pub gains: GainSource,
     /// Pitch PID on the movable mass, used when `gains` is [`GainSource::Given`]: m/rad,
@@ -356,6 +365,7 @@ impl Default for EngineConfig {
             kind: EngineKind::Preset,
             dive_ballast: None,
             climb_ballast: None,
+            surfacing_ballast: None,
             state_min: None,
             state_max: None,
             valve_flow_m3_s: None,
@@ -418,6 +428,8 @@ impl Default for AutopilotConfig {
             hgsm_turn_margin_m: 20.0,
             hgsm_yoyos: 3,
             max_cycles: 0,
+            count_kind: None,
+            deployment_yoyos: 10,
             gains: GainSource::Designed,
             kp_m_rad: 0.05,
             ki_m_rad_s: 0.002,
@@ -583,6 +595,18 @@ pub struct Outputs {
     pub cycle_energy_j: f64,
     pub cycle_time_s: f64,
     pub range_per_energy_m_j: f64,
+    /// Kind code of the last completed cycle ([`CycleKind`]) and the last completed cycle of
+    /// each HGSM kind with its range per energy.
+    pub cycle_kind: i32,
+    pub yoyo: Leg,
+    pub yoyo_range_per_energy_m_j: f64,
+    pub descent: Leg,
+    pub descent_range_per_energy_m_j: f64,
+    pub surfacing: Leg,
+    pub surfacing_range_per_energy_m_j: f64,
+    /// One deployment's range per energy (CGSM: the last cycle; HGSM: descent + K yo-yos +
+    /// surfacing, `autopilot.deployment_yoyos` = K).
+    pub deployment_range_per_energy_m_j: f64,
     /// Trim of the first glide: r_p1 m, engine state, theta, alpha, speed, stable, max Re(λ).
     pub trim_r_p1_m: f64,
     pub trim_ballast: f64,
@@ -786,9 +810,9 @@ pub const RK4_STABLE_STEP_TIMES_RATE: f64 = 1.5;
 /// Magic of the saved-state layout.
 pub const STATE_MAGIC: [u8; 8] = *b"GLIDERST";
 /// Version of the saved-state layout.
-pub const STATE_VERSION: u32 = 1;
-const N_F64: usize = 1 + STATE_LEN + 11 + 4;
-const N_I32: usize = 5;
+pub const STATE_VERSION: u32 = 2;
+const N_F64: usize = 1 + STATE_LEN + 11 + 4 + 3 * CYCLE_KINDS;
+const N_I32: usize = 5 + 2 + CYCLE_KINDS;
 /// Length of a saved state, bytes.
 pub const STATE_BYTES: usize = 8 + 4 + 8 + 8 * N_F64 + 4 * N_I32;
 
@@ -1306,6 +1330,30 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
     Ok((plant, v))
 }
 
+fn leg_range_per_energy(l: Leg) -> f64 {
+    range_per_energy_m_j(l.range_m, l.energy_j)
+}
+
+/// One deployment's range per energy: CGSM (and an HGSM without turns) its last cycle; HGSM a
+/// descent leg, `deployment_yoyos` yo-yos and a surfacing leg, each its last completed one (0
+/// until each kind has been flown; with no yo-yos in the deployment, no yo-yo is needed).
+fn deployment_range_per_energy(ap: &Autopilot, aps: &AutopilotState) -> f64 {
+    let n = |k: CycleKind| aps.kind_counts[k.code() as usize];
+    if n(CycleKind::Descent) == 0 || n(CycleKind::Surfacing) == 0 {
+        return if n(CycleKind::SurfaceToSurface) > 0 {
+            leg_range_per_energy(aps.leg(CycleKind::SurfaceToSurface))
+        } else {
+            0.0
+        };
+    }
+    let k = ap.deployment_yoyos as f64;
+    if k > 0.0 && n(CycleKind::Yoyo) == 0 {
+        return 0.0;
+    }
+    let (d, y, s) = (aps.leg(CycleKind::Descent), aps.leg(CycleKind::Yoyo), aps.leg(CycleKind::Surfacing));
+    range_per_energy_m_j(d.range_m + k * y.range_m + s.range_m, d.energy_j + k * y.energy_j + s.energy_j)
+}
+
 /// The vehicle's name in messages: the preset, with the wing case for the KMOU glider.
 fn vehicle_name(cfg: &Config) -> String {
     match cfg.vehicle.preset {
@@ -1591,6 +1639,29 @@ impl Glider {
             });
         }
 
+        // HGSM: the climb that surfaces, referenced to neutral at the surface
+        // (a negative amount leaves the glider heavy at the surface: that climb stalls short of
+        // it, as a climb to the yo-yo target does when the yo-yo ballast is small)
+        let surfacing_amount = finite(
+            "engine.surfacing_ballast",
+            ov(cfg.engine.surfacing_ballast, climb_amount),
+        )?;
+        let surfacing_target = neutral_surface - hs * surfacing_amount;
+        if hgsm && (surfacing_target < lo - 1e-12 || surfacing_target > hi + 1e-12) {
+            let (a, b) = if hs > 0.0 {
+                (neutral_surface - hi, neutral_surface - lo)
+            } else {
+                (lo - neutral_surface, hi - neutral_surface)
+            };
+            return Err(ConfigError::OutOfRange {
+                name: "engine.surfacing_ballast",
+                value: surfacing_amount,
+                allowed: format!(
+                    "{a:.6e}..={b:.6e} (engine limits {lo:.6e}..{hi:.6e} around surface neutral {neutral_surface:.6e})"
+                ),
+            });
+        }
+
         // Trims: feed-forward of dive and climb, the first glide
         let start_z = cfg.init.start_depth_m;
         let trim_at = |name: &'static str, pitch: f64, target: f64, z: f64| {
@@ -1610,6 +1681,17 @@ impl Glider {
         };
         let t_dive = trim_at("engine.dive_ballast", dive_pitch, dive_target, ref_depth)?;
         let t_climb = trim_at("engine.climb_ballast", climb_pitch, climb_target, ref_depth)?;
+        let ff_surfacing_climb = if hgsm {
+            trim::trim_for_pitch(&plant, climb_pitch, surfacing_target, ref_depth)
+                .map_err(|e| ConfigError::Unattainable {
+                    name: "engine.surfacing_ballast",
+                    value: surfacing_amount,
+                    reason: e.to_string(),
+                })?
+                .r_p1_m
+        } else {
+            t_climb.r_p1_m
+        };
         let steady_climb = a.mode == AutopilotMode::SteadyGlide && a.steady_glide_climb;
         let first = if steady_climb {
             trim_at("engine.climb_ballast", climb_pitch, climb_target, start_z)?
@@ -1661,6 +1743,8 @@ impl Glider {
             hgsm_turn_depth_m: a.hgsm_top_depth_m + a.hgsm_turn_margin_m,
             hgsm_yoyos: a.hgsm_yoyos,
             max_cycles: a.max_cycles,
+            count_kind: a.count_kind,
+            deployment_yoyos: a.deployment_yoyos,
             kp_m_rad: pitch_loop.gains.kp_m_rad,
             ki_m_rad_s: pitch_loop.gains.ki_m_rad_s,
             kd_m_s_rad: pitch_loop.gains.kd_m_s_rad,
@@ -1669,10 +1753,13 @@ impl Glider {
             neutral_engine: neutral_surface,
             dive_target,
             climb_target,
+            surfacing_climb_target: surfacing_target,
             dive_amount,
             climb_amount,
+            surfacing_climb_amount: surfacing_amount,
             ff_dive_m: t_dive.r_p1_m,
             ff_climb_m: t_climb.r_p1_m,
+            ff_surfacing_climb_m: ff_surfacing_climb,
             steady_r_p1_m: first.r_p1_m,
             steady_engine: first.engine_state,
             hotel_power_w: en.sensor_power_w,
@@ -1915,6 +2002,14 @@ impl Glider {
                 aps.last_cycle_range_m,
                 aps.last_cycle_energy_j,
             ),
+            cycle_kind: aps.last_kind.code(),
+            yoyo: aps.leg(CycleKind::Yoyo),
+            yoyo_range_per_energy_m_j: leg_range_per_energy(aps.leg(CycleKind::Yoyo)),
+            descent: aps.leg(CycleKind::Descent),
+            descent_range_per_energy_m_j: leg_range_per_energy(aps.leg(CycleKind::Descent)),
+            surfacing: aps.leg(CycleKind::Surfacing),
+            surfacing_range_per_energy_m_j: leg_range_per_energy(aps.leg(CycleKind::Surfacing)),
+            deployment_range_per_energy_m_j: deployment_range_per_energy(&self.ap, aps),
             trim_r_p1_m: self.trim.r_p1_m,
             trim_ballast: self.trim.engine_state,
             trim_theta_rad: self.trim.theta_rad,
@@ -1961,6 +2056,9 @@ impl Glider {
             i.current_add_x_m_s,
             i.current_add_z_m_s,
         ]);
+        for l in &a.legs {
+            f.extend_from_slice(&[l.range_m, l.energy_j, l.time_s]);
+        }
         debug_assert_eq!(f.len(), N_F64);
         for v in f {
             out.extend_from_slice(&v.to_le_bytes());
@@ -1971,7 +2069,12 @@ impl Glider {
             a.yoyo_count as i32,
             a.stalled as i32,
             a.finished as i32,
-        ] {
+            a.last_kind.code(),
+            a.surfacing_pending as i32,
+        ]
+        .into_iter()
+        .chain(a.kind_counts.iter().map(|c| *c as i32))
+        {
             out.extend_from_slice(&v.to_le_bytes());
         }
         out
@@ -2012,6 +2115,20 @@ impl Glider {
             off += 4;
         }
         let phase = Phase::from_code(iv[0]).ok_or(StateError::BadMagic)?;
+        let last_kind = CycleKind::from_code(iv[5]).ok_or(StateError::BadMagic)?;
+        let mut kind_counts = [0u32; CYCLE_KINDS];
+        for (k, c) in kind_counts.iter_mut().zip(&iv[7..]) {
+            *k = *c as u32;
+        }
+        let mut legs = [Leg::default(); CYCLE_KINDS];
+        for (k, l) in legs.iter_mut().enumerate() {
+            let o = 1 + STATE_LEN + 15 + 3 * k;
+            *l = Leg {
+                range_m: f[o],
+                energy_j: f[o + 1],
+                time_s: f[o + 2],
+            };
+        }
         let mut sa = [0.0; STATE_LEN];
         sa.copy_from_slice(&f[1..1 + STATE_LEN]);
         let r = &f[1 + STATE_LEN..];
@@ -2034,6 +2151,10 @@ impl Glider {
             vented: r[8],
             pumped: r[9],
             attitude_charged_j: r[10],
+            last_kind,
+            kind_counts,
+            legs,
+            surfacing_pending: iv[6] != 0,
         };
         self.inputs = Inputs {
             movable_mass_cmd_m: r[11],

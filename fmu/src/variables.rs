@@ -580,9 +580,51 @@ pub fn variables() -> Vec<Variable<S>> {
         |s| s.out.range_per_energy_m_j,
     );
     t.iout("phase", "Autopilot phase: 0 external, 1 communication, 2 vent, 3 dive, 4 pump, 5 climb, 6 mission complete, 7 steady glide", |s| s.out.phase);
-    t.iout("cycle.count", "Completed dive-climb cycles", |s| {
+    t.iout("cycle.count", "Completed cycles of every kind", |s| {
         s.out.cycle_count
     });
+    t.iout(
+        "cycle.kind",
+        "Kind of the last completed cycle: 0 none yet, 1 surface to surface (CGSM), 2 HGSM descent (surface -> bottom -> top depth), 3 HGSM yo-yo (top -> bottom -> top), 4 HGSM surfacing (top -> bottom -> surface, with the communication there)",
+        |s| s.out.cycle_kind,
+    );
+    for (kind, what, rng, en, tm, rpe) in [
+        (
+            "yoyo",
+            "the last completed HGSM yo-yo (top -> bottom -> top depth)",
+            (|s: &S| s.out.yoyo.range_m) as Get,
+            (|s: &S| s.out.yoyo.energy_j) as Get,
+            (|s: &S| s.out.yoyo.time_s) as Get,
+            (|s: &S| s.out.yoyo_range_per_energy_m_j) as Get,
+        ),
+        (
+            "surfacing",
+            "the last completed HGSM surfacing leg (top -> bottom -> surface, communication included)",
+            |s: &S| s.out.surfacing.range_m,
+            |s: &S| s.out.surfacing.energy_j,
+            |s: &S| s.out.surfacing.time_s,
+            |s: &S| s.out.surfacing_range_per_energy_m_j,
+        ),
+        (
+            "descent",
+            "the last completed HGSM descent leg (surface -> bottom -> top depth)",
+            |s: &S| s.out.descent.range_m,
+            |s: &S| s.out.descent.energy_j,
+            |s: &S| s.out.descent.time_s,
+            |s: &S| s.out.descent_range_per_energy_m_j,
+        ),
+    ] {
+        t.out(&format!("{kind}.range"), &format!("Range (signed) of {what}"), u("m"), rng);
+        t.out(&format!("{kind}.energy"), &format!("Energy of {what}"), u("J").disp("kJ"), en);
+        t.out(&format!("{kind}.time"), &format!("Duration of {what}"), u("s"), tm);
+        t.out(&format!("{kind}.range_per_energy"), &format!("Range per energy of {what}"), u("m/J"), rpe);
+    }
+    t.out(
+        "deployment.range_per_energy",
+        "Range per energy of one deployment: CGSM the last cycle; HGSM a descent leg, autopilot.deployment_yoyos yo-yos and a surfacing leg, from the last completed leg of each kind (0 until each has been flown)",
+        u("m/J"),
+        |s| s.out.deployment_range_per_energy_m_j,
+    );
     t.bout(
         "stalled",
         "A stall (no vertical progress) has been detected",
@@ -802,6 +844,12 @@ pub fn variables() -> Vec<Variable<S>> {
         "Climb ballast from neutral (seed 000 m_b2), engine unit as engine.dive_ballast",
         NOUNIT.min(0.0),
         climb_ballast
+    );
+    en!(
+        "surfacing_ballast",
+        "HGSM: ballast of the climb that surfaces, lighter than neutral at the surface by this amount (engine.climb_ballast when 0); the yo-yo climbs are referenced to neutral at the top depth; negative leaves the glider heavy at the surface",
+        NOUNIT,
+        surfacing_ballast
     );
     en!(
         "state_min",
@@ -1121,8 +1169,24 @@ pub fn variables() -> Vec<Variable<S>> {
         |s, v| s.config.autopilot.hgsm_yoyos = v.max(0) as u32,
     );
     t.ipar(
+        "autopilot.cycle_kind",
+        "The cycle kind autopilot.max_cycles counts: 0 every completed cycle, else a cycle.kind code (1 surface to surface, 2 descent, 3 yo-yo, 4 surfacing)",
+        0,
+        4,
+        |s| s.config.autopilot.count_kind.map_or(0, CycleKind::code),
+        |s, v| s.config.autopilot.count_kind = CycleKind::from_code(v).filter(|k| *k != CycleKind::None),
+    );
+    t.ipar(
+        "autopilot.deployment_yoyos",
+        "Yo-yos of one HGSM deployment between surfacings, for deployment.range_per_energy (designer: 10)",
+        0,
+        100000,
+        |s| s.config.autopilot.deployment_yoyos as i32,
+        |s, v| s.config.autopilot.deployment_yoyos = v.max(0) as u32,
+    );
+    t.ipar(
         "autopilot.max_cycles",
-        "Mission length in completed cycles (0 = run on)",
+        "Mission length in completed cycles of the kind autopilot.cycle_kind (0 = run on); the run ends where the last one ends, at the surface or at a yo-yo turn",
         0,
         100000,
         |s| s.config.autopilot.max_cycles as i32,
