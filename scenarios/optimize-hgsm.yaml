@@ -11,6 +11,6 @@ parameters:
   - {name: autopilot.climb_pitch, min: 0.14, max: 0.61, start: 0.2967}
 objective: {metric: range_per_energy.final, goal: maximize}
 constraints:
-  - {metric: cycle.count.final, min: 2}   # the cycle whose figures count was completed
+  - {metric: cycle.kind.final, min: 3, max: 3}   # the run ended on its measured yo-yo
   - {metric: stalled.max, max: 0}
 method: {name: nelder-mead, max_evaluations: 400, x_tolerance: 0.002, initial_step: 0.15, starts: 4, restarts: 1}

@@ -164,8 +164,24 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
         let (opt, optima, wall) = optimize(&sc.join(format!("optimize-{name}.yaml")), &out.join(format!("optimize-{name}")), a.threads, a.smoke)?;
         let evals: usize = optima.iter().map(|o| o.evaluations).sum();
         r.optimizer_speed.push((name.to_uppercase(), optima.len(), evals, wall));
+        let budget = opt.settings.max_evaluations;
         for o in &optima {
             let p = glider_studies::Run::param(&o.result, "energy.sensor_power");
+            let at_bounds = opt
+                .parameters
+                .iter()
+                .zip(&o.x)
+                .filter_map(|((_, name, lo, hi, _), v)| {
+                    let tol = 1e-3 * (hi - lo);
+                    if (v - lo).abs() <= tol {
+                        Some(format!("{name} (min)"))
+                    } else if (hi - v).abs() <= tol {
+                        Some(format!("{name} (max)"))
+                    } else {
+                        None
+                    }
+                })
+                .collect();
             optima_pts.push((m, p, o.objective));
             r.optima.push(report::OptRow {
                 mode: m,
@@ -178,12 +194,33 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
                 cycle_time_s: o.result.metric("cycle.time.final").unwrap_or(f64::NAN),
                 range_m: o.result.metric("cycle.range.final").unwrap_or(f64::NAN),
                 speed_m_s: o.result.metric("cycle.range.final").unwrap_or(f64::NAN) / o.result.metric("cycle.time.final").unwrap_or(f64::NAN),
+                stopped: if o.converged { "tolerance".into() } else { format!("budget ({budget} evaluations)") },
+                at_bounds,
             });
         }
-        let _ = opt;
     }
     let env = vec![(1, r.envelope_curve(1)), (2, r.envelope_curve(2))];
     studies::power_plots(&prow, &optima_pts, &env, &sp, &plots)?;
+
+    // Seed 000's choices one at a time, at each strategy's best known settings at the lowest power.
+    let best_x = |m: i32| -> Option<(f64, [f64; 4])> {
+        let e = *r.envelope(m).first()?;
+        let o = r.optima.iter().find(|o| o.mode == m && o.power_w == e.2)?;
+        Some((e.0, [o.x[0], o.x[1], o.x[2], o.x[3]]))
+    };
+    if let (Some((p, xc)), Some((_, xh))) = (best_x(1), best_x(2)) {
+        let dir = out.join("seed-differences");
+        std::fs::create_dir_all(&dir)?;
+        let yaml = dir.join("scenario.yaml");
+        let fmu = repo_root().join("target/fmu/Glider.fmu");
+        let settings = [("best", xc, xh), ("group-1", studies::GROUP1_X, studies::GROUP1_X)];
+        let (eps, db) = studies::seed_sign_eps_p()?;
+        std::fs::write(&yaml, studies::seed_difference_yaml(&fmu, &settings, p, eps))?;
+        r.seed_sign = (eps, db);
+        let sd = run_scenario(&yaml, &dir.join("out"), a.threads, None, "seed 000 differences")?;
+        r.seed_diff = studies::seed_difference_rows(&sd);
+        r.seed_diff_power_w = p;
+    }
 
     // Currents.
     let only = a.smoke.then(|| (0..60).filter(|k| [0, 5, 8, 11].contains(&(k % 12))).collect::<Vec<_>>());

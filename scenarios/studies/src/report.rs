@@ -2,7 +2,7 @@
 use std::fmt::Write as _;
 
 use crate::seeds::*;
-use crate::studies::{crossings, crossover, peak_angle, CurrentRow, PowerRow, WingRow};
+use crate::studies::{crossings, crossover, peak_angle, CurrentRow, DiffRow, PowerRow, WingRow, SEED_VARIANTS};
 use crate::Run;
 
 #[derive(Debug, Clone, Default)]
@@ -87,11 +87,20 @@ pub struct OptRow {
     pub cycle_time_s: f64,
     pub range_m: f64,
     pub speed_m_s: f64,
+    /// What stopped the search ("tolerance" or "budget (N evaluations)") and the parameters
+    /// its optimum lies on a bound of.
+    pub stopped: String,
+    pub at_bounds: Vec<String>,
 }
 
 #[derive(Debug, Default)]
 pub struct Report {
     pub smoke: bool,
+    /// Seed 000's choices one at a time, at each strategy's best known settings, at `seed_diff_power_w`.
+    pub seed_diff: Vec<DiffRow>,
+    pub seed_diff_power_w: f64,
+    /// The mirrored-sign hull compressibility (1/Pa) and this model's buoyancy gain at 1000 m (N).
+    pub seed_sign: (f64, f64),
     pub combined: Option<CombinedSummary>,
     pub wing: Vec<WingRow>,
     /// (group, cycle time s, range m, F m/J, energy J).
@@ -114,6 +123,15 @@ fn f(v: f64, d: usize) -> String {
 }
 
 /// A failed case's error in a few words: where a divergence happened, else the start of the text.
+/// A failed case in a table cell: which envelope limit it left, or a stall, or the error's start.
+fn failure_text(e: &str) -> String {
+    if let Some(i) = e.find("flight envelope left") {
+        let q = e[i..].split("): ").nth(1).and_then(|r| r.split(" = ").next()).unwrap_or("a limit");
+        return format!("leaves the envelope ({q})");
+    }
+    short_error(e)
+}
+
 /// Seed 001 Table 4's ordering of the shifter travel, least first.
 const SEED001_TRAVEL_ORDER: [u8; 6] = [6, 5, 1, 2, 3, 4];
 
@@ -341,7 +359,7 @@ impl Report {
 
         // ---------------------------------------------------------------- sensor power
         let _ = writeln!(s, "## 3. Sensor power, CGSM vs HGSM at fixed settings — `scenarios/sensor-power.yaml`\n");
-        let _ = writeln!(s, "Petrel-L, seed-000 group-1 settings (m_b1 = 780 g, m_b2 = 1060 g, ±17°), physical bookkeeping; the last completed cycle of two (HGSM: a 351 ↔ 1000 m yo-yo). Energy by subsystem per cycle from the traces.\n");
+        let _ = writeln!(s, "Petrel-L, seed-000 group-1 settings (m_b1 = 780 g, m_b2 = 1060 g, ±17°), physical bookkeeping. Like with like: the CGSM on its second surface-to-surface cycle (the first starts from neutral), the HGSM on its first yo-yo (351 ↔ 1000 m, after the descent leg from the surface); each run ends when its measured cycle completes. Energy by subsystem per cycle from the traces.\n");
         let _ = writeln!(s, "| strategy | P (W) | cycle time (min) | range (m) | energy (kJ) | pump / valve / shifter / hotel / comm (kJ) | F (m/J) | mean speed (m/s) |");
         let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
         for p in &self.power {
@@ -363,10 +381,10 @@ impl Report {
         let x_fixed = crossover(&fc, &fh);
         let _ = writeln!(
             s,
-            "\nAt fixed settings F falls with power in both strategies (seed Fig 17 [F]: falls non-linearly). HGSM − CGSM at the lowest power: {} %; at the highest: {} %; sign change at {} W.\n",
+            "\nAt fixed settings F falls with power in both strategies (seed Fig 17 [F]: falls non-linearly). HGSM − CGSM at the lowest power: {} %; at the highest: {} %; sign change: {}.\n",
             fc.first().zip(fh.first()).map_or("—".into(), |(c, h)| f(pct(h.1, c.1), 1)),
             fc.last().zip(fh.last()).map_or("—".into(), |(c, h)| f(pct(h.1, c.1), 1)),
-            x_fixed.map_or("none in the sweep".into(), |x| f(x, 2))
+            x_fixed.map_or("none in the sweep".into(), |x| format!("{} W", f(x, 2)))
         );
 
         // ---------------------------------------------------------------- optimiser
@@ -374,16 +392,16 @@ impl Report {
         let _ = writeln!(
             s,
             "Seed 000 §4–5 maximise F = X/E over m_b1, m_b2 and the glide angles with the interior penalty method [X]; here the runner's \
-             `optimize` (bounded Nelder–Mead, exterior penalty on the constraints \"cycle completed\" and \"no stall\") maximises \
+             `optimize` (bounded Nelder–Mead, exterior penalty on the constraints \"the measured cycle completed\" — the CGSM's second cycle, the HGSM's first yo-yo, each run ending with it, so no stop time binds — and \"no stall\") maximises \
              `range_per_energy` over m_b1, m_b2 (seed bounds, eqs 36–39 / 44–47) and the dive/climb pitch setpoints (8–35°).\n"
         );
-        let _ = writeln!(s, "| strategy | P (W) | m_b1 (g) | m_b2 (g) | dive / climb pitch (°) | F (m/J) | best known F (m/J), from the optimum at | cycle time (min) | mean speed (m/s) | evaluations | converged | feasible |");
-        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(s, "| strategy | P (W) | m_b1 (g) | m_b2 (g) | dive / climb pitch (°) | F (m/J) | best known F (m/J), from the optimum at | cycle time (min) | mean speed (m/s) | evaluations | stopped by | on a bound | feasible |");
+        let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
         for o in &self.optima {
             let env = self.envelope(o.mode).into_iter().find(|e| e.0 == o.power_w).unwrap_or((o.power_w, f64::NAN, o.power_w));
             let _ = writeln!(
                 s,
-                "| {} | {} | {} | {} | {} / {} | {} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} / {} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 if o.mode == 1 { "CGSM" } else { "HGSM" },
                 o.power_w,
                 f(o.x[0] * 1e6, 0),
@@ -395,7 +413,8 @@ impl Report {
                 f(o.cycle_time_s / 60.0, 1),
                 f(o.speed_m_s, 3),
                 o.evaluations,
-                o.converged,
+                o.stopped,
+                if o.at_bounds.is_empty() { "—".to_string() } else { o.at_bounds.join(", ") },
                 o.feasible
             );
         }
@@ -442,6 +461,7 @@ impl Report {
              the search at that power stopped short of it.\n"
         );
         let _ = writeln!(s, "{}\n", self.hgsm_explanation());
+        let _ = writeln!(s, "{}", self.seed_differences());
         let _ = writeln!(s, "![range per energy](plots/range-per-energy-vs-sensor-power.png)\n![sawtooth](plots/sawtooth-cgsm-hgsm.png)\n");
 
         // ---------------------------------------------------------------- currents
@@ -533,6 +553,77 @@ impl Report {
         let _ = writeln!(s, "\n| optimiser | optimisations | evaluations | wall (s) | evaluations/s |\n|---|---|---|---|---|");
         for (n, k, e, w) in &self.optimizer_speed {
             let _ = writeln!(s, "| {n} | {k} | {e} | {} | {} |", f(*w, 2), f(*e as f64 / w.max(1e-9), 1));
+        }
+        s
+    }
+
+    /// Seed 000's choices one at a time: the HGSM's gain over the CGSM at each strategy's best
+    /// known settings under this model's physics, seed 000's booking, its sign of the buoyancy
+    /// change, its range counted over 50–950 m, and all of them.
+    fn seed_differences(&self) -> String {
+        let mut s = String::new();
+        if self.seed_diff.is_empty() {
+            return s;
+        }
+        let label = |v: &str| match v {
+            "physical" => "this model (physical booking and sign, whole track)",
+            "paper" => "seed 000's booking (m_b1 through the valve, m_b2 through the pump)",
+            "sign" => "seed 000's sign of the buoyancy change (the glider loses buoyancy with depth)",
+            _ => "seed 000's booking and sign",
+        };
+        let _ = writeln!(
+            s,
+            "**Why the numbers differ from seed 000.** Each strategy flown again with seed 000's choices one at a time, at {} W, on \
+             the measured cycles as above (CGSM: its second cycle; HGSM: its first yo-yo): at each strategy's best known settings \
+             (above) and at the group-1 settings of §3. Seed 000 counts the range over 50–950 m of depth (eq. 34): those rows \
+             count only the range flown inside that band, from the traces (10 s samples), with the whole cycle's energy. \
+             The seed's sign: a hull compressibility of {:.3e} 1/Pa makes the glider lose at 1000 m the {} N it gains there in \
+             this model.\n",
+            self.seed_diff_power_w,
+            self.seed_sign.0,
+            f(self.seed_sign.1, 2)
+        );
+        for (settings, title) in [("best", "best known settings"), ("group-1", "group-1 settings (780 / 1060 g, ±17°)")] {
+            let get = |m: i32, v: &str| self.seed_diff.iter().find(|d| d.settings == settings && d.mode == m && d.variant == v);
+            let _ = writeln!(s, "| {title}: variant | CGSM F (m/J) | HGSM F (m/J) | HGSM − CGSM |\n|---|---|---|---|");
+            let cell = |d: &DiffRow, band: bool| {
+                if let Some(e) = &d.error {
+                    failure_text(e)
+                } else if !d.completed {
+                    "stalls".to_string()
+                } else {
+                    f(if band { d.f_50_950_m_per_j } else { d.f_m_per_j }, 4)
+                }
+            };
+            for v in SEED_VARIANTS {
+                for band in [false, true] {
+                    if band && !(v == "physical" || v == "both") {
+                        continue;
+                    }
+                    let (Some(c), Some(h)) = (get(1, v), get(2, v)) else { continue };
+                    let what = if band { format!("{}, range over 50–950 m only", label(v)) } else { label(v).to_string() };
+                    let gain = if c.completed && h.completed {
+                        let (fc, fh) = if band { (c.f_50_950_m_per_j, h.f_50_950_m_per_j) } else { (c.f_m_per_j, h.f_m_per_j) };
+                        format!("{:+.1} %", pct(fh, fc))
+                    } else {
+                        "—".to_string()
+                    };
+                    let _ = writeln!(s, "| {what} | {} | {} | {gain} |", cell(c, band), cell(h, band));
+                }
+            }
+            let _ = writeln!(s);
+        }
+        let unflown = self.seed_diff.iter().filter(|d| !d.completed).count();
+        if unflown > 0 {
+            let _ = writeln!(
+                s,
+                "Where a cell names a failure the measured cycle was not flown: with the seed's sign the glider is heavier at the \
+                 bottom than at the surface, and the light ballast that is best in this physics cannot turn it there, so it sinks \
+                 through the flight envelope's depth limit; the seed's own optimum under its sign would lie elsewhere. Seed 000 \
+                 reports +{HGSM_GAIN_AT_0_2_W_PCT} % at 0.2 W.\n"
+            );
+        } else {
+            let _ = writeln!(s, "Seed 000 reports +{HGSM_GAIN_AT_0_2_W_PCT} % at 0.2 W.\n");
         }
         s
     }
