@@ -160,6 +160,7 @@ fn the_surfacing_climb_has_its_own_surface_referenced_target() {
     let g = Glider::new(&c).unwrap();
     let ap = *g.autopilot();
     let shift = g.plant().neutral_engine_state(0.0) - g.plant().neutral_engine_state(c.autopilot.hgsm_top_depth_m);
+    eprintln!("neutral shift between the surface and 331 m: {:.1} mL", shift * 1e6);
     assert!(
         shift > 300e-6 && shift < 600e-6,
         "Petrel-L's neutral moves by {shift} m3 over 331 m"

@@ -751,6 +751,13 @@ impl Report {
                 bad.push(format!("case 06 / case 04 shifter travel is {r:.3}; seed 001 has 0.485 (51 % less)"));
             }
         }
+        // Like with like: the CGSM measured on a surface-to-surface cycle, the HGSM on a yo-yo.
+        for p in &self.power {
+            let want = if p.mode == 1 { 1 } else { 3 };
+            if p.error.is_none() && p.kind != want {
+                bad.push(format!("sensor power: strategy {} at {} W measured a cycle of kind {} (want {want})", p.mode, p.power_w, p.kind));
+            }
+        }
         // Sensor power at fixed settings: F falls with power.
         for m in [1, 2] {
             let c = self.fixed_curve(m);

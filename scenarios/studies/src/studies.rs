@@ -257,6 +257,8 @@ pub struct PowerRow {
     /// Per-cycle energy by subsystem from the trace: pump, valve, movable mass, hotel, communication.
     pub split_j: [f64; 5],
     pub mean_speed_m_s: f64,
+    /// `cycle.kind` of the measured cycle (1 surface to surface, 3 yo-yo).
+    pub kind: i32,
     pub error: Option<String>,
 }
 
@@ -273,6 +275,7 @@ pub fn power_rows(run: &Run) -> Vec<PowerRow> {
                 range_m: run.metric(r, "cycle.range.final"),
                 energy_j: run.metric(r, "cycle.energy.final"),
                 f_m_per_j: run.metric(r, "range_per_energy.final"),
+                kind: run.metric(r, "cycle.kind.final") as i32,
                 error: r.error.clone(),
                 ..Default::default()
             };
