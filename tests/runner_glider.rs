@@ -51,7 +51,11 @@ fn smoke_scenario_on_the_glider_is_deterministic() {
     }
     for c in &plan.cases {
         let f = format!("{}.mcap", c.id);
-        assert_eq!(std::fs::read(a.join(&f)).unwrap(), std::fs::read(b.join(&f)).unwrap(), "{f} differs between 1 and 2 threads");
+        assert_eq!(
+            std::fs::read(a.join(&f)).unwrap(),
+            std::fs::read(b.join(&f)).unwrap(),
+            "{f} differs between 1 and 2 threads"
+        );
     }
     for (x, y) in ra.results.iter().zip(&rb.results) {
         assert_eq!((&x.id, &x.metrics, x.steps), (&y.id, &y.metrics, y.steps));
@@ -96,7 +100,10 @@ fn a_glider_that_leaves_the_flight_envelope_is_a_failed_case() {
     let error = bad.error.clone().unwrap();
     eprintln!("{error}");
     assert!(error.contains("fmi2DoStep returned fmi2Error"), "{error}");
-    assert!(error.contains("flight envelope left at t = ") && error.contains("exceeds envelope.max_pitch = 75°"), "{error}");
+    assert!(
+        error.contains("flight envelope left at t = ") && error.contains("exceeds envelope.max_pitch = 75°"),
+        "{error}"
+    );
     assert!(bad.metrics.is_empty(), "a failed case has no metrics: {:?}", bad.metrics);
     // released after 300 s of communication and the vent, it pitches out in its first dive
     assert!(bad.final_time_s > 300.0 && bad.final_time_s < 400.0, "{}", bad.final_time_s);

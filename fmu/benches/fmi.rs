@@ -38,9 +38,7 @@ fn bench(c: &mut Criterion) {
     // The copy the layer takes before each step to roll a failed step back (fmi2Discard).
     let mut slave = GliderSlave::new();
     slave.glider = Some(fresh.clone());
-    g.bench_function("GliderSlave clone (rollback copy)", |b| {
-        b.iter(|| black_box(black_box(&slave).clone()))
-    });
+    g.bench_function("GliderSlave clone (rollback copy)", |b| b.iter(|| black_box(black_box(&slave).clone())));
 
     // Through the exported C functions (same code the cdylib exports).
     let log = CapturedLog::default();

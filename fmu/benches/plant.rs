@@ -41,12 +41,8 @@ fn bench(c: &mut Criterion) {
     let cmd = commands(&g);
     let s = *g.state();
     let p = g.plant();
-    c.bench_function("derivative", |b| {
-        b.iter(|| p.derivative(black_box(&s), black_box(&cmd)))
-    });
-    c.bench_function("rk4_step", |b| {
-        b.iter(|| rk4_step(p, black_box(&s), black_box(&cmd), 0.5))
-    });
+    c.bench_function("derivative", |b| b.iter(|| p.derivative(black_box(&s), black_box(&cmd))));
+    c.bench_function("rk4_step", |b| b.iter(|| rk4_step(p, black_box(&s), black_box(&cmd), 0.5)));
     let envelope = *g.envelope();
     c.bench_function("envelope_check", |b| b.iter(|| envelope.check(black_box(&s))));
     let mut cfg = Config::default();

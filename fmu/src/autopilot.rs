@@ -1,4 +1,4 @@
-//! The built-in autopilot (PHYSICS.md §8): external mode, CGSM and HGSM (seed 000) with their
+//! The built-in autopilot (docs/physics.md §8): external mode, CGSM and HGSM (seed 000) with their
 //! phases, and the steady-glide mode; pitch held by a PID on the movable mass (seed 001) with
 //! the trim position as feed-forward.
 //!
@@ -53,9 +53,7 @@ impl Phase {
     }
     pub fn from_code(c: i32) -> Option<Phase> {
         use Phase::*;
-        [External, Communication, Vent, Dive, Pump, Climb, Finished, SteadyGlide]
-            .get(usize::try_from(c).ok()?)
-            .copied()
+        [External, Communication, Vent, Dive, Pump, Climb, Finished, SteadyGlide].get(usize::try_from(c).ok()?).copied()
     }
 }
 
@@ -84,9 +82,7 @@ impl CycleKind {
     }
     pub fn from_code(c: i32) -> Option<CycleKind> {
         use CycleKind::*;
-        [None, SurfaceToSurface, Descent, Yoyo, Surfacing]
-            .get(usize::try_from(c).ok()?)
-            .copied()
+        [None, SurfaceToSurface, Descent, Yoyo, Surfacing].get(usize::try_from(c).ok()?).copied()
     }
 }
 
@@ -216,11 +212,7 @@ impl Autopilot {
     /// Engine target, feed-forward and paper-booking amount of the climb now flown.
     fn climb(&self, aps: &AutopilotState) -> (f64, f64, f64) {
         if self.climb_surfaces(aps) {
-            (
-                self.surfacing_climb_target,
-                self.ff_surfacing_climb_m,
-                self.surfacing_climb_amount,
-            )
+            (self.surfacing_climb_target, self.ff_surfacing_climb_m, self.surfacing_climb_amount)
         } else {
             (self.climb_target, self.ff_climb_m, self.climb_amount)
         }
@@ -319,11 +311,7 @@ impl Autopilot {
             aps.attitude_charged_j += self.attitude_energy_per_cycle_j;
         }
         let dz = old.z_m - s.z_m;
-        let f = if dz > 0.0 {
-            ((old.z_m - z_cross_m) / dz).clamp(0.0, 1.0)
-        } else {
-            1.0
-        };
+        let f = if dz > 0.0 { ((old.z_m - z_cross_m) / dz).clamp(0.0, 1.0) } else { 1.0 };
         let (e_old, e_new) = (booked_total_j(self, aps, old), booked_total_j(self, aps, s));
         let e = e_old + f * (e_new - e_old);
         let x = old.x_m + f * (s.x_m - old.x_m);
@@ -340,11 +328,8 @@ impl Autopilot {
         aps.pumped = 0.0;
         aps.last_kind = kind;
         aps.kind_counts[kind.code() as usize] += 1;
-        aps.legs[kind.code() as usize] = Leg {
-            range_m: aps.last_cycle_range_m,
-            energy_j: aps.last_cycle_energy_j,
-            time_s: aps.last_cycle_time_s,
-        };
+        aps.legs[kind.code() as usize] =
+            Leg { range_m: aps.last_cycle_range_m, energy_j: aps.last_cycle_energy_j, time_s: aps.last_cycle_time_s };
     }
 
     /// The mission is complete: `max_cycles` cycles of the counted kind are done.
@@ -433,11 +418,7 @@ impl Autopilot {
             }
             Phase::Climb => {
                 if hgsm && aps.yoyo_count < self.hgsm_yoyos && s.z_m <= self.hgsm_turn_depth_m {
-                    let kind = if aps.yoyo_count == 0 {
-                        CycleKind::Descent
-                    } else {
-                        CycleKind::Yoyo
-                    };
+                    let kind = if aps.yoyo_count == 0 { CycleKind::Descent } else { CycleKind::Yoyo };
                     aps.yoyo_count += 1;
                     self.complete_cycle(aps, kind, old, s, self.hgsm_turn_depth_m, h_s, time_s);
                     if self.mission_complete(aps) {

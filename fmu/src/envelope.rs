@@ -172,10 +172,7 @@ pub fn message(quantity: EnvelopeQuantity, value: f64, limit: f64, time_s: f64, 
         EnvelopeQuantity::Depth => format!("depth = {v} m exceeds {p} = {l} m"),
         EnvelopeQuantity::LeftWater => format!("depth = {v} m is above {p} = {l} m (out of the water)"),
     };
-    format!(
-        "flight envelope left at t = {time_s:.1} s (phase {phase} {}): {what}",
-        phase_label(phase)
-    )
+    format!("flight envelope left at t = {time_s:.1} s (phase {phase} {}): {what}", phase_label(phase))
 }
 
 #[cfg(test)]
@@ -183,12 +180,7 @@ mod tests {
     use super::*;
 
     fn env() -> Envelope {
-        Envelope {
-            max_pitch_rad: 60f64.to_radians(),
-            max_depth_m: 1250.0,
-            max_speed_m_s: 3.0,
-            min_depth_m: -1.0,
-        }
+        Envelope { max_pitch_rad: 60f64.to_radians(), max_depth_m: 1250.0, max_speed_m_s: 3.0, min_depth_m: -1.0 }
     }
 
     #[test]
@@ -201,10 +193,7 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(env().check(&s), None);
-        let s = State {
-            theta_rad: -61f64.to_radians(),
-            ..Default::default()
-        };
+        let s = State { theta_rad: -61f64.to_radians(), ..Default::default() };
         let b = env().check(&s).unwrap();
         assert_eq!(b.quantity, EnvelopeQuantity::Pitch);
         assert!((b.value - 61f64.to_radians()).abs() < 1e-12 && b.limit == 60f64.to_radians());
@@ -213,35 +202,19 @@ mod tests {
     #[test]
     fn each_limit_trips_alone() {
         let e = env();
-        let at = |z_m: f64, v1_m_s: f64| State {
-            z_m,
-            v1_m_s,
-            ..Default::default()
-        };
+        let at = |z_m: f64, v1_m_s: f64| State { z_m, v1_m_s, ..Default::default() };
         assert_eq!(e.check(&at(1250.0, 3.0)), None, "the limits themselves are inside");
         assert_eq!(e.check(&at(-1.0, 0.0)), None);
         assert_eq!(e.check(&at(1250.1, 0.3)).unwrap().quantity, EnvelopeQuantity::Depth);
         assert_eq!(e.check(&at(-1.1, 0.3)).unwrap().quantity, EnvelopeQuantity::LeftWater);
-        let b = e
-            .check(&State {
-                v1_m_s: 2.5,
-                v3_m_s: 2.0,
-                ..Default::default()
-            })
-            .unwrap();
+        let b = e.check(&State { v1_m_s: 2.5, v3_m_s: 2.0, ..Default::default() }).unwrap();
         assert_eq!(b.quantity, EnvelopeQuantity::Speed);
         assert!((b.value - 2.5f64.hypot(2.0)).abs() < 1e-12);
     }
 
     #[test]
     fn message_names_quantity_value_limit_time_and_phase() {
-        let m = message(
-            EnvelopeQuantity::Pitch,
-            61.2f64.to_radians(),
-            60f64.to_radians(),
-            1234.5,
-            3,
-        );
+        let m = message(EnvelopeQuantity::Pitch, 61.2f64.to_radians(), 60f64.to_radians(), 1234.5, 3);
         assert_eq!(
             m,
             "flight envelope left at t = 1234.5 s (phase 3 dive): |pitch| = 61.2° exceeds envelope.max_pitch = 60°"

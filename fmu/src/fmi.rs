@@ -53,12 +53,8 @@ impl Fmi2Slave for GliderSlave {
     fn model() -> &'static Model<GliderSlave> {
         static MODEL: OnceLock<Model<GliderSlave>> = OnceLock::new();
         MODEL.get_or_init(|| {
-            Model::new(
-                crate::variables::model_info(),
-                crate::variables::variables(),
-                &GliderSlave::new(),
-            )
-            .unwrap_or_else(|e| panic!("the glider variable table is inconsistent: {e}"))
+            Model::new(crate::variables::model_info(), crate::variables::variables(), &GliderSlave::new())
+                .unwrap_or_else(|e| panic!("the glider variable table is inconsistent: {e}"))
         })
     }
 
@@ -75,18 +71,13 @@ impl Fmi2Slave for GliderSlave {
     }
 
     fn do_step(&mut self, _t_s: f64, h_s: f64) -> Result<StepOutcome, StepError> {
-        let g = self
-            .glider
-            .as_mut()
-            .ok_or_else(|| StepError::Error("the plant was not initialised".into()))?;
+        let g = self.glider.as_mut().ok_or_else(|| StepError::Error("the plant was not initialised".into()))?;
         let was_stalled = self.out.stalled;
         // A failed plant step may have advanced some substeps: the state is not kept (fmi2Error).
         // Leaving the flight envelope is such a failure: FMI 2.0's fmi2Error, "the simulation
         // cannot be continued with this FMU instance", with the breach as the logged message.
         let start = self.start_time_s;
-        let report = g
-            .step(h_s, &self.inputs)
-            .map_err(|e| StepError::Error(on_fmi_clock(e, start).to_string()))?;
+        let report = g.step(h_s, &self.inputs).map_err(|e| StepError::Error(on_fmi_clock(e, start).to_string()))?;
         self.out = g.outputs();
         let stall = (report.stalled && !was_stalled).then(|| {
             format!(
@@ -124,10 +115,7 @@ impl Fmi2Slave for GliderSlave {
             return Err(format!("slave state is {} bytes, at least 10 expected", bytes.len()));
         }
         if bytes[0] != SLAVE_STATE_VERSION {
-            return Err(format!(
-                "slave state version {} is not supported (expected {SLAVE_STATE_VERSION})",
-                bytes[0]
-            ));
+            return Err(format!("slave state version {} is not supported (expected {SLAVE_STATE_VERSION})", bytes[0]));
         }
         let start = f64::from_le_bytes(bytes[1..9].try_into().unwrap());
         match bytes[9] {
@@ -154,24 +142,12 @@ impl Fmi2Slave for GliderSlave {
 /// message's `t` is the host's time, like the rest of the log.
 fn on_fmi_clock(e: SimError, start_time_s: f64) -> SimError {
     match e {
-        SimError::Envelope {
-            quantity,
-            value,
-            limit,
-            time_s,
-            phase,
-        } => SimError::Envelope {
-            quantity,
-            value,
-            limit,
-            time_s: start_time_s + time_s,
-            phase,
-        },
-        SimError::NonFinite { time_s, phase, what } => SimError::NonFinite {
-            time_s: start_time_s + time_s,
-            phase,
-            what,
-        },
+        SimError::Envelope { quantity, value, limit, time_s, phase } => {
+            SimError::Envelope { quantity, value, limit, time_s: start_time_s + time_s, phase }
+        }
+        SimError::NonFinite { time_s, phase, what } => {
+            SimError::NonFinite { time_s: start_time_s + time_s, phase, what }
+        }
         other => other,
     }
 }
@@ -220,18 +196,9 @@ mod tests {
             msg.starts_with("flight envelope left at t = ") && msg.contains("exceeds envelope.max_depth = 5 m"),
             "{msg}"
         );
-        let t_breach: f64 = msg["flight envelope left at t = ".len()..]
-            .split(' ')
-            .next()
-            .unwrap()
-            .parse()
-            .unwrap();
+        let t_breach: f64 = msg["flight envelope left at t = ".len()..].split(' ').next().unwrap().parse().unwrap();
         assert!(t_breach > t && t_breach <= t + 10.0, "{msg} (step from {t})");
-        assert_eq!(
-            s.out.time_s + 10_000.0,
-            t,
-            "outputs of the last good communication point"
-        );
+        assert_eq!(s.out.time_s + 10_000.0, t, "outputs of the last good communication point");
         assert!(s.out.depth_m <= 5.0);
     }
 

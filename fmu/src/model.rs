@@ -457,32 +457,20 @@ impl Default for EnergyConfig {
 
 impl Default for InitConfig {
     fn default() -> Self {
-        InitConfig {
-            start_x_m: 0.0,
-            start_depth_m: 0.0,
-            on_trim: true,
-            pitch_offset_rad: 0.0,
-        }
+        InitConfig { start_x_m: 0.0, start_depth_m: 0.0, on_trim: true, pitch_offset_rad: 0.0 }
     }
 }
 
 impl Default for SolverConfig {
     fn default() -> Self {
-        SolverConfig {
-            kind: SolverKind::Rk4,
-            step_s: DEFAULT_STEP_S,
-        }
+        SolverConfig { kind: SolverKind::Rk4, step_s: DEFAULT_STEP_S }
     }
 }
 
 impl Default for Config {
     fn default() -> Self {
         Config {
-            vehicle: VehicleConfig {
-                preset: Preset::PetrelL,
-                wing_case: 1,
-                overrides: VehicleOverrides::default(),
-            },
+            vehicle: VehicleConfig { preset: Preset::PetrelL, wing_case: 1, overrides: VehicleOverrides::default() },
             engine: EngineConfig::default(),
             water: WaterConfig::default(),
             current: CurrentConfig::default(),
@@ -641,17 +629,9 @@ pub struct StepReport {
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ConfigError {
     #[error("parameter `{name}` = {value} is out of range: allowed {allowed}")]
-    OutOfRange {
-        name: &'static str,
-        value: f64,
-        allowed: String,
-    },
+    OutOfRange { name: &'static str, value: f64, allowed: String },
     #[error("parameter `{name}` = {value} is not attainable: {reason}")]
-    Unattainable {
-        name: &'static str,
-        value: f64,
-        reason: String,
-    },
+    Unattainable { name: &'static str, value: f64, reason: String },
     #[error("parameter `{name}` is invalid: {reason}")]
     Invalid { name: &'static str, reason: String },
 }
@@ -666,13 +646,7 @@ pub enum SimError {
     /// The state left the flight envelope at the end of the substep ending at `time_s`, in the
     /// autopilot phase (code) of that substep; `value` and `limit` in SI (rad, m, m/s).
     #[error("{}", envelope::message(*quantity, *value, *limit, *time_s, *phase))]
-    Envelope {
-        quantity: EnvelopeQuantity,
-        value: f64,
-        limit: f64,
-        time_s: f64,
-        phase: i32,
-    },
+    Envelope { quantity: EnvelopeQuantity, value: f64, limit: f64, time_s: f64, phase: i32 },
 }
 
 /// A failure restoring a saved state.
@@ -692,21 +666,11 @@ pub enum StateError {
 // Validation helpers
 // ---------------------------------------------------------------------------------------------
 
-fn in_range(
-    name: &'static str,
-    v: f64,
-    lo: f64,
-    hi: f64,
-    allowed: &str,
-) -> Result<f64, ConfigError> {
+fn in_range(name: &'static str, v: f64, lo: f64, hi: f64, allowed: &str) -> Result<f64, ConfigError> {
     if v.is_finite() && v >= lo && v <= hi {
         Ok(v)
     } else {
-        Err(ConfigError::OutOfRange {
-            name,
-            value: v,
-            allowed: allowed.to_string(),
-        })
+        Err(ConfigError::OutOfRange { name, value: v, allowed: allowed.to_string() })
     }
 }
 
@@ -714,11 +678,7 @@ fn positive(name: &'static str, v: f64) -> Result<f64, ConfigError> {
     if v.is_finite() && v > 0.0 {
         Ok(v)
     } else {
-        Err(ConfigError::OutOfRange {
-            name,
-            value: v,
-            allowed: "a finite value > 0".into(),
-        })
+        Err(ConfigError::OutOfRange { name, value: v, allowed: "a finite value > 0".into() })
     }
 }
 
@@ -726,11 +686,7 @@ fn non_negative(name: &'static str, v: f64) -> Result<f64, ConfigError> {
     if v.is_finite() && v >= 0.0 {
         Ok(v)
     } else {
-        Err(ConfigError::OutOfRange {
-            name,
-            value: v,
-            allowed: "a finite value >= 0".into(),
-        })
+        Err(ConfigError::OutOfRange { name, value: v, allowed: "a finite value >= 0".into() })
     }
 }
 
@@ -738,11 +694,7 @@ fn finite(name: &'static str, v: f64) -> Result<f64, ConfigError> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(ConfigError::OutOfRange {
-            name,
-            value: v,
-            allowed: "a finite value".into(),
-        })
+        Err(ConfigError::OutOfRange { name, value: v, allowed: "a finite value".into() })
     }
 }
 
@@ -836,67 +788,24 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
             allowed: "an integer 1..=8 (seed 001 wing cases)".into(),
         });
     }
-    let mut v = Vehicle::preset(vc.preset, wing).ok_or(ConfigError::Invalid {
-        name: "vehicle.preset",
-        reason: "unknown preset".into(),
-    })?;
+    let mut v = Vehicle::preset(vc.preset, wing)
+        .ok_or(ConfigError::Invalid { name: "vehicle.preset", reason: "unknown preset".into() })?;
     let o = &vc.overrides;
-    v.g_m_s2 = in_range(
-        "vehicle.overrides.g_m_s2",
-        ov(o.g_m_s2, v.g_m_s2),
-        0.1,
-        30.0,
-        "0.1..=30 m/s²",
-    )?;
-    v.hull_mass_kg = positive(
-        "vehicle.overrides.hull_mass_kg",
-        ov(o.hull_mass_kg, v.hull_mass_kg),
-    )?;
-    v.movable_mass_kg = positive(
-        "vehicle.overrides.movable_mass_kg",
-        ov(o.movable_mass_kg, v.movable_mass_kg),
-    )?;
-    v.trim_mass_kg = non_negative(
-        "vehicle.overrides.trim_mass_kg",
-        ov(o.trim_mass_kg, v.trim_mass_kg),
-    )?;
-    v.trim_mass_r1_m = in_range(
-        "vehicle.overrides.trim_mass_r1_m",
-        ov(o.trim_mass_r1_m, v.trim_mass_r1_m),
-        -5.0,
-        5.0,
-        "-5..=5 m",
-    )?;
-    v.trim_mass_r3_m = in_range(
-        "vehicle.overrides.trim_mass_r3_m",
-        ov(o.trim_mass_r3_m, v.trim_mass_r3_m),
-        -1.0,
-        1.0,
-        "-1..=1 m",
-    )?;
-    v.added_mass_x1_kg = non_negative(
-        "vehicle.overrides.added_mass_x1_kg",
-        ov(o.added_mass_x1_kg, v.added_mass_x1_kg),
-    )?;
-    v.added_mass_x3_kg = non_negative(
-        "vehicle.overrides.added_mass_x3_kg",
-        ov(o.added_mass_x3_kg, v.added_mass_x3_kg),
-    )?;
-    v.inertia_kg_m2 = positive(
-        "vehicle.overrides.inertia_kg_m2",
-        ov(o.inertia_kg_m2, v.inertia_kg_m2),
-    )?;
-    v.r_p3_m = in_range(
-        "vehicle.overrides.r_p3_m",
-        ov(o.r_p3_m, v.r_p3_m),
-        -1.0,
-        1.0,
-        "-1..=1 m",
-    )?;
-    v.hull_volume_m3 = positive(
-        "vehicle.overrides.hull_volume_m3",
-        ov(o.hull_volume_m3, v.hull_volume_m3),
-    )?;
+    v.g_m_s2 = in_range("vehicle.overrides.g_m_s2", ov(o.g_m_s2, v.g_m_s2), 0.1, 30.0, "0.1..=30 m/s²")?;
+    v.hull_mass_kg = positive("vehicle.overrides.hull_mass_kg", ov(o.hull_mass_kg, v.hull_mass_kg))?;
+    v.movable_mass_kg = positive("vehicle.overrides.movable_mass_kg", ov(o.movable_mass_kg, v.movable_mass_kg))?;
+    v.trim_mass_kg = non_negative("vehicle.overrides.trim_mass_kg", ov(o.trim_mass_kg, v.trim_mass_kg))?;
+    v.trim_mass_r1_m =
+        in_range("vehicle.overrides.trim_mass_r1_m", ov(o.trim_mass_r1_m, v.trim_mass_r1_m), -5.0, 5.0, "-5..=5 m")?;
+    v.trim_mass_r3_m =
+        in_range("vehicle.overrides.trim_mass_r3_m", ov(o.trim_mass_r3_m, v.trim_mass_r3_m), -1.0, 1.0, "-1..=1 m")?;
+    v.added_mass_x1_kg =
+        non_negative("vehicle.overrides.added_mass_x1_kg", ov(o.added_mass_x1_kg, v.added_mass_x1_kg))?;
+    v.added_mass_x3_kg =
+        non_negative("vehicle.overrides.added_mass_x3_kg", ov(o.added_mass_x3_kg, v.added_mass_x3_kg))?;
+    v.inertia_kg_m2 = positive("vehicle.overrides.inertia_kg_m2", ov(o.inertia_kg_m2, v.inertia_kg_m2))?;
+    v.r_p3_m = in_range("vehicle.overrides.r_p3_m", ov(o.r_p3_m, v.r_p3_m), -1.0, 1.0, "-1..=1 m")?;
+    v.hull_volume_m3 = positive("vehicle.overrides.hull_volume_m3", ov(o.hull_volume_m3, v.hull_volume_m3))?;
     let h = &mut v.hydro;
     h.k_l0 = finite("vehicle.overrides.k_l0", ov(o.k_l0, h.k_l0))?;
     h.k_l = positive("vehicle.overrides.k_l", ov(o.k_l, h.k_l))?;
@@ -914,18 +823,10 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
         2.0,
         "1e-4..=2 m",
     )?;
-    v.shifter_speed_m_s = positive(
-        "vehicle.overrides.shifter_speed_m_s",
-        ov(o.shifter_speed_m_s, v.shifter_speed_m_s),
-    )?;
-    v.shifter_tau_s = positive(
-        "vehicle.overrides.shifter_tau_s",
-        ov(o.shifter_tau_s, v.shifter_tau_s),
-    )?;
-    v.shifter_power_w = non_negative(
-        "vehicle.overrides.shifter_power_w",
-        ov(o.shifter_power_w, v.shifter_power_w),
-    )?;
+    v.shifter_speed_m_s =
+        positive("vehicle.overrides.shifter_speed_m_s", ov(o.shifter_speed_m_s, v.shifter_speed_m_s))?;
+    v.shifter_tau_s = positive("vehicle.overrides.shifter_tau_s", ov(o.shifter_tau_s, v.shifter_tau_s))?;
+    v.shifter_power_w = non_negative("vehicle.overrides.shifter_power_w", ov(o.shifter_power_w, v.shifter_power_w))?;
 
     // Hull shape (seed 003): scale the hull share of K_D0.
     let hc = &cfg.hull;
@@ -934,13 +835,7 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
         value: hc.shape as f64,
         allowed: "0, 1 or 2 (seed 003 hulls)".into(),
     })?;
-    let share = in_range(
-        "hull.hull_drag_share",
-        hc.hull_drag_share,
-        0.0,
-        1.0,
-        "0..=1",
-    )?;
+    let share = in_range("hull.hull_drag_share", hc.hull_drag_share, 0.0, 1.0, "0..=1")?;
     v.hydro.k_d0 *= 1.0 - share + share * ratio;
     let compression = match hc.compression {
         CompressionKind::Preset => v.compression,
@@ -950,20 +845,8 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
             r2_ml_m: finite("hull.fit_r2_ml_m", hc.fit_r2_ml_m)?,
         },
         CompressionKind::Generic => Compression::Generic {
-            eps_p_per_pa: in_range(
-                "hull.eps_p_per_pa",
-                hc.eps_p_per_pa,
-                -1e-8,
-                1e-8,
-                "-1e-8..=1e-8 1/Pa",
-            )?,
-            eps_t_per_k: in_range(
-                "hull.eps_t_per_k",
-                hc.eps_t_per_k,
-                -1e-3,
-                1e-3,
-                "-1e-3..=1e-3 1/K",
-            )?,
+            eps_p_per_pa: in_range("hull.eps_p_per_pa", hc.eps_p_per_pa, -1e-8, 1e-8, "-1e-8..=1e-8 1/Pa")?,
+            eps_t_per_k: in_range("hull.eps_t_per_k", hc.eps_t_per_k, -1e-3, 1e-3, "-1e-3..=1e-3 1/K")?,
             t0_c: in_range("hull.t0_c", hc.t0_c, -5.0, 50.0, "-5..=50 °C")?,
         },
     };
@@ -973,20 +856,8 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
     let g = v.g_m_s2;
     let water = match w.kind {
         WaterKind::Constant => Water::Constant {
-            density_kg_m3: in_range(
-                "water.density_kg_m3",
-                w.density_kg_m3,
-                950.0,
-                1100.0,
-                "950..=1100 kg/m³",
-            )?,
-            temperature_c: in_range(
-                "water.temperature_c",
-                w.temperature_c,
-                -3.0,
-                40.0,
-                "-3..=40 °C",
-            )?,
+            density_kg_m3: in_range("water.density_kg_m3", w.density_kg_m3, 950.0, 1100.0, "950..=1100 kg/m³")?,
+            temperature_c: in_range("water.temperature_c", w.temperature_c, -3.0, 40.0, "-3..=40 °C")?,
             g_m_s2: g,
         },
         WaterKind::ScsFit => Water::ScsFit {
@@ -1009,21 +880,12 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                 });
             }
             for i in 0..n {
-                in_range(
-                    "water.table_depth_m",
-                    w.table_depth_m[i],
-                    0.0,
-                    11000.0,
-                    "0..=11000 m, strictly increasing",
-                )?;
+                in_range("water.table_depth_m", w.table_depth_m[i], 0.0, 11000.0, "0..=11000 m, strictly increasing")?;
                 if i > 0 && w.table_depth_m[i] <= w.table_depth_m[i - 1] {
                     return Err(ConfigError::OutOfRange {
                         name: "water.table_depth_m",
                         value: w.table_depth_m[i],
-                        allowed: format!(
-                            "strictly increasing (row {i} must exceed {})",
-                            w.table_depth_m[i - 1]
-                        ),
+                        allowed: format!("strictly increasing (row {i} must exceed {})", w.table_depth_m[i - 1]),
                     });
                 }
                 in_range(
@@ -1041,22 +903,9 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                     "0..=42 g/kg (Absolute Salinity)",
                 )?;
             }
-            let max_depth = cfg
-                .autopilot
-                .dive_depth_m
-                .unwrap_or(v.dive_depth_m)
-                .max(w.table_depth_m[n - 1]);
-            Water::teos10(
-                &w.table_depth_m[..n],
-                &w.table_temperature_c[..n],
-                &w.table_salinity_g_kg[..n],
-                max_depth,
-                g,
-            )
-            .map_err(|e| ConfigError::Invalid {
-                name: "water.table",
-                reason: e.0,
-            })?
+            let max_depth = cfg.autopilot.dive_depth_m.unwrap_or(v.dive_depth_m).max(w.table_depth_m[n - 1]);
+            Water::teos10(&w.table_depth_m[..n], &w.table_temperature_c[..n], &w.table_salinity_g_kg[..n], max_depth, g)
+                .map_err(|e| ConfigError::Invalid { name: "water.table", reason: e.0 })?
         }
     };
     let rho0 = water.surface_density_kg_m3();
@@ -1072,10 +921,7 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
     let kind_changed = kind != v.engine;
     let tau = positive("engine.tau_s", ov(e.tau_s, v.engine_tau_s))?;
     let m_fixed = v.hull_mass_kg + v.movable_mass_kg + v.trim_mass_kg;
-    let hull = Hull {
-        v0_m3: v.hull_volume_m3,
-        compression,
-    };
+    let hull = Hull { v0_m3: v.hull_volume_m3, compression };
     let v_hull0 = hull.volume_m3(0.0, 0.0, water.temperature_c(0.0));
     let engine = match kind {
         EngineType::OilBladder => {
@@ -1090,21 +936,11 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                 max_m3: finite("engine.state_max", ov(e.state_max, dmax))?,
                 valve_flow_m3_s: positive(
                     "engine.valve_flow_m3_s",
-                    ov(
-                        e.valve_flow_m3_s,
-                        if kind_changed {
-                            24e-6
-                        } else {
-                            v.valve_flow_m3_s
-                        },
-                    ),
+                    ov(e.valve_flow_m3_s, if kind_changed { 24e-6 } else { v.valve_flow_m3_s }),
                 )?,
                 valve_power_w: non_negative(
                     "engine.valve_power_w",
-                    ov(
-                        e.valve_power_w,
-                        if kind_changed { 5.0 } else { v.valve_power_w },
-                    ),
+                    ov(e.valve_power_w, if kind_changed { 5.0 } else { v.valve_power_w }),
                 )?,
                 tau_s: tau,
                 fit_rho_kg_m3: rho0,
@@ -1113,38 +949,23 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
         EngineType::Piston => {
             let mps = positive(
                 "engine.piston_mass_per_stroke_kg_m",
-                ov(
-                    e.piston_mass_per_stroke_kg_m,
-                    if kind_changed {
-                        17.67
-                    } else {
-                        v.piston_mass_per_stroke_kg_m
-                    },
-                ),
+                ov(e.piston_mass_per_stroke_kg_m, if kind_changed { 17.67 } else { v.piston_mass_per_stroke_kg_m }),
             )?;
             let m_p = non_negative(
                 "engine.piston_mass_kg",
-                ov(
-                    e.piston_mass_kg,
-                    if kind_changed { 1.0 } else { v.piston_mass_kg },
-                ),
+                ov(e.piston_mass_kg, if kind_changed { 1.0 } else { v.piston_mass_kg }),
             )?;
             let m_bi = rho0 * v_hull0 - (m_fixed + m_p);
             if m_bi < 0.0 {
                 return Err(ConfigError::Unattainable { name: "vehicle.overrides.hull_volume_m3", value: v.hull_volume_m3, reason: format!("the piston tank needs {:.4} kg of water at neutral (hull volume too small for the vehicle mass)", m_bi) });
             }
-            let stroke_max = finite(
-                "engine.state_max",
-                ov(e.state_max, if kind_changed { 0.1 } else { v.engine_max }),
-            )?;
+            let stroke_max =
+                finite("engine.state_max", ov(e.state_max, if kind_changed { 0.1 } else { v.engine_max }))?;
             let stroke_min = finite("engine.state_min", ov(e.state_min, -stroke_max))?;
             if (stroke_min + stroke_max).abs() > 1e-12 {
                 return Err(ConfigError::Invalid {
                     name: "engine.state_min",
-                    reason: format!(
-                        "the piston stroke is symmetric: state_min must be -state_max = {}",
-                        -stroke_max
-                    ),
+                    reason: format!("the piston stroke is symmetric: state_min must be -state_max = {}", -stroke_max),
                 });
             }
             Engine::Piston(Piston {
@@ -1159,14 +980,7 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                 speed_m_s: positive("engine.piston_speed_m_s", ov(e.piston_speed_m_s, 0.002))?,
                 motor_power_w: non_negative(
                     "engine.pump_power_w",
-                    ov(
-                        e.pump_power_w,
-                        if kind_changed {
-                            5.0
-                        } else {
-                            v.pump_power_w.max(5.0)
-                        },
-                    ),
+                    ov(e.pump_power_w, if kind_changed { 5.0 } else { v.pump_power_w.max(5.0) }),
                 )?,
                 efficiency: in_range(
                     "engine.piston_efficiency",
@@ -1181,31 +995,18 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
         }
         EngineType::WaterPump => {
             let neutral = rho0 * v_hull0 - m_fixed;
-            let (dmin, dmax) = if kind_changed {
-                (0.0, (2.0 * neutral).max(0.1))
-            } else {
-                (v.engine_min, v.engine_max)
-            };
+            let (dmin, dmax) =
+                if kind_changed { (0.0, (2.0 * neutral).max(0.1)) } else { (v.engine_min, v.engine_max) };
             Engine::WaterPump(WaterPump {
                 min_kg: finite("engine.state_min", ov(e.state_min, dmin))?,
                 max_kg: finite("engine.state_max", ov(e.state_max, dmax))?,
                 flow_m3_s: positive(
                     "engine.pump_flow_m3_s",
-                    ov(
-                        e.pump_flow_m3_s,
-                        if kind_changed {
-                            10e-6
-                        } else {
-                            v.pump_flow_m3_s
-                        },
-                    ),
+                    ov(e.pump_flow_m3_s, if kind_changed { 10e-6 } else { v.pump_flow_m3_s }),
                 )?,
                 power_w: non_negative(
                     "engine.pump_power_w",
-                    ov(
-                        e.pump_power_w,
-                        if kind_changed { 10.0 } else { v.pump_power_w },
-                    ),
+                    ov(e.pump_power_w, if kind_changed { 10.0 } else { v.pump_power_w }),
                 )?,
                 efficiency: in_range(
                     "engine.pump_efficiency",
@@ -1235,20 +1036,8 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
     let current = match c.kind {
         CurrentKind::None => Current::None,
         CurrentKind::Uniform => Current::Uniform {
-            cx_m_s: in_range(
-                "current.uniform_x_m_s",
-                c.uniform_x_m_s,
-                -5.0,
-                5.0,
-                "-5..=5 m/s",
-            )?,
-            cz_m_s: in_range(
-                "current.uniform_z_m_s",
-                c.uniform_z_m_s,
-                -1.0,
-                1.0,
-                "-1..=1 m/s",
-            )?,
+            cx_m_s: in_range("current.uniform_x_m_s", c.uniform_x_m_s, -5.0, 5.0, "-5..=5 m/s")?,
+            cz_m_s: in_range("current.uniform_z_m_s", c.uniform_z_m_s, -1.0, 1.0, "-1..=1 m/s")?,
         },
         CurrentKind::Profile => {
             let n = c.profile_count;
@@ -1271,33 +1060,13 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                     return Err(ConfigError::OutOfRange {
                         name: "current.profile_depth_m",
                         value: c.profile_depth_m[i],
-                        allowed: format!(
-                            "strictly increasing (row {i} must exceed {})",
-                            c.profile_depth_m[i - 1]
-                        ),
+                        allowed: format!("strictly increasing (row {i} must exceed {})", c.profile_depth_m[i - 1]),
                     });
                 }
-                in_range(
-                    "current.profile_cx_m_s",
-                    c.profile_cx_m_s[i],
-                    -5.0,
-                    5.0,
-                    "-5..=5 m/s",
-                )?;
-                in_range(
-                    "current.profile_cz_m_s",
-                    c.profile_cz_m_s[i],
-                    -1.0,
-                    1.0,
-                    "-1..=1 m/s",
-                )?;
+                in_range("current.profile_cx_m_s", c.profile_cx_m_s[i], -5.0, 5.0, "-5..=5 m/s")?;
+                in_range("current.profile_cz_m_s", c.profile_cz_m_s[i], -1.0, 1.0, "-1..=1 m/s")?;
             }
-            Current::Profile {
-                n,
-                depth_m: c.profile_depth_m,
-                cx_m_s: c.profile_cx_m_s,
-                cz_m_s: c.profile_cz_m_s,
-            }
+            Current::Profile { n, depth_m: c.profile_depth_m, cx_m_s: c.profile_cx_m_s, cz_m_s: c.profile_cz_m_s }
         }
     };
 
@@ -1305,11 +1074,7 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
         g_m_s2: g,
         m_h_kg: v.hull_mass_kg,
         m_mm_kg: v.movable_mass_kg,
-        trim_mass: PointMass {
-            mass_kg: v.trim_mass_kg,
-            r1_m: v.trim_mass_r1_m,
-            r3_m: v.trim_mass_r3_m,
-        },
+        trim_mass: PointMass { mass_kg: v.trim_mass_kg, r1_m: v.trim_mass_r1_m, r3_m: v.trim_mass_r3_m },
         m_f1_kg: v.added_mass_x1_kg,
         m_f3_kg: v.added_mass_x3_kg,
         j2_kg_m2: v.inertia_kg_m2,
@@ -1381,17 +1146,11 @@ fn resolve_pitch_loop(
         kd_m_s_rad: finite("autopilot.kd_m_s_rad", a.kd_m_s_rad)?,
     };
     let flies_pid = matches!(a.mode, AutopilotMode::Cgsm | AutopilotMode::Hgsm);
-    let given_design = Design {
-        gains: given,
-        poles: pitch_control::worst_poles(plant, &trims, &given),
-    };
+    let given_design = Design { gains: given, poles: pitch_control::worst_poles(plant, &trims, &given) };
     let designed = a.gains == GainSource::Designed && flies_pid;
     // the best few linear designs; the flight tests below take the first that flies
-    let candidates = if designed {
-        pitch_control::design_candidates(plant, &trims, DESIGN_CANDIDATES)
-    } else {
-        vec![given_design]
-    };
+    let candidates =
+        if designed { pitch_control::design_candidates(plant, &trims, DESIGN_CANDIDATES) } else { vec![given_design] };
     if !a.refuse_unstable {
         return Ok(candidates[0]);
     }
@@ -1430,10 +1189,8 @@ fn resolve_pitch_loop(
     }
     let (d, why) = first_failure.expect("at least one candidate");
     let g = &d.gains;
-    let gains_text = format!(
-        "kp = {:.4} m/rad, ki = {:.5} m/(rad·s), kd = {:.4} m·s/rad",
-        g.kp_m_rad, g.ki_m_rad_s, g.kd_m_s_rad
-    );
+    let gains_text =
+        format!("kp = {:.4} m/rad, ki = {:.5} m/(rad·s), kd = {:.4} m·s/rad", g.kp_m_rad, g.ki_m_rad_s, g.kd_m_s_rad);
     let shifter_text = format!("travel ±{} m, speed {} m/s", sh.travel_m, sh.speed_m_s);
     let open_loop = trims
         .iter()
@@ -1479,13 +1236,8 @@ impl Glider {
         let (plant, v) = build_plant(cfg)?;
         let a = &cfg.autopilot;
         let en = &cfg.energy;
-        let dive_depth = in_range(
-            "autopilot.dive_depth_m",
-            ov(a.dive_depth_m, v.dive_depth_m),
-            1.0,
-            11000.0,
-            "1..=11000 m",
-        )?;
+        let dive_depth =
+            in_range("autopilot.dive_depth_m", ov(a.dive_depth_m, v.dive_depth_m), 1.0, 11000.0, "1..=11000 m")?;
         let pump_above = ov(a.pump_start_above_m, v.pump_start_above_m);
         in_range(
             "autopilot.pump_start_above_m",
@@ -1500,37 +1252,15 @@ impl Glider {
             surface,
             0.0,
             dive_depth - pump_above,
-            &format!(
-                "0..={} m (above the pump start depth)",
-                dive_depth - pump_above
-            ),
+            &format!("0..={} m (above the pump start depth)", dive_depth - pump_above),
         )?;
         let dive_pitch = ov(a.dive_pitch_rad, -v.pitch_rad);
         let climb_pitch = ov(a.climb_pitch_rad, v.pitch_rad);
-        in_range(
-            "autopilot.dive_pitch_rad",
-            dive_pitch,
-            -1.5,
-            -1e-3,
-            "-1.5..=-0.001 rad (a dive pitches nose down)",
-        )?;
-        in_range(
-            "autopilot.climb_pitch_rad",
-            climb_pitch,
-            1e-3,
-            1.5,
-            "0.001..=1.5 rad (a climb pitches nose up)",
-        )?;
-        for (name, p) in [
-            ("autopilot.dive_pitch_rad", dive_pitch),
-            ("autopilot.climb_pitch_rad", climb_pitch),
-        ] {
+        in_range("autopilot.dive_pitch_rad", dive_pitch, -1.5, -1e-3, "-1.5..=-0.001 rad (a dive pitches nose down)")?;
+        in_range("autopilot.climb_pitch_rad", climb_pitch, 1e-3, 1.5, "0.001..=1.5 rad (a climb pitches nose up)")?;
+        for (name, p) in [("autopilot.dive_pitch_rad", dive_pitch), ("autopilot.climb_pitch_rad", climb_pitch)] {
             if let Err(e) = trim::glide_for_pitch(&plant.hydro, p) {
-                return Err(ConfigError::Unattainable {
-                    name,
-                    value: p,
-                    reason: e.to_string(),
-                });
+                return Err(ConfigError::Unattainable { name, value: p, reason: e.to_string() });
             }
         }
         let hgsm = a.mode == AutopilotMode::Hgsm;
@@ -1540,10 +1270,7 @@ impl Glider {
                 a.hgsm_top_depth_m,
                 surface,
                 dive_depth - pump_above,
-                &format!(
-                    "{surface}..={} m (between surface and pump start)",
-                    dive_depth - pump_above
-                ),
+                &format!("{surface}..={} m (between surface and pump start)", dive_depth - pump_above),
             )?;
             in_range(
                 "autopilot.hgsm_turn_margin_m",
@@ -1555,46 +1282,15 @@ impl Glider {
         }
         positive("autopilot.stall_speed_m_s", a.stall_speed_m_s)?;
         positive("autopilot.stall_time_s", a.stall_time_s)?;
-        in_range(
-            "energy.sensor_power_w",
-            en.sensor_power_w,
-            0.0,
-            1000.0,
-            "0..=1000 W",
-        )?;
+        in_range("energy.sensor_power_w", en.sensor_power_w, 0.0, 1000.0, "0..=1000 W")?;
         non_negative("energy.communication_energy_j", en.communication_energy_j)?;
         positive("energy.communication_time_s", en.communication_time_s)?;
-        non_negative(
-            "energy.attitude_energy_per_cycle_j",
-            en.attitude_energy_per_cycle_j,
-        )?;
-        in_range(
-            "solver.step_s",
-            cfg.solver.step_s,
-            1e-4,
-            100.0,
-            "1e-4..=100 s",
-        )?;
-        let max_start = if matches!(a.mode, AutopilotMode::Cgsm | AutopilotMode::Hgsm) {
-            dive_depth
-        } else {
-            11000.0
-        };
-        in_range(
-            "init.start_depth_m",
-            cfg.init.start_depth_m,
-            0.0,
-            max_start,
-            &format!("0..={max_start} m"),
-        )?;
+        non_negative("energy.attitude_energy_per_cycle_j", en.attitude_energy_per_cycle_j)?;
+        in_range("solver.step_s", cfg.solver.step_s, 1e-4, 100.0, "1e-4..=100 s")?;
+        let max_start = if matches!(a.mode, AutopilotMode::Cgsm | AutopilotMode::Hgsm) { dive_depth } else { 11000.0 };
+        in_range("init.start_depth_m", cfg.init.start_depth_m, 0.0, max_start, &format!("0..={max_start} m"))?;
         finite("init.start_x_m", cfg.init.start_x_m)?;
-        in_range(
-            "init.pitch_offset_rad",
-            cfg.init.pitch_offset_rad,
-            -0.5,
-            0.5,
-            "-0.5..=0.5 rad",
-        )?;
+        in_range("init.pitch_offset_rad", cfg.init.pitch_offset_rad, -0.5, 0.5, "-0.5..=0.5 rad")?;
         let flight_envelope = resolve_envelope(&cfg.envelope, a.mode, dive_depth)?;
 
         // Ballast targets relative to neutral (surface; HGSM: top depth)
@@ -1602,14 +1298,8 @@ impl Glider {
         let neutral_ref = plant.neutral_engine_state(ref_depth);
         let neutral_surface = plant.neutral_engine_state(0.0);
         let hs = plant.engine.heavier_sign();
-        let dive_amount = positive(
-            "engine.dive_ballast",
-            ov(cfg.engine.dive_ballast, v.dive_ballast),
-        )?;
-        let climb_amount = positive(
-            "engine.climb_ballast",
-            ov(cfg.engine.climb_ballast, v.climb_ballast),
-        )?;
+        let dive_amount = positive("engine.dive_ballast", ov(cfg.engine.dive_ballast, v.dive_ballast))?;
+        let climb_amount = positive("engine.climb_ballast", ov(cfg.engine.climb_ballast, v.climb_ballast))?;
         let (lo, hi) = plant.engine.limits();
         let dive_target = neutral_ref + hs * dive_amount;
         let climb_target = neutral_ref - hs * climb_amount;
@@ -1624,11 +1314,7 @@ impl Glider {
                 ),
             });
         }
-        let climb_room = if hs > 0.0 {
-            neutral_ref - lo
-        } else {
-            hi - neutral_ref
-        };
+        let climb_room = if hs > 0.0 { neutral_ref - lo } else { hi - neutral_ref };
         if climb_target < lo - 1e-12 || climb_target > hi + 1e-12 {
             return Err(ConfigError::OutOfRange {
                 name: "engine.climb_ballast",
@@ -1642,10 +1328,7 @@ impl Glider {
         // HGSM: the climb that surfaces, referenced to neutral at the surface
         // (a negative amount leaves the glider heavy at the surface: that climb stalls short of
         // it, as a climb to the yo-yo target does when the yo-yo ballast is small)
-        let surfacing_amount = finite(
-            "engine.surfacing_ballast",
-            ov(cfg.engine.surfacing_ballast, climb_amount),
-        )?;
+        let surfacing_amount = finite("engine.surfacing_ballast", ov(cfg.engine.surfacing_ballast, climb_amount))?;
         let surfacing_target = neutral_surface - hs * surfacing_amount;
         if hgsm && (surfacing_target < lo - 1e-12 || surfacing_target > hi + 1e-12) {
             let (a, b) = if hs > 0.0 {
@@ -1718,10 +1401,7 @@ impl Glider {
         .into_iter()
         .fold(0.0, f64::max);
         let step_s = cfg.solver.step_s.min(RK4_STABLE_STEP_TIMES_RATE / fastest);
-        for (t, name) in [
-            (&t_dive, "autopilot.dive_pitch_rad"),
-            (&t_climb, "autopilot.climb_pitch_rad"),
-        ] {
+        for (t, name) in [(&t_dive, "autopilot.dive_pitch_rad"), (&t_climb, "autopilot.climb_pitch_rad")] {
             if t.r_p1_m.abs() > plant.shifter.travel_m {
                 return Err(ConfigError::Unattainable {
                     name,
@@ -1774,11 +1454,7 @@ impl Glider {
 
         // Initial state
         let ini = &cfg.init;
-        let mut s = State {
-            x_m: ini.start_x_m,
-            z_m: start_z,
-            ..Default::default()
-        };
+        let mut s = State { x_m: ini.start_x_m, z_m: start_z, ..Default::default() };
         let at_surface = start_z <= surface;
         let phase = match a.mode {
             AutopilotMode::External => Phase::External,
@@ -1803,17 +1479,9 @@ impl Glider {
             s.engine = first.engine_state;
         } else {
             s.theta_rad = ini.pitch_offset_rad;
-            s.engine = if phase == Phase::External {
-                neutral_surface
-            } else {
-                first.engine_state
-            };
+            s.engine = if phase == Phase::External { neutral_surface } else { first.engine_state };
         }
-        let aps = AutopilotState {
-            phase,
-            cycle_start_x_m: s.x_m,
-            ..Default::default()
-        };
+        let aps = AutopilotState { phase, cycle_start_x_m: s.x_m, ..Default::default() };
         let config_tag = fnv1a(format!("{cfg:?}").as_bytes());
         Ok(Glider {
             cfg: cfg.clone(),
@@ -1887,9 +1555,7 @@ impl Glider {
         let t0 = self.time_s;
         let mut report = StepReport::default();
         for i in 0..n {
-            let cmd = self
-                .ap
-                .commands(&self.aps, &self.plant, &self.state, inputs);
+            let cmd = self.ap.commands(&self.aps, &self.plant, &self.state, inputs);
             let old = self.state;
             let mut s = crate::solver::rk4_step(&self.plant, &old, &cmd, h);
             if !s.is_finite() {
@@ -1912,16 +1578,9 @@ impl Glider {
                     phase,
                 });
             }
-            let c = self
-                .plant
-                .current
-                .at(s.z_m, inputs.current_add_x_m_s, inputs.current_add_z_m_s);
+            let c = self.plant.current.at(s.z_m, inputs.current_add_x_m_s, inputs.current_add_z_m_s);
             let (st, ct) = s.theta_rad.sin_cos();
-            let z_dot = if cmd.hold {
-                0.0
-            } else {
-                -s.v1_m_s * st + s.v3_m_s * ct + c.cz_m_s
-            };
+            let z_dot = if cmd.hold { 0.0 } else { -s.v1_m_s * st + s.v3_m_s * ct + c.cz_m_s };
             report.cycles_completed += self.ap.update(&mut self.aps, &old, &mut s, z_dot, h, time);
             self.state = s;
             self.time_s = time;
@@ -1934,9 +1593,7 @@ impl Glider {
 
     /// Evaluate the right-hand side at the current state (for outputs and tests).
     pub fn evaluate(&self) -> (State, Aux) {
-        let cmd = self
-            .ap
-            .commands(&self.aps, &self.plant, &self.state, &self.inputs);
+        let cmd = self.ap.commands(&self.aps, &self.plant, &self.state, &self.inputs);
         self.plant.derivative(&self.state, &cmd)
     }
 
@@ -1966,11 +1623,7 @@ impl Glider {
             pitch_rate_rad_s: s.q_rad_s,
             speed_m_s: aux.speed_m_s,
             alpha_rad: aux.alpha_rad,
-            glide_angle_rad: if aux.speed_m_s > 0.0 {
-                s.theta_rad - aux.alpha_rad
-            } else {
-                0.0
-            },
+            glide_angle_rad: if aux.speed_m_s > 0.0 { s.theta_rad - aux.alpha_rad } else { 0.0 },
             vertical_speed_m_s: d.z_m,
             horizontal_speed_m_s: d.x_m,
             net_buoyancy_n: -aux.m0_kg * self.plant.g_m_s2,
@@ -1998,10 +1651,7 @@ impl Glider {
             cycle_range_m: aps.last_cycle_range_m,
             cycle_energy_j: aps.last_cycle_energy_j,
             cycle_time_s: aps.last_cycle_time_s,
-            range_per_energy_m_j: range_per_energy_m_j(
-                aps.last_cycle_range_m,
-                aps.last_cycle_energy_j,
-            ),
+            range_per_energy_m_j: range_per_energy_m_j(aps.last_cycle_range_m, aps.last_cycle_energy_j),
             cycle_kind: aps.last_kind.code(),
             yoyo: aps.leg(CycleKind::Yoyo),
             yoyo_range_per_energy_m_j: leg_range_per_energy(aps.leg(CycleKind::Yoyo)),
@@ -2050,12 +1700,7 @@ impl Glider {
             a.attitude_charged_j,
         ]);
         let i = &self.inputs;
-        f.extend_from_slice(&[
-            i.movable_mass_cmd_m,
-            i.buoyancy_cmd,
-            i.current_add_x_m_s,
-            i.current_add_z_m_s,
-        ]);
+        f.extend_from_slice(&[i.movable_mass_cmd_m, i.buoyancy_cmd, i.current_add_x_m_s, i.current_add_z_m_s]);
         for l in &a.legs {
             f.extend_from_slice(&[l.range_m, l.energy_j, l.time_s]);
         }
@@ -2088,16 +1733,10 @@ impl Glider {
         }
         let version = u32::from_le_bytes(bytes[8..12].try_into().unwrap_or([0; 4]));
         if version != STATE_VERSION {
-            return Err(StateError::Version {
-                found: version,
-                expected: STATE_VERSION,
-            });
+            return Err(StateError::Version { found: version, expected: STATE_VERSION });
         }
         if bytes.len() != STATE_BYTES {
-            return Err(StateError::Length {
-                found: bytes.len(),
-                expected: STATE_BYTES,
-            });
+            return Err(StateError::Length { found: bytes.len(), expected: STATE_BYTES });
         }
         let tag = u64::from_le_bytes(bytes[12..20].try_into().unwrap_or([0; 8]));
         if tag != self.config_tag {
@@ -2123,11 +1762,7 @@ impl Glider {
         let mut legs = [Leg::default(); CYCLE_KINDS];
         for (k, l) in legs.iter_mut().enumerate() {
             let o = 1 + STATE_LEN + 15 + 3 * k;
-            *l = Leg {
-                range_m: f[o],
-                energy_j: f[o + 1],
-                time_s: f[o + 2],
-            };
+            *l = Leg { range_m: f[o], energy_j: f[o + 1], time_s: f[o + 2] };
         }
         let mut sa = [0.0; STATE_LEN];
         sa.copy_from_slice(&f[1..1 + STATE_LEN]);

@@ -100,16 +100,7 @@ fn trim_state(t: &Trim) -> State {
 pub fn closed_loop_jacobian(p: &Plant, t: &Trim, g: &PidGains) -> Matrix6<f64> {
     let cmd = Commands::held(pid(t, g), t.engine_state);
     let base = trim_state(t);
-    let get = |d: &State| {
-        [
-            d.theta_rad,
-            d.q_rad_s,
-            d.v1_m_s,
-            d.v3_m_s,
-            d.r_p1_m,
-            d.pid_integral_rad_s,
-        ]
-    };
+    let get = |d: &State| [d.theta_rad, d.q_rad_s, d.v1_m_s, d.v3_m_s, d.r_p1_m, d.pid_integral_rad_s];
     let set = |s: &mut State, i: usize, v: f64| match i {
         0 => s.theta_rad += v,
         1 => s.q_rad_s += v,
@@ -129,10 +120,7 @@ pub fn closed_loop_jacobian(p: &Plant, t: &Trim, g: &PidGains) -> Matrix6<f64> {
         let (mut sp, mut sm) = (base, base);
         set(&mut sp, j, h);
         set(&mut sm, j, -h);
-        let (fp, fm) = (
-            get(&p.derivative(&sp, &cmd).0),
-            get(&p.derivative(&sm, &cmd).0),
-        );
+        let (fp, fm) = (get(&p.derivative(&sp, &cmd).0), get(&p.derivative(&sm, &cmd).0));
         for i in 0..6 {
             jac[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
         }
@@ -155,11 +143,7 @@ fn eigenvalues(p: &Plant, t: &Trim, g: &PidGains) -> Vec<nalgebra::Complex<f64>>
 /// Poles of the closed loop at trim `t` with gains `g`.
 pub fn loop_poles(p: &Plant, t: &Trim, g: &PidGains) -> LoopPoles {
     let ev = eigenvalues(p, t, g);
-    let mut lp = LoopPoles {
-        max_real_1_s: f64::NEG_INFINITY,
-        max_abs_1_s: 0.0,
-        min_damping: f64::INFINITY,
-    };
+    let mut lp = LoopPoles { max_real_1_s: f64::NEG_INFINITY, max_abs_1_s: 0.0, min_damping: f64::INFINITY };
     for c in ev.iter() {
         lp.max_real_1_s = lp.max_real_1_s.max(c.re);
         lp.max_abs_1_s = lp.max_abs_1_s.max(c.norm());
@@ -181,9 +165,7 @@ fn cost(p: &Plant, trims: &[Trim], g: &PidGains, b: &GainBounds) -> f64 {
             worst = worst.max(c.re.max(-b.sigma_target_1_s) + sector);
         }
     }
-    let size = g.kp_m_rad / b.kp_max_m_rad
-        + g.ki_m_rad_s / b.ki_max_m_rad_s
-        + g.kd_m_s_rad / b.kd_max_m_s_rad;
+    let size = g.kp_m_rad / b.kp_max_m_rad + g.ki_m_rad_s / b.ki_max_m_rad_s + g.kd_m_s_rad / b.kd_max_m_s_rad;
     worst + 1e-4 * b.sigma_target_1_s * size
 }
 
@@ -197,11 +179,7 @@ pub struct Design {
 /// Worst poles of gains `g` over `trims`.
 pub fn worst_poles(p: &Plant, trims: &[Trim], g: &PidGains) -> LoopPoles {
     trims.iter().map(|t| loop_poles(p, t, g)).fold(
-        LoopPoles {
-            max_real_1_s: f64::NEG_INFINITY,
-            max_abs_1_s: 0.0,
-            min_damping: f64::INFINITY,
-        },
+        LoopPoles { max_real_1_s: f64::NEG_INFINITY, max_abs_1_s: 0.0, min_damping: f64::INFINITY },
         |a, l| LoopPoles {
             max_real_1_s: a.max_real_1_s.max(l.max_real_1_s),
             max_abs_1_s: a.max_abs_1_s.max(l.max_abs_1_s),
@@ -242,10 +220,7 @@ pub fn design_candidates(p: &Plant, trims: &[Trim], n: usize) -> Vec<Design> {
     grid.sort_by(|a, b| a.0.total_cmp(&b.0));
     let design_at = |x: &[f64; 3]| {
         let gains = gains_at(x, &b);
-        Design {
-            gains,
-            poles: worst_poles(p, trims, &gains),
-        }
+        Design { gains, poles: worst_poles(p, trims, &gains) }
     };
     // the refined optimum first, then the other grid points in order of cost: distinct designs,
     // for when the linear optimum does not survive the nonlinear flight tests

@@ -41,9 +41,7 @@ fn units() -> Vec<Unit> {
         Unit::si("N.m.s", [1, 2, -1, 0, 0, 0, 0, 0]),
         Unit::si("N.m.s2", [1, 2, 0, 0, 0, 0, 0, 0]),
         Unit::si("N.s2", [1, 1, 0, 0, 0, 0, 0, 0]),
-        Unit::si("Pa", [1, -1, -2, 0, 0, 0, 0, 0])
-            .with_display("MPa", 1e-6, 0.0)
-            .with_display("dbar", 1e-4, 0.0),
+        Unit::si("Pa", [1, -1, -2, 0, 0, 0, 0, 0]).with_display("MPa", 1e-6, 0.0).with_display("dbar", 1e-4, 0.0),
         Unit::si("1/Pa", [-1, 1, 2, 0, 0, 0, 0, 0]),
         Unit::si("1/K", [0, 0, 0, 0, -1, 0, 0, 0]),
         Unit::si("degC", [0, 0, 0, 0, 1, 0, 0, 0]),
@@ -73,7 +71,7 @@ pub fn model_info() -> ModelInfo {
         units: units(),
         log_categories: vec![],
         // One Petrel-L CGSM 1000 m cycle takes a little over 4 h with the physical sign of the
-        // hull-compression buoyancy (PHYSICS.md §2).
+        // hull-compression buoyancy (docs/physics.md §2).
         default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 15000.0, tolerance: None, step_size: 1.0 },
     }
 }
@@ -102,19 +100,9 @@ struct R {
     max: Option<f64>,
 }
 const fn u(unit: &'static str) -> R {
-    R {
-        unit: Some(unit),
-        display: None,
-        min: None,
-        max: None,
-    }
+    R { unit: Some(unit), display: None, min: None, max: None }
 }
-const NOUNIT: R = R {
-    unit: None,
-    display: None,
-    min: None,
-    max: None,
-};
+const NOUNIT: R = R { unit: None, display: None, min: None, max: None };
 impl R {
     const fn disp(mut self, d: &'static str) -> R {
         self.display = Some(d);
@@ -147,11 +135,7 @@ impl T {
         init: Option<Initial>,
         kind: Kind<S>,
     ) {
-        let deps = if c == Causality::Output {
-            Deps::On(vec![])
-        } else {
-            Deps::All
-        };
+        let deps = if c == Causality::Output { Deps::On(vec![]) } else { Deps::All };
         self.vars.push(Variable {
             name: name.to_string(),
             value_reference: vr,
@@ -164,14 +148,7 @@ impl T {
         });
     }
     fn real_kind(r: R, get: Get, set: Option<Set>) -> Kind<S> {
-        Kind::Real {
-            get,
-            set,
-            min: r.min,
-            max: r.max,
-            unit: r.unit,
-            display_unit: r.display,
-        }
+        Kind::Real { get, set, min: r.min, max: r.max, unit: r.unit, display_unit: r.display }
     }
     /// A fixed Real parameter.
     fn par(&mut self, name: &str, desc: &str, r: R, get: Get, set: Set) {
@@ -187,15 +164,7 @@ impl T {
             Self::real_kind(r, get, Some(set)),
         );
     }
-    fn ipar(
-        &mut self,
-        name: &str,
-        desc: &str,
-        min: i32,
-        max: i32,
-        get: fn(&S) -> i32,
-        set: fn(&mut S, i32),
-    ) {
+    fn ipar(&mut self, name: &str, desc: &str, min: i32, max: i32, get: fn(&S) -> i32, set: fn(&mut S, i32)) {
         let vr = self.next_par;
         self.next_par += 1;
         self.push(
@@ -205,12 +174,7 @@ impl T {
             Causality::Parameter,
             Variability::Fixed,
             Some(Initial::Exact),
-            Kind::Integer {
-                get,
-                set: Some(set),
-                min: Some(min),
-                max: Some(max),
-            },
+            Kind::Integer { get, set: Some(set), min: Some(min), max: Some(max) },
         );
     }
     fn bpar(&mut self, name: &str, desc: &str, get: fn(&S) -> bool, set: fn(&mut S, bool)) {
@@ -223,24 +187,13 @@ impl T {
             Causality::Parameter,
             Variability::Fixed,
             Some(Initial::Exact),
-            Kind::Boolean {
-                get,
-                set: Some(set),
-            },
+            Kind::Boolean { get, set: Some(set) },
         );
     }
     fn input(&mut self, name: &str, desc: &str, r: R, get: Get, set: Set) {
         let vr = self.next_in;
         self.next_in += 1;
-        self.push(
-            name,
-            vr,
-            desc,
-            Causality::Input,
-            Variability::Continuous,
-            None,
-            Self::real_kind(r, get, Some(set)),
-        );
+        self.push(name, vr, desc, Causality::Input, Variability::Continuous, None, Self::real_kind(r, get, Some(set)));
     }
     fn out(&mut self, name: &str, desc: &str, r: R, get: Get) {
         let vr = self.next_out;
@@ -265,12 +218,7 @@ impl T {
             Causality::Output,
             Variability::Discrete,
             Some(Initial::Calculated),
-            Kind::Integer {
-                get,
-                set: None,
-                min: None,
-                max: None,
-            },
+            Kind::Integer { get, set: None, min: None, max: None },
         );
     }
     fn bout(&mut self, name: &str, desc: &str, get: fn(&S) -> bool) {
@@ -344,20 +292,11 @@ fn set_preset(s: &mut S, code: i32) {
             continue;
         }
         match v.kind {
-            Kind::Real {
-                get,
-                set: Some(set),
-                ..
-            } if get(s).to_bits() != get(&start).to_bits() => set(&mut fresh, get(s)),
-            Kind::Integer {
-                get,
-                set: Some(set),
-                ..
-            } if get(s) != get(&start) => set(&mut fresh, get(s)),
-            Kind::Boolean {
-                get,
-                set: Some(set),
-            } if get(s) != get(&start) => set(&mut fresh, get(s)),
+            Kind::Real { get, set: Some(set), .. } if get(s).to_bits() != get(&start).to_bits() => {
+                set(&mut fresh, get(s))
+            }
+            Kind::Integer { get, set: Some(set), .. } if get(s) != get(&start) => set(&mut fresh, get(s)),
+            Kind::Boolean { get, set: Some(set) } if get(s) != get(&start) => set(&mut fresh, get(s)),
             _ => {}
         }
     }
@@ -366,13 +305,7 @@ fn set_preset(s: &mut S, code: i32) {
 
 /// Every variable of the FMU, in the order of modelDescription.xml.
 pub fn variables() -> Vec<Variable<S>> {
-    let mut t = T {
-        vars: Vec::new(),
-        next_out: 1,
-        next_in: 200,
-        next_par: 1000,
-        next_calc: 3000,
-    };
+    let mut t = T { vars: Vec::new(), next_out: 1, next_in: 200, next_par: 1000, next_calc: 3000 };
     let t = &mut t;
 
     // ---- independent variable
@@ -395,184 +328,66 @@ pub fn variables() -> Vec<Variable<S>> {
     });
 
     // ---- outputs
-    t.out(
-        "position.x",
-        "Horizontal position along track over ground",
-        u("m"),
-        |s| s.out.x_m,
-    );
-    t.out("depth", "Depth z (positive down)", u("m"), |s| {
-        s.out.depth_m
-    });
-    t.out(
-        "attitude.pitch",
-        "Pitch angle theta (positive nose up)",
-        u("rad").disp("deg"),
-        |s| s.out.pitch_rad,
-    );
-    t.out(
-        "attitude.pitch_rate",
-        "Pitch rate q",
-        u("rad/s").disp("deg/s"),
-        |s| s.out.pitch_rate_rad_s,
-    );
-    t.out(
-        "flow.speed",
-        "Speed relative to the water |v|",
-        u("m/s"),
-        |s| s.out.speed_m_s,
-    );
-    t.out(
-        "flow.angle_of_attack",
-        "Angle of attack alpha = atan2(v3, v1)",
-        u("rad").disp("deg"),
-        |s| s.out.alpha_rad,
-    );
+    t.out("position.x", "Horizontal position along track over ground", u("m"), |s| s.out.x_m);
+    t.out("depth", "Depth z (positive down)", u("m"), |s| s.out.depth_m);
+    t.out("attitude.pitch", "Pitch angle theta (positive nose up)", u("rad").disp("deg"), |s| s.out.pitch_rad);
+    t.out("attitude.pitch_rate", "Pitch rate q", u("rad/s").disp("deg/s"), |s| s.out.pitch_rate_rad_s);
+    t.out("flow.speed", "Speed relative to the water |v|", u("m/s"), |s| s.out.speed_m_s);
+    t.out("flow.angle_of_attack", "Angle of attack alpha = atan2(v3, v1)", u("rad").disp("deg"), |s| s.out.alpha_rad);
     t.out(
         "flow.glide_angle",
         "Glide-path angle relative to the water xi = theta - alpha (negative in a dive)",
         u("rad").disp("deg"),
         |s| s.out.glide_angle_rad,
     );
-    t.out(
-        "velocity.vertical",
-        "dz/dt over ground (positive down)",
-        u("m/s"),
-        |s| s.out.vertical_speed_m_s,
-    );
-    t.out("velocity.horizontal", "dx/dt over ground", u("m/s"), |s| {
-        s.out.horizontal_speed_m_s
-    });
-    t.out(
-        "buoyancy.net",
-        "Net buoyancy -m0 g (positive = buoyant)",
-        u("N"),
-        |s| s.out.net_buoyancy_n,
-    );
+    t.out("velocity.vertical", "dz/dt over ground (positive down)", u("m/s"), |s| s.out.vertical_speed_m_s);
+    t.out("velocity.horizontal", "dx/dt over ground", u("m/s"), |s| s.out.horizontal_speed_m_s);
+    t.out("buoyancy.net", "Net buoyancy -m0 g (positive = buoyant)", u("N"), |s| s.out.net_buoyancy_n);
     t.out("engine.state", "Buoyancy-engine state in the engine unit: oil bladder m3 of external oil, piston m of displacement, water pump kg of ballast water", NOUNIT, |s| s.out.engine_state);
-    t.out(
-        "engine.offset",
-        "Buoyancy-engine state relative to surface neutral, engine unit",
-        NOUNIT,
-        |s| s.out.engine_offset,
-    );
-    t.out(
-        "movable_mass.position",
-        "Movable-mass position r_p1 (body x1)",
-        u("m"),
-        |s| s.out.movable_mass_m,
-    );
-    t.out(
-        "movable_mass.command",
-        "Movable-mass position command in force",
-        u("m"),
-        |s| s.out.movable_mass_cmd_m,
-    );
-    t.out(
-        "env.density",
-        "Sea-water density at the glider's depth",
-        u("kg/m3"),
-        |s| s.out.density_kg_m3,
-    );
-    t.out(
-        "env.temperature",
-        "Sea-water temperature at the glider's depth",
-        u("degC"),
-        |s| s.out.temperature_c,
-    );
-    t.out(
-        "env.pressure",
-        "Absolute pressure at the glider's depth",
-        u("Pa").disp("dbar"),
-        |s| s.out.pressure_pa,
-    );
-    t.out(
-        "current.x",
-        "Water current at the glider, inertial x (profile + input)",
-        u("m/s"),
-        |s| s.out.current_x_m_s,
-    );
-    t.out(
-        "current.z",
-        "Water current at the glider, inertial z (positive down; profile + input)",
-        u("m/s"),
-        |s| s.out.current_z_m_s,
-    );
-    t.out("power.drag", "Drag power D*V", u("W"), |s| {
-        s.out.drag_power_w
+    t.out("engine.offset", "Buoyancy-engine state relative to surface neutral, engine unit", NOUNIT, |s| {
+        s.out.engine_offset
     });
-    t.out(
-        "power.pump",
-        "Electrical power of the pump (oil-bladder pump, piston motor or water pump)",
-        u("W"),
-        |s| s.out.pump_power_w,
-    );
-    t.out(
-        "power.valve",
-        "Electrical power of the solenoid valve",
-        u("W"),
-        |s| s.out.valve_power_w,
-    );
-    t.out(
-        "power.movable_mass",
-        "Electrical power of the movable-mass shifter",
-        u("W"),
-        |s| s.out.movable_mass_power_w,
-    );
-    t.out(
-        "energy.pump",
-        "Energy used by the pump since the start",
-        u("J").disp("kJ"),
-        |s| s.out.energy_pump_j,
-    );
-    t.out(
-        "energy.valve",
-        "Energy used by the valve since the start",
-        u("J").disp("kJ"),
-        |s| s.out.energy_valve_j,
-    );
+    t.out("movable_mass.position", "Movable-mass position r_p1 (body x1)", u("m"), |s| s.out.movable_mass_m);
+    t.out("movable_mass.command", "Movable-mass position command in force", u("m"), |s| s.out.movable_mass_cmd_m);
+    t.out("env.density", "Sea-water density at the glider's depth", u("kg/m3"), |s| s.out.density_kg_m3);
+    t.out("env.temperature", "Sea-water temperature at the glider's depth", u("degC"), |s| s.out.temperature_c);
+    t.out("env.pressure", "Absolute pressure at the glider's depth", u("Pa").disp("dbar"), |s| s.out.pressure_pa);
+    t.out("current.x", "Water current at the glider, inertial x (profile + input)", u("m/s"), |s| s.out.current_x_m_s);
+    t.out("current.z", "Water current at the glider, inertial z (positive down; profile + input)", u("m/s"), |s| {
+        s.out.current_z_m_s
+    });
+    t.out("power.drag", "Drag power D*V", u("W"), |s| s.out.drag_power_w);
+    t.out("power.pump", "Electrical power of the pump (oil-bladder pump, piston motor or water pump)", u("W"), |s| {
+        s.out.pump_power_w
+    });
+    t.out("power.valve", "Electrical power of the solenoid valve", u("W"), |s| s.out.valve_power_w);
+    t.out("power.movable_mass", "Electrical power of the movable-mass shifter", u("W"), |s| s.out.movable_mass_power_w);
+    t.out("energy.pump", "Energy used by the pump since the start", u("J").disp("kJ"), |s| s.out.energy_pump_j);
+    t.out("energy.valve", "Energy used by the valve since the start", u("J").disp("kJ"), |s| s.out.energy_valve_j);
     t.out(
         "energy.movable_mass",
         "Energy used by the movable-mass shifter (attitude) since the start",
         u("J").disp("kJ"),
         |s| s.out.energy_movable_mass_j,
     );
-    t.out(
-        "energy.hotel",
-        "Energy used by sensors and control (hotel load) since the start",
-        u("J").disp("kJ"),
-        |s| s.out.energy_hotel_j,
-    );
+    t.out("energy.hotel", "Energy used by sensors and control (hotel load) since the start", u("J").disp("kJ"), |s| {
+        s.out.energy_hotel_j
+    });
     t.out(
         "energy.communication",
         "Energy used by communication at the surface since the start",
         u("J").disp("kJ"),
         |s| s.out.energy_communication_j,
     );
-    t.out(
-        "energy.total",
-        "Total energy used since the start",
-        u("J").disp("kJ"),
-        |s| s.out.energy_total_j,
-    );
+    t.out("energy.total", "Total energy used since the start", u("J").disp("kJ"), |s| s.out.energy_total_j);
     t.out(
         "cycle.range",
         "Horizontal range of the last completed cycle: the signed displacement along the track (negative when a current sets the glider back), surface drift included",
         u("m"),
         |s| s.out.cycle_range_m,
     );
-    t.out(
-        "cycle.energy",
-        "Energy of the last completed cycle",
-        u("J").disp("kJ"),
-        |s| s.out.cycle_energy_j,
-    );
-    t.out(
-        "cycle.time",
-        "Duration of the last completed cycle",
-        u("s"),
-        |s| s.out.cycle_time_s,
-    );
+    t.out("cycle.energy", "Energy of the last completed cycle", u("J").disp("kJ"), |s| s.out.cycle_energy_j);
+    t.out("cycle.time", "Duration of the last completed cycle", u("s"), |s| s.out.cycle_time_s);
     t.out(
         "range_per_energy",
         "Figure of merit range/energy of the last completed cycle (seed 000 objective), signed like cycle.range",
@@ -580,9 +395,7 @@ pub fn variables() -> Vec<Variable<S>> {
         |s| s.out.range_per_energy_m_j,
     );
     t.iout("phase", "Autopilot phase: 0 external, 1 communication, 2 vent, 3 dive, 4 pump, 5 climb, 6 mission complete, 7 steady glide", |s| s.out.phase);
-    t.iout("cycle.count", "Completed cycles of every kind", |s| {
-        s.out.cycle_count
-    });
+    t.iout("cycle.count", "Completed cycles of every kind", |s| s.out.cycle_count);
     t.iout(
         "cycle.kind",
         "Kind of the last completed cycle: 0 none yet, 1 surface to surface (CGSM), 2 HGSM descent (surface -> bottom -> top depth), 3 HGSM yo-yo (top -> bottom -> top), 4 HGSM surfacing (top -> bottom -> surface, with the communication there)",
@@ -625,11 +438,7 @@ pub fn variables() -> Vec<Variable<S>> {
         u("m/J"),
         |s| s.out.deployment_range_per_energy_m_j,
     );
-    t.bout(
-        "stalled",
-        "A stall (no vertical progress) has been detected",
-        |s| s.out.stalled,
-    );
+    t.bout("stalled", "A stall (no vertical progress) has been detected", |s| s.out.stalled);
 
     // ---- inputs
     t.input(
@@ -672,13 +481,7 @@ pub fn variables() -> Vec<Variable<S>> {
         0,
         1,
         |s| s.config.dynamics as i32,
-        |s, v| {
-            s.config.dynamics = if v == 1 {
-                DynamicsKind::Simplified
-            } else {
-                DynamicsKind::Full
-            }
-        },
+        |s, v| s.config.dynamics = if v == 1 { DynamicsKind::Simplified } else { DynamicsKind::Full },
     );
     macro_rules! ov {
         ($name:literal, $desc:literal, $r:expr, $f:ident) => {
@@ -691,125 +494,30 @@ pub fn variables() -> Vec<Variable<S>> {
             );
         };
     }
-    ov!(
-        "g",
-        "Gravitational acceleration",
-        u("m/s2").range(0.0, 30.0),
-        g_m_s2
-    );
-    ov!(
-        "hull_mass",
-        "Hull mass m_h",
-        u("kg").range(0.0, 1e4),
-        hull_mass_kg
-    );
-    ov!(
-        "movable_mass",
-        "Movable mass m_mm",
-        u("kg").range(0.0, 1e3),
-        movable_mass_kg
-    );
-    ov!(
-        "trim_mass",
-        "Fixed trim mass m_w",
-        u("kg").range(0.0, 1e3),
-        trim_mass_kg
-    );
-    ov!(
-        "trim_mass_r1",
-        "Trim-mass position, body x1",
-        u("m").range(-5.0, 5.0),
-        trim_mass_r1_m
-    );
-    ov!(
-        "trim_mass_r3",
-        "Trim-mass position, body x3",
-        u("m").range(-1.0, 1.0),
-        trim_mass_r3_m
-    );
-    ov!(
-        "added_mass_x1",
-        "Added mass m_f1",
-        u("kg").range(0.0, 1e4),
-        added_mass_x1_kg
-    );
-    ov!(
-        "added_mass_x3",
-        "Added mass m_f3",
-        u("kg").range(0.0, 1e4),
-        added_mass_x3_kg
-    );
-    ov!(
-        "inertia",
-        "Pitch inertia J2 (hull + added)",
-        u("kg.m2").range(0.0, 1e4),
-        inertia_kg_m2
-    );
-    ov!(
-        "r_p3",
-        "Movable-mass vertical offset r_p3",
-        u("m").range(-1.0, 1.0),
-        r_p3_m
-    );
-    ov!(
-        "hull_volume",
-        "Hull volume at the surface V0",
-        u("m3").disp("mL").range(0.0, 10.0),
-        hull_volume_m3
-    );
+    ov!("g", "Gravitational acceleration", u("m/s2").range(0.0, 30.0), g_m_s2);
+    ov!("hull_mass", "Hull mass m_h", u("kg").range(0.0, 1e4), hull_mass_kg);
+    ov!("movable_mass", "Movable mass m_mm", u("kg").range(0.0, 1e3), movable_mass_kg);
+    ov!("trim_mass", "Fixed trim mass m_w", u("kg").range(0.0, 1e3), trim_mass_kg);
+    ov!("trim_mass_r1", "Trim-mass position, body x1", u("m").range(-5.0, 5.0), trim_mass_r1_m);
+    ov!("trim_mass_r3", "Trim-mass position, body x3", u("m").range(-1.0, 1.0), trim_mass_r3_m);
+    ov!("added_mass_x1", "Added mass m_f1", u("kg").range(0.0, 1e4), added_mass_x1_kg);
+    ov!("added_mass_x3", "Added mass m_f3", u("kg").range(0.0, 1e4), added_mass_x3_kg);
+    ov!("inertia", "Pitch inertia J2 (hull + added)", u("kg.m2").range(0.0, 1e4), inertia_kg_m2);
+    ov!("r_p3", "Movable-mass vertical offset r_p3", u("m").range(-1.0, 1.0), r_p3_m);
+    ov!("hull_volume", "Hull volume at the surface V0", u("m3").disp("mL").range(0.0, 10.0), hull_volume_m3);
     ov!("k_l0", "Lift coefficient K_L0", u("N.s2/m2"), k_l0);
     ov!("k_l", "Lift coefficient K_L per rad", u("N.s2/m2"), k_l);
     ov!("k_d0", "Drag coefficient K_D0", u("N.s2/m2").min(0.0), k_d0);
-    ov!(
-        "k_d",
-        "Drag coefficient K_D per rad2",
-        u("N.s2/m2").min(0.0),
-        k_d
-    );
+    ov!("k_d", "Drag coefficient K_D per rad2", u("N.s2/m2").min(0.0), k_d);
     ov!("k_m0", "Pitch-moment coefficient K_M0", u("N.m.s2"), k_m0);
-    ov!(
-        "k_m",
-        "Pitch-moment coefficient K_M per rad (stable hull: negative)",
-        u("N.m.s2"),
-        k_m
-    );
-    ov!(
-        "k_q1",
-        "Linear pitch damping K_q1 (constant part)",
-        u("N.m.s"),
-        k_q1
-    );
-    ov!(
-        "k_qv",
-        "Speed-proportional pitch damping K_qV: moment K_qV V q (lifting surfaces, -K_L l^2)",
-        u("N.s2"),
-        k_qv
-    );
+    ov!("k_m", "Pitch-moment coefficient K_M per rad (stable hull: negative)", u("N.m.s2"), k_m);
+    ov!("k_q1", "Linear pitch damping K_q1 (constant part)", u("N.m.s"), k_q1);
+    ov!("k_qv", "Speed-proportional pitch damping K_qV: moment K_qV V q (lifting surfaces, -K_L l^2)", u("N.s2"), k_qv);
     ov!("k_q2", "Quadratic pitch damping K_q2", u("N.m.s2"), k_q2);
-    ov!(
-        "shifter_travel",
-        "Movable-mass travel (+-)",
-        u("m").range(0.0, 2.0),
-        shifter_travel_m
-    );
-    ov!(
-        "shifter_speed",
-        "Movable-mass maximum speed v_mm",
-        u("m/s").range(0.0, 1.0),
-        shifter_speed_m_s
-    );
-    ov!(
-        "shifter_tau",
-        "Movable-mass smoothing time constant",
-        u("s").range(0.0, 1e3),
-        shifter_tau_s
-    );
-    ov!(
-        "shifter_power",
-        "Movable-mass motor power while moving at v_mm",
-        u("W").range(0.0, 1e3),
-        shifter_power_w
-    );
+    ov!("shifter_travel", "Movable-mass travel (+-)", u("m").range(0.0, 2.0), shifter_travel_m);
+    ov!("shifter_speed", "Movable-mass maximum speed v_mm", u("m/s").range(0.0, 1.0), shifter_speed_m_s);
+    ov!("shifter_tau", "Movable-mass smoothing time constant", u("s").range(0.0, 1e3), shifter_tau_s);
+    ov!("shifter_power", "Movable-mass motor power while moving at v_mm", u("W").range(0.0, 1e3), shifter_power_w);
 
     // ---- parameters: buoyancy engine
     t.ipar(
@@ -851,72 +559,32 @@ pub fn variables() -> Vec<Variable<S>> {
         NOUNIT,
         surfacing_ballast
     );
-    en!(
-        "state_min",
-        "Lower engine-state limit, engine unit (absolute)",
-        NOUNIT,
-        state_min
-    );
-    en!(
-        "state_max",
-        "Upper engine-state limit, engine unit (absolute)",
-        NOUNIT,
-        state_max
-    );
+    en!("state_min", "Lower engine-state limit, engine unit (absolute)", NOUNIT, state_min);
+    en!("state_max", "Upper engine-state limit, engine unit (absolute)", NOUNIT, state_max);
     en!(
         "valve_flow",
         "Oil-bladder valve flow (seed 000: 24 mL/s)",
         u("m3/s").disp("mL/s").range(0.0, 1.0),
         valve_flow_m3_s
     );
-    en!(
-        "valve_power",
-        "Oil-bladder valve power (seed 000: 5 W)",
-        u("W").range(0.0, 1e3),
-        valve_power_w
-    );
-    en!(
-        "pump_flow",
-        "Water-pump flow",
-        u("m3/s").disp("mL/s").range(0.0, 1.0),
-        pump_flow_m3_s
-    );
+    en!("valve_power", "Oil-bladder valve power (seed 000: 5 W)", u("W").range(0.0, 1e3), valve_power_w);
+    en!("pump_flow", "Water-pump flow", u("m3/s").disp("mL/s").range(0.0, 1.0), pump_flow_m3_s);
     en!(
         "pump_power",
         "Water-pump fixed power P_0 (at full flow, no head) or piston-motor power",
         u("W").range(0.0, 1e4),
         pump_power_w
     );
-    en!(
-        "piston_speed",
-        "Piston speed",
-        u("m/s").range(0.0, 1.0),
-        piston_speed_m_s
-    );
+    en!("piston_speed", "Piston speed", u("m/s").range(0.0, 1.0), piston_speed_m_s);
     en!(
         "piston_mass_per_stroke",
         "Piston tank rho*pi*r^2 (seed 001: 17.67 kg/m)",
         u("kg/m").range(0.0, 1e3),
         piston_mass_per_stroke_kg_m
     );
-    en!(
-        "piston_mass",
-        "Piston mass m_p",
-        u("kg").range(0.0, 1e3),
-        piston_mass_kg
-    );
-    en!(
-        "piston_r1",
-        "Piston rest position r_pi, body x1",
-        u("m").range(-5.0, 5.0),
-        piston_r1_m
-    );
-    en!(
-        "piston_efficiency",
-        "Piston drive efficiency",
-        NOUNIT.range(0.0, 1.0),
-        piston_efficiency
-    );
+    en!("piston_mass", "Piston mass m_p", u("kg").range(0.0, 1e3), piston_mass_kg);
+    en!("piston_r1", "Piston rest position r_pi, body x1", u("m").range(-5.0, 5.0), piston_r1_m);
+    en!("piston_efficiency", "Piston drive efficiency", NOUNIT.range(0.0, 1.0), piston_efficiency);
     t.par(
         "engine.pump_efficiency",
         "Water-pump efficiency eta in (0, 1]: draining against the sea pressure draws P = P_0 + p Q / eta, taking water in only P_0 (designer: 0.5)",
@@ -924,24 +592,9 @@ pub fn variables() -> Vec<Variable<S>> {
         |s| s.config.engine.pump_efficiency,
         |s, v| s.config.engine.pump_efficiency = v,
     );
-    en!(
-        "ballast_r1",
-        "Ballast-water centre, body x1 (weight-varied engines)",
-        u("m").range(-5.0, 5.0),
-        ballast_r1_m
-    );
-    en!(
-        "ballast_r3",
-        "Ballast-water centre, body x3 (weight-varied engines)",
-        u("m").range(-5.0, 5.0),
-        ballast_r3_m
-    );
-    en!(
-        "tau",
-        "Smoothing time constant of the engine rate law",
-        u("s").range(0.0, 1e4),
-        tau_s
-    );
+    en!("ballast_r1", "Ballast-water centre, body x1 (weight-varied engines)", u("m").range(-5.0, 5.0), ballast_r1_m);
+    en!("ballast_r3", "Ballast-water centre, body x3 (weight-varied engines)", u("m").range(-5.0, 5.0), ballast_r3_m);
+    en!("tau", "Smoothing time constant of the engine rate law", u("s").range(0.0, 1e4), tau_s);
 
     // ---- parameters: hull
     t.ipar("hull.shape", "Seed-003 hull shape: 0 Slocum-like, 1 exponents 1.7/1.7 (-6.8 % hull drag), 2 exponents 1.5/1.5 (-7.2 %); displacement is not re-derived", 0, 2,
@@ -1116,36 +769,16 @@ pub fn variables() -> Vec<Variable<S>> {
             );
         };
     }
-    ap!(
-        "dive_pitch",
-        "Dive pitch setpoint (negative)",
-        u("rad").disp("deg").range(-1.5, 0.0),
-        dive_pitch_rad
-    );
-    ap!(
-        "climb_pitch",
-        "Climb pitch setpoint (positive)",
-        u("rad").disp("deg").range(0.0, 1.5),
-        climb_pitch_rad
-    );
-    ap!(
-        "dive_depth",
-        "Target (bottom) depth of the dive",
-        u("m").range(0.0, 11000.0),
-        dive_depth_m
-    );
+    ap!("dive_pitch", "Dive pitch setpoint (negative)", u("rad").disp("deg").range(-1.5, 0.0), dive_pitch_rad);
+    ap!("climb_pitch", "Climb pitch setpoint (positive)", u("rad").disp("deg").range(0.0, 1.5), climb_pitch_rad);
+    ap!("dive_depth", "Target (bottom) depth of the dive", u("m").range(0.0, 11000.0), dive_depth_m);
     ap!(
         "pump_start_above",
         "Start the climb ballast this far above the target depth (seed 000: 50 m)",
         u("m").range(0.0, 11000.0),
         pump_start_above_m
     );
-    ap!(
-        "surface_depth",
-        "The climb ends at depth <= this",
-        u("m").range(0.0, 100.0),
-        surface_depth_m
-    );
+    ap!("surface_depth", "The climb ends at depth <= this", u("m").range(0.0, 100.0), surface_depth_m);
     t.par(
         "autopilot.hgsm_top_depth",
         "HGSM top depth (Petrel-L: 331 m, neutral there)",
@@ -1359,65 +992,27 @@ pub fn variables() -> Vec<Variable<S>> {
     );
 
     // ---- calculated parameters: the trim of the first glide
-    t.calc(
-        "trim.movable_mass",
-        "Trim of the first glide: movable-mass position r_p1",
-        u("m"),
-        |s| s.out.trim_r_p1_m,
-    );
-    t.calc(
-        "trim.ballast",
-        "Trim of the first glide: engine state, engine unit",
-        NOUNIT,
-        |s| s.out.trim_ballast,
-    );
-    t.calc(
-        "trim.pitch",
-        "Trim of the first glide: pitch theta",
-        u("rad").disp("deg"),
-        |s| s.out.trim_theta_rad,
-    );
-    t.calc(
-        "trim.angle_of_attack",
-        "Trim of the first glide: angle of attack alpha",
-        u("rad").disp("deg"),
-        |s| s.out.trim_alpha_rad,
-    );
-    t.calc(
-        "trim.speed",
-        "Trim of the first glide: speed through the water",
-        u("m/s"),
-        |s| s.out.trim_speed_m_s,
-    );
+    t.calc("trim.movable_mass", "Trim of the first glide: movable-mass position r_p1", u("m"), |s| s.out.trim_r_p1_m);
+    t.calc("trim.ballast", "Trim of the first glide: engine state, engine unit", NOUNIT, |s| s.out.trim_ballast);
+    t.calc("trim.pitch", "Trim of the first glide: pitch theta", u("rad").disp("deg"), |s| s.out.trim_theta_rad);
+    t.calc("trim.angle_of_attack", "Trim of the first glide: angle of attack alpha", u("rad").disp("deg"), |s| {
+        s.out.trim_alpha_rad
+    });
+    t.calc("trim.speed", "Trim of the first glide: speed through the water", u("m/s"), |s| s.out.trim_speed_m_s);
     t.calc(
         "trim.max_real_eigenvalue",
         "Trim of the first glide: largest real part of the linearisation's eigenvalues (> 0: unstable)",
         NOUNIT,
         |s| s.out.trim_max_real_eigenvalue,
     );
-    t.bcalc(
-        "trim.stable",
-        "Trim of the first glide is stable (all eigenvalues in the left half-plane)",
-        |s| s.out.trim_stable,
-    );
-    t.calc(
-        "pitch.kp",
-        "Pitch PID flown: proportional gain (designed, or autopilot.kp)",
-        u("m/rad"),
-        |s| s.out.pitch_kp_m_rad,
-    );
-    t.calc(
-        "pitch.ki",
-        "Pitch PID flown: integral gain",
-        u("m/(rad.s)"),
-        |s| s.out.pitch_ki_m_rad_s,
-    );
-    t.calc(
-        "pitch.kd",
-        "Pitch PID flown: derivative gain",
-        u("m.s/rad"),
-        |s| s.out.pitch_kd_m_s_rad,
-    );
+    t.bcalc("trim.stable", "Trim of the first glide is stable (all eigenvalues in the left half-plane)", |s| {
+        s.out.trim_stable
+    });
+    t.calc("pitch.kp", "Pitch PID flown: proportional gain (designed, or autopilot.kp)", u("m/rad"), |s| {
+        s.out.pitch_kp_m_rad
+    });
+    t.calc("pitch.ki", "Pitch PID flown: integral gain", u("m/(rad.s)"), |s| s.out.pitch_ki_m_rad_s);
+    t.calc("pitch.kd", "Pitch PID flown: derivative gain", u("m.s/rad"), |s| s.out.pitch_kd_m_s_rad);
     t.calc(
         "pitch.loop_max_real_eigenvalue",
         "Pitch loop flown: largest real part of its closed-loop eigenvalues at the dive and climb trims (< 0: stable), 1/s",
@@ -1437,11 +1032,7 @@ pub fn variables() -> Vec<Variable<S>> {
 /// The FMU's documentation page: the physics references and the variable list from the table.
 pub fn documentation_html(model: &Model<S>) -> String {
     use std::fmt::Write;
-    let esc = |s: &str| {
-        s.replace('&', "&amp;")
-            .replace('<', "&lt;")
-            .replace('>', "&gt;")
-    };
+    let esc = |s: &str| s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;");
     let mut h = String::new();
     let _ = write!(
         h,
@@ -1470,13 +1061,7 @@ pub fn documentation_html(model: &Model<S>) -> String {
     let d = GliderSlave::new();
     for v in &model.variables {
         let (ty, start, unit, min, max) = match &v.kind {
-            Kind::Real {
-                get,
-                unit,
-                min,
-                max,
-                ..
-            } => (
+            Kind::Real { get, unit, min, max, .. } => (
                 "Real",
                 v.has_start().then(|| format!("{}", get(&d))),
                 unit.unwrap_or(""),
@@ -1490,13 +1075,7 @@ pub fn documentation_html(model: &Model<S>) -> String {
                 min.map(|x| x.to_string()),
                 max.map(|x| x.to_string()),
             ),
-            Kind::Boolean { get, .. } => (
-                "Boolean",
-                v.has_start().then(|| get(&d).to_string()),
-                "",
-                None,
-                None,
-            ),
+            Kind::Boolean { get, .. } => ("Boolean", v.has_start().then(|| get(&d).to_string()), "", None, None),
         };
         let _ = writeln!(
             h,
@@ -1533,8 +1112,8 @@ pub fn fmi_parameter_for_config_path(path: &str) -> Option<&'static str> {
         }
     }
     const SUFFIXES: &[&str] = &[
-        "_m3_s", "_kg_m3", "_kg_m2", "_kg_m", "_m_s2", "_m_s", "_g_kg", "_per_pa", "_per_k",
-        "_rad", "_kg", "_m", "_s", "_w", "_j", "_c",
+        "_m3_s", "_kg_m3", "_kg_m2", "_kg_m", "_m_s2", "_m_s", "_g_kg", "_per_pa", "_per_k", "_rad", "_kg", "_m", "_s",
+        "_w", "_j", "_c",
     ];
     for c in candidates.clone() {
         for suf in SUFFIXES {
@@ -1545,9 +1124,7 @@ pub fn fmi_parameter_for_config_path(path: &str) -> Option<&'static str> {
         }
     }
     candidates.iter().find_map(|c| {
-        let v = model
-            .by_name(c)
-            .or_else(|| model.by_name(&format!("{c}[1]")))?;
+        let v = model.by_name(c).or_else(|| model.by_name(&format!("{c}[1]")))?;
         (v.causality == Causality::Parameter).then_some(v.name.as_str())
     })
 }

@@ -1,4 +1,4 @@
-//! Vehicle presets (PHYSICS.md §9): Petrel-L (seed 000), the KMOU glider with the eight seed-001
+//! Vehicle presets (docs/physics.md §9): Petrel-L (seed 000), the KMOU glider with the eight seed-001
 //! wing cases, the SJTU weight-varied lab glider (seed 002), the UTP glider (seed 004) and the
 //! Leonard–Graver reference ("Slocum-sized") glider.
 //!
@@ -10,8 +10,7 @@
 use crate::physics::hull::{Compression, PETREL_R1_ML_M2, PETREL_R2_ML_M};
 use crate::physics::hydrodynamics::{seed001_case, HydroCoeffs};
 use crate::physics::pitch_damping::{
-    hull_crossflow_damping_n_m_s2, lifting_surface_damping_n_s2, neutral_point_arm_m,
-    seed001_wing_damping_n_s2,
+    hull_crossflow_damping_n_m_s2, lifting_surface_damping_n_s2, neutral_point_arm_m, seed001_wing_damping_n_s2,
 };
 
 /// Which vehicle.
@@ -37,15 +36,9 @@ impl Preset {
     }
     /// Preset for an integer code, if valid.
     pub fn from_code(code: i32) -> Option<Preset> {
-        [
-            Preset::PetrelL,
-            Preset::Kmou,
-            Preset::SjtuLab,
-            Preset::Utp,
-            Preset::LeonardGraver,
-        ]
-        .get(usize::try_from(code).ok()?)
-        .copied()
+        [Preset::PetrelL, Preset::Kmou, Preset::SjtuLab, Preset::Utp, Preset::LeonardGraver]
+            .get(usize::try_from(code).ok()?)
+            .copied()
     }
     pub fn name(self) -> &'static str {
         match self {
@@ -185,12 +178,8 @@ pub fn derived_damping(
     hull_diameter_m: f64,
     rho_kg_m3: f64,
 ) -> HydroCoeffs {
-    h.k_qv = k_qv_n_s2.unwrap_or_else(|| {
-        lifting_surface_damping_n_s2(
-            h.k_l,
-            neutral_point_arm_m(h.k_m, h.k_l, 0.5 * hull_length_m),
-        )
-    });
+    h.k_qv = k_qv_n_s2
+        .unwrap_or_else(|| lifting_surface_damping_n_s2(h.k_l, neutral_point_arm_m(h.k_m, h.k_l, 0.5 * hull_length_m)));
     h.k_q2 = hull_crossflow_damping_n_m_s2(rho_kg_m3, hull_length_m, hull_diameter_m);
     h
 }
@@ -221,10 +210,7 @@ impl Vehicle {
                 // designer: a 2.0 m hull of 0.25 m diameter (91 L)
                 hull_length_m: 2.0,
                 hull_diameter_m: 0.25,
-                compression: Compression::Fit {
-                    r1_ml_m2: PETREL_R1_ML_M2,
-                    r2_ml_m: PETREL_R2_ML_M,
-                },
+                compression: Compression::Fit { r1_ml_m2: PETREL_R1_ML_M2, r2_ml_m: PETREL_R2_ML_M },
                 hydro: derived_damping(PETREL_HYDRO, None, 2.0, 0.25, 1021.6),
                 // designer: ±4 cm battery travel at 2 mm/s, 6 W motor
                 shifter_travel_m: 0.04,
@@ -278,13 +264,7 @@ impl Vehicle {
                     hull_diameter_m: 0.24,
                     compression: Compression::None,
                     // the wing's damping at the seed-001 lift-centre arm of this case
-                    hydro: derived_damping(
-                        hydro,
-                        seed001_wing_damping_n_s2(wing_case),
-                        1.8,
-                        0.24,
-                        DESIGN_RHO_KG_M3,
-                    ),
+                    hydro: derived_damping(hydro, seed001_wing_damping_n_s2(wing_case), 1.8, 0.24, DESIGN_RHO_KG_M3),
                     shifter_travel_m: 0.08, // seed 001
                     shifter_speed_m_s: 0.005,
                     shifter_tau_s: 1.0,
@@ -433,7 +413,7 @@ impl Vehicle {
                 ballast_r1_m: 0.0,
                 ballast_r3_m: 0.0,
                 piston_efficiency: 1.0,
-                // ±25° at 0.3 m/s needs m0 = ±0.0473 kg (PHYSICS.md §9)
+                // ±25° at 0.3 m/s needs m0 = ±0.0473 kg (docs/physics.md §9)
                 dive_ballast: 0.0473,
                 climb_ballast: 0.0473,
                 pitch_rad: 22.98f64.to_radians(),

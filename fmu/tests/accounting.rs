@@ -40,10 +40,7 @@ fn at_the_surface_the_glider_drifts_with_the_surface_current() {
             cfg.current.profile_depth_m[..2].copy_from_slice(&[0.0, 200.0]);
             cfg.current.profile_cx_m_s[..2].copy_from_slice(&[configured, -0.3]);
         }
-        let inputs = Inputs {
-            current_add_x_m_s: added,
-            ..Default::default()
-        };
+        let inputs = Inputs { current_add_x_m_s: added, ..Default::default() };
         let mut g = Glider::new(&cfg).unwrap();
         let (x0, z0) = (g.state().x_m, g.state().z_m);
         while g.phase() != Phase::Dive {
@@ -58,10 +55,7 @@ fn at_the_surface_the_glider_drifts_with_the_surface_current() {
         let want = 0.1 * surface_s;
         let dx = g.state().x_m - x0;
         eprintln!("current {configured} + {added}: {surface_s} s at the surface, drift {dx} m");
-        assert!(
-            surface_s > cfg.energy.communication_time_s + 30.0,
-            "communication + vent"
-        );
+        assert!(surface_s > cfg.energy.communication_time_s + 30.0, "communication + vent");
         assert!(((dx - want) / want).abs() < 1e-9, "drift {dx} m, want {want} m");
     }
 }
@@ -90,11 +84,7 @@ fn a_glider_against_a_faster_current_has_negative_range() {
     assert_eq!((a.cycle_time_s, a.cycle_energy_j), (s.cycle_time_s, s.cycle_energy_j));
     assert_eq!(a.range_per_energy_m_j, a.cycle_range_m / a.cycle_energy_j);
     let want = s.cycle_range_m + c_x * a.cycle_time_s;
-    assert!(
-        ((a.cycle_range_m - want) / want).abs() < 1e-9,
-        "{} vs {want}",
-        a.cycle_range_m
-    );
+    assert!(((a.cycle_range_m - want) / want).abs() < 1e-9, "{} vs {want}", a.cycle_range_m);
     // trapezoid of the ground speed over the trace, up to the surfacing (the cycle's end lies
     // inside the last climb substep)
     let t_end = a.cycle_time_s;
@@ -108,11 +98,7 @@ fn a_glider_against_a_faster_current_has_negative_range() {
     let mean_ground_speed = from_trace / t_end;
     eprintln!("mean ground speed {mean_ground_speed:.4} m/s x {t_end:.1} s = {from_trace:.1} m");
     assert!(mean_ground_speed < 0.0);
-    assert!(
-        ((a.cycle_range_m - from_trace) / a.cycle_range_m).abs() < 1e-3,
-        "{} vs {from_trace}",
-        a.cycle_range_m
-    );
+    assert!(((a.cycle_range_m - from_trace) / a.cycle_range_m).abs() < 1e-3, "{} vs {from_trace}", a.cycle_range_m);
 }
 
 /// Volume pushed out against the sea between two rows, m³ (negative: taken in), from the
@@ -169,10 +155,8 @@ fn every_engine_books_at_least_the_hydraulic_work() {
             let paper_oil = booking == EnergyBooking::Paper && matches!(g.plant().engine, Engine::OilBladder(_));
             let first = paper_oil.then_some(g.autopilot().climb_amount);
             let work = hydraulic_work_j(&g, &rows, first);
-            let pushed_out_m3: f64 = rows
-                .windows(2)
-                .map(|r| volume_out_m3(&g.plant().engine, &r[0], &r[1]).max(0.0))
-                .sum();
+            let pushed_out_m3: f64 =
+                rows.windows(2).map(|r| volume_out_m3(&g.plant().engine, &r[0], &r[1]).max(0.0)).sum();
             eprintln!(
                 "{preset:?} {booking:?}: pump energy {:.1} J >= hydraulic work {work:.1} J ({:.2}x), {:.1} mL pushed out",
                 o.energy_pump_j,
@@ -180,25 +164,14 @@ fn every_engine_books_at_least_the_hydraulic_work() {
                 pushed_out_m3 * 1e6
             );
             assert!(work > 0.0 && pushed_out_m3 > 0.0, "{preset:?}: the cycle must pump");
-            assert!(
-                o.energy_pump_j >= work,
-                "{preset:?} {booking:?}: {} J < {work} J",
-                o.energy_pump_j
-            );
+            assert!(o.energy_pump_j >= work, "{preset:?} {booking:?}: {} J < {work} J", o.energy_pump_j);
             booked.push(o.energy_pump_j);
             if let (Engine::WaterPump(w), EnergyBooking::Physical) = (g.plant().engine, booking) {
                 // the electrical model exactly: P_0 for every kg moved at full flow, plus p dV / η
-                let moved_kg: f64 = rows
-                    .windows(2)
-                    .map(|r| (r[1].engine_state - r[0].engine_state).abs())
-                    .sum();
+                let moved_kg: f64 = rows.windows(2).map(|r| (r[1].engine_state - r[0].engine_state).abs()).sum();
                 let fixed_j = w.power_w * moved_kg / (w.rho_ref_kg_m3 * w.flow_m3_s);
                 let want = fixed_j + work / w.efficiency;
-                assert!(
-                    ((o.energy_pump_j - want) / want).abs() < 2e-3,
-                    "{} J vs {want} J",
-                    o.energy_pump_j
-                );
+                assert!(((o.energy_pump_j - want) / want).abs() < 2e-3, "{} J vs {want} J", o.energy_pump_j);
                 if preset == Preset::LeonardGraver {
                     // 20 mL/s against 1 MPa is 20 W, twice its fixed 10 W draw: a pump booked at
                     // a constant power would fail the inequality here

@@ -15,10 +15,7 @@ fn err(cfg: &Config) -> ConfigError {
 fn assert_names(e: &ConfigError, name: &str, value: &str) {
     let msg = e.to_string();
     assert!(msg.contains(name), "`{msg}` does not name {name}");
-    assert!(
-        msg.contains(value),
-        "`{msg}` does not give the value {value}"
-    );
+    assert!(msg.contains(value), "`{msg}` does not give the value {value}");
     assert!(
         msg.contains("allowed") || msg.contains("must") || msg.contains("not attainable"),
         "`{msg}` gives no allowed range"
@@ -48,16 +45,7 @@ fn unattainable_pitch_is_rejected() {
     let mut c = Config::default();
     c.autopilot.dive_pitch_rad = Some(-5f64.to_radians());
     let e = err(&c);
-    assert!(
-        matches!(
-            e,
-            ConfigError::Unattainable {
-                name: "autopilot.dive_pitch_rad",
-                ..
-            }
-        ),
-        "{e}"
-    );
+    assert!(matches!(e, ConfigError::Unattainable { name: "autopilot.dive_pitch_rad", .. }), "{e}");
     assert_names(&e, "autopilot.dive_pitch_rad", "-0.087");
     // wrong sign
     let mut c = Config::default();
@@ -138,13 +126,7 @@ fn bad_step_is_an_error_not_a_panic() {
 
 #[test]
 fn every_preset_builds_with_its_defaults() {
-    for p in [
-        Preset::PetrelL,
-        Preset::Kmou,
-        Preset::SjtuLab,
-        Preset::Utp,
-        Preset::LeonardGraver,
-    ] {
+    for p in [Preset::PetrelL, Preset::Kmou, Preset::SjtuLab, Preset::Utp, Preset::LeonardGraver] {
         let g = Glider::new(&Config::for_preset(p));
         assert!(g.is_ok(), "{p:?}: {:?}", g.err());
     }
@@ -157,26 +139,10 @@ fn envelope_limits_must_be_finite_and_nonzero() {
     use glider::model::EnvelopeConfig;
     type Set = fn(&mut EnvelopeConfig, f64);
     let limits: [(&str, Set, &[f64]); 4] = [
-        (
-            "envelope.max_pitch_rad",
-            |e, v| e.max_pitch_rad = v,
-            &[0.0, -0.5, 3.5, f64::NAN, f64::INFINITY],
-        ),
-        (
-            "envelope.max_depth_m",
-            |e, v| e.max_depth_m = Some(v),
-            &[0.0, -10.0, f64::NAN, f64::INFINITY],
-        ),
-        (
-            "envelope.max_speed_m_s",
-            |e, v| e.max_speed_m_s = v,
-            &[0.0, -1.0, f64::NAN, f64::INFINITY],
-        ),
-        (
-            "envelope.min_depth_m",
-            |e, v| e.min_depth_m = v,
-            &[0.0, 2.0, f64::NAN, f64::NEG_INFINITY],
-        ),
+        ("envelope.max_pitch_rad", |e, v| e.max_pitch_rad = v, &[0.0, -0.5, 3.5, f64::NAN, f64::INFINITY]),
+        ("envelope.max_depth_m", |e, v| e.max_depth_m = Some(v), &[0.0, -10.0, f64::NAN, f64::INFINITY]),
+        ("envelope.max_speed_m_s", |e, v| e.max_speed_m_s = v, &[0.0, -1.0, f64::NAN, f64::INFINITY]),
+        ("envelope.min_depth_m", |e, v| e.min_depth_m = v, &[0.0, 2.0, f64::NAN, f64::NEG_INFINITY]),
     ];
     for (name, set, values) in limits {
         for &v in values {
@@ -216,7 +182,9 @@ fn given_gains_that_make_the_pitch_loop_unstable_are_refused() {
     c.autopilot.kd_m_s_rad = 0.0;
     let e = Glider::new(&c).unwrap_err().to_string();
     assert!(
-        e.contains("autopilot.kp_m_rad") && e.contains("-0.5") && e.contains("the closed loop fails, its closed-loop eigenvalue is +"),
+        e.contains("autopilot.kp_m_rad")
+            && e.contains("-0.5")
+            && e.contains("the closed loop fails, its closed-loop eigenvalue is +"),
         "{e}"
     );
     assert!(e.contains("designed gains (autopilot.gains = 0)"), "{e}");

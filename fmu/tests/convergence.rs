@@ -30,10 +30,7 @@ fn cycle_range_converges_and_default_step_is_accurate() {
     }
     eprintln!("reference range {reference:.3} m\n{report}");
     let at_default = errs.iter().find(|(s, _)| *s == DEFAULT_STEP_S).map(|e| e.1).unwrap();
-    assert!(
-        at_default < 1e-4,
-        "default step {DEFAULT_STEP_S} s: {at_default:.2e}\n{report}"
-    );
+    assert!(at_default < 1e-4, "default step {DEFAULT_STEP_S} s: {at_default:.2e}\n{report}");
     // coarser steps are worse than the default (the test can see a broken integrator)
     let coarse = errs.iter().find(|(s, _)| *s == 2.0).map(|e| e.1).unwrap();
     assert!(coarse > at_default, "{report}");

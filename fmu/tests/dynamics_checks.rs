@@ -1,10 +1,9 @@
 //! Dynamics: release off trim settles on the trim (stable presets), full vs simplified agree on
-//! steady glides, currents (uniform: ground velocity only; shear: PHYSICS.md §5), state
+//! steady glides, currents (uniform: ground velocity only; shear: docs/physics.md §5), state
 //! save/restore, determinism.
 
 use glider::model::{
-    AutopilotMode, CompressionKind, Config, CurrentKind, DynamicsKind, Glider, Inputs, StateError,
-    WaterKind,
+    AutopilotMode, CompressionKind, Config, CurrentKind, DynamicsKind, Glider, Inputs, StateError, WaterKind,
 };
 use glider::physics::dynamics::{solve_arrow3, Commands, Plant, ShifterCommand, State};
 use glider::physics::hydrodynamics::HydroCoeffs;
@@ -52,10 +51,7 @@ fn released_off_trim_settles_on_trim_for_stable_presets() {
                 let mut fly = cfg.clone();
                 fly.autopilot.refuse_unstable = false;
                 let t = *Glider::new(&fly).unwrap().trim();
-                assert!(
-                    !t.stable && e.to_string().contains("open-loop unstable"),
-                    "{preset:?}/{case}: {e}"
-                );
+                assert!(!t.stable && e.to_string().contains("open-loop unstable"), "{preset:?}/{case}: {e}");
                 continue;
             }
         };
@@ -95,15 +91,11 @@ fn released_off_trim_settles_on_trim_for_stable_presets() {
 /// External mode on a steady glide, then the movable-mass command steps by 4 mm: the mass moves
 /// (`r_p1' != 0`), so the full form (servo-mass `u = dP/dt`) and the simplified seed-001 form
 /// (no `r_p1'`, `r_p1''` terms) differ during the transient, and both settle onto the same new
-/// steady glide (PHYSICS.md §5). In a steady glide with the shifter at rest the two forms are
+/// steady glide (docs/physics.md §5). In a steady glide with the shifter at rest the two forms are
 /// identical by construction, so the transient is what makes this comparison able to fail.
 #[test]
 fn full_and_simplified_dynamics_agree_on_steady_glides() {
-    for (preset, case) in [
-        (Preset::PetrelL, 1u8),
-        (Preset::LeonardGraver, 1),
-        (Preset::Kmou, 6),
-    ] {
+    for (preset, case) in [(Preset::PetrelL, 1u8), (Preset::LeonardGraver, 1), (Preset::Kmou, 6)] {
         let mut a = steady(preset, case, 0.0);
         a.autopilot.mode = AutopilotMode::External;
         a.dynamics = DynamicsKind::Full;
@@ -128,24 +120,13 @@ fn full_and_simplified_dynamics_agree_on_steady_glides() {
             oa.pitch_rad.to_degrees(),
             t.theta_rad.to_degrees()
         );
-        assert!(
-            max_dq > 1e-7,
-            "{preset:?}: the r_p1' terms left no trace ({max_dq:e})"
-        );
+        assert!(max_dq > 1e-7, "{preset:?}: the r_p1' terms left no trace ({max_dq:e})");
         assert!(
             (oa.movable_mass_m - inp.movable_mass_cmd_m).abs() < 1e-9,
             "{preset:?}: shifter did not reach its command"
         );
-        assert!(
-            (oa.pitch_rad - t.theta_rad).abs() > 1e-3,
-            "{preset:?}: the new glide must differ from the old trim"
-        );
-        assert!(
-            (oa.pitch_rad - ob.pitch_rad).abs() < 1e-8,
-            "{preset:?}: {} vs {}",
-            oa.pitch_rad,
-            ob.pitch_rad
-        );
+        assert!((oa.pitch_rad - t.theta_rad).abs() > 1e-3, "{preset:?}: the new glide must differ from the old trim");
+        assert!((oa.pitch_rad - ob.pitch_rad).abs() < 1e-8, "{preset:?}: {} vs {}", oa.pitch_rad, ob.pitch_rad);
         assert!((oa.speed_m_s - ob.speed_m_s).abs() < 1e-8);
         assert!((oa.glide_angle_rad - ob.glide_angle_rad).abs() < 1e-8);
         assert!(oa.pitch_rate_rad_s.abs() < 1e-9 && ob.pitch_rate_rad_s.abs() < 1e-9);
@@ -157,13 +138,7 @@ fn full_and_simplified_dynamics_agree_on_steady_glides() {
 /// origin. For the Leonard–Graver equations these are Kirchhoff's integrals.
 fn inertial_impulse(p: &Plant, s: &State, r_p1_dot: f64) -> [f64; 3] {
     let rho = p.water.density_kg_m3(s.z_m);
-    let mp = p.mass_props(
-        s.z_m,
-        rho,
-        p.water.gauge_pressure_pa(s.z_m),
-        p.water.temperature_c(s.z_m),
-        s.engine,
-    );
+    let mp = p.mass_props(s.z_m, rho, p.water.gauge_pressure_pa(s.z_m), p.water.temperature_c(s.z_m), s.engine);
     let (m1, m3) = (mp.m_rigid_kg + p.m_f1_kg, mp.m_rigid_kg + p.m_f3_kg);
     let (v1, v3, q, r1, r3) = (s.v1_m_s, s.v3_m_s, s.q_rad_s, s.r_p1_m, p.r_p3_m);
     let pp1 = p.m_mm_kg * (v1 + q * r3 + r_p1_dot);
@@ -176,7 +151,7 @@ fn inertial_impulse(p: &Plant, s: &State, r_p1_dot: f64) -> [f64; 3] {
     [px, pz, h + s.z_m * px - s.x_m * pz]
 }
 
-/// Without hydrodynamic forces and gravity the full equations (PHYSICS.md §5, the movable mass
+/// Without hydrodynamic forces and gravity the full equations (docs/physics.md §5, the movable mass
 /// driven by its servo law, `u = dP/dt` substituted) must conserve the inertial linear and
 /// angular impulse while the mass moves: this checks the Coriolis signs (`-m3 v3 q - P3 q`,
 /// `+m1 v1 q + P1 q`), the `-(r_p1 P1 + r_p3 P3) q` and Munk terms and the 3×3 solve
@@ -187,17 +162,8 @@ fn full_dynamics_conserve_impulse_without_external_forces() {
     let g0 = Glider::new(&steady(Preset::PetrelL, 1, 0.0)).unwrap();
     let mut p: Plant = g0.plant().clone();
     p.g_m_s2 = 0.0;
-    p.hydro = HydroCoeffs {
-        k_l0: 0.0,
-        k_l: 0.0,
-        k_d0: 0.0,
-        k_d: 0.0,
-        k_m0: 0.0,
-        k_m: 0.0,
-        k_q1: 0.0,
-        k_qv: 0.0,
-        k_q2: 0.0,
-    };
+    p.hydro =
+        HydroCoeffs { k_l0: 0.0, k_l: 0.0, k_d0: 0.0, k_d: 0.0, k_m0: 0.0, k_m: 0.0, k_q1: 0.0, k_qv: 0.0, k_q2: 0.0 };
     let start = State {
         z_m: 100.0,
         theta_rad: -0.3,
@@ -229,11 +195,7 @@ fn full_dynamics_conserve_impulse_without_external_forces() {
         for _ in 0..1500 {
             s = rk4_step(p, &s, cmd, h);
             let (d, aux) = p.derivative(&s, cmd);
-            assert!(
-                aux.r_p1_cmd_m.abs() < p.shifter.travel_m,
-                "command saturated: {}",
-                aux.r_p1_cmd_m
-            );
+            assert!(aux.r_p1_cmd_m.abs() < p.shifter.travel_m, "command saturated: {}", aux.r_p1_cmd_m);
             moved = moved.max(d.r_p1_m.abs());
             let i = inertial_impulse(p, &s, d.r_p1_m);
             let scale = i0[0].hypot(i0[1]);
@@ -251,10 +213,7 @@ fn full_dynamics_conserve_impulse_without_external_forces() {
         eprintln!("{name}: relative impulse drift full {full:.2e}, simplified {simpl:.2e}, max |r_p1'| {moved:.2e}");
         assert!(moved > 1e-3, "{name}: the mass must move");
         assert!(full < 1e-7, "{name}: full dynamics drift {full:e}");
-        assert!(
-            simpl > 1e-3,
-            "{name}: simplified drift {simpl:e} (the check must see it)"
-        );
+        assert!(simpl > 1e-3, "{name}: simplified drift {simpl:e} (the check must see it)");
     }
     // gravity and buoyancy: a 0.5 kg heavy vehicle, no hydrodynamics
     let mut pg = p.clone();
@@ -273,9 +232,7 @@ fn full_dynamics_conserve_impulse_without_external_forces() {
             s = rk4_step(&pg, &s, &cmd, h);
             let d = pg.derivative(&s, &cmd).0;
             let i = inertial_impulse(&pg, &s, d.r_p1_m);
-            worst = worst
-                .max((i[0] - i0[0]).abs())
-                .max((i[1] - i0[1] - m0g * k as f64 * h).abs());
+            worst = worst.max((i[0] - i0[0]).abs()).max((i[1] - i0[1] - m0g * k as f64 * h).abs());
         }
         worst
     };
@@ -293,11 +250,7 @@ fn uniform_current_changes_ground_velocity_only() {
     let (mut g0, mut g1) = (Glider::new(&base).unwrap(), Glider::new(&cur).unwrap());
     // the same uniform current given as the external input instead
     let mut g2 = Glider::new(&base).unwrap();
-    let inp = Inputs {
-        current_add_x_m_s: 0.2,
-        current_add_z_m_s: 0.05,
-        ..Default::default()
-    };
+    let inp = Inputs { current_add_x_m_s: 0.2, current_add_z_m_s: 0.05, ..Default::default() };
     let t = 1000.0;
     while g0.time_s() < t {
         g0.step(10.0, &Inputs::default()).unwrap();
@@ -310,12 +263,7 @@ fn uniform_current_changes_ground_velocity_only() {
         assert_eq!(s.v1_m_s, s0.v1_m_s);
         assert_eq!(s.v3_m_s, s0.v3_m_s);
         assert_eq!(s.q_rad_s, s0.q_rad_s);
-        assert!(
-            (s.x_m - s0.x_m - 0.2 * t).abs() < 1e-6,
-            "x {} vs {}",
-            s.x_m,
-            s0.x_m
-        );
+        assert!((s.x_m - s0.x_m - 0.2 * t).abs() < 1e-6, "x {} vs {}", s.x_m, s0.x_m);
         assert!((s.z_m - s0.z_m - 0.05 * t).abs() < 1e-6);
     }
     let o = g1.outputs();
@@ -337,20 +285,12 @@ fn shear_profile_changes_the_relative_flow_as_section_5_says() {
     let flat = Glider::new(&steady(Preset::PetrelL, 1, 0.0)).unwrap();
     let p = sheared.plant();
     let s: State = *sheared.state(); // on the dive trim at 50 m
-    let cmd = Commands {
-        book_pump: 1.0,
-        book_valve: 1.0,
-        ..Commands::held(ShifterCommand::Fixed(s.r_p1_m), s.engine)
-    };
+    let cmd = Commands { book_pump: 1.0, book_valve: 1.0, ..Commands::held(ShifterCommand::Fixed(s.r_p1_m), s.engine) };
     let (d_flat, _) = flat.plant().derivative(&s, &cmd);
     let (d_shear, aux) = p.derivative(&s, &cmd);
-    assert!(
-        (aux.current.cx_m_s - 0.15).abs() < 1e-12 && (aux.current.dcx_dz_1_s - 1e-3).abs() < 1e-15
-    );
+    assert!((aux.current.cx_m_s - 0.15).abs() < 1e-12 && (aux.current.dcx_dz_1_s - 1e-3).abs() < 1e-15);
     // on the trim the no-shear accelerations vanish
-    assert!(
-        d_flat.v1_m_s.abs() < 1e-9 && d_flat.v3_m_s.abs() < 1e-9 && d_flat.q_rad_s.abs() < 1e-9
-    );
+    assert!(d_flat.v1_m_s.abs() < 1e-9 && d_flat.v3_m_s.abs() < 1e-9 && d_flat.q_rad_s.abs() < 1e-9);
     // expected: forces -m_v s z_r', pitch -m_mm z_r' (r_p3 s1 - r_p1 s3), s = R^T (dcx/dz, 0)
     let (st, ct) = s.theta_rad.sin_cos();
     let shear = 1e-3;
@@ -360,8 +300,7 @@ fn shear_profile_changes_the_relative_flow_as_section_5_says() {
     let m_v = m_rigid + p.m_mm_kg;
     let (m1, m3) = (m_rigid + p.m_f1_kg, m_rigid + p.m_f3_kg);
     let mm = p.m_mm_kg;
-    let j2 =
-        p.j2_kg_m2 + p.trim_mass.mass_kg * (p.trim_mass.r1_m.powi(2) + p.trim_mass.r3_m.powi(2));
+    let j2 = p.j2_kg_m2 + p.trim_mass.mass_kg * (p.trim_mass.r1_m.powi(2) + p.trim_mass.r3_m.powi(2));
     // pitch damping (K_q1 + K_qV V) on q - ½ dcx/dz, q = 0 on the trim
     let speed = s.v1_m_s.hypot(s.v3_m_s);
     let q_rel = -0.5 * shear;
@@ -378,18 +317,9 @@ fn shear_profile_changes_the_relative_flow_as_section_5_says() {
         -m_v * s3 * zr,
         -mm * zr * (p.r_p3_m * s1 - s.r_p1_m * s3) + dm,
     );
-    let got = [
-        d_shear.v1_m_s - d_flat.v1_m_s,
-        d_shear.v3_m_s - d_flat.v3_m_s,
-        d_shear.q_rad_s - d_flat.q_rad_s,
-    ];
+    let got = [d_shear.v1_m_s - d_flat.v1_m_s, d_shear.v3_m_s - d_flat.v3_m_s, d_shear.q_rad_s - d_flat.q_rad_s];
     for i in 0..3 {
-        assert!(
-            (got[i] - x[i]).abs() < 1e-9 * (1.0 + x[i].abs()) + 1e-12,
-            "component {i}: {} vs {}",
-            got[i],
-            x[i]
-        );
+        assert!((got[i] - x[i]).abs() < 1e-9 * (1.0 + x[i].abs()) + 1e-12, "component {i}: {} vs {}", got[i], x[i]);
     }
     assert!(x[0].abs() > 1e-6, "the shear term must be visible: {x:?}");
     // ground velocity also carries the local current
@@ -398,14 +328,10 @@ fn shear_profile_changes_the_relative_flow_as_section_5_says() {
     let mut g = sheared.clone();
     run_for(&mut g, 500.0);
     let o = g.outputs();
-    assert!(
-        (o.speed_m_s - flat.trim().speed_m_s).abs() > 1e-5,
-        "relative speed unchanged: {}",
-        o.speed_m_s
-    );
+    assert!((o.speed_m_s - flat.trim().speed_m_s).abs() > 1e-5, "relative speed unchanged: {}", o.speed_m_s);
 }
 
-/// A vertical current through a shear (PHYSICS.md §5): `a_w = c_z ∂c/∂z` acts as extra gravity
+/// A vertical current through a shear (docs/physics.md §5): `a_w = c_z ∂c/∂z` acts as extra gravity
 /// (`F_c = -m0 (a_1, a_3)`, pitch `-m_mm (r_p3 a_1 - r_p1 a_3)`), the shear term `-m_v s z_r'`
 /// uses `z_r' = z' - c_z`, and the pitch damping sees `q - ½ ∂c_x/∂z` (Leonard–Graver reference:
 /// `K_q1 = K_q2 = -50`, so the damping term is visible; the Petrel-L test above has `K_q = 0`).
@@ -427,18 +353,13 @@ fn vertical_current_through_shear_adds_water_acceleration_and_relative_damping()
     let cmd = Commands::held(ShifterCommand::Fixed(s.r_p1_m), s.engine);
     let (d_flat, _) = flat.plant().derivative(&s, &cmd);
     let (d_cur, aux) = p.derivative(&s, &cmd);
-    assert!(
-        (aux.current.dcx_dz_1_s - shear).abs() < 1e-15 && (aux.current.cz_m_s - w).abs() < 1e-15
-    );
+    assert!((aux.current.dcx_dz_1_s - shear).abs() < 1e-15 && (aux.current.cz_m_s - w).abs() < 1e-15);
     let (st, ct) = s.theta_rad.sin_cos();
     let m0 = p.net_mass_kg(s.z_m, s.engine);
     let mp = p.mass_props(s.z_m, 1.0, 0.0, 0.0, s.engine); // m_v and offsets do not depend on rho
     let (m_v, mm, r1, r3) = (mp.m_v_kg, p.m_mm_kg, s.r_p1_m, p.r_p3_m);
     let (m1, m3) = (mp.m_rigid_kg + p.m_f1_kg, mp.m_rigid_kg + p.m_f3_kg);
-    assert!(
-        mp.offsets.iter().all(|o| o.r1_m == 0.0 && o.r3_m == 0.0),
-        "LG ballast at the CB"
-    );
+    assert!(mp.offsets.iter().all(|o| o.r1_m == 0.0 && o.r3_m == 0.0), "LG ballast at the CB");
     let (ax, az) = (w * shear, 0.0);
     let (a1, a3) = (ax * ct - az * st, ax * st + az * ct);
     let (s1, s3) = (shear * ct, shear * st);
@@ -477,25 +398,15 @@ fn vertical_current_through_shear_adds_water_acceleration_and_relative_damping()
         }
         solve(f1, f3, m)
     };
-    let got = [
-        d_cur.v1_m_s - d_flat.v1_m_s,
-        d_cur.v3_m_s - d_flat.v3_m_s,
-        d_cur.q_rad_s - d_flat.q_rad_s,
-    ];
+    let got = [d_cur.v1_m_s - d_flat.v1_m_s, d_cur.v3_m_s - d_flat.v3_m_s, d_cur.q_rad_s - d_flat.q_rad_s];
     let err = |x: [f64; 3]| (0..3).map(|i| (got[i] - x[i]).abs()).fold(0.0, f64::max);
     let tol = 1e-12;
     let all = terms(true, true, true);
     assert!(err(all) < tol, "{got:?} vs {all:?}");
-    for (name, x) in [
-        ("a_w", terms(false, true, true)),
-        ("shear", terms(true, false, true)),
-        ("damping", terms(true, true, false)),
-    ] {
-        assert!(
-            err(x) > 100.0 * tol,
-            "without the {name} term the check still passes: {}",
-            err(x)
-        );
+    for (name, x) in
+        [("a_w", terms(false, true, true)), ("shear", terms(true, false, true)), ("damping", terms(true, true, false))]
+    {
+        assert!(err(x) > 100.0 * tol, "without the {name} term the check still passes: {}", err(x));
     }
     // position rates carry the local current, z' including c_z
     assert!((d_cur.z_m - d_flat.z_m - w).abs() < 1e-12);
@@ -516,25 +427,16 @@ fn save_restore_continues_bit_identically() {
         a.step(10.0, &Inputs::default()).unwrap();
         b.step(10.0, &Inputs::default()).unwrap();
     }
-    assert_eq!(
-        a.state().to_array().map(f64::to_bits),
-        b.state().to_array().map(f64::to_bits)
-    );
+    assert_eq!(a.state().to_array().map(f64::to_bits), b.state().to_array().map(f64::to_bits));
     assert_eq!(a.outputs(), b.outputs());
     assert_eq!(a.save_state(), b.save_state());
     // errors leave the instance untouched
     let before = b.save_state();
     assert_eq!(
         b.restore_state(&bytes[..bytes.len() - 1]),
-        Err(StateError::Length {
-            found: bytes.len() - 1,
-            expected: bytes.len()
-        })
+        Err(StateError::Length { found: bytes.len() - 1, expected: bytes.len() })
     );
-    assert_eq!(
-        b.restore_state(b"not a state at all, definitely"),
-        Err(StateError::BadMagic)
-    );
+    assert_eq!(b.restore_state(b"not a state at all, definitely"), Err(StateError::BadMagic));
     let mut other = cfg.clone();
     other.energy.sensor_power_w = 1.0;
     let mut c = Glider::new(&other).unwrap();
@@ -580,9 +482,5 @@ fn glider_is_clone_and_send_and_config_is_cheap() {
     assert_traits::<Glider>();
     assert_traits::<Config>();
     // fixed-size arrays only: a Config is a flat value
-    assert!(
-        std::mem::size_of::<Config>() < 4096,
-        "{}",
-        std::mem::size_of::<Config>()
-    );
+    assert!(std::mem::size_of::<Config>() < 4096, "{}", std::mem::size_of::<Config>());
 }

@@ -9,13 +9,7 @@ use glider::vehicles::Preset;
 /// The fields of the envelope error `e` (panics on any other result).
 fn breach(e: SimError) -> (EnvelopeQuantity, f64, f64, f64, i32) {
     match e {
-        SimError::Envelope {
-            quantity,
-            value,
-            limit,
-            time_s,
-            phase,
-        } => (quantity, value, limit, time_s, phase),
+        SimError::Envelope { quantity, value, limit, time_s, phase } => (quantity, value, limit, time_s, phase),
         other => panic!("expected an envelope error, got {other}"),
     }
 }
@@ -95,22 +89,12 @@ fn an_unflyable_glider_ends_with_an_envelope_error_naming_pitch() {
     assert_eq!(limit, cfg.envelope.max_pitch_rad);
     assert!(value > limit && value <= std::f64::consts::PI, "{msg}");
     assert_eq!(phase, 3, "it pitches over in its first dive: {msg}");
-    assert!(
-        time_s > release_s && time_s < release_s + 60.0,
-        "released at {release_s} s, breach at {time_s} s"
-    );
+    assert!(time_s > release_s && time_s < release_s + 60.0, "released at {release_s} s, breach at {time_s} s");
     // the glider keeps the breaching substep, which the message reports
-    assert_eq!(
-        (g.time_s(), wrapped_pitch_rad(g.state().theta_rad).abs()),
-        (time_s, value)
-    );
+    assert_eq!((g.time_s(), wrapped_pitch_rad(g.state().theta_rad).abs()), (time_s, value));
     assert!(
-        msg.starts_with(&format!(
-            "flight envelope left at t = {time_s:.1} s (phase 3 dive): |pitch| = "
-        )) && msg.contains(&format!(
-            "° exceeds envelope.max_pitch = {}°",
-            limit.to_degrees().round()
-        )),
+        msg.starts_with(&format!("flight envelope left at t = {time_s:.1} s (phase 3 dive): |pitch| = "))
+            && msg.contains(&format!("° exceeds envelope.max_pitch = {}°", limit.to_degrees().round())),
         "{msg}"
     );
 }
@@ -159,10 +143,7 @@ fn a_tight_pitch_limit_trips() {
     let pitch = |s: &State| wrapped_pitch_rad(s.theta_rad).abs();
     let found = first_substep(&cfg, |s| (pitch(s) > limit).then_some(pitch(s)));
     // right after the release at rest at -17°: the pitch-over overshoots the setpoint
-    assert!(
-        found.2 > limit && found.2 < 30f64.to_radians() && found.1 == 3,
-        "{found:?}"
-    );
+    assert!(found.2 > limit && found.2 < 30f64.to_radians() && found.1 == 3, "{found:?}");
     assert_trips(&cfg, EnvelopeQuantity::Pitch, limit, found);
 }
 

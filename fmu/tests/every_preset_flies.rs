@@ -10,12 +10,7 @@ use glider::vehicles::Preset;
 const MAX_PITCH_DEG: f64 = 60.0;
 
 fn vehicles() -> Vec<(Preset, u8)> {
-    let mut v = vec![
-        (Preset::PetrelL, 1),
-        (Preset::SjtuLab, 1),
-        (Preset::Utp, 1),
-        (Preset::LeonardGraver, 1),
-    ];
+    let mut v = vec![(Preset::PetrelL, 1), (Preset::SjtuLab, 1), (Preset::Utp, 1), (Preset::LeonardGraver, 1)];
     v.extend((1..=8).map(|w| (Preset::Kmou, w)));
     v
 }
@@ -27,9 +22,7 @@ fn config(p: Preset, wing: u8, mode: AutopilotMode, current_m_s: f64) -> Config 
     c.autopilot.max_cycles = 2;
     if mode == AutopilotMode::Hgsm && p != Preset::PetrelL {
         // a top depth at a third of the preset's dive depth (Petrel-L: seed 000's 331 m)
-        let dive = glider::vehicles::Vehicle::preset(p, wing)
-            .unwrap()
-            .dive_depth_m;
+        let dive = glider::vehicles::Vehicle::preset(p, wing).unwrap().dive_depth_m;
         c.autopilot.hgsm_top_depth_m = dive / 3.0;
         c.autopilot.hgsm_turn_margin_m = dive / 20.0;
     }
@@ -44,31 +37,20 @@ fn config(p: Preset, wing: u8, mode: AutopilotMode, current_m_s: f64) -> Config 
 /// the largest |pitch| seen, deg, and the phases' count of completed cycles.
 fn fly(cfg: &Config) -> Result<(f64, i32), String> {
     let mut g = Glider::new(cfg).map_err(|e| format!("refused: {e}"))?;
-    let dive = glider::vehicles::Vehicle::preset(cfg.vehicle.preset, cfg.vehicle.wing_case)
-        .unwrap()
-        .dive_depth_m;
+    let dive = glider::vehicles::Vehicle::preset(cfg.vehicle.preset, cfg.vehicle.wing_case).unwrap().dive_depth_m;
     let mut max_pitch: f64 = 0.0;
     let dt = 2.0;
     while g.time_s() < 200_000.0 {
-        let r = g
-            .step(dt, &Inputs::default())
-            .map_err(|e| format!("step failed: {e}"))?;
+        let r = g.step(dt, &Inputs::default()).map_err(|e| format!("step failed: {e}"))?;
         let o = g.outputs();
         max_pitch = max_pitch.max(o.pitch_rad.abs().to_degrees());
         if max_pitch >= MAX_PITCH_DEG {
-            return Err(format!(
-                "|pitch| = {max_pitch:.1}° at t = {:.0} s, depth {:.1} m",
-                o.time_s, o.depth_m
-            ));
+            return Err(format!("|pitch| = {max_pitch:.1}° at t = {:.0} s, depth {:.1} m", o.time_s, o.depth_m));
         }
         if r.stalled {
-            return Err(format!(
-                "stalled at t = {:.0} s, depth {:.1} m",
-                o.time_s, o.depth_m
-            ));
+            return Err(format!("stalled at t = {:.0} s, depth {:.1} m", o.time_s, o.depth_m));
         }
-        let steady_done =
-            cfg.autopilot.mode == AutopilotMode::SteadyGlide && o.depth_m > 0.9 * dive;
+        let steady_done = cfg.autopilot.mode == AutopilotMode::SteadyGlide && o.depth_m > 0.9 * dive;
         if r.finished || steady_done {
             return Ok((max_pitch, o.cycle_count));
         }
@@ -81,11 +63,7 @@ fn every_preset_flies_its_missions_or_is_refused_with_the_reason() {
     let mut flown = 0;
     let mut refused = Vec::new();
     for (p, wing) in vehicles() {
-        for mode in [
-            AutopilotMode::Cgsm,
-            AutopilotMode::Hgsm,
-            AutopilotMode::SteadyGlide,
-        ] {
+        for mode in [AutopilotMode::Cgsm, AutopilotMode::Hgsm, AutopilotMode::SteadyGlide] {
             for current in [0.0, 0.1, -0.1] {
                 let cfg = config(p, wing, mode, current);
                 let what = format!("{p:?} wing {wing} {mode:?} current {current:+}");
@@ -100,8 +78,7 @@ fn every_preset_flies_its_missions_or_is_refused_with_the_reason() {
                     Err(e) if e.starts_with("refused: ") => {
                         // the only refusal allowed: a vehicle the autopilot cannot fly
                         assert!(
-                            e.contains("cannot be flown by the pitch autopilot")
-                                || e.contains("open-loop unstable"),
+                            e.contains("cannot be flown by the pitch autopilot") || e.contains("open-loop unstable"),
                             "{what}: {e}"
                         );
                         // and it is refused for the vehicle, whatever the current
@@ -127,16 +104,8 @@ fn every_preset_flies_its_missions_or_is_refused_with_the_reason() {
     }
     eprintln!("{flown} flown, {} refused", refused.len());
     // what must fly: the statically stable presets under the autopilot
-    for must in [
-        "PetrelL wing 1 Cgsm",
-        "LeonardGraver wing 1 Cgsm",
-        "Kmou wing 1 Cgsm",
-        "Kmou wing 6 Cgsm",
-    ] {
-        assert!(
-            !refused.iter().any(|r| r.starts_with(must)),
-            "{must} refused"
-        );
+    for must in ["PetrelL wing 1 Cgsm", "LeonardGraver wing 1 Cgsm", "Kmou wing 1 Cgsm", "Kmou wing 6 Cgsm"] {
+        assert!(!refused.iter().any(|r| r.starts_with(must)), "{must} refused");
     }
     assert!(flown >= 60, "only {flown} flown");
 }

@@ -23,10 +23,7 @@ fn committed_model_description_equals_the_table() {
             .zip(want.lines())
             .enumerate()
             .find(|(_, (g, w))| g != w)
-            .unwrap_or((
-                got.lines().count().min(want.lines().count()),
-                ("<end of file>", "<end of file>"),
-            ));
+            .unwrap_or((got.lines().count().min(want.lines().count()), ("<end of file>", "<end of file>")));
         panic!(
             "modelDescription.xml drifted from the variable table at line {}:\n  committed: {g}\n  table:     {w}\n\
              regenerate: cargo run -p glider-fmu --bin gen-model-description > modelDescription.xml",
@@ -49,20 +46,10 @@ fn every_variable_attribute_matches() {
             Some(s[i..i + s[i..].find('"')?].to_string())
         };
         let name = attr("name").expect("name");
-        let v = model()
-            .by_name(&name)
-            .unwrap_or_else(|| panic!("`{name}` is in the XML but not in the table"));
-        assert_eq!(
-            attr("valueReference").unwrap(),
-            v.value_reference.to_string(),
-            "{name}: valueReference"
-        );
+        let v = model().by_name(&name).unwrap_or_else(|| panic!("`{name}` is in the XML but not in the table"));
+        assert_eq!(attr("valueReference").unwrap(), v.value_reference.to_string(), "{name}: valueReference");
         assert_eq!(attr("causality").unwrap(), v.causality.as_str(), "{name}: causality");
-        assert_eq!(
-            attr("variability").unwrap(),
-            v.variability.as_str(),
-            "{name}: variability"
-        );
+        assert_eq!(attr("variability").unwrap(), v.variability.as_str(), "{name}: variability");
         assert!(
             head.contains(&format!("<{} ", v.kind.base_type().as_str()))
                 || head.contains(&format!("<{}/>", v.kind.base_type().as_str())),
@@ -72,11 +59,7 @@ fn every_variable_attribute_matches() {
         let start = attr("start");
         match &v.kind {
             Kind::Real { get, .. } if v.has_start() => {
-                assert_eq!(
-                    start.as_deref().map(|s| s.parse::<f64>().unwrap()),
-                    Some(get(&d)),
-                    "{name}: start"
-                )
+                assert_eq!(start.as_deref().map(|s| s.parse::<f64>().unwrap()), Some(get(&d)), "{name}: start")
             }
             Kind::Integer { get, .. } if v.has_start() => assert_eq!(start, Some(get(&d).to_string()), "{name}: start"),
             Kind::Boolean { get, .. } if v.has_start() => assert_eq!(start, Some(get(&d).to_string()), "{name}: start"),
@@ -84,11 +67,7 @@ fn every_variable_attribute_matches() {
         }
         count += 1;
     }
-    assert_eq!(
-        count,
-        model().variables.len(),
-        "the XML lists every variable of the table"
-    );
+    assert_eq!(count, model().variables.len(), "the XML lists every variable of the table");
     println!("{count} variables, GUID {}", model().guid());
 }
 
@@ -102,11 +81,7 @@ fn start_values_are_what_the_instance_reports() {
         h.ok(glider::fmi::fmi2EnterInitializationMode(h.c), "enter");
     }
     let d = glider::fmi::GliderSlave::new();
-    for v in model()
-        .variables
-        .iter()
-        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
-    {
+    for v in model().variables.iter().filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input)) {
         if let Kind::Real { get, .. } = v.kind {
             assert_eq!(h.real(&v.name).to_bits(), get(&d).to_bits(), "{}", v.name);
         }

@@ -36,10 +36,7 @@ fn restore(h: &mut Host, bytes: &[u8]) {
     h.ok(unsafe { fmi2SetFMUstate(h.c, st) }, "fmi2SetFMUstate");
     h.ok(unsafe { fmi2FreeFMUstate(h.c, &mut st) }, "fmi2FreeFMUstate");
     let mut t = 0.0;
-    h.ok(
-        unsafe { fmi2GetRealStatus(h.c, fmi2LastSuccessfulTime, &mut t) },
-        "fmi2GetRealStatus",
-    );
+    h.ok(unsafe { fmi2GetRealStatus(h.c, fmi2LastSuccessfulTime, &mut t) }, "fmi2GetRealStatus");
     h.t = t;
 }
 
@@ -93,12 +90,7 @@ fn serialised_state_continues_bit_identically_in_a_fresh_process() {
     unsafe { fmi2FreeFMUstate(h.c, &mut st) };
 
     let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args([
-            "--exact",
-            "child_continue_from_state",
-            "--nocapture",
-            "--test-threads=1",
-        ])
+        .args(["--exact", "child_continue_from_state", "--nocapture", "--test-threads=1"])
         .env(CHILD_ENV, &dir)
         .output()
         .unwrap();
@@ -122,10 +114,7 @@ fn serialised_state_continues_bit_identically_in_a_fresh_process() {
     );
     h2.log.assert_has(&["fmi2DeSerializeFMUstate", "checksum"]);
     let h3 = Host::new("short");
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(h3.c, bytes.as_ptr() as *const fmi2Byte, 5, &mut st2) },
-        fmi2Error
-    );
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(h3.c, bytes.as_ptr() as *const fmi2Byte, 5, &mut st2) }, fmi2Error);
     h3.log.assert_has(&["fmi2DeSerializeFMUstate", "too short"]);
     let _ = std::fs::remove_dir_all(&dir);
 }

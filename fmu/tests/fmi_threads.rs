@@ -26,10 +26,7 @@ fn eight_threads_equal_eight_sequential_runs_bit_for_bit() {
     });
     for k in 0..8 {
         assert_eq!(sequential[k].len(), STEPS);
-        assert!(
-            sequential[k] == parallel[k],
-            "case {k} differs between threaded and sequential runs"
-        );
+        assert!(sequential[k] == parallel[k], "case {k} differs between threaded and sequential runs");
     }
     // The cases really differ (the comparison is not vacuous).
     for k in 1..8 {

@@ -17,23 +17,11 @@ struct Sample {
 fn fly(cfg: &Config, dt: f64) -> (Glider, Vec<Sample>) {
     let mut g = Glider::new(cfg).expect("config");
     let o = g.outputs();
-    let mut tr = vec![Sample {
-        t: o.time_s,
-        x: o.x_m,
-        z: o.depth_m,
-        e: o.energy_total_j,
-        cycles: o.cycle_count,
-    }];
+    let mut tr = vec![Sample { t: o.time_s, x: o.x_m, z: o.depth_m, e: o.energy_total_j, cycles: o.cycle_count }];
     while g.time_s() < 300_000.0 {
         let r = g.step(dt, &Inputs::default()).expect("step");
         let o = g.outputs();
-        tr.push(Sample {
-            t: o.time_s,
-            x: o.x_m,
-            z: o.depth_m,
-            e: o.energy_total_j,
-            cycles: o.cycle_count,
-        });
+        tr.push(Sample { t: o.time_s, x: o.x_m, z: o.depth_m, e: o.energy_total_j, cycles: o.cycle_count });
         if r.finished || r.stalled {
             break;
         }
@@ -67,11 +55,7 @@ fn max_cycles_of_a_kind_ends_the_run_at_that_cycle_and_reports_it() {
     assert_eq!(o.cycle_count, 3, "descent + 2 yo-yos");
     assert_eq!(o.cycle_kind, CycleKind::Yoyo.code());
     let turn = c.autopilot.hgsm_top_depth_m + c.autopilot.hgsm_turn_margin_m;
-    assert!(
-        (o.depth_m - turn).abs() < 1.0,
-        "ends at the turn at depth, not at the surface: {}",
-        o.depth_m
-    );
+    assert!((o.depth_m - turn).abs() < 1.0, "ends at the turn at depth, not at the surface: {}", o.depth_m);
     assert!(o.surfacing.time_s == 0.0, "no surfacing leg flown");
     // the yo-yo figures are those of the second yo-yo, from the trace: between the completions
     // of cycles 2 and 3 (within one step of the interpolated crossing)
@@ -82,36 +66,16 @@ fn max_cycles_of_a_kind_ends_the_run_at_that_cycle_and_reports_it() {
         o.yoyo.range_m, o.yoyo.time_s, o.yoyo.energy_j, o.yoyo_range_per_energy_m_j
     );
     let speed = 0.6; // a bound on the ground speed, m/s: one step's worth of range
-    assert!(
-        (o.yoyo.range_m - range).abs() < 2.0 * speed * dt,
-        "{} vs {range}",
-        o.yoyo.range_m
-    );
+    assert!((o.yoyo.range_m - range).abs() < 2.0 * speed * dt, "{} vs {range}", o.yoyo.range_m);
     assert!((o.yoyo.time_s - time).abs() < 2.0 * dt, "{} vs {time}", o.yoyo.time_s);
-    assert!(
-        (o.yoyo.energy_j - energy).abs() < 2.0 * 60.0 * dt,
-        "{} vs {energy}",
-        o.yoyo.energy_j
-    );
+    assert!((o.yoyo.energy_j - energy).abs() < 2.0 * 60.0 * dt, "{} vs {energy}", o.yoyo.energy_j);
     // a yo-yo spans the top-to-bottom band twice: between 2 and 3 km of range at ±17°
     assert!(o.yoyo.range_m > 2000.0 && o.yoyo.range_m < 5000.0, "{}", o.yoyo.range_m);
     // and the descent leg before it is longer in depth, from the surface
-    assert!(
-        o.descent.range_m > o.yoyo.range_m,
-        "{} vs {}",
-        o.descent.range_m,
-        o.yoyo.range_m
-    );
+    assert!(o.descent.range_m > o.yoyo.range_m, "{} vs {}", o.descent.range_m, o.yoyo.range_m);
     // the trace's turn depths: the shallowest point between the two completions is the turn
-    let top = tr
-        .iter()
-        .filter(|s| s.t > a.t && s.t < b.t)
-        .map(|s| s.z)
-        .fold(f64::INFINITY, f64::min);
-    assert!(
-        top > c.autopilot.hgsm_top_depth_m,
-        "a yo-yo never surfaces: shallowest {top}"
-    );
+    let top = tr.iter().filter(|s| s.t > a.t && s.t < b.t).map(|s| s.z).fold(f64::INFINITY, f64::min);
+    assert!(top > c.autopilot.hgsm_top_depth_m, "a yo-yo never surfaces: shallowest {top}");
 }
 
 #[test]
@@ -161,10 +125,7 @@ fn the_surfacing_climb_has_its_own_surface_referenced_target() {
     let ap = *g.autopilot();
     let shift = g.plant().neutral_engine_state(0.0) - g.plant().neutral_engine_state(c.autopilot.hgsm_top_depth_m);
     eprintln!("neutral shift between the surface and 331 m: {:.1} mL", shift * 1e6);
-    assert!(
-        shift > 300e-6 && shift < 600e-6,
-        "Petrel-L's neutral moves by {shift} m3 over 331 m"
-    );
+    assert!(shift > 300e-6 && shift < 600e-6, "Petrel-L's neutral moves by {shift} m3 over 331 m");
     assert!((ap.surfacing_climb_target - (g.plant().neutral_engine_state(0.0) + 390e-6)).abs() < 1e-12);
     let mut yoyo_target = c.clone();
     yoyo_target.engine.surfacing_ballast = Some(390e-6 - shift);

@@ -1,5 +1,5 @@
 //! Autopilot missions: CGSM cycle through all five phases, HGSM below its top depth, stall,
-//! energy closure (PHYSICS.md §7–8).
+//! energy closure (docs/physics.md §7–8).
 
 use glider::autopilot::Phase;
 use glider::model::{AutopilotMode, Config, Glider, Inputs};
@@ -57,16 +57,8 @@ fn petrel_cgsm_cycle_runs_all_phases_and_surfaces() {
     // pumping starts 50 m above the 1000 m target; the turn comes a few metres below that
     assert!(zmax > 950.0 && zmax < 1000.0, "bottom {zmax}");
     assert!(o.depth_m <= 0.5);
-    assert!(
-        o.cycle_range_m > 3000.0 && o.cycle_range_m < 8000.0,
-        "range {}",
-        o.cycle_range_m
-    );
-    assert!(
-        o.cycle_time_s > 3.0 * 3600.0 && o.cycle_time_s < 6.0 * 3600.0,
-        "time {}",
-        o.cycle_time_s
-    );
+    assert!(o.cycle_range_m > 3000.0 && o.cycle_range_m < 8000.0, "range {}", o.cycle_range_m);
+    assert!(o.cycle_time_s > 3.0 * 3600.0 && o.cycle_time_s < 6.0 * 3600.0, "time {}", o.cycle_time_s);
 }
 
 #[test]
@@ -76,11 +68,7 @@ fn energy_closes() {
     let sum =
         o.energy_pump_j + o.energy_valve_j + o.energy_movable_mass_j + o.energy_hotel_j + o.energy_communication_j;
     assert!((sum - o.energy_total_j).abs() <= 1e-9 * o.energy_total_j);
-    assert!(
-        (o.energy_communication_j - 1244.0).abs() < 1e-6,
-        "comm {}",
-        o.energy_communication_j
-    );
+    assert!((o.energy_communication_j - 1244.0).abs() < 1e-6, "comm {}", o.energy_communication_j);
     assert!((o.energy_hotel_j - 0.75 * o.time_s).abs() < 1e-6 * o.energy_hotel_j);
     // the mission ended within the last 10 s output step; only hotel load runs after it
     assert!(
@@ -148,16 +136,13 @@ fn hgsm_stays_below_its_top_depth() {
         }
     }
     eprintln!("HGSM min depth during yo-yos {min_between:.1} m (top {top} m)");
-    assert!(
-        min_between >= top,
-        "rose to {min_between} m above the top depth {top} m"
-    );
+    assert!(min_between >= top, "rose to {min_between} m above the top depth {top} m");
     assert!(min_between < top + 60.0);
     assert!(surfaced, "HGSM must surface at the end");
 }
 
 /// With the physical sign of the buoyancy gain, m_b1 = 660 g (seed 000's lower side bound, here
-/// 660 mL) leaves too little driving force at the bottom of a 1000 m dive (PHYSICS.md §8): the
+/// 660 mL) leaves too little driving force at the bottom of a 1000 m dive (docs/physics.md §8): the
 /// glider stalls there, short of the pump-start depth; 700 mL still reaches it.
 #[test]
 fn too_little_dive_ballast_stalls() {
@@ -168,11 +153,7 @@ fn too_little_dive_ballast_stalls() {
     let o = g.outputs();
     assert!(o.stalled, "expected a stall, zmax {zmax}");
     assert!(zmax > 800.0 && zmax < 950.0, "stall depth {zmax}");
-    assert!(
-        o.net_buoyancy_n.abs() < 0.05,
-        "stalled where the net force vanishes: {} N",
-        o.net_buoyancy_n
-    );
+    assert!(o.net_buoyancy_n.abs() < 0.05, "stalled where the net force vanishes: {} N", o.net_buoyancy_n);
     cfg.engine.dive_ballast = Some(700e-6);
     let (g, _, _, zmax) = run(&cfg, 10.0, 40_000.0);
     assert!(!g.outputs().stalled && zmax > 950.0, "700 mL: zmax {zmax}");
@@ -245,22 +226,17 @@ fn teos10_water_and_generic_hull_run() {
     let (g, phases, _, _) = run(&cfg, 10.0, 40_000.0);
     let o = g.outputs();
     assert_eq!(phases, [1, 2, 3, 4, 5, 6]);
-    assert!(
-        o.density_kg_m3 > 1020.0 && o.density_kg_m3 < 1024.0,
-        "{}",
-        o.density_kg_m3
-    );
+    assert!(o.density_kg_m3 > 1020.0 && o.density_kg_m3 < 1024.0, "{}", o.density_kg_m3);
 }
 
 /// Seed 000 Table 3 (simulation: group 1 234 min / 5146 m, group 2 287 min / 5635 m) was matched
 /// with the unphysical sign of the buoyancy change; the physically signed model glides slower
-/// near the bottom, so its cycles are longer (PHYSICS.md §2). Ranges stay within 5 %.
+/// near the bottom, so its cycles are longer (docs/physics.md §2). Ranges stay within 5 %.
 #[test]
 fn seed000_table3_cycles_are_longer_with_the_physical_sign() {
-    for (b1, b2, pitch_deg, t_table_min, x_table_m) in [
-        (780e-6, 1060e-6, 17f64, 234.0, 5146.0),
-        (690e-6, 980e-6, 15f64, 287.0, 5635.0),
-    ] {
+    for (b1, b2, pitch_deg, t_table_min, x_table_m) in
+        [(780e-6, 1060e-6, 17f64, 234.0, 5146.0), (690e-6, 980e-6, 15f64, 287.0, 5635.0)]
+    {
         let mut cfg = Config::default();
         cfg.autopilot.max_cycles = 2; // the second cycle starts oil-balanced
         cfg.engine.dive_ballast = Some(b1);
@@ -275,14 +251,7 @@ fn seed000_table3_cycles_are_longer_with_the_physical_sign() {
             o.cycle_range_m
         );
         assert!(!o.stalled && o.cycle_count == 2);
-        assert!(
-            t_min > t_table_min,
-            "cycle {t_min} min should exceed Table 3's {t_table_min}"
-        );
-        assert!(
-            ((o.cycle_range_m - x_table_m) / x_table_m).abs() < 0.05,
-            "range {}",
-            o.cycle_range_m
-        );
+        assert!(t_min > t_table_min, "cycle {t_min} min should exceed Table 3's {t_table_min}");
+        assert!(((o.cycle_range_m - x_table_m) / x_table_m).abs() < 0.05, "range {}", o.cycle_range_m);
     }
 }

@@ -20,11 +20,7 @@ fn a_failed_rename_leaves_no_partial_file() {
     let out = dir.join("Glider.fmu");
     std::fs::create_dir_all(&out).unwrap();
     std::fs::write(out.join("keep"), "x").unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_pack-fmu"))
-        .arg(&out)
-        .env("GLIDER_CDYLIB", cdylib())
-        .output()
-        .unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_pack-fmu")).arg(&out).env("GLIDER_CDYLIB", cdylib()).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success(), "{err}");
     assert!(err.contains("renaming"), "{err}");

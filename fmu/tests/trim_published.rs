@@ -1,4 +1,4 @@
-//! Steady glides against the published figures (PHYSICS.md §6, §9).
+//! Steady glides against the published figures (docs/physics.md §6, §9).
 
 use glider::model::{Config, Glider, WaterKind};
 use glider::physics::hydrodynamics::seed001_case;
@@ -18,36 +18,17 @@ fn leonard_graver_reference_trims() {
     for (xi_deg, sign) in [(-25.0f64, 1.0f64), (25.0, -1.0)] {
         let t = trim::trim_for_glide(p, xi_deg.to_radians(), 0.3, 0.0).unwrap();
         let r_cm = t.r_p1_m * 100.0;
-        assert!(
-            (r_cm - sign * 1.983).abs() < 0.01,
-            "r_p1 = {r_cm} cm at xi {xi_deg}"
-        );
+        assert!((r_cm - sign * 1.983).abs() < 0.01, "r_p1 = {r_cm} cm at xi {xi_deg}");
         // water-pump engine state is the ballast mass m_b
-        assert!(
-            (t.engine_state - (1.0 + sign * 0.0473)).abs() < 5e-4,
-            "m_b = {} kg",
-            t.engine_state
-        );
+        assert!((t.engine_state - (1.0 + sign * 0.0473)).abs() < 5e-4, "m_b = {} kg", t.engine_state);
         assert!((t.m0_kg - sign * 0.0473).abs() < 2e-4, "m0 = {}", t.m0_kg);
-        assert!(
-            (t.theta_rad.to_degrees() + sign * 22.98).abs() < 0.02,
-            "theta = {}",
-            t.theta_rad.to_degrees()
-        );
-        assert!(
-            (t.alpha_rad.to_degrees() - sign * 2.02).abs() < 0.02,
-            "alpha = {}",
-            t.alpha_rad.to_degrees()
-        );
-        assert!(
-            t.stable,
-            "LG trim must be stable, max Re = {}",
-            t.max_real_eigenvalue
-        );
+        assert!((t.theta_rad.to_degrees() + sign * 22.98).abs() < 0.02, "theta = {}", t.theta_rad.to_degrees());
+        assert!((t.alpha_rad.to_degrees() - sign * 2.02).abs() < 0.02, "alpha = {}", t.alpha_rad.to_degrees());
+        assert!(t.stable, "LG trim must be stable, max Re = {}", t.max_real_eigenvalue);
     }
 }
 
-/// Seed 001 Table 5: speeds from force balance alone within 0.2 % (PHYSICS.md §9;
+/// Seed 001 Table 5: speeds from force balance alone within 0.2 % (docs/physics.md §9;
 /// rho π r² = 17.67 kg/m, m0 = 17.67 d_p1).
 #[test]
 fn seed001_table5_speeds() {
@@ -74,11 +55,7 @@ fn seed001_table5_speeds() {
         assert!((m0 - 17.67 * d_p1).abs() < 1e-9, "m0 {m0}");
         let v = trim::speed_for_net_mass(&p.hydro, alpha, m0, p.g_m_s2);
         let rel = (v - v_pub) / v_pub;
-        assert!(
-            rel.abs() < 0.002,
-            "case {case}: V = {v:.4} vs {v_pub} ({:.3} %)",
-            rel * 100.0
-        );
+        assert!(rel.abs() < 0.002, "case {case}: V = {v:.4} vs {v_pub} ({:.3} %)", rel * 100.0);
     }
 }
 
@@ -87,21 +64,12 @@ fn seed001_table5_speeds() {
 fn petrel_glide_at_17_deg_pitch() {
     let g = Glider::new(&Config::default()).unwrap();
     for sign in [-1.0f64, 1.0] {
-        let (xi, alpha) =
-            trim::glide_for_pitch(&g.plant().hydro, sign * 17f64.to_radians()).unwrap();
-        assert!(
-            (xi.to_degrees().abs() - 19.8).abs() < 0.1,
-            "xi = {}",
-            xi.to_degrees()
-        );
-        assert!(
-            (alpha.to_degrees().abs() - 2.8).abs() < 0.1,
-            "alpha = {}",
-            alpha.to_degrees()
-        );
+        let (xi, alpha) = trim::glide_for_pitch(&g.plant().hydro, sign * 17f64.to_radians()).unwrap();
+        assert!((xi.to_degrees().abs() - 19.8).abs() < 0.1, "xi = {}", xi.to_degrees());
+        assert!((alpha.to_degrees().abs() - 2.8).abs() < 0.1, "alpha = {}", alpha.to_degrees());
         assert!(alpha * xi < 0.0);
     }
-    // minimum glide angle ≈ 13.5° (PHYSICS.md §6)
+    // minimum glide angle ≈ 13.5° (docs/physics.md §6)
     let m = trim::min_glide_angle_rad(&g.plant().hydro, true).to_degrees();
     assert!((m - 13.5).abs() < 0.1, "min glide {m}");
 }
@@ -118,13 +86,7 @@ fn petrel_buoyancy_gain_and_pump_power() {
     let v0 = h.volume_m3(0.0, 0.0, w.temperature_c(0.0));
     let v1000 = h.volume_m3(1000.0, w.gauge_pressure_pa(1000.0), w.temperature_c(1000.0));
     let db_paper = buoyancy_change_n(p.g_m_s2, w.density_kg_m3(1000.0), v1000, 1021.8, v0);
-    let db_fit = buoyancy_change_n(
-        p.g_m_s2,
-        w.density_kg_m3(1000.0),
-        v1000,
-        w.density_kg_m3(0.0),
-        v0,
-    );
+    let db_fit = buoyancy_change_n(p.g_m_s2, w.density_kg_m3(1000.0), v1000, w.density_kg_m3(0.0), v0);
     assert!((db_paper - 6.4).abs() < 0.05, "dB = {db_paper}");
     assert!((db_fit - 6.6).abs() < 0.05, "dB = {db_fit}");
     // the same from the plant's net mass at fixed bladder volume
@@ -142,7 +104,7 @@ fn petrel_buoyancy_gain_and_pump_power() {
     assert!((petrel_pump_power_w(10.0) - at(z10)).abs() < 1e-4 * 41.9);
 }
 
-/// Stability of each preset's trim is reported (PHYSICS.md §4: seed-001 cases 02–04 and UTP
+/// Stability of each preset's trim is reported (docs/physics.md §4: seed-001 cases 02–04 and UTP
 /// have `K_M > 0`). With the KMOU preset's designer geometry the destabilising cases are
 /// exactly those with `K_M > 0`, and the report is true to the dynamics: an unstable trim
 /// released 0.1° off departs from it, a stable one returns.
@@ -159,17 +121,9 @@ fn trim_stability_is_reported() {
         let mut g = Glider::new(&cfg).unwrap();
         let t = *g.trim();
         let k_m = g.plant().hydro.k_m;
-        eprintln!(
-            "KMOU case {case}: K_M = {k_m:.3}/rad stable = {} max Re = {:.4}",
-            t.stable, t.max_real_eigenvalue
-        );
+        eprintln!("KMOU case {case}: K_M = {k_m:.3}/rad stable = {} max Re = {:.4}", t.stable, t.max_real_eigenvalue);
         assert!(t.max_real_eigenvalue.is_finite());
-        assert_eq!(
-            t.stable,
-            k_m < 0.0,
-            "case {case}: K_M {k_m}, max Re {}",
-            t.max_real_eigenvalue
-        );
+        assert_eq!(t.stable, k_m < 0.0, "case {case}: K_M {k_m}, max Re {}", t.max_real_eigenvalue);
         assert_eq!(g.outputs().trim_stable, t.stable);
         // 12 e-folding times of the fastest-growing (or slowest-decaying) mode
         let t_end = (12.0 / t.max_real_eigenvalue.abs()).min(2000.0);
@@ -187,15 +141,9 @@ fn trim_stability_is_reported() {
             }
         }
         if t.stable {
-            assert!(
-                off < 1e-4,
-                "case {case}: stable trim but pitch is {off} rad off after {t_end} s"
-            );
+            assert!(off < 1e-4, "case {case}: stable trim but pitch is {off} rad off after {t_end} s");
         } else {
-            assert!(
-                off > 0.01,
-                "case {case}: unstable trim but pitch only {off} rad off"
-            );
+            assert!(off > 0.01, "case {case}: unstable trim but pitch only {off} rad off");
         }
     }
 }
@@ -222,11 +170,7 @@ fn seed001_table4_piston_inputs() {
                     t.engine_state, t.r_p1_m, dive_dm1[i]
                 );
             }
-            assert!(
-                rel.abs() < 0.01,
-                "case {case} xi {xi_deg}: d_p1 {} vs {want}",
-                t.engine_state
-            );
+            assert!(rel.abs() < 0.01, "case {case} xi {xi_deg}: d_p1 {} vs {want}", t.engine_state);
         }
     }
 }

@@ -44,7 +44,9 @@ fn direct_loop(plan: &Plan) -> (f64, u64, f64, f64) {
     }
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
-    let by = |t: VarType| -> Vec<u32> { plan.recorded.iter().filter(|r| r.var_type == t).map(|r| r.value_reference).collect() };
+    let by = |t: VarType| -> Vec<u32> {
+        plan.recorded.iter().filter(|r| r.var_type == t).map(|r| r.value_reference).collect()
+    };
     let (rv, iv, bv) = (by(VarType::Real), by(VarType::Integer), by(VarType::Boolean));
     let (mut r, mut i, mut b) = (vec![0.0; rv.len()], vec![0; iv.len()], vec![false; bv.len()]);
     let n = ((plan.stop_time - plan.start_time) / plan.step).round() as u64;
@@ -106,7 +108,11 @@ fn main() {
     let mut load = [0f64; 3];
     // SAFETY: getloadavg fills up to 3 doubles.
     unsafe { libc::getloadavg(load.as_mut_ptr(), 3) };
-    println!("machine: {} CPUs online, load average {:.2} (other work on the machine slows wall-clock figures)", std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1), load[0]);
+    println!(
+        "machine: {} CPUs online, load average {:.2} (other work on the machine slows wall-clock figures)",
+        std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
+        load[0]
+    );
     let plan = Plan::from_yaml_file(&scenario).unwrap_or_else(|e| panic!("{e}"));
     let tmp = tempfile::tempdir().unwrap();
     println!(
@@ -126,7 +132,8 @@ fn main() {
     let batch_plan = plan;
     let plan = long;
     let inf = f64::INFINITY;
-    let (mut direct, mut runner, mut steps, mut loop_only, mut direct_cpu, mut runner_cpu) = (inf, inf, 0, inf, inf, inf);
+    let (mut direct, mut runner, mut steps, mut loop_only, mut direct_cpu, mut runner_cpu) =
+        (inf, inf, 0, inf, inf, inf);
     for i in 0..repeat {
         let (d, n, l, dc) = direct_loop(&plan);
         direct = direct.min(d);

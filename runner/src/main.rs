@@ -19,7 +19,11 @@ use fmurunner::shard::{process_env, threads_from_env, ShardSpec};
 use fmurunner::sim::{run_plan, CaseResult, CaseStatus, Observer, RunOptions};
 
 #[derive(Parser)]
-#[command(name = "fmu-runner", version, about = "Batch runner for FMI 2.0 Co-Simulation FMUs: YAML scenario matrices, parallel cases, MCAP output")]
+#[command(
+    name = "fmu-runner",
+    version,
+    about = "Batch runner for FMI 2.0 Co-Simulation FMUs: YAML scenario matrices, parallel cases, MCAP output"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -131,7 +135,10 @@ fn optimize_command(spec: PathBuf, out: PathBuf, threads: usize, cases: Option<V
     }
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new(0);
-        b.set_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} optimisations  {elapsed_precise} elapsed").expect("valid template"));
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} optimisations  {elapsed_precise} elapsed")
+                .expect("valid template"),
+        );
         b
     });
     let progress = OptProgress { bar };
@@ -207,7 +214,11 @@ fn print_plan(plan: &Plan, json: bool) {
         plan.recorded.len()
     );
     for c in &plan.cases {
-        let params: Vec<String> = c.assignments.iter().map(|a| format!("{}={}", a.name, fmurunner::sim::case::value_text(&a.value))).collect();
+        let params: Vec<String> = c
+            .assignments
+            .iter()
+            .map(|a| format!("{}={}", a.name, fmurunner::sim::case::value_text(&a.value)))
+            .collect();
         match &c.name {
             Some(n) => println!("{}  [{n}]  {}", c.id, params.join(" ")),
             None => println!("{}  {}", c.id, params.join(" ")),
@@ -270,7 +281,10 @@ fn main() -> ExitCode {
                 eprintln!("error: --shard-count {n} without --shard: the count only goes with --shard auto (or checks --shard i/N); allowed: --shard auto --shard-count N, --shard i/N, or neither");
                 return ExitCode::from(2);
             }
-            let shard = match shard.map(|s| s.parse::<ShardSpec>().and_then(|spec| spec.resolve(process_env, shard_count))).transpose() {
+            let shard = match shard
+                .map(|s| s.parse::<ShardSpec>().and_then(|spec| spec.resolve(process_env, shard_count)))
+                .transpose()
+            {
                 Ok(s) => s,
                 Err(e) => {
                     eprintln!("error: {e}");
@@ -299,8 +313,10 @@ fn main() -> ExitCode {
             let bar = std::io::stderr().is_terminal().then(|| {
                 let b = indicatif::ProgressBar::new(0);
                 b.set_style(
-                    indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} cases  {elapsed_precise} elapsed, ETA {eta}")
-                        .expect("valid template"),
+                    indicatif::ProgressStyle::with_template(
+                        "{bar:40} {pos}/{len} cases  {elapsed_precise} elapsed, ETA {eta}",
+                    )
+                    .expect("valid template"),
                 );
                 b
             });
@@ -326,7 +342,10 @@ fn main() -> ExitCode {
             let cancelled = report.count(CaseStatus::Cancelled);
             let written = match shard {
                 None => format!("summary in {}", out.join("summary.csv").display()),
-                Some(sh) => format!("shard {sh}: case files in {}; `fmu-runner merge` writes summary.csv once every shard is done", out.display()),
+                Some(sh) => format!(
+                    "shard {sh}: case files in {}; `fmu-runner merge` writes summary.csv once every shard is done",
+                    out.display()
+                ),
             };
             eprintln!(
                 "{passed} passed, {failed} failed{} of {} case(s); {written}",

@@ -1,4 +1,4 @@
-//! Shards of a study: which of the planned cases one worker of a scheduler array runs (issue 6).
+//! Shards of a study: which of the planned cases one worker of a scheduler array runs.
 //!
 //! The plan lists a study's cases in one canonical order, case `k = 0, 1, 2, …`. Shard `i/N` runs
 //! exactly the cases with `k mod N = i`, so the `N` shards `0/N … (N-1)/N` together run every case
@@ -49,8 +49,7 @@ pub const JOB_COMPLETION_INDEX: &str = "JOB_COMPLETION_INDEX";
 /// The AWS Batch array job's child index.
 pub const AWS_BATCH_JOB_ARRAY_INDEX: &str = "AWS_BATCH_JOB_ARRAY_INDEX";
 
-const ALLOWED: &str =
-    "allowed: i/N with whole numbers 0 <= i < N (e.g. 0/4, 1/4, 2/4, 3/4), or auto";
+const ALLOWED: &str = "allowed: i/N with whole numbers 0 <= i < N (e.g. 0/4, 1/4, 2/4, 3/4), or auto";
 
 /// Why a shard could not be parsed or resolved. Every message names the input or the variable,
 /// its value, and what is allowed.
@@ -60,9 +59,7 @@ pub enum ShardError {
     #[error("invalid --shard {input:?}: {reason}; {ALLOWED}")]
     Syntax { input: String, reason: String },
     /// `--shard-count 0`.
-    #[error(
-        "invalid --shard-count 0: a study needs at least 1 shard; allowed: a whole number N >= 1"
-    )]
+    #[error("invalid --shard-count 0: a study needs at least 1 shard; allowed: a whole number N >= 1")]
     ZeroCount,
     /// `--shard i/N` together with a `--shard-count` other than `N`.
     #[error("--shard {shard} disagrees with --shard-count {count}: give one of them, or the same N in both")]
@@ -76,21 +73,13 @@ pub enum ShardError {
     NoScheduler { hint: String },
     /// A scheduler variable that is set but is not a whole number in range.
     #[error("environment variable {var}={value:?} {reason}")]
-    BadVar {
-        var: &'static str,
-        value: String,
-        reason: String,
-    },
+    BadVar { var: &'static str, value: String, reason: String },
     /// The scheduler gave an index but this module needs the shard count from the command line.
     #[error(
         "--shard auto: {var}={value:?} gives this worker's index but not the number of workers; \
          pass --shard-count N ({what})"
     )]
-    MissingCount {
-        var: &'static str,
-        value: String,
-        what: &'static str,
-    },
+    MissingCount { var: &'static str, value: String, what: &'static str },
     /// Variables that contradict each other (or `--shard-count`).
     #[error("--shard auto: inconsistent scheduler environment: {0}")]
     Inconsistent(String),
@@ -135,11 +124,7 @@ impl Shard {
     /// The items of this shard, in order: those at positions `k` with `k mod N = i`.
     pub fn select<I: IntoIterator>(&self, items: I) -> impl Iterator<Item = I::Item> {
         let shard = *self;
-        items
-            .into_iter()
-            .enumerate()
-            .filter(move |(k, _)| shard.contains(*k))
-            .map(|(_, item)| item)
+        items.into_iter().enumerate().filter(move |(k, _)| shard.contains(*k)).map(|(_, item)| item)
     }
 
     /// The positions of this shard's cases in a study of `total` cases: `i, i + N, i + 2N, …`.
@@ -166,23 +151,17 @@ impl Shard {
         if explicit_count == Some(0) {
             return Err(ShardError::ZeroCount);
         }
-        let present: Vec<(&'static str, String)> = [
-            SLURM_ARRAY_TASK_ID,
-            JOB_COMPLETION_INDEX,
-            AWS_BATCH_JOB_ARRAY_INDEX,
-        ]
-        .into_iter()
-        .filter_map(|var| env(var).map(|v| (var, v)))
-        .collect();
+        let present: Vec<(&'static str, String)> =
+            [SLURM_ARRAY_TASK_ID, JOB_COMPLETION_INDEX, AWS_BATCH_JOB_ARRAY_INDEX]
+                .into_iter()
+                .filter_map(|var| env(var).map(|v| (var, v)))
+                .collect();
         match present.as_slice() {
             [] => Err(ShardError::NoScheduler { hint: no_scheduler_hint(&env) }),
             [(SLURM_ARRAY_TASK_ID, id)] => slurm_shard(&env, id, explicit_count),
             [(var, value)] => {
-                let what = if *var == JOB_COMPLETION_INDEX {
-                    "the Job's spec.completions"
-                } else {
-                    "the array job's size"
-                };
+                let what =
+                    if *var == JOB_COMPLETION_INDEX { "the Job's spec.completions" } else { "the array job's size" };
                 let Some(count) = explicit_count else {
                     return Err(ShardError::MissingCount { var, value: value.clone(), what });
                 };
@@ -215,14 +194,9 @@ impl FromStr for Shard {
 
     /// Parses `i/N`: two whole numbers (ASCII digits only, no sign, no spaces), `0 <= i < N`.
     fn from_str(input: &str) -> Result<Shard, ShardError> {
-        let syntax = |reason: String| ShardError::Syntax {
-            input: input.to_string(),
-            reason,
-        };
+        let syntax = |reason: String| ShardError::Syntax { input: input.to_string(), reason };
         let Some((index, count)) = input.split_once('/') else {
-            return Err(syntax(
-                "there is no '/' between the index i and the count N".into(),
-            ));
+            return Err(syntax("there is no '/' between the index i and the count N".into()));
         };
         let number = |part: &str, what: &str| -> Result<usize, ShardError> {
             if part.is_empty() {
@@ -236,8 +210,7 @@ impl FromStr for Shard {
                 };
                 return Err(syntax(reason));
             }
-            part.parse()
-                .map_err(|_| syntax(format!("the {what} {part:?} is too large")))
+            part.parse().map_err(|_| syntax(format!("the {what} {part:?} is too large")))
         };
         let index = number(index, "index i")?;
         let count = number(count, "count N")?;
@@ -245,9 +218,7 @@ impl FromStr for Shard {
             return Err(syntax("the count N must be at least 1".into()));
         }
         if index >= count {
-            return Err(syntax(format!(
-                "the index {index} is not below the count {count}"
-            )));
+            return Err(syntax(format!("the index {index} is not below the count {count}")));
         }
         Ok(Shard { index, count })
     }
@@ -264,9 +235,7 @@ impl ShardSpec {
             ShardSpec::Auto => Shard::auto(env, explicit_count),
             ShardSpec::Fixed(shard) => match explicit_count {
                 Some(0) => Err(ShardError::ZeroCount),
-                Some(count) if count != shard.count => {
-                    Err(ShardError::CountMismatch { shard, count })
-                }
+                Some(count) if count != shard.count => Err(ShardError::CountMismatch { shard, count }),
                 _ => Ok(shard),
             },
         }
@@ -324,22 +293,14 @@ where
 fn whole(var: &'static str, value: &str) -> Result<usize, ShardError> {
     let text = value.trim();
     if text.is_empty() || !text.bytes().all(|b| b.is_ascii_digit()) {
-        let reason = if text.starts_with('-') {
-            "is negative"
-        } else {
-            "is not a whole number"
-        };
+        let reason = if text.starts_with('-') { "is negative" } else { "is not a whole number" };
         return Err(ShardError::BadVar {
             var,
             value: value.to_string(),
             reason: format!("{reason}; allowed: a whole number >= 0"),
         });
     }
-    text.parse().map_err(|_| ShardError::BadVar {
-        var,
-        value: value.to_string(),
-        reason: "is too large".into(),
-    })
+    text.parse().map_err(|_| ShardError::BadVar { var, value: value.to_string(), reason: "is too large".into() })
 }
 
 /// A hint for the no-scheduler error: a Slurm job that is not an array job.
@@ -356,11 +317,7 @@ fn no_scheduler_hint<F: Fn(&str) -> Option<String>>(env: &F) -> String {
 /// `SLURM_ARRAY_TASK_{MIN,MAX,COUNT,STEP}` (`--array=0-3` gives 0..3, count 4, step 1;
 /// `--array=0-6:2` gives min 0, max 6, count 4, step 2). The tasks must form one evenly spaced
 /// range; a list with gaps (`--array=1,3,8`: count 3 but min..max spans 8 ids) is an error.
-fn slurm_shard<F>(
-    env: &F,
-    id_text: &str,
-    explicit_count: Option<usize>,
-) -> Result<Shard, ShardError>
+fn slurm_shard<F>(env: &F, id_text: &str, explicit_count: Option<usize>) -> Result<Shard, ShardError>
 where
     F: Fn(&str) -> Option<String>,
 {
@@ -388,10 +345,7 @@ where
                 n - 1
             )));
         }
-        return Ok(Shard {
-            index: id,
-            count: n,
-        });
+        return Ok(Shard { index: id, count: n });
     }
     let inconsistent = |msg: String| Err(ShardError::Inconsistent(msg));
 
@@ -399,14 +353,10 @@ where
         (Some(min), Some(max)) => {
             let step = step.unwrap_or(1);
             if step == 0 {
-                return inconsistent(format!(
-                    "{SLURM_ARRAY_TASK_STEP}=0; a Slurm array step is at least 1"
-                ));
+                return inconsistent(format!("{SLURM_ARRAY_TASK_STEP}=0; a Slurm array step is at least 1"));
             }
             if min > max {
-                return inconsistent(format!(
-                    "{SLURM_ARRAY_TASK_MIN}={min} is above {SLURM_ARRAY_TASK_MAX}={max}"
-                ));
+                return inconsistent(format!("{SLURM_ARRAY_TASK_MIN}={min} is above {SLURM_ARRAY_TASK_MAX}={max}"));
             }
             if id < min || id > max {
                 return inconsistent(format!(
@@ -461,10 +411,7 @@ where
             ));
         }
     }
-    Ok(Shard {
-        index,
-        count: range_count,
-    })
+    Ok(Shard { index, count: range_count })
 }
 
 #[cfg(test)]
@@ -473,20 +420,11 @@ mod tests {
     use std::collections::HashMap;
 
     fn env_of(pairs: &[(&str, &str)]) -> impl Fn(&str) -> Option<String> {
-        let map: HashMap<String, String> = pairs
-            .iter()
-            .map(|(k, v)| (k.to_string(), v.to_string()))
-            .collect();
+        let map: HashMap<String, String> = pairs.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect();
         move |var| map.get(var).cloned()
     }
 
-    fn slurm(
-        id: usize,
-        min: usize,
-        max: usize,
-        count: usize,
-        step: usize,
-    ) -> impl Fn(&str) -> Option<String> {
+    fn slurm(id: usize, min: usize, max: usize, count: usize, step: usize) -> impl Fn(&str) -> Option<String> {
         let pairs: Vec<(String, String)> = vec![
             (SLURM_ARRAY_TASK_ID.into(), id.to_string()),
             (SLURM_ARRAY_TASK_MIN.into(), min.to_string()),
@@ -513,26 +451,16 @@ mod tests {
                 for i in 0..n {
                     let shard: Shard = format!("{i}/{n}").parse().unwrap();
                     let selected: Vec<usize> = shard.select(&cases).copied().collect();
-                    assert_eq!(
-                        selected,
-                        shard.indices(total).collect::<Vec<_>>(),
-                        "{shard} of {total}"
-                    );
+                    assert_eq!(selected, shard.indices(total).collect::<Vec<_>>(), "{shard} of {total}");
                     assert_eq!(selected.len(), shard.len_of(total), "{shard} of {total}");
-                    assert!(
-                        selected.windows(2).all(|w| w[0] < w[1]),
-                        "{shard} keeps the plan's order"
-                    );
+                    assert!(selected.windows(2).all(|w| w[0] < w[1]), "{shard} keeps the plan's order");
                     for &k in &selected {
                         assert!(shard.contains(k) && k % n == i, "{shard} holds case {k}");
                         seen[k] += 1;
                     }
                     sizes.push(selected.len());
                 }
-                assert!(
-                    seen.iter().all(|&c| c == 1),
-                    "N={n}, {total} cases: counts {seen:?}"
-                );
+                assert!(seen.iter().all(|&c| c == 1), "N={n}, {total} cases: counts {seen:?}");
                 // Round robin: shard sizes differ by at most one case.
                 let (lo, hi) = (sizes.iter().min().unwrap(), sizes.iter().max().unwrap());
                 assert!(hi - lo <= 1, "N={n}, {total} cases: sizes {sizes:?}");
@@ -543,42 +471,21 @@ mod tests {
     #[test]
     fn select_keeps_owned_items() {
         let shard = Shard::new(1, 3).unwrap();
-        let names = vec![
-            "a".to_string(),
-            "b".into(),
-            "c".into(),
-            "d".into(),
-            "e".into(),
-        ];
-        assert_eq!(
-            shard.select(names).collect::<Vec<_>>(),
-            vec!["b".to_string(), "e".into()]
-        );
-        assert_eq!(
-            Shard::WHOLE.select(0..4).collect::<Vec<_>>(),
-            vec![0, 1, 2, 3]
-        );
+        let names = vec!["a".to_string(), "b".into(), "c".into(), "d".into(), "e".into()];
+        assert_eq!(shard.select(names).collect::<Vec<_>>(), vec!["b".to_string(), "e".into()]);
+        assert_eq!(Shard::WHOLE.select(0..4).collect::<Vec<_>>(), vec![0, 1, 2, 3]);
         assert_eq!(Shard::new(5, 6).unwrap().len_of(3), 0);
     }
 
     #[test]
     fn parses_and_prints_i_over_n() {
-        for (text, i, n) in [
-            ("0/1", 0, 1),
-            ("3/4", 3, 4),
-            ("0/7", 0, 7),
-            ("12/100", 12, 100),
-            ("007/010", 7, 10),
-        ] {
+        for (text, i, n) in [("0/1", 0, 1), ("3/4", 3, 4), ("0/7", 0, 7), ("12/100", 12, 100), ("007/010", 7, 10)] {
             let shard: Shard = text.parse().unwrap();
             assert_eq!((shard.index(), shard.count()), (i, n), "{text}");
         }
         assert_eq!(Shard::new(2, 5).unwrap().to_string(), "2/5");
         assert_eq!("auto".parse::<ShardSpec>().unwrap(), ShardSpec::Auto);
-        assert_eq!(
-            "1/2".parse::<ShardSpec>().unwrap(),
-            ShardSpec::Fixed(Shard::new(1, 2).unwrap())
-        );
+        assert_eq!("1/2".parse::<ShardSpec>().unwrap(), ShardSpec::Fixed(Shard::new(1, 2).unwrap()));
         assert_eq!(ShardSpec::Auto.to_string(), "auto");
     }
 
@@ -607,15 +514,9 @@ mod tests {
         ];
         for (text, reason) in cases {
             let err = text.parse::<Shard>().expect_err(text).to_string();
-            assert!(
-                err.starts_with(&format!("invalid --shard {text:?}: ")),
-                "{text}: {err}"
-            );
+            assert!(err.starts_with(&format!("invalid --shard {text:?}: ")), "{text}: {err}");
             assert!(err.contains(reason), "{text}: {err}");
-            assert!(
-                err.contains("allowed: i/N with whole numbers 0 <= i < N"),
-                "{text}: {err}"
-            );
+            assert!(err.contains("allowed: i/N with whole numbers 0 <= i < N"), "{text}: {err}");
             let spec_err = text.parse::<ShardSpec>().expect_err(text).to_string();
             assert_eq!(spec_err, err);
         }
@@ -626,138 +527,79 @@ mod tests {
     fn fixed_shard_checks_shard_count() {
         let spec: ShardSpec = "1/4".parse().unwrap();
         let none = env_of(&[]);
-        assert_eq!(
-            spec.resolve(&none, None).unwrap(),
-            Shard::new(1, 4).unwrap()
-        );
-        assert_eq!(
-            spec.resolve(&none, Some(4)).unwrap(),
-            Shard::new(1, 4).unwrap()
-        );
+        assert_eq!(spec.resolve(&none, None).unwrap(), Shard::new(1, 4).unwrap());
+        assert_eq!(spec.resolve(&none, Some(4)).unwrap(), Shard::new(1, 4).unwrap());
         assert_eq!(
             spec.resolve(&none, Some(3)).unwrap_err().to_string(),
             "--shard 1/4 disagrees with --shard-count 3: give one of them, or the same N in both"
         );
-        assert_eq!(
-            spec.resolve(&none, Some(0)).unwrap_err(),
-            ShardError::ZeroCount
-        );
+        assert_eq!(spec.resolve(&none, Some(0)).unwrap_err(), ShardError::ZeroCount);
         // A fixed shard ignores the scheduler's variables.
-        assert_eq!(
-            spec.resolve(slurm(2, 0, 3, 4, 1), None).unwrap(),
-            Shard::new(1, 4).unwrap()
-        );
+        assert_eq!(spec.resolve(slurm(2, 0, 3, 4, 1), None).unwrap(), Shard::new(1, 4).unwrap());
     }
 
     #[test]
     fn slurm_array_tasks_map_to_shards() {
         // --array=0-3
         for id in 0..4 {
-            assert_eq!(
-                Shard::auto(slurm(id, 0, 3, 4, 1), None).unwrap(),
-                Shard::new(id, 4).unwrap()
-            );
+            assert_eq!(Shard::auto(slurm(id, 0, 3, 4, 1), None).unwrap(), Shard::new(id, 4).unwrap());
         }
         // --array=1-4 (ids from 1): index = id - min
-        assert_eq!(
-            Shard::auto(slurm(1, 1, 4, 4, 1), None).unwrap(),
-            Shard::new(0, 4).unwrap()
-        );
-        assert_eq!(
-            Shard::auto(slurm(4, 1, 4, 4, 1), None).unwrap(),
-            Shard::new(3, 4).unwrap()
-        );
+        assert_eq!(Shard::auto(slurm(1, 1, 4, 4, 1), None).unwrap(), Shard::new(0, 4).unwrap());
+        assert_eq!(Shard::auto(slurm(4, 1, 4, 4, 1), None).unwrap(), Shard::new(3, 4).unwrap());
         // --array=0-7:2 (Slurm sets max 6, count 4, step 2)
         for (id, index) in [(0, 0), (2, 1), (4, 2), (6, 3)] {
-            assert_eq!(
-                Shard::auto(slurm(id, 0, 6, 4, 2), None).unwrap(),
-                Shard::new(index, 4).unwrap()
-            );
+            assert_eq!(Shard::auto(slurm(id, 0, 6, 4, 2), None).unwrap(), Shard::new(index, 4).unwrap());
         }
         // --array=5: one task
-        assert_eq!(
-            Shard::auto(slurm(5, 5, 5, 1, 1), None).unwrap(),
-            Shard::WHOLE
-        );
+        assert_eq!(Shard::auto(slurm(5, 5, 5, 1, 1), None).unwrap(), Shard::WHOLE);
         // With --shard-count N the task id is the index: the whole array 0-3 ...
-        assert_eq!(
-            Shard::auto(slurm(2, 0, 3, 4, 1), Some(4)).unwrap(),
-            Shard::new(2, 4).unwrap()
-        );
+        assert_eq!(Shard::auto(slurm(2, 0, 3, 4, 1), Some(4)).unwrap(), Shard::new(2, 4).unwrap());
         // ... or a resubmission of some of its tasks (--array=2, --array=1,3).
-        assert_eq!(
-            Shard::auto(slurm(2, 2, 2, 1, 1), Some(4)).unwrap(),
-            Shard::new(2, 4).unwrap()
-        );
-        assert_eq!(
-            Shard::auto(slurm(3, 1, 3, 2, 1), Some(4)).unwrap(),
-            Shard::new(3, 4).unwrap()
-        );
+        assert_eq!(Shard::auto(slurm(2, 2, 2, 1, 1), Some(4)).unwrap(), Shard::new(2, 4).unwrap());
+        assert_eq!(Shard::auto(slurm(3, 1, 3, 2, 1), Some(4)).unwrap(), Shard::new(3, 4).unwrap());
         // Without STEP (older Slurm), step 1; without MIN/MAX, ids are 0..COUNT-1.
-        let env = env_of(&[
-            (SLURM_ARRAY_TASK_ID, "2"),
-            (SLURM_ARRAY_TASK_MIN, "0"),
-            (SLURM_ARRAY_TASK_MAX, "3"),
-        ]);
+        let env = env_of(&[(SLURM_ARRAY_TASK_ID, "2"), (SLURM_ARRAY_TASK_MIN, "0"), (SLURM_ARRAY_TASK_MAX, "3")]);
         assert_eq!(Shard::auto(env, None).unwrap(), Shard::new(2, 4).unwrap());
         let env = env_of(&[(SLURM_ARRAY_TASK_ID, "2"), (SLURM_ARRAY_TASK_COUNT, "3")]);
         assert_eq!(Shard::auto(env, None).unwrap(), Shard::new(2, 3).unwrap());
         let env = env_of(&[(SLURM_ARRAY_TASK_ID, "2")]);
-        assert_eq!(
-            Shard::auto(env, Some(5)).unwrap(),
-            Shard::new(2, 5).unwrap()
-        );
+        assert_eq!(Shard::auto(env, Some(5)).unwrap(), Shard::new(2, 5).unwrap());
     }
 
     #[test]
     fn slurm_inconsistencies_are_errors() {
         // --array=1,3,8: Slurm reports min 1, max 8, count 3, step 1.
         let err = err_text(Shard::auto(slurm(3, 1, 8, 3, 1), None));
-        assert!(err.contains("SLURM_ARRAY_TASK_COUNT=3 but SLURM_ARRAY_TASK_MIN..SLURM_ARRAY_TASK_MAX (step 1) spans 8 task ids"), "{err}");
+        assert!(
+            err.contains(
+                "SLURM_ARRAY_TASK_COUNT=3 but SLURM_ARRAY_TASK_MIN..SLURM_ARRAY_TASK_MAX (step 1) spans 8 task ids"
+            ),
+            "{err}"
+        );
         // --array=0-3 with --shard-count 3: every task refuses, not only task 3.
         let err = err_text(Shard::auto(slurm(2, 0, 3, 4, 1), Some(3)));
-        assert!(
-            err.contains("SLURM_ARRAY_TASK_MAX=3 is not below --shard-count 3"),
-            "{err}"
-        );
+        assert!(err.contains("SLURM_ARRAY_TASK_MAX=3 is not below --shard-count 3"), "{err}");
         // --array=1-4 with --shard-count 4: the ids must be the indices 0..3.
         let err = err_text(Shard::auto(slurm(4, 1, 4, 4, 1), Some(4)));
-        assert!(
-            err.contains("SLURM_ARRAY_TASK_ID=4 is not below --shard-count 4"),
-            "{err}"
-        );
+        assert!(err.contains("SLURM_ARRAY_TASK_ID=4 is not below --shard-count 4"), "{err}");
         let err = err_text(Shard::auto(slurm(7, 0, 3, 4, 1), None));
         assert!(err.contains("SLURM_ARRAY_TASK_ID=7 is outside"), "{err}");
         let err = err_text(Shard::auto(slurm(3, 0, 6, 4, 2), None));
-        assert!(
-            err.contains("is not on the array's step SLURM_ARRAY_TASK_STEP=2"),
-            "{err}"
-        );
+        assert!(err.contains("is not on the array's step SLURM_ARRAY_TASK_STEP=2"), "{err}");
         let err = err_text(Shard::auto(slurm(2, 0, 3, 4, 0), None));
         assert!(err.contains("SLURM_ARRAY_TASK_STEP=0"), "{err}");
         let err = err_text(Shard::auto(slurm(2, 4, 3, 4, 1), None));
-        assert!(
-            err.contains("SLURM_ARRAY_TASK_MIN=4 is above SLURM_ARRAY_TASK_MAX=3"),
-            "{err}"
-        );
+        assert!(err.contains("SLURM_ARRAY_TASK_MIN=4 is above SLURM_ARRAY_TASK_MAX=3"), "{err}");
         let env = env_of(&[(SLURM_ARRAY_TASK_ID, "1"), (SLURM_ARRAY_TASK_MIN, "0")]);
         let err = err_text(Shard::auto(env, None));
-        assert!(
-            err.contains("only one of SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_MAX is set"),
-            "{err}"
-        );
+        assert!(err.contains("only one of SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_MAX is set"), "{err}");
         let env = env_of(&[(SLURM_ARRAY_TASK_ID, "3"), (SLURM_ARRAY_TASK_COUNT, "3")]);
         let err = err_text(Shard::auto(env, None));
-        assert!(
-            err.contains("SLURM_ARRAY_TASK_ID=3 is not below the array's task count 3"),
-            "{err}"
-        );
+        assert!(err.contains("SLURM_ARRAY_TASK_ID=3 is not below the array's task count 3"), "{err}");
         let env = env_of(&[(SLURM_ARRAY_TASK_ID, "1")]);
         let err = err_text(Shard::auto(env, None));
-        assert!(
-            err.contains("SLURM_ARRAY_TASK_ID=\"1\" gives this worker's index but not the number"),
-            "{err}"
-        );
+        assert!(err.contains("SLURM_ARRAY_TASK_ID=\"1\" gives this worker's index but not the number"), "{err}");
         let env = env_of(&[(SLURM_ARRAY_TASK_ID, "1"), (SLURM_ARRAY_TASK_STEP, "1")]);
         assert!(err_text(Shard::auto(env, None)).contains("STEP is set without"));
         for (var, value, reason) in [
@@ -776,12 +618,7 @@ mod tests {
             pairs.retain(|(k, _)| *k != var);
             pairs.push((var, value));
             let err = err_text(Shard::auto(env_of(&pairs), None));
-            assert_eq!(
-                err,
-                format!(
-                    "environment variable {var}={value:?} {reason}; allowed: a whole number >= 0"
-                )
-            );
+            assert_eq!(err, format!("environment variable {var}={value:?} {reason}; allowed: a whole number >= 0"));
         }
     }
 
@@ -789,89 +626,51 @@ mod tests {
     fn kubernetes_and_aws_batch_need_the_count() {
         for var in [JOB_COMPLETION_INDEX, AWS_BATCH_JOB_ARRAY_INDEX] {
             let env = env_of(&[(var, "2")]);
-            assert_eq!(
-                Shard::auto(&env, Some(3)).unwrap(),
-                Shard::new(2, 3).unwrap(),
-                "{var}"
-            );
+            assert_eq!(Shard::auto(&env, Some(3)).unwrap(), Shard::new(2, 3).unwrap(), "{var}");
             let err = err_text(Shard::auto(&env, None));
-            assert!(
-                err.starts_with(&format!(
-                    "--shard auto: {var}=\"2\" gives this worker's index"
-                )),
-                "{err}"
-            );
+            assert!(err.starts_with(&format!("--shard auto: {var}=\"2\" gives this worker's index")), "{err}");
             assert!(err.contains("pass --shard-count N"), "{err}");
             let err = err_text(Shard::auto(&env, Some(2)));
-            assert!(
-                err.contains(&format!("{var}=2 is not below --shard-count 2")),
-                "{err}"
-            );
-            assert_eq!(
-                Shard::auto(&env, Some(0)).unwrap_err(),
-                ShardError::ZeroCount
-            );
+            assert!(err.contains(&format!("{var}=2 is not below --shard-count 2")), "{err}");
+            assert_eq!(Shard::auto(&env, Some(0)).unwrap_err(), ShardError::ZeroCount);
             let err = err_text(Shard::auto(env_of(&[(var, "two")]), Some(3)));
-            assert!(
-                err.contains(&format!("{var}=\"two\" is not a whole number")),
-                "{err}"
-            );
+            assert!(err.contains(&format!("{var}=\"two\" is not a whole number")), "{err}");
             let err = err_text(Shard::auto(env_of(&[(var, "-2")]), Some(3)));
             assert!(err.contains(&format!("{var}=\"-2\" is negative")), "{err}");
         }
-        assert!(
-            err_text(Shard::auto(env_of(&[(JOB_COMPLETION_INDEX, "0")]), None))
-                .contains("spec.completions")
-        );
+        assert!(err_text(Shard::auto(env_of(&[(JOB_COMPLETION_INDEX, "0")]), None)).contains("spec.completions"));
     }
 
     #[test]
     fn missing_or_ambiguous_scheduler_is_an_error() {
         let err = err_text(Shard::auto(env_of(&[]), Some(4)));
-        assert!(
-            err.starts_with("--shard auto: no scheduler array variable is set"),
-            "{err}"
-        );
-        for var in [
-            SLURM_ARRAY_TASK_ID,
-            JOB_COMPLETION_INDEX,
-            AWS_BATCH_JOB_ARRAY_INDEX,
-            "--shard i/N",
-        ] {
+        assert!(err.starts_with("--shard auto: no scheduler array variable is set"), "{err}");
+        for var in [SLURM_ARRAY_TASK_ID, JOB_COMPLETION_INDEX, AWS_BATCH_JOB_ARRAY_INDEX, "--shard i/N"] {
             assert!(err.contains(var), "{err}");
         }
         let err = err_text(Shard::auto(env_of(&[("SLURM_JOB_ID", "17")]), None));
+        assert!(err.contains("SLURM_JOB_ID=17 is set but SLURM_ARRAY_TASK_ID is not"), "{err}");
+        let env = env_of(&[(SLURM_ARRAY_TASK_ID, "0"), (SLURM_ARRAY_TASK_COUNT, "2"), (JOB_COMPLETION_INDEX, "1")]);
+        let err = err_text(Shard::auto(env, Some(2)));
         assert!(
-            err.contains("SLURM_JOB_ID=17 is set but SLURM_ARRAY_TASK_ID is not"),
+            err.contains(
+                "more than one scheduler's array index is set (SLURM_ARRAY_TASK_ID=0, JOB_COMPLETION_INDEX=1)"
+            ),
             "{err}"
         );
-        let env = env_of(&[
-            (SLURM_ARRAY_TASK_ID, "0"),
-            (SLURM_ARRAY_TASK_COUNT, "2"),
-            (JOB_COMPLETION_INDEX, "1"),
-        ]);
-        let err = err_text(Shard::auto(env, Some(2)));
-        assert!(err.contains("more than one scheduler's array index is set (SLURM_ARRAY_TASK_ID=0, JOB_COMPLETION_INDEX=1)"), "{err}");
     }
 
     #[test]
     fn threads_come_from_slurm_cpus_per_task() {
         assert_eq!(threads_from_env(env_of(&[])).unwrap(), None);
+        assert_eq!(threads_from_env(env_of(&[(SLURM_CPUS_PER_TASK, "4")])).unwrap(), Some(4));
+        let err = threads_from_env(env_of(&[(SLURM_CPUS_PER_TASK, "0")])).unwrap_err().to_string();
         assert_eq!(
-            threads_from_env(env_of(&[(SLURM_CPUS_PER_TASK, "4")])).unwrap(),
-            Some(4)
+            err,
+            "environment variable SLURM_CPUS_PER_TASK=\"0\" must be at least 1 (the CPUs granted per task)"
         );
-        let err = threads_from_env(env_of(&[(SLURM_CPUS_PER_TASK, "0")]))
-            .unwrap_err()
-            .to_string();
-        assert_eq!(err, "environment variable SLURM_CPUS_PER_TASK=\"0\" must be at least 1 (the CPUs granted per task)");
-        let err = threads_from_env(env_of(&[(SLURM_CPUS_PER_TASK, "two")]))
-            .unwrap_err()
-            .to_string();
-        assert!(
-            err.contains("SLURM_CPUS_PER_TASK=\"two\" is not a whole number"),
-            "{err}"
-        );
+        let err = threads_from_env(env_of(&[(SLURM_CPUS_PER_TASK, "two")])).unwrap_err().to_string();
+        assert!(err.contains("SLURM_CPUS_PER_TASK=\"two\" is not a whole number"), "{err}");
     }
 
     #[test]

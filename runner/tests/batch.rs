@@ -17,10 +17,7 @@ fn run(plan: &Plan, out: &Path, threads: usize) -> BatchReport {
 /// The JSON messages of a case file (scenario with `format: json`), via the mcap crate.
 fn json_messages(path: &Path) -> Vec<serde_json::Value> {
     let data = std::fs::read(path).unwrap();
-    mcap::MessageStream::new(&data)
-        .unwrap()
-        .map(|m| serde_json::from_slice(&m.unwrap().data).unwrap())
-        .collect()
+    mcap::MessageStream::new(&data).unwrap().map(|m| serde_json::from_slice(&m.unwrap().data).unwrap()).collect()
 }
 
 #[test]
@@ -196,7 +193,11 @@ fn fixed_step_fmu_gets_equal_steps() {
 #[test]
 fn timeout_fails_the_case() {
     let d = tempfile::tempdir().unwrap();
-    let s = scenario(d.path(), "mixed", "fmu: {fmu}\nstop_time: 1.0e6\nstep: 1.0e-3\ntimeout_s: 0.2\noutput_interval: 1000.0\n");
+    let s = scenario(
+        d.path(),
+        "mixed",
+        "fmu: {fmu}\nstop_time: 1.0e6\nstep: 1.0e-3\ntimeout_s: 0.2\noutput_interval: 1000.0\n",
+    );
     let plan = Plan::from_yaml_file(&s).unwrap();
     let rep = run(&plan, &d.path().join("out"), 1);
     let r = &rep.results[0];

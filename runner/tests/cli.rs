@@ -44,7 +44,12 @@ fn unknown_variable_names_line_and_nearest() {
     let s = scenario(d.path(), "mixed", "fmu: {fmu}\nstop_time: 1\nstep: 0.1\nparameters:\n  gian: 2.0\n");
     let (code, err) = run_bad(d.path(), &s);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("unknown variable 'gian'") && err.contains("line 5, column 3") && err.contains("did you mean 'gain'"), "{err}");
+    assert!(
+        err.contains("unknown variable 'gian'")
+            && err.contains("line 5, column 3")
+            && err.contains("did you mean 'gain'"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -59,7 +64,8 @@ fn wrong_type() {
 #[test]
 fn parameter_given_to_an_output() {
     let d = tempfile::tempdir().unwrap();
-    let s = scenario(d.path(), "mixed", "fmu: {fmu}\nstop_time: 1\nstep: 0.1\nmatrix:\n  product:\n    y: [1.0, 2.0]\n");
+    let s =
+        scenario(d.path(), "mixed", "fmu: {fmu}\nstop_time: 1\nstep: 0.1\nmatrix:\n  product:\n    y: [1.0, 2.0]\n");
     let (code, err) = run_bad(d.path(), &s);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("'y' has causality output") && err.contains("line 6"), "{err}");
@@ -120,7 +126,11 @@ fn plan_prints_cases_without_running() {
 #[test]
 fn exit_code_says_whether_all_cases_passed() {
     let d = tempfile::tempdir().unwrap();
-    let s = scenario(d.path(), "failer", "fmu: {fmu}\nstop_time: 1\nstep: 0.1\nmatrix:\n  product:\n    fail_time: [0.5, 5.0]\n");
+    let s = scenario(
+        d.path(),
+        "failer",
+        "fmu: {fmu}\nstop_time: 1\nstep: 0.1\nmatrix:\n  product:\n    fail_time: [0.5, 5.0]\n",
+    );
     let out = d.path().join("out");
     let o = runner(&["run", s.to_str().unwrap(), "-o", out.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(1), "{}", String::from_utf8_lossy(&o.stderr));

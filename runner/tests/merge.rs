@@ -1,4 +1,4 @@
-//! `fmu-runner merge` (issue 6): the merged summary.csv of N shards is byte for byte a
+//! `fmu-runner merge`: the merged summary.csv of N shards is byte for byte a
 //! single-machine run's; a folder with missing cases is listed by id and gets no summary; a
 //! rerun of one shard fills exactly its gaps; a changed YAML or another study's folder is a clear
 //! error that writes nothing; plan.json is the same whole file from every shard.
@@ -31,10 +31,13 @@ fn merge(s: &Path, out: &Path) -> (i32, String) {
 
 /// Every file under `dir` with its bytes.
 fn snapshot(dir: &Path) -> BTreeMap<String, Vec<u8>> {
-    files(dir).into_iter().map(|f| {
-        let b = std::fs::read(dir.join(&f)).unwrap();
-        (f, b)
-    }).collect()
+    files(dir)
+        .into_iter()
+        .map(|f| {
+            let b = std::fs::read(dir.join(&f)).unwrap();
+            (f, b)
+        })
+        .collect()
 }
 
 /// 12 cases of the mixed fixture, the metrics of every kind.
@@ -68,7 +71,11 @@ fn merged_summary_is_the_single_machine_summary_byte_for_byte() {
         let (code, err) = shards_then_merge(&s, &out, count);
         assert_eq!(code, 0, "{count} shards: {err}");
         assert!(err.contains("12 of 12 case(s) present, 0 failed"), "{err}");
-        assert_eq!(std::fs::read(out.join("summary.csv")).unwrap(), single, "merge of {count} shards differs from one run");
+        assert_eq!(
+            std::fs::read(out.join("summary.csv")).unwrap(),
+            single,
+            "merge of {count} shards differs from one run"
+        );
         let timing = std::fs::read_to_string(out.join("timing.csv")).unwrap();
         assert_eq!(timing.lines().count(), 13, "{timing}");
         // The case files and plan.json too; only the timing tables differ.
@@ -98,7 +105,8 @@ fn failed_cases_are_rows_and_listed_by_id() {
     assert_eq!(code, 1, "{err}");
     assert_eq!(std::fs::read(out.join("summary.csv")).unwrap(), single, "failed rows merge like one run");
     // fail_time 0.3 fails both of its cases; nan_time 0.5 the other two's second ones.
-    let failed: Vec<&str> = err.lines().filter_map(|l| l.strip_prefix("failed: ")).map(|l| l.split(':').next().unwrap()).collect();
+    let failed: Vec<&str> =
+        err.lines().filter_map(|l| l.strip_prefix("failed: ")).map(|l| l.split(':').next().unwrap()).collect();
     let want: Vec<&str> = [0, 1, 3, 5].iter().map(|&k| plan.cases[k].id.as_str()).collect();
     assert_eq!(failed, want, "{err}");
     assert!(err.contains("failing on purpose at t=0.3") && err.contains("output 'z' is NaN at t = 0.5"), "{err}");
@@ -132,15 +140,27 @@ fn missing_cases_are_listed_nothing_is_written_and_a_shard_rerun_fills_the_gaps(
     std::fs::remove_file(out.join("cases").join(format!("{}.json", lost.id))).unwrap();
     let (code, err) = merge(&s, &out);
     assert_eq!(code, 1);
-    assert_eq!(err.lines().filter_map(|l| l.strip_prefix("missing: ")).collect::<Vec<_>>(), vec![lost.id.as_str()], "{err}");
+    assert_eq!(
+        err.lines().filter_map(|l| l.strip_prefix("missing: ")).collect::<Vec<_>>(),
+        vec![lost.id.as_str()],
+        "{err}"
+    );
     assert!(!out.join("summary.csv").exists());
     // A passed record whose MCAP is gone is missing too.
     let gone = &plan.cases[4];
     std::fs::remove_file(out.join(format!("{}.mcap", gone.id))).unwrap();
     let (_, err) = merge(&s, &out);
-    assert_eq!(err.lines().filter_map(|l| l.strip_prefix("missing: ")).collect::<Vec<_>>(), vec![gone.id.as_str(), lost.id.as_str()], "{err}");
+    assert_eq!(
+        err.lines().filter_map(|l| l.strip_prefix("missing: ")).collect::<Vec<_>>(),
+        vec![gone.id.as_str(), lost.id.as_str()],
+        "{err}"
+    );
     // What a killed shard leaves under temporary names: its rerun removes its own cases' only.
-    let stale = [format!("{}.mcap.tmp-99999", lost.id), format!("{}.log.tmp-99999", lost.id), format!("cases/{}.json.tmp-host-1", lost.id)];
+    let stale = [
+        format!("{}.mcap.tmp-99999", lost.id),
+        format!("{}.log.tmp-99999", lost.id),
+        format!("cases/{}.json.tmp-host-1", lost.id),
+    ];
     let others = format!("{}.mcap.tmp-99999", plan.cases[0].id);
     for f in stale.iter().chain([&others]) {
         std::fs::write(out.join(f), b"partial").unwrap();
@@ -174,7 +194,12 @@ fn a_changed_yaml_is_refused_and_nothing_is_written() {
     for args in [vec!["--shard", "1/2"], vec!["--shard", "0/2"], vec![]] {
         let (code, err) = run(&s, &out, &args);
         assert_eq!(code, 4, "{args:?}: {err}");
-        assert!(err.contains("holds another study") && err.contains("the scenario file differs") && err.contains("use another --out folder"), "{err}");
+        assert!(
+            err.contains("holds another study")
+                && err.contains("the scenario file differs")
+                && err.contains("use another --out folder"),
+            "{err}"
+        );
         assert!(err.contains("case 8 is c0008-") && err.contains(&out.display().to_string()), "{err}");
         assert_eq!(snapshot(&out), before, "{args:?}: the refused run changed the folder");
     }
@@ -213,7 +238,12 @@ fn a_folder_of_another_study_is_refused_and_nothing_is_written() {
     let before = snapshot(&out);
     let (code, err) = run(&b, &out, &[]);
     assert_eq!(code, 4, "{err}");
-    assert!(err.contains("holds files of another study and no plan.json") && err.contains("cases/c0000-") && err.contains("and 20 more"), "{err}");
+    assert!(
+        err.contains("holds files of another study and no plan.json")
+            && err.contains("cases/c0000-")
+            && err.contains("and 20 more"),
+        "{err}"
+    );
     assert_eq!(snapshot(&out), before);
     let (code, err) = merge(&b, &out);
     assert_eq!(code, 4, "{err}");
@@ -263,7 +293,16 @@ fn shards_started_together_write_one_whole_plan_json() {
     let children: Vec<_> = (0..6)
         .map(|i| {
             Command::new(env!("CARGO_BIN_EXE_fmu-runner"))
-                .args(["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--shard", &format!("{i}/6"), "-j", "1"])
+                .args([
+                    "run",
+                    s.to_str().unwrap(),
+                    "--out",
+                    out.to_str().unwrap(),
+                    "--shard",
+                    &format!("{i}/6"),
+                    "-j",
+                    "1",
+                ])
                 .stderr(std::process::Stdio::piped())
                 .spawn()
                 .unwrap()

@@ -1,4 +1,4 @@
-//! Shards of a study (issue 6): every case in exactly one shard, in the library (studies of 1 to 50
+//! Shards of a study: every case in exactly one shard, in the library (studies of 1 to 50
 //! cases over N = 1..7) and through the command line (each shard run alone into its own folder
 //! writes exactly its cases' files and no summary.csv); every bad `--shard` is a clear error that
 //! writes nothing.
@@ -18,7 +18,11 @@ fn runner(args: &[&str]) -> Output {
 /// A study of `n` short cases of the `mixed` fixture (one product axis `k`).
 fn study(dir: &Path, n: usize) -> std::path::PathBuf {
     let ks: Vec<String> = (1..=n).map(|k| format!("{k}.0")).collect();
-    scenario(dir, "mixed", &format!("fmu: {{fmu}}\nstop_time: 0.2\nstep: 0.1\nmatrix:\n  product:\n    k: [{}]\n", ks.join(", ")))
+    scenario(
+        dir,
+        "mixed",
+        &format!("fmu: {{fmu}}\nstop_time: 0.2\nstep: 0.1\nmatrix:\n  product:\n    k: [{}]\n", ks.join(", ")),
+    )
 }
 
 #[test]
@@ -33,19 +37,30 @@ fn every_case_is_in_exactly_one_shard_of_the_plan() {
                 let shard = Shard::new(i, count).unwrap();
                 let mine = selected_cases(&plan, Some(shard), None);
                 // In plan order, round robin: case k belongs to shard k mod N.
-                assert!(mine.windows(2).all(|w| w[0].index < w[1].index), "{n} cases, shard {shard}: not in plan order");
+                assert!(
+                    mine.windows(2).all(|w| w[0].index < w[1].index),
+                    "{n} cases, shard {shard}: not in plan order"
+                );
                 for c in &mine {
                     assert_eq!(c.index % count, i, "{n} cases: case {} in shard {shard}", c.index);
-                    assert!(owner[c.index].replace(i).is_none(), "{n} cases: case {} in two shards of {count}", c.index);
+                    assert!(
+                        owner[c.index].replace(i).is_none(),
+                        "{n} cases: case {} in two shards of {count}",
+                        c.index
+                    );
                 }
                 let len = mine.len();
                 assert!(len == n / count || len == n / count + 1, "{n} cases, shard {shard}: {len} cases");
             }
-            assert!(owner.iter().all(Option::is_some), "{n} cases over {count} shards: some case in no shard: {owner:?}");
+            assert!(
+                owner.iter().all(Option::is_some),
+                "{n} cases over {count} shards: some case in no shard: {owner:?}"
+            );
         }
         // `only` narrows a shard, never widens it.
         let sh = Shard::new(1, 3).unwrap();
-        let picked: Vec<usize> = selected_cases(&plan, Some(sh), Some(&[0, 1, 2, 4, 7])).iter().map(|c| c.index).collect();
+        let picked: Vec<usize> =
+            selected_cases(&plan, Some(sh), Some(&[0, 1, 2, 4, 7])).iter().map(|c| c.index).collect();
         assert_eq!(picked, [1, 4, 7].into_iter().filter(|&k| k < n).collect::<Vec<_>>());
     }
 }
@@ -60,17 +75,34 @@ fn each_shard_run_alone_writes_exactly_its_own_cases() {
             let mut seen: Vec<usize> = Vec::new();
             for i in 0..count {
                 let out = d.path().join(format!("out-{i}of{count}"));
-                let o = runner(&["run", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--shard", &format!("{i}/{count}"), "-j", "1"]);
-                assert_eq!(o.status.code(), Some(0), "{n} cases, shard {i}/{count}: {}", String::from_utf8_lossy(&o.stderr));
+                let o = runner(&[
+                    "run",
+                    s.to_str().unwrap(),
+                    "--out",
+                    out.to_str().unwrap(),
+                    "--shard",
+                    &format!("{i}/{count}"),
+                    "-j",
+                    "1",
+                ]);
+                assert_eq!(
+                    o.status.code(),
+                    Some(0),
+                    "{n} cases, shard {i}/{count}: {}",
+                    String::from_utf8_lossy(&o.stderr)
+                );
                 let f = files(&out);
-                let ids: Vec<&str> = plan.cases.iter().filter(|c| c.index % count == i).map(|c| c.id.as_str()).collect();
-                let mut expected: Vec<String> = vec!["plan.json".into(), shard_timing_name(Shard::new(i, count).unwrap())];
+                let ids: Vec<&str> =
+                    plan.cases.iter().filter(|c| c.index % count == i).map(|c| c.id.as_str()).collect();
+                let mut expected: Vec<String> =
+                    vec!["plan.json".into(), shard_timing_name(Shard::new(i, count).unwrap())];
                 for id in &ids {
                     expected.extend([format!("{id}.mcap"), format!("{id}.log"), format!("cases/{id}.json")]);
                 }
                 expected.sort();
                 assert_eq!(f, expected, "{n} cases, shard {i}/{count}: other files than its own (no summary.csv)");
-                let timing = std::fs::read_to_string(out.join(shard_timing_name(Shard::new(i, count).unwrap()))).unwrap();
+                let timing =
+                    std::fs::read_to_string(out.join(shard_timing_name(Shard::new(i, count).unwrap()))).unwrap();
                 let timed: Vec<&str> = timing.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
                 assert_eq!(timed, ids, "timing rows of shard {i}/{count}");
                 for c in &plan.cases {
@@ -94,7 +126,16 @@ fn refused(extra: &[&str], env: &[(&str, &str)]) -> String {
     args.extend_from_slice(extra);
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_fmu-runner"));
     cmd.args(&args);
-    for v in ["SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN", "SLURM_ARRAY_TASK_MAX", "SLURM_ARRAY_TASK_STEP", "SLURM_CPUS_PER_TASK", "JOB_COMPLETION_INDEX", "AWS_BATCH_JOB_ARRAY_INDEX"] {
+    for v in [
+        "SLURM_ARRAY_TASK_ID",
+        "SLURM_ARRAY_TASK_COUNT",
+        "SLURM_ARRAY_TASK_MIN",
+        "SLURM_ARRAY_TASK_MAX",
+        "SLURM_ARRAY_TASK_STEP",
+        "SLURM_CPUS_PER_TASK",
+        "JOB_COMPLETION_INDEX",
+        "AWS_BATCH_JOB_ARRAY_INDEX",
+    ] {
         cmd.env_remove(v);
     }
     cmd.envs(env.iter().copied());
@@ -109,7 +150,12 @@ fn refused(extra: &[&str], env: &[(&str, &str)]) -> String {
 #[test]
 fn bad_shards_are_clear_errors_and_write_nothing() {
     let e = refused(&["--shard", "4/4"], &[]);
-    assert!(e.contains(r#"invalid --shard "4/4""#) && e.contains("the index 4 is not below the count 4") && e.contains("allowed: i/N"), "{e}");
+    assert!(
+        e.contains(r#"invalid --shard "4/4""#)
+            && e.contains("the index 4 is not below the count 4")
+            && e.contains("allowed: i/N"),
+        "{e}"
+    );
     let e = refused(&["--shard", "0/0"], &[]);
     assert!(e.contains(r#"invalid --shard "0/0""#) && e.contains("the count N must be at least 1"), "{e}");
     let e = refused(&["--shard", "x/4"], &[]);

@@ -38,7 +38,7 @@ sed 's/^stop_time/format: json\nstop_time/' "$OUT/fixtures/parity.yaml" > "$OUT/
 "$PY" tests/fixtures/fmpy_parity.py "$OUT/fixtures/mixed.fmu" "$OUT/fixture-json" 1e-12
 
 # Glider.
-[ -f target/fmu/Glider.fmu ] || cargo run --release -p glider-fmu --bin pack-fmu -- target/fmu/Glider.fmu
+cargo run --release -p glider-fmu --bin pack-fmu -- target/fmu/Glider.fmu   # always the current FMU
 "$R" plan scenarios/smoke.yaml
 "$R" run scenarios/smoke.yaml -o "$OUT/smoke-j1" -j 1
 "$R" run scenarios/smoke.yaml -o "$OUT/smoke-j2" -j 2

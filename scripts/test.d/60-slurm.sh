@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A real Slurm on this machine (issue 6): installs Debian's slurm-wlm and munge (root, apt-get,
+# A real Slurm on this machine: installs Debian's slurm-wlm and munge (root, apt-get,
 # once), starts a private one-node cluster (munged, slurmctld, slurmd; tests/slurm/lib.sh), and runs
 #   1. a trivial 4-task array job plus an afterok-dependent job (the array contract --shard auto
 #      relies on),
@@ -23,7 +23,7 @@ source tests/slurm/runner-study.sh
 # Built before the cluster starts, so a build error leaves no daemon running meanwhile.
 runner_prepare() {
   cargo build --release --quiet -p glider-runner --bin fmu-runner
-  [ -f target/fmu/Glider.fmu ] || _slurm_die "target/fmu/Glider.fmu is missing (made by 10-pack-fmu.sh)"
+  cargo run --release --quiet -p glider-fmu --bin pack-fmu -- target/fmu/Glider.fmu >/dev/null   # always the current FMU
 }
 runner_study() {
   slurm_runner_shards_check target/release/fmu-runner scenarios/smoke.yaml

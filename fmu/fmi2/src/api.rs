@@ -102,11 +102,7 @@ pub fn resource_dir_from_uri(uri: &str) -> Result<PathBuf, String> {
         .strip_prefix("file://localhost/")
         .map(|r| format!("/{r}"))
         .or_else(|| uri.strip_prefix("file:///").map(|r| format!("/{r}")))
-        .or_else(|| {
-            uri.strip_prefix("file:/")
-                .filter(|r| !r.starts_with('/'))
-                .map(|r| format!("/{r}"))
-        })
+        .or_else(|| uri.strip_prefix("file:/").filter(|r| !r.starts_with('/')).map(|r| format!("/{r}")))
         .ok_or_else(|| format!("fmuResourceLocation = \"{uri}\" is not a local file:// URI"))?;
     let bytes = rest.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
@@ -124,11 +120,7 @@ pub fn resource_dir_from_uri(uri: &str) -> Result<PathBuf, String> {
                     i += 3;
                     continue;
                 }
-                None => {
-                    return Err(format!(
-                        "fmuResourceLocation = \"{uri}\" has a bad %-escape at byte {i}"
-                    ))
-                }
+                None => return Err(format!("fmuResourceLocation = \"{uri}\" has a bad %-escape at byte {i}")),
             }
         }
         out.push(bytes[i]);
@@ -162,13 +154,8 @@ pub unsafe fn instantiate<S: Fmi2Slave>(
         let f = unsafe { *functions };
         let name = unsafe { host_str(instance_name) };
         let cats: Vec<&'static str> = S::model().log_categories().iter().map(|c| c.0).collect();
-        let logger = Logger::new(
-            f.logger,
-            f.componentEnvironment,
-            name.as_deref().unwrap_or("?"),
-            cats,
-            logging_on != 0,
-        );
+        let logger =
+            Logger::new(f.logger, f.componentEnvironment, name.as_deref().unwrap_or("?"), cats, logging_on != 0);
         let fail = |m: String| {
             logger.log(fmi2Error, "logStatusError", &format!("fmi2Instantiate: {m}"));
             std::ptr::null_mut()
@@ -179,11 +166,7 @@ pub unsafe fn instantiate<S: Fmi2Slave>(
         if fmu_type != fmi2CoSimulation {
             return fail(format!(
                 "fmuType = {fmu_type} ({}); this FMU supports only fmi2CoSimulation (1)",
-                if fmu_type == fmi2ModelExchange {
-                    "fmi2ModelExchange"
-                } else {
-                    "unknown"
-                }
+                if fmu_type == fmi2ModelExchange { "fmi2ModelExchange" } else { "unknown" }
             ));
         }
         let want = S::model().guid();
@@ -207,10 +190,7 @@ pub unsafe fn instantiate<S: Fmi2Slave>(
             Err(e) => return fail(e),
         };
         if !dir.is_dir() {
-            return fail(format!(
-                "fmuResourceLocation = \"{uri}\": directory {} does not exist",
-                dir.display()
-            ));
+            return fail(format!("fmuResourceLocation = \"{uri}\": directory {} does not exist", dir.display()));
         }
         let _ = name;
         match Instance::<S>::new(logger.clone(), Some(dir)) {
@@ -268,11 +248,7 @@ pub unsafe fn setup_experiment<S: Fmi2Slave>(
     unsafe {
         with_instance::<S>(c, "fmi2SetupExperiment", |i| {
             i.log_call(|| format!("fmi2SetupExperiment(toleranceDefined={tol_defined}, tolerance={tol}, startTime={start}, stopTimeDefined={stop_defined}, stopTime={stop})"));
-            i.setup_experiment(
-                (tol_defined != 0).then_some(tol),
-                start,
-                (stop_defined != 0).then_some(stop),
-            )
+            i.setup_experiment((tol_defined != 0).then_some(tol), start, (stop_defined != 0).then_some(stop))
         })
     }
 }
@@ -315,14 +291,7 @@ macro_rules! getter {
 }
 getter!(get_real, "fmi2GetReal", fmi2Real, get_real, |v: f64| v, f64);
 getter!(get_integer, "fmi2GetInteger", fmi2Integer, get_integer, |v: i32| v, i32);
-getter!(
-    get_boolean,
-    "fmi2GetBoolean",
-    fmi2Boolean,
-    get_boolean,
-    |v: bool| v as fmi2Boolean,
-    bool
-);
+getter!(get_boolean, "fmi2GetBoolean", fmi2Boolean, get_boolean, |v: bool| v as fmi2Boolean, bool);
 
 pub unsafe fn set_real<S: Fmi2Slave>(
     c: fmi2Component,
@@ -419,9 +388,7 @@ unsafe fn snapshot_ref<'a, S: Fmi2Slave>(p: fmi2FMUstate) -> Result<&'a mut Snap
     let s = p as *mut Snapshot<S>;
     // SAFETY: a pointer this FMU handed out by fmi2GetFMUstate/fmi2DeSerializeFMUstate; magic-checked.
     if unsafe { (*s).magic } != SNAPSHOT_MAGIC {
-        return Err(Fail::error(
-            "argument `FMUstate` is not an FMU state of this FMU (or was freed)",
-        ));
+        return Err(Fail::error("argument `FMUstate` is not an FMU state of this FMU (or was freed)"));
     }
     Ok(unsafe { &mut *s })
 }
@@ -432,16 +399,11 @@ unsafe fn store_snapshot<S: Fmi2Slave>(
     core: crate::instance::Core<S>,
 ) -> Result<fmi2Status, Fail> {
     if out.is_null() {
-        return Err(Fail::error(
-            "argument `FMUstate` (the pointer to store the state in) is NULL",
-        ));
+        return Err(Fail::error("argument `FMUstate` (the pointer to store the state in) is NULL"));
     }
     let cur = unsafe { *out };
     if cur.is_null() {
-        let b = Box::new(Snapshot {
-            magic: SNAPSHOT_MAGIC,
-            core,
-        });
+        let b = Box::new(Snapshot { magic: SNAPSHOT_MAGIC, core });
         unsafe { *out = Box::into_raw(b) as fmi2FMUstate };
     } else {
         let s = unsafe { snapshot_ref::<S>(cur)? };
@@ -549,10 +511,7 @@ pub unsafe fn get_directional_derivative<S: Fmi2Slave>(c: fmi2Component) -> fmi2
     unsafe {
         with_instance::<S>(c, "fmi2GetDirectionalDerivative", |i| {
             i.require("fmi2GetDirectionalDerivative", allowed::DIRECTIONAL)?;
-            Err(not_provided(
-                "fmi2GetDirectionalDerivative",
-                "providesDirectionalDerivative=\"false\"",
-            ))
+            Err(not_provided("fmi2GetDirectionalDerivative", "providesDirectionalDerivative=\"false\""))
         })
     }
 }
@@ -560,10 +519,7 @@ pub unsafe fn set_real_input_derivatives<S: Fmi2Slave>(c: fmi2Component) -> fmi2
     unsafe {
         with_instance::<S>(c, "fmi2SetRealInputDerivatives", |i| {
             i.require("fmi2SetRealInputDerivatives", allowed::SET_INPUT_DERIVATIVES)?;
-            Err(not_provided(
-                "fmi2SetRealInputDerivatives",
-                "canInterpolateInputs=\"false\"",
-            ))
+            Err(not_provided("fmi2SetRealInputDerivatives", "canInterpolateInputs=\"false\""))
         })
     }
 }
@@ -571,10 +527,7 @@ pub unsafe fn get_real_output_derivatives<S: Fmi2Slave>(c: fmi2Component) -> fmi
     unsafe {
         with_instance::<S>(c, "fmi2GetRealOutputDerivatives", |i| {
             i.require("fmi2GetRealOutputDerivatives", allowed::GET_OUTPUT_DERIVATIVES)?;
-            Err(not_provided(
-                "fmi2GetRealOutputDerivatives",
-                "maxOutputDerivativeOrder=\"0\"",
-            ))
+            Err(not_provided("fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder=\"0\""))
         })
     }
 }

@@ -39,72 +39,29 @@ impl MachineState {
     }
     pub fn from_code(c: u8) -> Option<MachineState> {
         use MachineState::*;
-        [
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            StepFailed,
-            StepCanceled,
-            Terminated,
-            Error,
-            Fatal,
-        ]
-        .get(c as usize)
-        .copied()
+        [Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error, Fatal]
+            .get(c as usize)
+            .copied()
     }
 }
 
 /// Sets of states in which a call is allowed (FMI 2.0 CS state table).
 pub mod allowed {
     use super::MachineState::{self, *};
-    pub const SET_DEBUG_LOGGING: &[MachineState] = &[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ];
+    pub const SET_DEBUG_LOGGING: &[MachineState] =
+        &[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error];
     pub const SETUP_EXPERIMENT: &[MachineState] = &[Instantiated];
     pub const ENTER_INIT: &[MachineState] = &[Instantiated];
     pub const EXIT_INIT: &[MachineState] = &[InitializationMode];
     pub const TERMINATE: &[MachineState] = &[StepComplete, StepFailed, StepCanceled];
-    pub const RESET: &[MachineState] = &[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ];
-    pub const GET: &[MachineState] = &[
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ];
+    pub const RESET: &[MachineState] =
+        &[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error];
+    pub const GET: &[MachineState] = &[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error];
     pub const SET: &[MachineState] = &[Instantiated, InitializationMode, StepComplete];
-    pub const FMU_STATE: &[MachineState] = &[
-        Instantiated,
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ];
-    pub const DIRECTIONAL: &[MachineState] = &[
-        InitializationMode,
-        StepComplete,
-        StepFailed,
-        StepCanceled,
-        Terminated,
-        Error,
-    ];
+    pub const FMU_STATE: &[MachineState] =
+        &[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error];
+    pub const DIRECTIONAL: &[MachineState] =
+        &[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error];
     pub const SET_INPUT_DERIVATIVES: &[MachineState] = &[Instantiated, InitializationMode, StepComplete];
     pub const GET_OUTPUT_DERIVATIVES: &[MachineState] = &[StepComplete, StepFailed, StepCanceled, Terminated, Error];
     pub const DO_STEP: &[MachineState] = &[StepComplete];
@@ -121,16 +78,10 @@ pub struct Fail {
 
 impl Fail {
     pub fn error(message: impl Into<String>) -> Fail {
-        Fail {
-            status: fmi2Error,
-            message: message.into(),
-        }
+        Fail { status: fmi2Error, message: message.into() }
     }
     pub fn discard(message: impl Into<String>) -> Fail {
-        Fail {
-            status: fmi2Discard,
-            message: message.into(),
-        }
+        Fail { status: fmi2Discard, message: message.into() }
     }
 }
 
@@ -198,11 +149,7 @@ fn fmt_real(v: f64) -> String {
 pub fn check_real<S>(v: &Variable<S>, min: Option<f64>, max: Option<f64>, val: f64) -> Result<(), Fail> {
     let vr = v.value_reference;
     if !val.is_finite() {
-        return Err(Fail::error(format!(
-            "variable `{}` (vr {vr}) = {}: not a finite number",
-            v.name,
-            fmt_real(val)
-        )));
+        return Err(Fail::error(format!("variable `{}` (vr {vr}) = {}: not a finite number", v.name, fmt_real(val))));
     }
     if min.is_some_and(|m| val < m) || max.is_some_and(|m| val > m) {
         return Err(Fail::error(format!(
@@ -233,18 +180,10 @@ pub fn check_integer<S>(v: &Variable<S>, min: Option<i32>, max: Option<i32>, val
 
 impl<S: Fmi2Slave> Instance<S> {
     pub fn new(logger: Logger, resource_dir: Option<PathBuf>) -> Result<Instance<S>, Fail> {
-        let context = InstantiateContext {
-            instance_name: logger.instance_name().to_string(),
-            resource_dir,
-        };
+        let context = InstantiateContext { instance_name: logger.instance_name().to_string(), resource_dir };
         let slave =
             S::instantiate(&context).map_err(|e| Fail::error(format!("the model could not be created: {e}")))?;
-        Ok(Instance {
-            magic: INSTANCE_MAGIC,
-            logger,
-            context,
-            core: Core::fresh(slave),
-        })
+        Ok(Instance { magic: INSTANCE_MAGIC, logger, context, core: Core::fresh(slave) })
     }
 
     pub fn model() -> &'static Model<S> {
@@ -260,11 +199,7 @@ impl<S: Fmi2Slave> Instance<S> {
             Err(Fail::error(format!(
                 "{function} is not allowed in state {}; allowed in: {}",
                 self.core.state.as_str(),
-                if names.is_empty() {
-                    "no state of this FMU".to_string()
-                } else {
-                    names.join(", ")
-                }
+                if names.is_empty() { "no state of this FMU".to_string() } else { names.join(", ") }
             )))
         }
     }
@@ -274,8 +209,7 @@ impl<S: Fmi2Slave> Instance<S> {
         match result {
             Ok(s) => s,
             Err(f) => {
-                self.logger
-                    .log(f.status, f.status.category(), &format!("{function}: {}", f.message));
+                self.logger.log(f.status, f.status.category(), &format!("{function}: {}", f.message));
                 match f.status {
                     fmi2Error => self.core.state = MachineState::Error,
                     fmi2Fatal => self.core.state = MachineState::Fatal,
@@ -295,17 +229,11 @@ impl<S: Fmi2Slave> Instance<S> {
     pub fn setup_experiment(&mut self, tol: Option<f64>, start: f64, stop: Option<f64>) -> Result<fmi2Status, Fail> {
         self.require("fmi2SetupExperiment", allowed::SETUP_EXPERIMENT)?;
         if !start.is_finite() {
-            return Err(Fail::error(format!(
-                "startTime = {} is not a finite number",
-                fmt_real(start)
-            )));
+            return Err(Fail::error(format!("startTime = {} is not a finite number", fmt_real(start))));
         }
         if let Some(t) = tol {
             if !(t.is_finite() && t > 0.0) {
-                return Err(Fail::error(format!(
-                    "tolerance = {} must be a finite number > 0",
-                    fmt_real(t)
-                )));
+                return Err(Fail::error(format!("tolerance = {} must be a finite number > 0", fmt_real(t))));
             }
         }
         if let Some(s) = stop {
@@ -456,24 +384,14 @@ impl<S: Fmi2Slave> Instance<S> {
 
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Result<fmi2Status, Fail> {
         self.set("fmi2SetReal", BaseType::Real, vrs, values, |v, val| match v.kind {
-            Kind::Real {
-                set: Some(set),
-                min,
-                max,
-                ..
-            } => check_real(v, min, max, val).map(|()| set),
+            Kind::Real { set: Some(set), min, max, .. } => check_real(v, min, max, val).map(|()| set),
             _ => unreachable!("checked settable"),
         })
     }
 
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Result<fmi2Status, Fail> {
         self.set("fmi2SetInteger", BaseType::Integer, vrs, values, |v, val| match v.kind {
-            Kind::Integer {
-                set: Some(set),
-                min,
-                max,
-                ..
-            } => check_integer(v, min, max, val).map(|()| set),
+            Kind::Integer { set: Some(set), min, max, .. } => check_integer(v, min, max, val).map(|()| set),
             _ => unreachable!("checked settable"),
         })
     }
@@ -488,16 +406,10 @@ impl<S: Fmi2Slave> Instance<S> {
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<fmi2Status, Fail> {
         self.require("fmi2DoStep", allowed::DO_STEP)?;
         if !t.is_finite() {
-            return Err(Fail::error(format!(
-                "currentCommunicationPoint = {} is not a finite number",
-                fmt_real(t)
-            )));
+            return Err(Fail::error(format!("currentCommunicationPoint = {} is not a finite number", fmt_real(t))));
         }
         if !(h.is_finite() && h > 0.0) {
-            return Err(Fail::error(format!(
-                "communicationStepSize = {} must be a finite number > 0",
-                fmt_real(h)
-            )));
+            return Err(Fail::error(format!("communicationStepSize = {} must be a finite number > 0", fmt_real(h))));
         }
         let tol = TIME_TOLERANCE * self.core.time.abs().max(1.0);
         if (t - self.core.time).abs() > tol {
@@ -537,11 +449,7 @@ impl<S: Fmi2Slave> Instance<S> {
             }
             Ok(StepOutcome::Warning(msg)) => {
                 self.core.time = t + h;
-                self.logger.log(
-                    fmi2Warning,
-                    "logStatusWarning",
-                    &format!("fmi2DoStep at t = {}: {msg}", fmt_real(t)),
-                );
+                self.logger.log(fmi2Warning, "logStatusWarning", &format!("fmi2DoStep at t = {}: {msg}", fmt_real(t)));
                 Ok(fmi2Warning)
             }
             Err(StepError::Discard(msg)) => {

@@ -32,18 +32,9 @@ impl Logger {
         categories: Vec<&'static str>,
         logging_on: bool,
     ) -> Logger {
-        let enabled = categories
-            .iter()
-            .map(|c| logging_on || c.starts_with("logStatus"))
-            .collect();
+        let enabled = categories.iter().map(|c| logging_on || c.starts_with("logStatus")).collect();
         let instance_name = CString::new(instance_name.replace('\0', "?")).unwrap_or_default();
-        Logger {
-            callback,
-            env: SendPtr(env),
-            instance_name,
-            categories,
-            enabled,
-        }
+        Logger { callback, env: SendPtr(env), instance_name, categories, enabled }
     }
 
     pub fn instance_name(&self) -> &str {
@@ -71,10 +62,7 @@ impl Logger {
     }
 
     pub fn is_enabled(&self, category: &str) -> bool {
-        self.categories
-            .iter()
-            .zip(&self.enabled)
-            .any(|(c, e)| *e && *c == category)
+        self.categories.iter().zip(&self.enabled).any(|(c, e)| *e && *c == category)
     }
 
     /// Sends `message` under `category` if that category is enabled and the host gave a logger.
@@ -88,15 +76,6 @@ impl Logger {
         let fmt: *const c_char = c"%s".as_ptr();
         // SAFETY: the host promised a valid fmi2CallbackLogger; all strings live for the call;
         // the format "%s" consumes exactly the one vararg we pass.
-        unsafe {
-            cb(
-                self.env.0,
-                self.instance_name.as_ptr(),
-                status,
-                cat.as_ptr(),
-                fmt,
-                msg.as_ptr(),
-            )
-        };
+        unsafe { cb(self.env.0, self.instance_name.as_ptr(), status, cat.as_ptr(), fmt, msg.as_ptr()) };
     }
 }

@@ -203,13 +203,7 @@ pub struct Unit {
 
 impl Unit {
     pub fn si(name: &'static str, base: [i32; 8]) -> Unit {
-        Unit {
-            name,
-            base,
-            factor: 1.0,
-            offset: 0.0,
-            display: vec![],
-        }
+        Unit { name, base, factor: 1.0, offset: 0.0, display: vec![] }
     }
     pub fn with_display(mut self, name: &'static str, factor: f64, offset: f64) -> Unit {
         self.display.push((name, factor, offset));
@@ -273,12 +267,7 @@ pub enum ModelError {
     #[error("variable table: `{0}` uses undeclared unit `{1}`")]
     UnknownUnit(String, String),
     #[error("variable table: `{name}` start value {start} is outside [{min}, {max}]")]
-    StartOutOfRange {
-        name: String,
-        start: String,
-        min: String,
-        max: String,
-    },
+    StartOutOfRange { name: String, start: String, min: String, max: String },
 }
 
 impl<S> Model<S> {
@@ -291,30 +280,18 @@ impl<S> Model<S> {
                 return Err(ModelError::DuplicateName(v.name.clone()));
             }
             if by_ref.insert((v.kind.base_type(), v.value_reference), i).is_some() {
-                return Err(ModelError::DuplicateReference(
-                    v.kind.base_type(),
-                    v.value_reference,
-                    v.name.clone(),
-                ));
+                return Err(ModelError::DuplicateReference(v.kind.base_type(), v.value_reference, v.name.clone()));
             }
         }
         for v in &variables {
             if let Deps::On(deps) = &v.dependencies {
                 for d in deps {
                     if !by_name.contains_key(d) {
-                        return Err(ModelError::UnknownDependency {
-                            output: v.name.clone(),
-                            dep: d.clone(),
-                        });
+                        return Err(ModelError::UnknownDependency { output: v.name.clone(), dep: d.clone() });
                     }
                 }
             }
-            if let Kind::Real {
-                unit: Some(u),
-                display_unit,
-                ..
-            } = &v.kind
-            {
+            if let Kind::Real { unit: Some(u), display_unit, .. } = &v.kind {
                 let unit = info.units.iter().find(|x| x.name == *u);
                 match unit {
                     None => return Err(ModelError::UnknownUnit(v.name.clone(), u.to_string())),
@@ -355,14 +332,7 @@ impl<S> Model<S> {
                 }
             }
         }
-        let mut m = Model {
-            info,
-            variables,
-            by_ref,
-            by_name,
-            guid: String::new(),
-            xml: String::new(),
-        };
+        let mut m = Model { info, variables, by_ref, by_name, guid: String::new(), xml: String::new() };
         // The GUID is a hash of the whole description with a placeholder GUID: any interface
         // change (a name, a reference, a start value, a unit, a flag) gives a new GUID.
         let draft = m.render_xml("{GUID}", defaults);
@@ -451,10 +421,7 @@ impl<S> Model<S> {
         }
         let _ = writeln!(x, "  </LogCategories>");
         let e = &i.default_experiment;
-        let tol = e
-            .tolerance
-            .map(|t| format!(r#" tolerance="{}""#, num(t)))
-            .unwrap_or_default();
+        let tol = e.tolerance.map(|t| format!(r#" tolerance="{}""#, num(t))).unwrap_or_default();
         let _ = writeln!(
             x,
             r#"  <DefaultExperiment startTime="{}" stopTime="{}"{tol} stepSize="{}"/>"#,
@@ -465,10 +432,7 @@ impl<S> Model<S> {
         let _ = writeln!(x, "  <ModelVariables>");
         for (k, v) in self.variables.iter().enumerate() {
             let _ = writeln!(x, "    <!-- {} -->", k + 1);
-            let initial = v
-                .initial
-                .map(|i| format!(r#" initial="{}""#, i.as_str()))
-                .unwrap_or_default();
+            let initial = v.initial.map(|i| format!(r#" initial="{}""#, i.as_str())).unwrap_or_default();
             let _ = writeln!(
                 x,
                 r#"    <ScalarVariable name="{}" valueReference="{}" description="{}" causality="{}" variability="{}"{initial}>"#,
@@ -480,14 +444,7 @@ impl<S> Model<S> {
             );
             let mut a = String::new();
             match &v.kind {
-                Kind::Real {
-                    get,
-                    min,
-                    max,
-                    unit,
-                    display_unit,
-                    ..
-                } => {
+                Kind::Real { get, min, max, unit, display_unit, .. } => {
                     if let Some(u) = unit {
                         let _ = write!(a, r#" unit="{}""#, esc(u));
                     }
@@ -539,12 +496,8 @@ impl<S> Model<S> {
                 }
             }
         };
-        let outputs: Vec<(usize, &Variable<S>)> = self
-            .variables
-            .iter()
-            .enumerate()
-            .filter(|(_, v)| v.causality == Causality::Output)
-            .collect();
+        let outputs: Vec<(usize, &Variable<S>)> =
+            self.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
         if !outputs.is_empty() {
             let _ = writeln!(x, "    <Outputs>");
             for (k, v) in &outputs {
@@ -589,10 +542,7 @@ pub fn num(v: f64) -> String {
 }
 
 fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
 /// 64-bit FNV-1a.

@@ -76,10 +76,7 @@ struct Reader<'a> {
 impl<'a> Reader<'a> {
     fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
         if self.b.len() - self.at < n {
-            return Err(format!(
-                "the serialised state ends at byte {} inside {what}",
-                self.b.len()
-            ));
+            return Err(format!("the serialised state ends at byte {} inside {what}", self.b.len()));
         }
         let s = &self.b[self.at..self.at + n];
         self.at += n;
@@ -117,17 +114,12 @@ pub fn deserialize<S: Fmi2Slave>(bytes: &[u8], base: &Core<S>) -> Result<Core<S>
     let mut r = Reader { b: body, at: 8 };
     let version = r.u32("the layout version")?;
     if version != LAYOUT_VERSION {
-        return Err(format!(
-            "layout version {version} is not supported (this FMU reads version {LAYOUT_VERSION})"
-        ));
+        return Err(format!("layout version {version} is not supported (this FMU reads version {LAYOUT_VERSION})"));
     }
     let n = r.u32("the GUID length")? as usize;
     let guid = String::from_utf8_lossy(r.take(n, "the GUID")?).into_owned();
     if guid != model.guid() {
-        return Err(format!(
-            "the state was saved by an FMU with GUID {guid}, this FMU has GUID {}",
-            model.guid()
-        ));
+        return Err(format!("the state was saved by an FMU with GUID {guid}, this FMU has GUID {}", model.guid()));
     }
     let mut core = base.clone();
     let st = r.u8("the machine state")?;
@@ -165,12 +157,10 @@ pub fn deserialize<S: Fmi2Slave>(bytes: &[u8], base: &Core<S>) -> Result<Core<S>
             x => return Err(format!("variable type tag {x} is unknown")),
         };
         let vr = r.u32("a value reference")?;
-        let var = model.lookup(t, vr).filter(|v| v.is_host_set()).ok_or_else(|| {
-            format!(
-                "the state holds {} value reference {vr}, which this FMU cannot set",
-                t.as_str()
-            )
-        })?;
+        let var = model
+            .lookup(t, vr)
+            .filter(|v| v.is_host_set())
+            .ok_or_else(|| format!("the state holds {} value reference {vr}, which this FMU cannot set", t.as_str()))?;
         // The values pass the checks fmi2SetXXX applies: a foreign buffer with a recomputed
         // checksum cannot give the plant a value the host could not have set.
         match var.kind {
@@ -190,9 +180,7 @@ pub fn deserialize<S: Fmi2Slave>(bytes: &[u8], base: &Core<S>) -> Result<Core<S>
     }
     let n = r.u32("the plant state length")? as usize;
     let plant = r.take(n, "the plant state")?;
-    core.slave
-        .restore_state(plant)
-        .map_err(|e| format!("the plant state could not be restored: {e}"))?;
+    core.slave.restore_state(plant).map_err(|e| format!("the plant state could not be restored: {e}"))?;
     if r.at != body.len() {
         return Err(format!("{} unexpected bytes after the plant state", body.len() - r.at));
     }

@@ -42,11 +42,7 @@ unsafe extern "C" fn record(
     };
     let fmt = s(format);
     let message = if fmt == "%s" { s(arg) } else { fmt };
-    log.lines.lock().unwrap().push(LogLine {
-        status,
-        category: s(category),
-        message,
-    });
+    log.lines.lock().unwrap().push(LogLine { status, category: s(category), message });
 }
 
 impl CapturedLog {

@@ -83,10 +83,7 @@ impl Fmi2Slave for Toy {
                     Causality::Parameter,
                     Variability::Fixed,
                     Some(Initial::Exact),
-                    Kind::Boolean {
-                        get: |s| s.boom,
-                        set: Some(|s, b| s.boom = b),
-                    },
+                    Kind::Boolean { get: |s| s.boom, set: Some(|s, b| s.boom = b) },
                     Deps::All,
                 ),
                 v(
@@ -95,12 +92,7 @@ impl Fmi2Slave for Toy {
                     Causality::Parameter,
                     Variability::Fixed,
                     Some(Initial::Exact),
-                    Kind::Integer {
-                        get: |s| s.mode,
-                        set: Some(|s, b| s.mode = b),
-                        min: Some(0),
-                        max: Some(2),
-                    },
+                    Kind::Integer { get: |s| s.mode, set: Some(|s, b| s.mode = b), min: Some(0), max: Some(2) },
                     Deps::All,
                 ),
             ];
@@ -124,24 +116,13 @@ impl Fmi2Slave for Toy {
             Model::new(
                 info,
                 vars,
-                &Toy::instantiate(&InstantiateContext {
-                    instance_name: String::new(),
-                    resource_dir: None,
-                })
-                .unwrap(),
+                &Toy::instantiate(&InstantiateContext { instance_name: String::new(), resource_dir: None }).unwrap(),
             )
             .unwrap()
         })
     }
     fn instantiate(_: &InstantiateContext) -> Result<Toy, String> {
-        Ok(Toy {
-            k: 1.0,
-            x0: 2.0,
-            u: 0.0,
-            x: 2.0,
-            boom: false,
-            mode: 0,
-        })
+        Ok(Toy { k: 1.0, x0: 2.0, u: 0.0, x: 2.0, boom: false, mode: 0 })
     }
     fn refresh(&mut self, _: f64) -> Result<(), String> {
         self.x = self.x0;
@@ -187,21 +168,13 @@ fn instantiate(guid: Option<&str>, res: Option<&str>, kind: i32) -> Host {
     let name = CString::new("toy1").unwrap();
     let g = CString::new(guid.unwrap_or(Toy::model().guid())).unwrap();
     let dir = std::env::temp_dir();
-    let uri = CString::new(
-        res.map(|s| s.to_string())
-            .unwrap_or(format!("file://{}", dir.display())),
-    )
-    .unwrap();
+    let uri = CString::new(res.map(|s| s.to_string()).unwrap_or(format!("file://{}", dir.display()))).unwrap();
     let c = unsafe {
         fmi2Instantiate(
             name.as_ptr(),
             kind,
             g.as_ptr(),
-            if res == Some("NULL") {
-                std::ptr::null()
-            } else {
-                uri.as_ptr()
-            },
+            if res == Some("NULL") { std::ptr::null() } else { uri.as_ptr() },
             &*cb,
             0,
             0,
@@ -270,8 +243,7 @@ fn wrong_order_bad_steps_nan_and_range_are_errors_with_named_log_lines() {
     init(&h);
     // Parameter after initialization.
     assert_eq!(unsafe { fmi2SetReal(h.c, &vr, 1, &1.0) }, fmi2Error);
-    h.log
-        .assert_has(&["fmi2SetReal", "`k`", "cannot be set in state stepComplete"]);
+    h.log.assert_has(&["fmi2SetReal", "`k`", "cannot be set in state stepComplete"]);
     assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK);
     init(&h);
     assert_eq!(unsafe { fmi2DoStep(h.c, 0.0, 0.0, 1) }, fmi2Error);
@@ -279,12 +251,7 @@ fn wrong_order_bad_steps_nan_and_range_are_errors_with_named_log_lines() {
     assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK);
     init(&h);
     assert_eq!(unsafe { fmi2DoStep(h.c, 0.5, 0.1, 1) }, fmi2Error);
-    h.log.assert_has(&[
-        "fmi2DoStep",
-        "currentCommunicationPoint = 0.5",
-        "does not continue",
-        "0.0",
-    ]);
+    h.log.assert_has(&["fmi2DoStep", "currentCommunicationPoint = 0.5", "does not continue", "0.0"]);
     // In the error state only reset/free/get help.
     assert_eq!(unsafe { fmi2DoStep(h.c, 0.0, 0.1, 1) }, fmi2Error);
     // Unknown value reference.
@@ -302,11 +269,7 @@ fn steps_beyond_a_defined_stop_time_are_errors() {
         assert_eq!(fmi2EnterInitializationMode(h.c), fmi2OK);
         assert_eq!(fmi2ExitInitializationMode(h.c), fmi2OK);
         assert_eq!(fmi2DoStep(h.c, 0.0, 0.1, 1), fmi2OK);
-        assert_eq!(
-            fmi2DoStep(h.c, 0.1, 0.2, 1),
-            fmi2OK,
-            "ending exactly at stopTime is fine"
-        );
+        assert_eq!(fmi2DoStep(h.c, 0.1, 0.2, 1), fmi2OK, "ending exactly at stopTime is fine");
         assert_eq!(fmi2DoStep(h.c, 0.30000000000000004, 0.1, 1), fmi2Error);
     }
     h.log.assert_has(&["fmi2DoStep", "beyond stopTime = 0.3"]);
@@ -329,24 +292,11 @@ fn instantiate_checks_type_guid_and_resources() {
     let h = instantiate(None, Some("http://x/y"), fmi2CoSimulation);
     assert!(h.c.is_null());
     // Null callbacks: no crash, NULL.
-    let c = unsafe {
-        fmi2Instantiate(
-            std::ptr::null(),
-            1,
-            std::ptr::null(),
-            std::ptr::null(),
-            std::ptr::null(),
-            0,
-            0,
-        )
-    };
+    let c = unsafe { fmi2Instantiate(std::ptr::null(), 1, std::ptr::null(), std::ptr::null(), std::ptr::null(), 0, 0) };
     assert!(c.is_null());
     // Null component everywhere: fmi2Error, no crash.
     assert_eq!(unsafe { fmi2DoStep(std::ptr::null_mut(), 0.0, 1.0, 0) }, fmi2Error);
-    assert_eq!(
-        unsafe { fmi2GetReal(std::ptr::null_mut(), std::ptr::null(), 0, std::ptr::null_mut()) },
-        fmi2Error
-    );
+    assert_eq!(unsafe { fmi2GetReal(std::ptr::null_mut(), std::ptr::null(), 0, std::ptr::null_mut()) }, fmi2Error);
 }
 
 #[test]
@@ -383,10 +333,7 @@ fn failed_step_is_discard_rolled_back_with_last_successful_time() {
     assert_eq!(unsafe { fmi2DoStep(h2.c, 0.0, 0.1, 1) }, fmi2Discard);
     h2.log.assert_has(&["fmi2DoStep", "mode 2 always fails", "discarded"]);
     let mut t = -1.0;
-    assert_eq!(
-        unsafe { fmi2GetRealStatus(h2.c, fmi2LastSuccessfulTime, &mut t) },
-        fmi2OK
-    );
+    assert_eq!(unsafe { fmi2GetRealStatus(h2.c, fmi2LastSuccessfulTime, &mut t) }, fmi2OK);
     assert_eq!(t, 0.0);
     assert_eq!(get(&h2, 4).1, 2.0);
     assert_eq!(unsafe { fmi2FreeFMUstate(h.c, &mut st) }, fmi2OK);
@@ -397,11 +344,7 @@ fn failed_step_is_discard_rolled_back_with_last_successful_time() {
     assert_eq!(unsafe { fmi2SetInteger(h3.c, &vr, 1, &1) }, fmi2OK);
     init(&h3);
     assert_eq!(unsafe { fmi2DoStep(h3.c, 0.0, 0.1, 1) }, fmi2Error);
-    h3.log.assert_has(&[
-        "fmi2DoStep",
-        "mode 1 corrupts the state",
-        "fmi2SetFMUstate or fmi2Reset",
-    ]);
+    h3.log.assert_has(&["fmi2DoStep", "mode 1 corrupts the state", "fmi2SetFMUstate or fmi2Reset"]);
     assert_eq!(unsafe { fmi2DoStep(h3.c, 0.0, 0.1, 1) }, fmi2Error);
     assert_eq!(get(&h3, 4).0, fmi2OK, "values stay readable in the error state");
 }
@@ -425,16 +368,10 @@ fn fmu_state_rolls_back_and_serialisation_round_trips() {
     assert_eq!(unsafe { fmi2SerializedFMUstateSize(h.c, st, &mut n) }, fmi2OK);
     let mut buf = vec![0 as fmi2Byte; n];
     assert_eq!(unsafe { fmi2SerializeFMUstate(h.c, st, buf.as_mut_ptr(), n) }, fmi2OK);
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(h.c, st, buf.as_mut_ptr(), n - 1) },
-        fmi2Error
-    );
+    assert_eq!(unsafe { fmi2SerializeFMUstate(h.c, st, buf.as_mut_ptr(), n - 1) }, fmi2Error);
     let h2 = instantiate(None, None, fmi2CoSimulation);
     let mut st2: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(h2.c, buf.as_ptr(), n, &mut st2) },
-        fmi2OK
-    );
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(h2.c, buf.as_ptr(), n, &mut st2) }, fmi2OK);
     assert_eq!(unsafe { fmi2SetFMUstate(h2.c, st2) }, fmi2OK);
     assert_eq!(unsafe { fmi2DoStep(h2.c, 0.1, 0.1, 1) }, fmi2OK);
     assert_eq!(get(&h2, 4).1.to_bits(), x2.to_bits());
@@ -442,10 +379,7 @@ fn fmu_state_rolls_back_and_serialisation_round_trips() {
     buf[20] ^= 1;
     let h3 = instantiate(None, None, fmi2CoSimulation);
     let mut st3: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(h3.c, buf.as_ptr(), n, &mut st3) },
-        fmi2Error
-    );
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(h3.c, buf.as_ptr(), n, &mut st3) }, fmi2Error);
     h3.log.assert_has(&["fmi2DeSerializeFMUstate", "checksum"]);
     unsafe {
         fmi2FreeFMUstate(h.c, &mut st);
@@ -486,8 +420,7 @@ fn debug_logging_categories_and_unsupported_functions() {
         },
         fmi2Error
     );
-    h.log
-        .assert_has(&["fmi2GetDirectionalDerivative", "providesDirectionalDerivative"]);
+    h.log.assert_has(&["fmi2GetDirectionalDerivative", "providesDirectionalDerivative"]);
     // Messages with '%' reach the host verbatim.
     let pct = CString::new("log%s%n").unwrap();
     let pp = pct.as_ptr();
@@ -504,10 +437,7 @@ fn description_lists_what_the_table_says() {
     assert!(x.contains(r#"<Real min="0.01" max="100" start="1"/>"#), "{x}");
     assert!(x.contains(r#"<Unknown index="4" dependencies=""/>"#), "{x}");
     assert!(x.contains(&format!(r#"guid="{}""#, Toy::model().guid())));
-    assert_eq!(
-        unsafe { std::ffi::CStr::from_ptr(fmi2GetVersion()) }.to_str().unwrap(),
-        "2.0"
-    );
+    assert_eq!(unsafe { std::ffi::CStr::from_ptr(fmi2GetVersion()) }.to_str().unwrap(), "2.0");
 }
 
 /// A foreign buffer with a valid checksum may still carry values that fmi2SetXXX would refuse,
@@ -521,10 +451,7 @@ fn deserialisation_checks_values_like_the_setters() {
     let mut n = 0usize;
     assert_eq!(unsafe { fmi2SerializedFMUstateSize(h.c, st, &mut n) }, fmi2OK);
     let mut good = vec![0u8; n];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(h.c, st, good.as_mut_ptr() as *mut fmi2Byte, n) },
-        fmi2OK
-    );
+    assert_eq!(unsafe { fmi2SerializeFMUstate(h.c, st, good.as_mut_ptr() as *mut fmi2Byte, n) }, fmi2OK);
     unsafe { fmi2FreeFMUstate(h.c, &mut st) };
     // Offsets of the layout (see serialize.rs): magic, version, GUID, state, terminated flag,
     // time, start time, stop and tolerance (flag + f64 each), count, then the first host-set
@@ -556,12 +483,12 @@ fn deserialisation_checks_values_like_the_setters() {
     assert_eq!(same, good);
     let h2 = instantiate(None, None, fmi2CoSimulation);
     let mut s2: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(h2.c, same.as_ptr() as *const fmi2Byte, n, &mut s2) },
-        fmi2OK
-    );
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(h2.c, same.as_ptr() as *const fmi2Byte, n, &mut s2) }, fmi2OK);
     unsafe { fmi2FreeFMUstate(h2.c, &mut s2) };
-    refused(&patched(k_at, &1000.0f64.to_le_bytes()), &["fmi2DeSerializeFMUstate", "`k`", "outside its declared range"]);
+    refused(
+        &patched(k_at, &1000.0f64.to_le_bytes()),
+        &["fmi2DeSerializeFMUstate", "`k`", "outside its declared range"],
+    );
     refused(&patched(k_at, &f64::NAN.to_le_bytes()), &["fmi2DeSerializeFMUstate", "`k`", "not a finite number"]);
     refused(&patched(state_at, &[MachineState::Fatal.code()]), &["fmi2DeSerializeFMUstate", "fatal"]);
     refused(&patched(time_at, &f64::INFINITY.to_le_bytes()), &["fmi2DeSerializeFMUstate", "time", "not a finite"]);

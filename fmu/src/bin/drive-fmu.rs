@@ -25,25 +25,12 @@ fn main() -> Result<()> {
     }
     let model = GliderSlave::model();
     let ex = model.info.default_experiment;
-    let stop: f64 = args
-        .get(3)
-        .map(|s| s.parse())
-        .transpose()
-        .context("stop_time_s")?
-        .unwrap_or(ex.stop_time);
-    let step: f64 = args
-        .get(4)
-        .map(|s| s.parse())
-        .transpose()
-        .context("step_s")?
-        .unwrap_or(ex.step_size);
+    let stop: f64 = args.get(3).map(|s| s.parse()).transpose().context("stop_time_s")?.unwrap_or(ex.stop_time);
+    let step: f64 = args.get(4).map(|s| s.parse()).transpose().context("step_s")?.unwrap_or(ex.step_size);
 
     let dir = std::env::temp_dir().join(format!("drive-fmu-{}", std::process::id()));
     let f = std::fs::File::open(&args[1]).with_context(|| format!("opening {}", args[1]))?;
-    zip::ZipArchive::new(f)
-        .context("reading the FMU zip")?
-        .extract(&dir)
-        .context("extracting the FMU")?;
+    zip::ZipArchive::new(f).context("reading the FMU zip")?.extract(&dir).context("extracting the FMU")?;
     let so = dir.join(format!("binaries/linux64/{}.so", model.info.model_identifier));
     let res = (|| -> Result<()> {
         let lib = unsafe { libloading::Library::new(&so) }.with_context(|| format!("dlopen {}", so.display()))?;
@@ -78,45 +65,20 @@ fn main() -> Result<()> {
             if c.is_null() {
                 check(fmi2Status::fmi2Error, "fmi2Instantiate")?;
             }
-            let outs: Vec<_> = model
-                .variables
-                .iter()
-                .filter(|v| v.causality == Causality::Output)
-                .collect();
-            let reals: Vec<u32> = outs
-                .iter()
-                .filter(|v| v.kind.base_type() == BaseType::Real)
-                .map(|v| v.value_reference)
-                .collect();
-            let ints: Vec<u32> = outs
-                .iter()
-                .filter(|v| v.kind.base_type() == BaseType::Integer)
-                .map(|v| v.value_reference)
-                .collect();
-            let bools: Vec<u32> = outs
-                .iter()
-                .filter(|v| v.kind.base_type() == BaseType::Boolean)
-                .map(|v| v.value_reference)
-                .collect();
+            let outs: Vec<_> = model.variables.iter().filter(|v| v.causality == Causality::Output).collect();
+            let reals: Vec<u32> =
+                outs.iter().filter(|v| v.kind.base_type() == BaseType::Real).map(|v| v.value_reference).collect();
+            let ints: Vec<u32> =
+                outs.iter().filter(|v| v.kind.base_type() == BaseType::Integer).map(|v| v.value_reference).collect();
+            let bools: Vec<u32> =
+                outs.iter().filter(|v| v.kind.base_type() == BaseType::Boolean).map(|v| v.value_reference).collect();
             let mut csv = std::io::BufWriter::new(
                 std::fs::File::create(&args[2]).with_context(|| format!("creating {}", args[2]))?,
             );
             let mut header = vec!["time".to_string()];
-            header.extend(
-                outs.iter()
-                    .filter(|v| v.kind.base_type() == BaseType::Real)
-                    .map(|v| v.name.clone()),
-            );
-            header.extend(
-                outs.iter()
-                    .filter(|v| v.kind.base_type() == BaseType::Integer)
-                    .map(|v| v.name.clone()),
-            );
-            header.extend(
-                outs.iter()
-                    .filter(|v| v.kind.base_type() == BaseType::Boolean)
-                    .map(|v| v.name.clone()),
-            );
+            header.extend(outs.iter().filter(|v| v.kind.base_type() == BaseType::Real).map(|v| v.name.clone()));
+            header.extend(outs.iter().filter(|v| v.kind.base_type() == BaseType::Integer).map(|v| v.name.clone()));
+            header.extend(outs.iter().filter(|v| v.kind.base_type() == BaseType::Boolean).map(|v| v.name.clone()));
             writeln!(csv, "{}", header.join(","))?;
             let mut rv = vec![0.0; reals.len()];
             let mut iv = vec![0i32; ints.len()];
@@ -124,17 +86,11 @@ fn main() -> Result<()> {
             let mut record = |t: f64, csv: &mut dyn Write| -> Result<()> {
                 check(get_real(c, reals.as_ptr(), reals.len(), rv.as_mut_ptr()), "fmi2GetReal")?;
                 check(get_int(c, ints.as_ptr(), ints.len(), iv.as_mut_ptr()), "fmi2GetInteger")?;
-                check(
-                    get_bool(c, bools.as_ptr(), bools.len(), bv.as_mut_ptr()),
-                    "fmi2GetBoolean",
-                )?;
+                check(get_bool(c, bools.as_ptr(), bools.len(), bv.as_mut_ptr()), "fmi2GetBoolean")?;
                 let mut row = vec![format!("{t:?}")];
                 row.extend(rv.iter().map(|x| format!("{x:?}")));
                 row.extend(iv.iter().map(|x| x.to_string()));
-                row.extend(
-                    bv.iter()
-                        .map(|x| if *x != 0 { "1".to_string() } else { "0".to_string() }),
-                );
+                row.extend(bv.iter().map(|x| if *x != 0 { "1".to_string() } else { "0".to_string() }));
                 writeln!(csv, "{}", row.join(","))?;
                 Ok(())
             };

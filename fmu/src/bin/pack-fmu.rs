@@ -10,10 +10,7 @@ use std::path::PathBuf;
 
 fn main() -> Result<()> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    let out = std::env::args()
-        .nth(1)
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root.join("target/fmu/Glider.fmu"));
+    let out = std::env::args().nth(1).map(PathBuf::from).unwrap_or_else(|| root.join("target/fmu/Glider.fmu"));
     let model = GliderSlave::model();
 
     let xml_path = root.join("modelDescription.xml");
@@ -45,8 +42,7 @@ fn main() -> Result<()> {
             ("resources/README.txt".into(), format!("{id}.fmu resources directory (GUID {}). The model needs no resource files; fmi2Instantiate checks that this directory exists.\n", model.guid()).into_bytes()),
         ];
         for (name, data) in files {
-            z.start_file(name.as_str(), opt)
-                .with_context(|| format!("adding {name}"))?;
+            z.start_file(name.as_str(), opt).with_context(|| format!("adding {name}"))?;
             z.write_all(&data).with_context(|| format!("writing {name}"))?;
         }
         z.finish().context("finishing the zip")?;
@@ -92,10 +88,7 @@ fn find_cdylib() -> Result<PathBuf> {
         bail!("cdylib {} not found after cargo build", cand.display());
     }
     if cfg!(debug_assertions) {
-        eprintln!(
-            "warning: packing the debug cdylib {}; use --release for the real FMU",
-            cand.display()
-        );
+        eprintln!("warning: packing the debug cdylib {}; use --release for the real FMU", cand.display());
     }
     Ok(cand)
 }
@@ -129,10 +122,7 @@ fn check_binary(so: &std::path::Path, guid: &str) -> Result<()> {
     // Removed on every path, a failed dlopen included.
     let _ = std::fs::remove_dir_all(&res);
     if !ok? {
-        bail!(
-            "{} does not accept GUID {guid}: the binary is stale or not built from this table",
-            so.display()
-        );
+        bail!("{} does not accept GUID {guid}: the binary is stale or not built from this table", so.display());
     }
     Ok(())
 }

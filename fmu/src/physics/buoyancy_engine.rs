@@ -1,4 +1,4 @@
-//! Buoyancy engines (PHYSICS.md §7): the oil bladder (Petrel-L, seed 000, volume-varied),
+//! Buoyancy engines (docs/physics.md §7): the oil bladder (Petrel-L, seed 000, volume-varied),
 //! the piston ballast tank (seed 001 eqs 26–28, weight-varied) and the water-ballast pump
 //! (seed 002, weight-varied; also the Leonard–Graver reference's ballast).
 //!
@@ -177,10 +177,7 @@ impl Engine {
     #[inline]
     pub fn load(&self, s: f64) -> EngineLoad {
         match self {
-            Engine::OilBladder(_) => EngineLoad {
-                v_ext_m3: s,
-                ..Default::default()
-            },
+            Engine::OilBladder(_) => EngineLoad { v_ext_m3: s, ..Default::default() },
             Engine::Piston(p) => EngineLoad {
                 v_ext_m3: 0.0,
                 ballast: PointMass {
@@ -188,19 +185,11 @@ impl Engine {
                     r1_m: p.r_bi1_m + 0.5 * s,
                     r3_m: p.r_b3_m,
                 },
-                piston: PointMass {
-                    mass_kg: p.m_p_kg,
-                    r1_m: p.r_pi1_m + s,
-                    r3_m: p.r_pi3_m,
-                },
+                piston: PointMass { mass_kg: p.m_p_kg, r1_m: p.r_pi1_m + s, r3_m: p.r_pi3_m },
             },
             Engine::WaterPump(w) => EngineLoad {
                 v_ext_m3: 0.0,
-                ballast: PointMass {
-                    mass_kg: s,
-                    r1_m: w.r_b1_m,
-                    r3_m: w.r_b3_m,
-                },
+                ballast: PointMass { mass_kg: s, r1_m: w.r_b1_m, r3_m: w.r_b3_m },
                 piston: PointMass::default(),
             },
         }
@@ -226,11 +215,7 @@ impl Engine {
                 } else {
                     let q = o.valve_flow_m3_s;
                     let rate = smooth_rate(err, q, o.tau_s);
-                    EngineRate {
-                        rate,
-                        pump_power_w: 0.0,
-                        valve_power_w: o.valve_power_w * rate.abs() / q,
-                    }
+                    EngineRate { rate, pump_power_w: 0.0, valve_power_w: o.valve_power_w * rate.abs() / q }
                 }
             }
             Engine::Piston(p) => {
@@ -326,16 +311,10 @@ mod tests {
             let l = e.load(d);
             let k = p.mass_per_stroke_kg_m;
             // eq. 27 numerator of the ballast term
-            let eq27 =
-                p.m_bi_kg * p.r_bi1_m + k * d * p.r_bi1_m + 0.5 * d * p.m_bi_kg + 0.5 * d * d * k;
-            assert!(
-                (l.ballast.mass_kg * l.ballast.r1_m - eq27).abs() < 1e-12,
-                "d {d}"
-            );
+            let eq27 = p.m_bi_kg * p.r_bi1_m + k * d * p.r_bi1_m + 0.5 * d * p.m_bi_kg + 0.5 * d * d * k;
+            assert!((l.ballast.mass_kg * l.ballast.r1_m - eq27).abs() < 1e-12, "d {d}");
             assert!((l.ballast.mass_kg - (p.m_bi_kg + k * d)).abs() < 1e-12);
-            assert!(
-                (l.piston.r1_m - (p.r_pi1_m + d)).abs() < 1e-15 && l.piston.mass_kg == p.m_p_kg
-            );
+            assert!((l.piston.r1_m - (p.r_pi1_m + d)).abs() < 1e-15 && l.piston.mass_kg == p.m_p_kg);
             assert_eq!(l.v_ext_m3, 0.0);
         }
         assert_eq!(e.dm0_ds(1025.0), 17.67);
@@ -379,12 +358,7 @@ mod tests {
             let q = petrel_pump_flow_m3_s(p_mpa);
             let w = oil_pump_power_w(p_mpa, q, p_pa);
             assert!(w >= p_pa * q && w >= petrel_pump_power_w(p_mpa), "{p_mpa} MPa");
-            assert_eq!(
-                w == petrel_pump_power_w(p_mpa),
-                fit_wins,
-                "{p_mpa} MPa: {w} W vs p Q = {} W",
-                p_pa * q
-            );
+            assert_eq!(w == petrel_pump_power_w(p_mpa), fit_wins, "{p_mpa} MPa: {w} W vs p Q = {} W", p_pa * q);
         }
     }
 
@@ -403,20 +377,13 @@ mod tests {
         let e = Engine::OilBladder(o);
         let vent = e.rate(2e-3, 0.0, 0.0, 9.8, 0.0);
         // 2 L from target the smooth law runs within 0.1 % of full speed
-        assert!(
-            (vent.rate / -24e-6 - 1.0).abs() < 1e-3
-                && (vent.valve_power_w / 5.0 - 1.0).abs() < 1e-3
-        );
+        assert!((vent.rate / -24e-6 - 1.0).abs() < 1e-3 && (vent.valve_power_w / 5.0 - 1.0).abs() < 1e-3);
         assert!((vent.valve_power_w / vent.rate.abs() - 5.0 / 24e-6).abs() < 1e-6 * 5.0 / 24e-6);
         assert_eq!(vent.pump_power_w, 0.0);
         // at 998.0 m, rho0 g z = 10 MPa: 88.9 mL/min and 41.9 W
         let z = 10e6 / (1021.8 * 9.8);
         let pump = e.rate(0.0, 2e-3, 0.0, 9.8, z);
-        assert!(
-            (pump.rate * 60e6 / 88.938 - 1.0).abs() < 1e-3,
-            "{} mL/min",
-            pump.rate * 60e6
-        );
+        assert!((pump.rate * 60e6 / 88.938 - 1.0).abs() < 1e-3, "{} mL/min", pump.rate * 60e6);
         assert!((pump.pump_power_w / 41.887 - 1.0).abs() < 1e-3 && pump.valve_power_w == 0.0);
     }
 }

@@ -1,4 +1,4 @@
-//! Water currents in the vertical plane (PHYSICS.md §5, seed 004 for the motivation).
+//! Water currents in the vertical plane (docs/physics.md §5, seed 004 for the motivation).
 //!
 //! `c(z) = (c_x, c_z)` in inertial axes (`z` down): none, uniform, or a piecewise-linear depth
 //! profile of up to [`PROFILE_MAX`] breakpoints; an external value (an FMU input) is added on top
@@ -20,16 +20,8 @@ pub const PROFILE_MAX: usize = 8;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Current {
     None,
-    Uniform {
-        cx_m_s: f64,
-        cz_m_s: f64,
-    },
-    Profile {
-        n: usize,
-        depth_m: [f64; PROFILE_MAX],
-        cx_m_s: [f64; PROFILE_MAX],
-        cz_m_s: [f64; PROFILE_MAX],
-    },
+    Uniform { cx_m_s: f64, cz_m_s: f64 },
+    Profile { n: usize, depth_m: [f64; PROFILE_MAX], cx_m_s: [f64; PROFILE_MAX], cz_m_s: [f64; PROFILE_MAX] },
 }
 
 /// The current and its depth gradient at one depth.
@@ -49,17 +41,8 @@ impl Current {
     pub fn at(&self, z_m: f64, add_x_m_s: f64, add_z_m_s: f64) -> CurrentAt {
         let mut c = match self {
             Current::None => CurrentAt::default(),
-            Current::Uniform { cx_m_s, cz_m_s } => CurrentAt {
-                cx_m_s: *cx_m_s,
-                cz_m_s: *cz_m_s,
-                ..Default::default()
-            },
-            Current::Profile {
-                n,
-                depth_m,
-                cx_m_s,
-                cz_m_s,
-            } => {
+            Current::Uniform { cx_m_s, cz_m_s } => CurrentAt { cx_m_s: *cx_m_s, cz_m_s: *cz_m_s, ..Default::default() },
+            Current::Profile { n, depth_m, cx_m_s, cz_m_s } => {
                 let (d, x, zc) = (&depth_m[..*n], &cx_m_s[..*n], &cz_m_s[..*n]);
                 CurrentAt {
                     cx_m_s: piecewise_linear(d, x, z_m),

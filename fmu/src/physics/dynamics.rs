@@ -1,4 +1,4 @@
-//! Vertical-plane equations of motion (PHYSICS.md §5): Leonard–Graver with a servo-positioned
+//! Vertical-plane equations of motion (docs/physics.md §5): Leonard–Graver with a servo-positioned
 //! movable mass, and the simplified seed-001 form (eqs 22–24) as a switch.
 //!
 //! States: `x, z, theta, q, v1, v3, r_p1`, the engine state, the pitch-PID integral and the
@@ -111,7 +111,7 @@ impl State {
     pub fn is_finite(&self) -> bool {
         self.to_array().iter().all(|v| v.is_finite())
     }
-    /// Angle of attack `alpha = atan2(v3, v1)` (PHYSICS.md §1), rad.
+    /// Angle of attack `alpha = atan2(v3, v1)` (docs/physics.md §1), rad.
     pub fn alpha_rad(&self) -> f64 {
         self.v3_m_s.atan2(self.v1_m_s)
     }
@@ -124,13 +124,7 @@ pub enum ShifterCommand {
     Fixed(f64),
     /// Pitch PID on the movable mass (seed 001): `cmd = ff - kp e - ki ∫e + kd q`,
     /// `e = wrap(set - theta)` (moving the mass forward pitches the nose down).
-    Pid {
-        setpoint_rad: f64,
-        feedforward_m: f64,
-        kp_m_rad: f64,
-        ki_m_rad_s: f64,
-        kd_m_s_rad: f64,
-    },
+    Pid { setpoint_rad: f64, feedforward_m: f64, kp_m_rad: f64, ki_m_rad_s: f64, kd_m_s_rad: f64 },
 }
 
 /// Everything the autopilot (or the FMU inputs) hold constant over one solver step.
@@ -228,14 +222,7 @@ pub struct MassProps {
 impl Plant {
     /// Mass properties at depth `z_m` (density `rho`, gauge pressure, temperature) and engine state.
     #[inline]
-    pub fn mass_props(
-        &self,
-        z_m: f64,
-        rho: f64,
-        p_gauge_pa: f64,
-        t_c: f64,
-        engine_state: f64,
-    ) -> MassProps {
+    pub fn mass_props(&self, z_m: f64, rho: f64, p_gauge_pa: f64, t_c: f64, engine_state: f64) -> MassProps {
         let load = self.engine.load(engine_state);
         let offsets = [self.trim_mass, load.ballast, load.piston];
         let m_offsets: f64 = offsets.iter().map(|m| m.mass_kg).sum();
@@ -243,32 +230,14 @@ impl Plant {
         let m_v = m_rigid + self.m_mm_kg;
         let v_hull = self.hull.volume_m3(z_m, p_gauge_pa, t_c);
         let m0 = m_v - rho * (v_hull + load.v_ext_m3);
-        let j2 = self.j2_kg_m2
-            + offsets
-                .iter()
-                .map(|m| m.mass_kg * (m.r1_m * m.r1_m + m.r3_m * m.r3_m))
-                .sum::<f64>();
-        MassProps {
-            m_v_kg: m_v,
-            m_rigid_kg: m_rigid,
-            m0_kg: m0,
-            j2_kg_m2: j2,
-            offsets,
-            hull_volume_m3: v_hull,
-        }
+        let j2 = self.j2_kg_m2 + offsets.iter().map(|m| m.mass_kg * (m.r1_m * m.r1_m + m.r3_m * m.r3_m)).sum::<f64>();
+        MassProps { m_v_kg: m_v, m_rigid_kg: m_rigid, m0_kg: m0, j2_kg_m2: j2, offsets, hull_volume_m3: v_hull }
     }
 
     /// Net (excess) mass `m0 = m_v - rho(z) V_disp(z)` at depth and engine state, kg.
     pub fn net_mass_kg(&self, z_m: f64, engine_state: f64) -> f64 {
         let rho = self.water.density_kg_m3(z_m);
-        self.mass_props(
-            z_m,
-            rho,
-            self.water.gauge_pressure_pa(z_m),
-            self.water.temperature_c(z_m),
-            engine_state,
-        )
-        .m0_kg
+        self.mass_props(z_m, rho, self.water.gauge_pressure_pa(z_m), self.water.temperature_c(z_m), engine_state).m0_kg
     }
 
     /// Engine state at which the vehicle has net mass `m0_kg` at depth `z_m` (exact: `m0` is
@@ -282,7 +251,7 @@ impl Plant {
         (m0_kg - a) / slope
     }
 
-    /// Neutral engine state at depth `z_m` (PHYSICS.md §2; with `z = 0` the reference of every
+    /// Neutral engine state at depth `z_m` (docs/physics.md §2; with `z = 0` the reference of every
     /// ballast setpoint; HGSM uses its top depth).
     pub fn neutral_engine_state(&self, z_m: f64) -> f64 {
         self.engine_state_for_net_mass(z_m, 0.0)
@@ -312,17 +281,12 @@ impl Plant {
             (0.0, 1.0)
         };
 
-        // Current and its shear (PHYSICS.md §5)
-        let c = self
-            .current
-            .at(z, cmd.current_add_x_m_s, cmd.current_add_z_m_s);
+        // Current and its shear (docs/physics.md §5)
+        let c = self.current.at(z, cmd.current_add_x_m_s, cmd.current_add_z_m_s);
         let zr_dot = -v1 * st + v3 * ct; // z_r' = z' - c_z
         let (ax, az) = (c.cz_m_s * c.dcx_dz_1_s, c.cz_m_s * c.dcz_dz_1_s); // a_w = c_z ∂c/∂z
         let (a1, a3) = (ax * ct - az * st, ax * st + az * ct);
-        let (s1, s3) = (
-            c.dcx_dz_1_s * ct - c.dcz_dz_1_s * st,
-            c.dcx_dz_1_s * st + c.dcz_dz_1_s * ct,
-        );
+        let (s1, s3) = (c.dcx_dz_1_s * ct - c.dcz_dz_1_s * st, c.dcx_dz_1_s * st + c.dcz_dz_1_s * ct);
         let q_rel = q - 0.5 * c.dcx_dz_1_s;
 
         let hf = self.hydro.forces(speed, alpha, q_rel);
@@ -330,17 +294,10 @@ impl Plant {
         // Shifter command and kinematics
         let (cmd_m, pid) = match cmd.shifter {
             ShifterCommand::Fixed(r) => (r, None),
-            ShifterCommand::Pid {
-                setpoint_rad,
-                feedforward_m,
-                kp_m_rad,
-                ki_m_rad_s,
-                kd_m_s_rad,
-            } => {
+            ShifterCommand::Pid { setpoint_rad, feedforward_m, kp_m_rad, ki_m_rad_s, kd_m_s_rad } => {
                 let e = wrap_angle_rad(setpoint_rad - s.theta_rad);
                 (
-                    feedforward_m - kp_m_rad * e - ki_m_rad_s * s.pid_integral_rad_s
-                        + kd_m_s_rad * q,
+                    feedforward_m - kp_m_rad * e - ki_m_rad_s * s.pid_integral_rad_s + kd_m_s_rad * q,
                     Some((e, kp_m_rad, ki_m_rad_s, kd_m_s_rad)),
                 )
             }
@@ -349,11 +306,9 @@ impl Plant {
         let full = self.dynamics == DynamicsKind::Full && !cmd.hold;
         let (rd, a_free, b_q) = if full {
             match pid {
-                Some((e, kp, ki, kd)) => (
-                    sh.rate_m_s,
-                    sh.accel_free_m_s2 + sh.gain_cmd_rate * (kp * q - ki * e),
-                    sh.gain_cmd_rate * kd,
-                ),
+                Some((e, kp, ki, kd)) => {
+                    (sh.rate_m_s, sh.accel_free_m_s2 + sh.gain_cmd_rate * (kp * q - ki * e), sh.gain_cmd_rate * kd)
+                }
                 None => (sh.rate_m_s, sh.accel_free_m_s2, 0.0),
             }
         } else {
@@ -364,13 +319,9 @@ impl Plant {
         if !cmd.hold {
             let p1 = m_mm * (v1 + q * r_p3 + rd);
             let p3 = m_mm * (v3 - q * r_p1);
-            let f1 =
-                -m0 * g * st + hf.lift_n * sa - hf.drag_n * ca - m0 * a1 - mp.m_v_kg * s1 * zr_dot;
-            let f3 =
-                m0 * g * ct - hf.lift_n * ca - hf.drag_n * sa - m0 * a3 - mp.m_v_kg * s3 * zr_dot;
-            let mut m_q = (m3 - m1) * v1 * v3
-                - (r_p1 * p1 + r_p3 * p3) * q
-                - m_mm * g * (r_p1 * ct + r_p3 * st)
+            let f1 = -m0 * g * st + hf.lift_n * sa - hf.drag_n * ca - m0 * a1 - mp.m_v_kg * s1 * zr_dot;
+            let f3 = m0 * g * ct - hf.lift_n * ca - hf.drag_n * sa - m0 * a3 - mp.m_v_kg * s3 * zr_dot;
+            let mut m_q = (m3 - m1) * v1 * v3 - (r_p1 * p1 + r_p3 * p3) * q - m_mm * g * (r_p1 * ct + r_p3 * st)
                 + hf.moment_nm
                 - m_mm * (r_p3 * a1 - r_p1 * a3)
                 - m_mm * zr_dot * (r_p3 * s1 - r_p1 * s3);
@@ -492,10 +443,7 @@ mod tests {
         let m = Matrix3::new(a11, 0.0, a13, 0.0, a22, a23, a31, a32, a33);
         let y = m.lu().solve(&Vector3::new(r1, r2, r3)).unwrap();
         for i in 0..3 {
-            assert!(
-                (x[i] - y[i]).abs() < 1e-14 * (1.0 + y[i].abs()),
-                "{x:?} vs {y:?}"
-            );
+            assert!((x[i] - y[i]).abs() < 1e-14 * (1.0 + y[i].abs()), "{x:?} vs {y:?}");
         }
     }
 }

@@ -1,4 +1,4 @@
-//! Energy by subsystem and the figure of merit (PHYSICS.md §7, seed 000 §3.4).
+//! Energy by subsystem and the figure of merit (docs/physics.md §7, seed 000 §3.4).
 //!
 //! Subsystems: buoyancy pump, solenoid valve, movable-mass motor, hotel (sensors + control,
 //! `P_sensor` all the time) and communication (seed 000: 1.244 kJ per surfacing, spread over

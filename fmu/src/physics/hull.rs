@@ -1,4 +1,4 @@
-//! Hull compression and the buoyancy change it causes (PHYSICS.md §2, seed 000 eqs 1–6).
+//! Hull compression and the buoyancy change it causes (docs/physics.md §2, seed 000 eqs 1–6).
 //!
 //! The Petrel-L FEA fit (seed 000, thermal effect included) gives the volume lost at depth `z`
 //! as `dV = r1 z^2 + r2 z` in **mL** (`r1 = -1.384e-4`, `r2 = 0.386675`, ≈248 mL at 1000 m).
@@ -19,11 +19,7 @@ pub enum Compression {
     /// Seed 000 fit `dV = r1 z^2 + r2 z` (mL, z in m).
     Fit { r1_ml_m2: f64, r2_ml_m: f64 },
     /// Generic `V0 (1 - eps_p p + eps_T (T - T0))`, `eps_p` 1/Pa, `eps_T` 1/K.
-    Generic {
-        eps_p_per_pa: f64,
-        eps_t_per_k: f64,
-        t0_c: f64,
-    },
+    Generic { eps_p_per_pa: f64, eps_t_per_k: f64, t0_c: f64 },
 }
 
 /// Hull volume model.
@@ -43,16 +39,14 @@ impl Hull {
                 let z = z_m.max(0.0);
                 self.v0_m3 - (r1_ml_m2 * z * z + r2_ml_m * z) * 1e-6
             }
-            Compression::Generic {
-                eps_p_per_pa,
-                eps_t_per_k,
-                t0_c,
-            } => self.v0_m3 * (1.0 - eps_p_per_pa * p_gauge_pa + eps_t_per_k * (t_c - t0_c)),
+            Compression::Generic { eps_p_per_pa, eps_t_per_k, t0_c } => {
+                self.v0_m3 * (1.0 - eps_p_per_pa * p_gauge_pa + eps_t_per_k * (t_c - t0_c))
+            }
         }
     }
 }
 
-/// Buoyancy change of the hull between the surface and depth (seed 000 eq. 1, PHYSICS.md §2):
+/// Buoyancy change of the hull between the surface and depth (seed 000 eq. 1, docs/physics.md §2):
 /// `dB = g [rho(z) V_hull(z) - rho_0 V_hull(0)]`, N; positive = the glider is lighter in water.
 pub fn buoyancy_change_n(g_m_s2: f64, rho_z: f64, v_hull_z_m3: f64, rho_0: f64, v_hull_0_m3: f64) -> f64 {
     g_m_s2 * (rho_z * v_hull_z_m3 - rho_0 * v_hull_0_m3)
@@ -77,13 +71,8 @@ mod tests {
 
     #[test]
     fn petrel_fit_loses_248_ml_at_1000_m() {
-        let h = Hull {
-            v0_m3: 0.091,
-            compression: Compression::Fit {
-                r1_ml_m2: PETREL_R1_ML_M2,
-                r2_ml_m: PETREL_R2_ML_M,
-            },
-        };
+        let h =
+            Hull { v0_m3: 0.091, compression: Compression::Fit { r1_ml_m2: PETREL_R1_ML_M2, r2_ml_m: PETREL_R2_ML_M } };
         let dv_ml = (h.v0_m3 - h.volume_m3(1000.0, 0.0, 0.0)) * 1e6;
         assert!((dv_ml - 248.3).abs() < 0.1, "{dv_ml}");
     }

@@ -1,4 +1,4 @@
-//! Hydrodynamic forces and moment in the vertical plane (PHYSICS.md §4, Leonard–Graver model).
+//! Hydrodynamic forces and moment in the vertical plane (docs/physics.md §4, Leonard–Graver model).
 //!
 //! `L = (K_L0 + K_L alpha) V^2`, `D = (K_D0 + K_D alpha^2) V^2`,
 //! `M_DL = (K_M0 + K_M alpha) V^2 + (K_q1 + K_qV V) q + K_q2 q|q|`, alpha in rad, V in m/s.
@@ -34,14 +34,7 @@ pub struct HydroForces {
 impl HydroCoeffs {
     /// Convert a seed-001 per-degree set (alpha in degrees): `K_L/rad = K_L/deg · 180/π`,
     /// `K_D/rad² = K_D/deg² · (180/π)²`, `K_M/rad = K_M/deg · 180/π`; constant terms unchanged.
-    pub fn from_per_degree(
-        k_l0: f64,
-        k_l_deg: f64,
-        k_d0: f64,
-        k_d_deg2: f64,
-        k_m0: f64,
-        k_m_deg: f64,
-    ) -> Self {
+    pub fn from_per_degree(k_l0: f64, k_l_deg: f64, k_d0: f64, k_d_deg2: f64, k_m0: f64, k_m_deg: f64) -> Self {
         let d = 180.0 / std::f64::consts::PI;
         HydroCoeffs {
             k_l0,
@@ -100,15 +93,13 @@ pub fn seed001_case(case: u8) -> Option<HydroCoeffs> {
         return None;
     }
     let c = SEED001_CASES_PER_DEG[(case - 1) as usize];
-    Some(HydroCoeffs::from_per_degree(
-        c[0], c[1], c[2], c[3], c[4], c[5],
-    ))
+    Some(HydroCoeffs::from_per_degree(c[0], c[1], c[2], c[3], c[4], c[5]))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    /// Every seed-001 case (PHYSICS.md §4 table) gives the same lift, drag and moment with alpha
+    /// Every seed-001 case (docs/physics.md §4 table) gives the same lift, drag and moment with alpha
     /// in radians as the per-degree set with alpha in degrees.
     #[test]
     fn per_degree_conversion() {
@@ -127,17 +118,9 @@ mod tests {
             let (a_deg, v) = (-3.5f64, 0.8f64);
             let f = c.forces(v, a_deg.to_radians(), 0.0);
             let v2 = v * v;
-            let want = [
-                (k[0] + k[1] * a_deg) * v2,
-                (k[2] + k[3] * a_deg * a_deg) * v2,
-                (k[4] + k[5] * a_deg) * v2,
-            ];
+            let want = [(k[0] + k[1] * a_deg) * v2, (k[2] + k[3] * a_deg * a_deg) * v2, (k[4] + k[5] * a_deg) * v2];
             for (got, want) in [f.lift_n, f.drag_n, f.moment_nm].into_iter().zip(want) {
-                assert!(
-                    (got - want).abs() < 1e-12 * (1.0 + want.abs()),
-                    "case {}: {got} vs {want}",
-                    i + 1
-                );
+                assert!((got - want).abs() < 1e-12 * (1.0 + want.abs()), "case {}: {got} vs {want}", i + 1);
             }
             // sign of the moment slope is kept (cases 02–04 destabilising)
             assert_eq!(c.k_m > 0.0, (2..=4).contains(&(i + 1)));

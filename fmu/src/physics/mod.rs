@@ -1,5 +1,5 @@
 //! The physics of the vertical-plane glider plant, one module per concept
-//! (see `/work/shared/PHYSICS.md`, which resolves the signs lost in the seed texts).
+//! (see `docs/physics.md`, which resolves the signs lost in the seed texts).
 //!
 //! Everything is SI: m, s, kg, N, rad, Pa, J, W. Published coefficients in other units are
 //! converted once in [`crate::vehicles`], never in the equations.

@@ -51,8 +51,7 @@ pub fn neutral_point_arm_m(k_m: f64, k_l: f64, max_arm_m: f64) -> f64 {
 /// Seed 001's wing lift-centre arm aft of the centre of buoyancy for wing cases 1–8, m: case 01
 /// 245 mm, cases 02/03/04 moved 150/250/360 mm forward, 05/06 moved 250/460 mm aft; the swept
 /// shapes 07/08 at 270.6 and 294.4 mm (seed 001, wing-position and wing-shape cases).
-pub const SEED001_WING_ARM_M: [f64; 8] =
-    [0.245, 0.095, -0.005, -0.115, 0.495, 0.705, 0.2706, 0.2944];
+pub const SEED001_WING_ARM_M: [f64; 8] = [0.245, 0.095, -0.005, -0.115, 0.495, 0.705, 0.2706, 0.2944];
 
 /// Least-squares line `K_M = K_M,hull - K_L,w · l` through seed 001's six wing-position cases.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -68,9 +67,7 @@ pub struct WingFit {
 /// Fit [`WingFit`] to seed 001 cases 01–06 (moment slopes converted to per rad).
 pub fn seed001_wing_fit() -> WingFit {
     let d = 180.0 / std::f64::consts::PI;
-    let pts: Vec<(f64, f64)> = (0..6)
-        .map(|i| (SEED001_WING_ARM_M[i], SEED001_CASES_PER_DEG[i][5] * d))
-        .collect();
+    let pts: Vec<(f64, f64)> = (0..6).map(|i| (SEED001_WING_ARM_M[i], SEED001_CASES_PER_DEG[i][5] * d)).collect();
     let n = pts.len() as f64;
     let (sx, sy) = pts.iter().fold((0.0, 0.0), |(a, b), (x, y)| (a + x, b + y));
     let (mx, my) = (sx / n, sy / n);
@@ -78,15 +75,8 @@ pub fn seed001_wing_fit() -> WingFit {
     let sxx: f64 = pts.iter().map(|(x, _)| (x - mx) * (x - mx)).sum();
     let slope = sxy / sxx;
     let intercept = my - slope * mx;
-    let max_residual = pts
-        .iter()
-        .map(|(x, y)| (y - (intercept + slope * x)).abs())
-        .fold(0.0, f64::max);
-    WingFit {
-        wing_lift_slope: -slope,
-        hull_moment_slope: intercept,
-        max_residual,
-    }
+    let max_residual = pts.iter().map(|(x, y)| (y - (intercept + slope * x)).abs()).fold(0.0, f64::max);
+    WingFit { wing_lift_slope: -slope, hull_moment_slope: intercept, max_residual }
 }
 
 /// `K_qV` of KMOU wing case `case` (1..=8), N·s²: the fitted wing lift slope, scaled for the
@@ -99,10 +89,7 @@ pub fn seed001_wing_damping_n_s2(case: u8) -> Option<f64> {
     let fit = seed001_wing_fit();
     let shape_scale = SEED001_CASES_PER_DEG[i][1] / SEED001_CASES_PER_DEG[0][1];
     let k_l_wing = fit.wing_lift_slope * if i >= 6 { shape_scale } else { 1.0 };
-    Some(lifting_surface_damping_n_s2(
-        k_l_wing,
-        SEED001_WING_ARM_M[i],
-    ))
+    Some(lifting_surface_damping_n_s2(k_l_wing, SEED001_WING_ARM_M[i]))
 }
 
 #[cfg(test)]
@@ -116,31 +103,19 @@ mod tests {
         let f = seed001_wing_fit();
         let d = 180.0 / std::f64::consts::PI;
         let k_l_total = SEED001_CASES_PER_DEG[0][1] * d;
-        assert!(
-            f.wing_lift_slope > 0.8 * k_l_total && f.wing_lift_slope < k_l_total,
-            "{f:?} vs total {k_l_total}"
-        );
-        assert!(
-            f.hull_moment_slope > 0.0,
-            "a bare hull is destabilising (Munk): {f:?}"
-        );
+        assert!(f.wing_lift_slope > 0.8 * k_l_total && f.wing_lift_slope < k_l_total, "{f:?} vs total {k_l_total}");
+        assert!(f.hull_moment_slope > 0.0, "a bare hull is destabilising (Munk): {f:?}");
         assert!(f.max_residual < 0.1 * f.wing_lift_slope * 0.1, "{f:?}");
         // two-point check independent of the fit: cases 05 and 06 are 210 mm apart
         let two_point = (SEED001_CASES_PER_DEG[4][5] - SEED001_CASES_PER_DEG[5][5]) * d / 0.21;
-        assert!(
-            (two_point - f.wing_lift_slope).abs() < 0.1 * two_point,
-            "{two_point} vs {f:?}"
-        );
+        assert!((two_point - f.wing_lift_slope).abs() < 0.1 * two_point, "{two_point} vs {f:?}");
     }
 
     #[test]
     fn damping_formulas() {
         // -K_L l²: 607 N·s²/m² at 0.245 m ≈ -36.4 N·s² (≈ -37 N·m·s at 1 m/s)
         assert!((lifting_surface_damping_n_s2(607.0, 0.245) + 36.43).abs() < 0.01);
-        assert_eq!(
-            lifting_surface_damping_n_s2(607.0, -0.2),
-            lifting_surface_damping_n_s2(607.0, 0.2)
-        );
+        assert_eq!(lifting_surface_damping_n_s2(607.0, -0.2), lifting_surface_damping_n_s2(607.0, 0.2));
         // ∫_{-a}^{a} |x|³ dx = a⁴/2, by a midpoint sum
         let (rho, l, dia) = (1025.0, 1.8, 0.22);
         let n = 20000;
@@ -154,10 +129,7 @@ mod tests {
         let want = -0.5 * rho * HULL_CROSSFLOW_DRAG_COEFF * dia * sum;
         let got = hull_crossflow_damping_n_m_s2(rho, l, dia);
         assert!((got - want).abs() < 1e-6 * want.abs(), "{got} vs {want}");
-        assert_eq!(
-            neutral_point_arm_m(-311.53, 604.2496, 1.0),
-            311.53 / 604.2496
-        );
+        assert_eq!(neutral_point_arm_m(-311.53, 604.2496, 1.0), 311.53 / 604.2496);
         assert_eq!(neutral_point_arm_m(-328.0, 265.0, 0.75), 0.75);
         assert!(neutral_point_arm_m(2.442, 6.62, 1.0) < 0.0);
         assert!(seed001_wing_damping_n_s2(0).is_none() && seed001_wing_damping_n_s2(9).is_none());

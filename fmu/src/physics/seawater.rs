@@ -1,4 +1,4 @@
-//! Sea water: density, temperature and pressure as functions of depth (PHYSICS.md §3).
+//! Sea water: density, temperature and pressure as functions of depth (docs/physics.md §3).
 //!
 //! Three models:
 //! - constant density and temperature (e.g. 1025 kg/m³ open sea, 998.2 kg/m³ for the seed-002 pool);
@@ -21,7 +21,7 @@ pub const TABLE_MAX: usize = 16;
 const GRID_N: usize = 257;
 
 /// Seed 000 South China Sea density fit `rho(z) = p1 z^4 + p2 z^3 + p3 z^2 + p4 z + p5`, kg/m³,
-/// `z` depth in m (signs resolved in PHYSICS.md §3).
+/// `z` depth in m (signs resolved in docs/physics.md §3).
 pub const SCS_RHO: [f64; 5] = [-4.8547e-11, 1.1823e-7, -1.0165e-4, 0.0422, 1021.6];
 /// Seed 000 South China Sea temperature fit `T(z) = q1 z^4 + ... + q5`, °C.
 pub const SCS_T: [f64; 5] = [1.3811e-10, -3.4465e-7, 3.0883e-4, -0.1265, 28.7196];
@@ -56,7 +56,10 @@ pub enum Water {
     },
     /// Seed 000 South China Sea fits; depths beyond `valid_to_m` use the fit at `valid_to_m`
     /// (the fit is a quartic and leaves its data range quickly).
-    ScsFit { g_m_s2: f64, valid_to_m: f64 },
+    ScsFit {
+        g_m_s2: f64,
+        valid_to_m: f64,
+    },
     /// TEOS-10 density on a uniform depth grid from the table (linear interpolation of CT, SA
     /// between breakpoints, held constant beyond the ends).
     Teos10 {
@@ -102,23 +105,13 @@ impl Water {
             for _ in 0..3 {
                 r = gsw::volume::rho(sa_i, ct_i, p / 1e4)
                     .map_err(|e| TableError(format!("TEOS-10 density at {z:.1} m: {e:?}")))?;
-                p = if i == 0 {
-                    0.0
-                } else {
-                    p_prev + 0.5 * (r + rho_prev) * g_m_s2 * dz
-                };
+                p = if i == 0 { 0.0 } else { p_prev + 0.5 * (r + rho_prev) * g_m_s2 * dz };
             }
             rho[i] = r;
             ct[i] = ct_i;
             p_gauge[i] = p;
         }
-        Ok(Water::Teos10 {
-            g_m_s2,
-            grid_dz_m: dz,
-            rho,
-            ct,
-            p_gauge,
-        })
+        Ok(Water::Teos10 { g_m_s2, grid_dz_m: dz, rho, ct, p_gauge })
     }
 
     fn grid(&self, arr: &[f64; GRID_N], dz: f64, z: f64) -> f64 {
@@ -152,20 +145,12 @@ impl Water {
     pub fn gauge_pressure_pa(&self, z_m: f64) -> f64 {
         let z = z_m.max(0.0);
         match self {
-            Water::Constant {
-                density_kg_m3, g_m_s2, ..
-            } => density_kg_m3 * g_m_s2 * z,
+            Water::Constant { density_kg_m3, g_m_s2, .. } => density_kg_m3 * g_m_s2 * z,
             Water::ScsFit { g_m_s2, valid_to_m } => {
                 let zc = z.min(*valid_to_m);
                 g_m_s2 * (poly4_integral(&SCS_RHO, zc) + (z - zc) * poly4(&SCS_RHO, zc))
             }
-            Water::Teos10 {
-                grid_dz_m,
-                p_gauge,
-                rho,
-                g_m_s2,
-                ..
-            } => {
+            Water::Teos10 { grid_dz_m, p_gauge, rho, g_m_s2, .. } => {
                 let zmax = *grid_dz_m * (GRID_N - 1) as f64;
                 if z <= zmax {
                     self.grid(p_gauge, *grid_dz_m, z)
@@ -185,7 +170,7 @@ impl Water {
         }
     }
 
-    /// Surface density `rho(0)`, the reference of every ballast setpoint (PHYSICS.md §2).
+    /// Surface density `rho(0)`, the reference of every ballast setpoint (docs/physics.md §2).
     pub fn surface_density_kg_m3(&self) -> f64 {
         self.density_kg_m3(0.0)
     }
@@ -229,20 +214,9 @@ mod tests {
 
     #[test]
     fn scs_fit_matches_published_values() {
-        let w = Water::ScsFit {
-            g_m_s2: 9.8,
-            valid_to_m: 1200.0,
-        };
-        assert!(
-            (w.density_kg_m3(1000.0) - 1031.8).abs() < 0.1,
-            "{}",
-            w.density_kg_m3(1000.0)
-        );
-        assert!(
-            (w.temperature_c(1000.0) - 4.5).abs() < 0.2,
-            "{}",
-            w.temperature_c(1000.0)
-        );
+        let w = Water::ScsFit { g_m_s2: 9.8, valid_to_m: 1200.0 };
+        assert!((w.density_kg_m3(1000.0) - 1031.8).abs() < 0.1, "{}", w.density_kg_m3(1000.0));
+        assert!((w.temperature_c(1000.0) - 4.5).abs() < 0.2, "{}", w.temperature_c(1000.0));
         assert!((w.density_kg_m3(0.0) - 1021.6).abs() < 1e-12);
     }
 

@@ -1,8 +1,8 @@
-//! The movable-mass shifter (PHYSICS.md §7): `r_p1` follows its command, clamped to the travel,
+//! The movable-mass shifter (docs/physics.md §7): `r_p1` follows its command, clamped to the travel,
 //! at most `v_mm`, through the smooth law `r_p1' = v_mm σ(err / (v_mm tau))` with the algebraic
-//! sigmoid `σ(x) = x/sqrt(1+x²)` (PHYSICS.md suggests `tanh`; σ has the same slope and limits
+//! sigmoid `σ(x) = x/sqrt(1+x²)` (docs/physics.md suggests `tanh`; σ has the same slope and limits
 //! at a quarter of the cost). Its second derivative (needed by the internal force `u = dP/dt`,
-//! PHYSICS.md §5) follows from the law: `r_p1'' = σ'(x) (cmd' - r_p1') / tau`,
+//! docs/physics.md §5) follows from the law: `r_p1'' = σ'(x) (cmd' - r_p1') / tau`,
 //! `σ' = (1 - σ²)^{3/2}` (zero `cmd'` when the command is clamped).
 //! Motor power while moving is `P_mm |r_p1'| / v_mm`.
 
@@ -63,12 +63,7 @@ mod tests {
     use super::*;
     #[test]
     fn acceleration_matches_finite_difference_of_the_rate() {
-        let sh = Shifter {
-            travel_m: 0.05,
-            speed_m_s: 0.002,
-            tau_s: 1.0,
-            power_w: 5.0,
-        };
+        let sh = Shifter { travel_m: 0.05, speed_m_s: 0.002, tau_s: 1.0, power_w: 5.0 };
         let (r, cmd) = (0.001, 0.004);
         let k = sh.rate(r, cmd);
         // d/dt r_p1' at fixed command, by finite difference along r_p1' itself
@@ -76,19 +71,11 @@ mod tests {
         let (kp, km) = (sh.rate(r + h * k.rate_m_s, cmd), sh.rate(r - h * k.rate_m_s, cmd));
         let fd = (kp.rate_m_s - km.rate_m_s) / (2.0 * h);
         assert!(k.accel_free_m_s2 < 0.0);
-        assert!(
-            (fd - k.accel_free_m_s2).abs() < 1e-6 * k.accel_free_m_s2.abs(),
-            "{fd} vs {}",
-            k.accel_free_m_s2
-        );
+        assert!((fd - k.accel_free_m_s2).abs() < 1e-6 * k.accel_free_m_s2.abs(), "{fd} vs {}", k.accel_free_m_s2);
         // command-rate gain = d rate / d cmd
         let (kc, kd) = (sh.rate(r, cmd + 1e-7), sh.rate(r, cmd - 1e-7));
         let g = (kc.rate_m_s - kd.rate_m_s) / 2e-7;
-        assert!(
-            (g - k.gain_cmd_rate).abs() < 1e-6 * k.gain_cmd_rate,
-            "{g} vs {}",
-            k.gain_cmd_rate
-        );
+        assert!((g - k.gain_cmd_rate).abs() < 1e-6 * k.gain_cmd_rate, "{g} vs {}", k.gain_cmd_rate);
         assert!(sh.rate(0.0, 1.0).rate_m_s < sh.speed_m_s && sh.rate(0.0, 1.0).clamped);
     }
 }

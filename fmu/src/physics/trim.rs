@@ -1,4 +1,4 @@
-//! Steady glide (trim), PHYSICS.md §6 — used for initialisation, tests and trade studies.
+//! Steady glide (trim), docs/physics.md §6 — used for initialisation, tests and trade studies.
 //!
 //! Given the glide-path angle `xi`, `tan(xi) = -D/L` (seed 000 eqs 16–18, Leonard–Graver's steady
 //! glide; seed 000 counts angles positive descending, so its signs are flipped here) gives
@@ -101,10 +101,7 @@ pub fn glide_for_pitch(h: &HydroCoeffs, theta_rad: f64) -> Result<(f64, f64), Tr
     let pitch = |xi_abs: f64| -> Option<f64> { alpha_for_glide(h, sgn * xi_abs).map(|a| sgn * xi_abs + a) };
     let lo0 = xi_min * (1.0 + 1e-12) + 1e-12;
     let hi0 = std::f64::consts::FRAC_PI_2 - 1e-9;
-    let err = TrimError::Pitch {
-        theta_rad,
-        min_abs_rad: pitch(lo0).map(f64::abs).unwrap_or(xi_min),
-    };
+    let err = TrimError::Pitch { theta_rad, min_abs_rad: pitch(lo0).map(f64::abs).unwrap_or(xi_min) };
     let (Some(p_lo), Some(p_hi)) = (pitch(lo0), pitch(hi0)) else {
         return Err(err);
     };
@@ -144,18 +141,12 @@ pub fn net_mass_for_speed(h: &HydroCoeffs, alpha_rad: f64, speed_m_s: f64, g: f6
     }
 }
 
-/// Movable-mass position of the moment balance (PHYSICS.md §6) for a glide at depth `z_m` with
+/// Movable-mass position of the moment balance (docs/physics.md §6) for a glide at depth `z_m` with
 /// engine state `engine_state`.
 pub fn movable_mass_position_m(p: &Plant, theta: f64, alpha: f64, speed: f64, z_m: f64, engine_state: f64) -> f64 {
     let g = p.g_m_s2;
     let rho = p.water.density_kg_m3(z_m);
-    let mp = p.mass_props(
-        z_m,
-        rho,
-        p.water.gauge_pressure_pa(z_m),
-        p.water.temperature_c(z_m),
-        engine_state,
-    );
+    let mp = p.mass_props(z_m, rho, p.water.gauge_pressure_pa(z_m), p.water.temperature_c(z_m), engine_state);
     let (v1, v3) = (speed * alpha.cos(), speed * alpha.sin());
     let m_dl = p.hydro.forces(speed, alpha, 0.0).moment_nm;
     let (st, ct) = theta.sin_cos();
@@ -189,10 +180,8 @@ fn finish(p: &Plant, theta: f64, alpha: f64, speed: f64, m0: f64, engine_state: 
 /// style specification). The engine state is the one giving the needed `m0` (not clamped).
 pub fn trim_for_glide(p: &Plant, xi_rad: f64, speed_m_s: f64, z_m: f64) -> Result<Trim, TrimError> {
     let h = &p.hydro;
-    let alpha = alpha_for_glide(h, xi_rad).ok_or(TrimError::GlideAngle {
-        xi_rad,
-        min_abs_rad: min_glide_angle_rad(h, xi_rad < 0.0),
-    })?;
+    let alpha = alpha_for_glide(h, xi_rad)
+        .ok_or(TrimError::GlideAngle { xi_rad, min_abs_rad: min_glide_angle_rad(h, xi_rad < 0.0) })?;
     let m0 = net_mass_for_speed(h, alpha, speed_m_s, p.g_m_s2, xi_rad < 0.0);
     let es = p.engine_state_for_net_mass(z_m, m0);
     Ok(finish(p, xi_rad + alpha, alpha, speed_m_s, m0, es, z_m))
@@ -246,10 +235,7 @@ pub fn eigenvalue_bounds(p: &Plant, t: &Trim) -> (f64, f64) {
         }
     }
     let ev = jac.complex_eigenvalues();
-    (
-        ev.iter().map(|c| c.re).fold(f64::NEG_INFINITY, f64::max),
-        ev.iter().map(|c| c.norm()).fold(0.0, f64::max),
-    )
+    (ev.iter().map(|c| c.re).fold(f64::NEG_INFINITY, f64::max), ev.iter().map(|c| c.norm()).fold(0.0, f64::max))
 }
 
 #[cfg(test)]
@@ -258,7 +244,7 @@ mod tests {
     use crate::physics::hydrodynamics::seed001_case;
     use crate::vehicles::UTP_HYDRO;
 
-    /// PHYSICS.md §6: the alpha root satisfies `tan(xi) = -D/L` with alpha opposite to xi, for
+    /// docs/physics.md §6: the alpha root satisfies `tan(xi) = -D/L` with alpha opposite to xi, for
     /// dives and climbs; the shallowest attainable angle is where the root stops being real, and
     /// with `K_L0 != 0` it differs between dive and climb (upper sign for dives).
     #[test]
@@ -267,14 +253,8 @@ mod tests {
             let (dive_min, climb_min) = (min_glide_angle_rad(&h, true), min_glide_angle_rad(&h, false));
             for (dive, xi_min) in [(true, dive_min), (false, climb_min)] {
                 let sgn = if dive { -1.0 } else { 1.0 };
-                assert!(
-                    alpha_for_glide(&h, sgn * xi_min * (1.0 - 1e-6)).is_none(),
-                    "{name} dive {dive}"
-                );
-                assert!(
-                    alpha_for_glide(&h, sgn * xi_min * (1.0 + 1e-6)).is_some(),
-                    "{name} dive {dive}"
-                );
+                assert!(alpha_for_glide(&h, sgn * xi_min * (1.0 - 1e-6)).is_none(), "{name} dive {dive}");
+                assert!(alpha_for_glide(&h, sgn * xi_min * (1.0 + 1e-6)).is_some(), "{name} dive {dive}");
                 for xi_abs in [xi_min * 1.01, 0.5, 1.2] {
                     let xi = sgn * xi_abs;
                     let a = alpha_for_glide(&h, xi).unwrap();
@@ -287,10 +267,7 @@ mod tests {
                     let other = -h.k_l * xi.tan() / h.k_d - a;
                     assert!(a.abs() < other.abs(), "{name}: {a} vs {other}");
                     let (l, d) = (h.lift_coeff(a), h.drag_coeff(a));
-                    assert!(
-                        (xi.tan() + d / l).abs() < 1e-9 * (1.0 + xi.tan().abs()),
-                        "{name} xi {xi}"
-                    );
+                    assert!((xi.tan() + d / l).abs() < 1e-9 * (1.0 + xi.tan().abs()), "{name} xi {xi}");
                 }
             }
             // K_L0 < 0 (seed 001) makes dives need the steeper minimum, K_L0 > 0 (UTP) climbs

@@ -14,10 +14,7 @@ pub fn model() -> &'static fmi2_export::Model<GliderSlave> {
 }
 
 pub fn vr(name: &str) -> u32 {
-    model()
-        .by_name(name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
+    model().by_name(name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
 }
 
 /// Every Real output's value reference, in table order.
@@ -71,12 +68,7 @@ impl Host {
                 0,
             )
         };
-        Host {
-            c,
-            log,
-            _cb: cb,
-            t: 0.0,
-        }
+        Host { c, log, _cb: cb, t: 0.0 }
     }
     pub fn new(name: &str) -> Host {
         let uri = format!("file://{}", resource_dir().display());
@@ -85,11 +77,7 @@ impl Host {
         h
     }
     pub fn ok(&self, s: fmi2Status, what: &str) {
-        assert!(
-            s == fmi2OK || s == fmi2Warning,
-            "{what} returned {s:?}; log: {:#?}",
-            self.log.take()
-        );
+        assert!(s == fmi2OK || s == fmi2Warning, "{what} returned {s:?}; log: {:#?}", self.log.take());
     }
     pub fn set_real(&self, name: &str, v: f64) -> fmi2Status {
         let r = vr(name);
@@ -113,18 +101,9 @@ impl Host {
     }
     pub fn init(&mut self) {
         unsafe {
-            self.ok(
-                fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0),
-                "fmi2SetupExperiment",
-            );
-            self.ok(
-                fmi2EnterInitializationMode(self.c),
-                "fmi2EnterInitializationMode",
-            );
-            self.ok(
-                fmi2ExitInitializationMode(self.c),
-                "fmi2ExitInitializationMode",
-            );
+            self.ok(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), "fmi2SetupExperiment");
+            self.ok(fmi2EnterInitializationMode(self.c), "fmi2EnterInitializationMode");
+            self.ok(fmi2ExitInitializationMode(self.c), "fmi2ExitInitializationMode");
         }
         self.t = 0.0;
     }
@@ -141,18 +120,9 @@ impl Host {
         let i = int_outputs();
         let mut rv = vec![0.0; r.len()];
         let mut iv = vec![0; i.len()];
-        self.ok(
-            unsafe { fmi2GetReal(self.c, r.as_ptr(), r.len(), rv.as_mut_ptr()) },
-            "fmi2GetReal",
-        );
-        self.ok(
-            unsafe { fmi2GetInteger(self.c, i.as_ptr(), i.len(), iv.as_mut_ptr()) },
-            "fmi2GetInteger",
-        );
-        rv.iter()
-            .map(|x| x.to_bits())
-            .chain(iv.iter().map(|x| *x as u64))
-            .collect()
+        self.ok(unsafe { fmi2GetReal(self.c, r.as_ptr(), r.len(), rv.as_mut_ptr()) }, "fmi2GetReal");
+        self.ok(unsafe { fmi2GetInteger(self.c, i.as_ptr(), i.len(), iv.as_mut_ptr()) }, "fmi2GetInteger");
+        rv.iter().map(|x| x.to_bits()).chain(iv.iter().map(|x| *x as u64)).collect()
     }
     /// Runs `n` steps of `h`, recording all outputs after each.
     pub fn run(&mut self, n: usize, h: f64) -> Vec<Vec<u64>> {
@@ -178,14 +148,7 @@ pub fn bounded_real_parameter() -> (String, f64, f64) {
         .variables
         .iter()
         .find_map(|v| match (&v.causality, &v.kind) {
-            (
-                Causality::Parameter,
-                Kind::Real {
-                    min: Some(a),
-                    max: Some(b),
-                    ..
-                },
-            ) => Some((v.name.clone(), *a, *b)),
+            (Causality::Parameter, Kind::Real { min: Some(a), max: Some(b), .. }) => Some((v.name.clone(), *a, *b)),
             _ => None,
         })
         .expect("a bounded Real parameter")

@@ -72,9 +72,7 @@ pub fn extract(fmu: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), Arc
     let io_err = |source| ArchiveError::Io { path: fmu.to_path_buf(), source };
     let file = match fs::File::open(fmu) {
         Ok(f) => f,
-        Err(e) if e.kind() == io::ErrorKind::NotFound => {
-            return Err(ArchiveError::Missing { path: fmu.to_path_buf() })
-        }
+        Err(e) if e.kind() == io::ErrorKind::NotFound => return Err(ArchiveError::Missing { path: fmu.to_path_buf() }),
         Err(e) => return Err(io_err(e)),
     };
     let mut zip = zip::ZipArchive::new(io::BufReader::new(file))
@@ -89,9 +87,7 @@ pub fn extract(fmu: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), Arc
     // First pass: names, links and declared sizes, before anything is written.
     let mut declared: u64 = 0;
     for i in 0..zip.len() {
-        let entry = zip
-            .by_index_raw(i)
-            .map_err(|source| ArchiveError::Corrupt { path: fmu.to_path_buf(), source })?;
+        let entry = zip.by_index_raw(i).map_err(|source| ArchiveError::Corrupt { path: fmu.to_path_buf(), source })?;
         let name = entry.name().to_string();
         if safe_relative(&name).is_none() {
             return Err(ArchiveError::Escapes { path: fmu.to_path_buf(), entry: name });
@@ -101,19 +97,13 @@ pub fn extract(fmu: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), Arc
         }
         declared = declared.saturating_add(entry.size());
         if declared > limits.max_total_bytes {
-            return Err(ArchiveError::TooLarge {
-                path: fmu.to_path_buf(),
-                entry: name,
-                limit: limits.max_total_bytes,
-            });
+            return Err(ArchiveError::TooLarge { path: fmu.to_path_buf(), entry: name, limit: limits.max_total_bytes });
         }
     }
     fs::create_dir_all(dest).map_err(io_err)?;
     let mut written: u64 = 0;
     for i in 0..zip.len() {
-        let mut entry = zip
-            .by_index(i)
-            .map_err(|source| ArchiveError::Corrupt { path: fmu.to_path_buf(), source })?;
+        let mut entry = zip.by_index(i).map_err(|source| ArchiveError::Corrupt { path: fmu.to_path_buf(), source })?;
         let name = entry.name().to_string();
         let rel = safe_relative(&name).expect("checked in the first pass");
         let target = dest.join(rel);
@@ -133,10 +123,7 @@ pub fn extract(fmu: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), Arc
                 Ok(0) => break,
                 Ok(n) => n,
                 Err(e) => {
-                    return Err(ArchiveError::Corrupt {
-                        path: fmu.to_path_buf(),
-                        source: zip::result::ZipError::Io(e),
-                    })
+                    return Err(ArchiveError::Corrupt { path: fmu.to_path_buf(), source: zip::result::ZipError::Io(e) })
                 }
             };
             written += n as u64;

@@ -302,7 +302,8 @@ impl ModelDescription {
                 }
                 (Some(b"ScalarVariable"), tag) => {
                     if let (Some(va), Some(var_type)) = (pending_var.as_ref(), VarType::from_tag(tag)) {
-                        let vname = va.get("name").cloned().ok_or_else(|| invalid("a ScalarVariable has no name".into()))?;
+                        let vname =
+                            va.get("name").cloned().ok_or_else(|| invalid("a ScalarVariable has no name".into()))?;
                         let vr = va
                             .get("valueReference")
                             .and_then(|v| v.trim().parse::<u32>().ok())
@@ -358,9 +359,8 @@ impl ModelDescription {
         if fmi_version != "2.0" {
             return Err(invalid(format!("fmiVersion is {fmi_version:?}; only FMI 2.0 is supported")));
         }
-        let co_simulation = cs.ok_or_else(|| {
-            invalid("the FMU does not support Co-Simulation (no CoSimulation element)".into())
-        })?;
+        let co_simulation =
+            cs.ok_or_else(|| invalid("the FMU does not support Co-Simulation (no CoSimulation element)".into()))?;
         for &i in &output_indices {
             if i >= variables.len() {
                 return Err(invalid(format!(
@@ -428,7 +428,14 @@ mod tests {
 
     #[test]
     fn rejects_non_cs_and_bad_xml() {
-        let e = ModelDescription::parse(&XML.replace("<CoSimulation modelIdentifier=\"m_id\" canHandleVariableCommunicationStepSize=\"true\"/>", ""), Path::new("t")).unwrap_err();
+        let e = ModelDescription::parse(
+            &XML.replace(
+                "<CoSimulation modelIdentifier=\"m_id\" canHandleVariableCommunicationStepSize=\"true\"/>",
+                "",
+            ),
+            Path::new("t"),
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("Co-Simulation"), "{e}");
         let e = ModelDescription::parse("<fmiModelDescription fmiVersion=\"2.0\"><a></b>", Path::new("t")).unwrap_err();
         assert!(matches!(e, DescriptionError::Xml { .. }), "{e}");

@@ -31,7 +31,14 @@ pub struct CallbackFunctions {
 }
 
 extern "C" {
-    fn fmurunner_logger(env: *mut c_void, instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char, ...);
+    fn fmurunner_logger(
+        env: *mut c_void,
+        instance: *const c_char,
+        status: c_int,
+        category: *const c_char,
+        message: *const c_char,
+        ...
+    );
 }
 
 /// Where an instance's log messages go: kept in order, read by the case after each call.
@@ -54,7 +61,13 @@ fn status_name(s: c_int) -> &'static str {
 
 /// Called by the C shim with the formatted message.
 #[no_mangle]
-pub extern "C" fn fmurunner_log_sink(env: *mut c_void, instance: *const c_char, status: c_int, category: *const c_char, message: *const c_char) {
+pub extern "C" fn fmurunner_log_sink(
+    env: *mut c_void,
+    instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    message: *const c_char,
+) {
     if env.is_null() {
         return;
     }
@@ -191,8 +204,11 @@ impl FmuLibrary {
         }
         // SAFETY: loading a shared library runs its initialisers; an FMU binary is trusted code
         // by the nature of co-simulation.
-        let lib = unsafe { libloading::Library::new(&path) }
-            .map_err(|e| LoadError::Dlopen { fmu: fmu.to_path_buf(), identifier: id.clone(), message: e.to_string() })?;
+        let lib = unsafe { libloading::Library::new(&path) }.map_err(|e| LoadError::Dlopen {
+            fmu: fmu.to_path_buf(),
+            identifier: id.clone(),
+            message: e.to_string(),
+        })?;
         let functions = Functions::resolve(&lib, fmu, id)?;
         let abs = std::fs::canonicalize(extracted).unwrap_or_else(|_| extracted.to_path_buf()).join("resources");
         Ok(Arc::new(Self {
@@ -244,18 +260,38 @@ impl Instance {
             step_finished: None,
             component_environment: &*sink as *const LogSink as *mut c_void,
         });
-        let cname = CString::new(name).map_err(|_| FmiError::Usage { function: "fmi2Instantiate", message: format!("instance name {name:?} contains NUL") })?;
+        let cname = CString::new(name).map_err(|_| FmiError::Usage {
+            function: "fmi2Instantiate",
+            message: format!("instance name {name:?} contains NUL"),
+        })?;
         let guid = CString::new(lib.guid.clone()).unwrap_or_default();
         let res = CString::new(lib.resource_uri.clone()).unwrap_or_default();
         // SAFETY: all pointers are valid NUL-terminated strings / a live callbacks struct.
         let component = unsafe {
-            (lib.functions.instantiate)(cname.as_ptr(), FMI2_COSIMULATION, guid.as_ptr(), res.as_ptr(), &*callbacks, 0, logging_on as c_int)
+            (lib.functions.instantiate)(
+                cname.as_ptr(),
+                FMI2_COSIMULATION,
+                guid.as_ptr(),
+                res.as_ptr(),
+                &*callbacks,
+                0,
+                logging_on as c_int,
+            )
         };
         if component.is_null() {
             let log = sink.lines.lock().map(|l| l.clone()).unwrap_or_default();
             return Err(FmiError::Instantiate { instance: name.to_string(), log });
         }
-        Ok(Self { lib, component, _callbacks: callbacks, sink, fatal: false, name: name.to_string(), str_buf: Vec::new(), int_buf: Vec::new() })
+        Ok(Self {
+            lib,
+            component,
+            _callbacks: callbacks,
+            sink,
+            fatal: false,
+            name: name.to_string(),
+            str_buf: Vec::new(),
+            int_buf: Vec::new(),
+        })
     }
 
     fn chk(&mut self, status: Fmi2Status, f: &'static str) -> Result<(), FmiError> {
@@ -272,7 +308,16 @@ impl Instance {
 
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), FmiError> {
         // SAFETY: live component.
-        let s = unsafe { (self.lib.functions.setup_experiment)(self.component, tolerance.is_some() as c_int, tolerance.unwrap_or(0.0), start, stop.is_some() as c_int, stop.unwrap_or(0.0)) };
+        let s = unsafe {
+            (self.lib.functions.setup_experiment)(
+                self.component,
+                tolerance.is_some() as c_int,
+                tolerance.unwrap_or(0.0),
+                start,
+                stop.is_some() as c_int,
+                stop.unwrap_or(0.0),
+            )
+        };
         self.chk(s, "fmi2SetupExperiment")
     }
     pub fn enter_initialization_mode(&mut self) -> Result<(), FmiError> {
@@ -309,29 +354,41 @@ impl Instance {
 
     pub fn get_real(&mut self, vr: &[ValueRef], out: &mut [f64]) -> Result<(), FmiError> {
         same_len("fmi2GetReal", vr.len(), out.len())?;
-        if vr.is_empty() { return Ok(()); }
+        if vr.is_empty() {
+            return Ok(());
+        }
         let s = unsafe { (self.lib.functions.get_real)(self.component, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
         self.chk(s, "fmi2GetReal")
     }
     pub fn get_integer(&mut self, vr: &[ValueRef], out: &mut [i32]) -> Result<(), FmiError> {
         same_len("fmi2GetInteger", vr.len(), out.len())?;
-        if vr.is_empty() { return Ok(()); }
+        if vr.is_empty() {
+            return Ok(());
+        }
         let s = unsafe { (self.lib.functions.get_integer)(self.component, vr.as_ptr(), vr.len(), out.as_mut_ptr()) };
         self.chk(s, "fmi2GetInteger")
     }
     pub fn get_boolean(&mut self, vr: &[ValueRef], out: &mut [bool]) -> Result<(), FmiError> {
         same_len("fmi2GetBoolean", vr.len(), out.len())?;
-        if vr.is_empty() { return Ok(()); }
+        if vr.is_empty() {
+            return Ok(());
+        }
         self.int_buf.clear();
         self.int_buf.resize(vr.len(), 0);
-        let s = unsafe { (self.lib.functions.get_boolean)(self.component, vr.as_ptr(), vr.len(), self.int_buf.as_mut_ptr()) };
+        let s = unsafe {
+            (self.lib.functions.get_boolean)(self.component, vr.as_ptr(), vr.len(), self.int_buf.as_mut_ptr())
+        };
         self.chk(s, "fmi2GetBoolean")?;
-        for (o, &t) in out.iter_mut().zip(&self.int_buf) { *o = t != 0; }
+        for (o, &t) in out.iter_mut().zip(&self.int_buf) {
+            *o = t != 0;
+        }
         Ok(())
     }
     pub fn get_string(&mut self, vr: &[ValueRef], out: &mut [String]) -> Result<(), FmiError> {
         same_len("fmi2GetString", vr.len(), out.len())?;
-        if vr.is_empty() { return Ok(()); }
+        if vr.is_empty() {
+            return Ok(());
+        }
         let mut tmp: Vec<CStrP> = vec![std::ptr::null(); vr.len()];
         let s = unsafe { (self.lib.functions.get_string)(self.component, vr.as_ptr(), vr.len(), tmp.as_mut_ptr()) };
         self.chk(s, "fmi2GetString")?;
@@ -342,29 +399,40 @@ impl Instance {
     }
     pub fn set_real(&mut self, vr: &[ValueRef], v: &[f64]) -> Result<(), FmiError> {
         same_len("fmi2SetReal", vr.len(), v.len())?;
-        if vr.is_empty() { return Ok(()); }
+        if vr.is_empty() {
+            return Ok(());
+        }
         let s = unsafe { (self.lib.functions.set_real)(self.component, vr.as_ptr(), vr.len(), v.as_ptr()) };
         self.chk(s, "fmi2SetReal")
     }
     pub fn set_integer(&mut self, vr: &[ValueRef], v: &[i32]) -> Result<(), FmiError> {
         same_len("fmi2SetInteger", vr.len(), v.len())?;
-        if vr.is_empty() { return Ok(()); }
+        if vr.is_empty() {
+            return Ok(());
+        }
         let s = unsafe { (self.lib.functions.set_integer)(self.component, vr.as_ptr(), vr.len(), v.as_ptr()) };
         self.chk(s, "fmi2SetInteger")
     }
     pub fn set_boolean(&mut self, vr: &[ValueRef], v: &[bool]) -> Result<(), FmiError> {
         same_len("fmi2SetBoolean", vr.len(), v.len())?;
-        if vr.is_empty() { return Ok(()); }
+        if vr.is_empty() {
+            return Ok(());
+        }
         let tmp: Vec<c_int> = v.iter().map(|&b| b as c_int).collect();
         let s = unsafe { (self.lib.functions.set_boolean)(self.component, vr.as_ptr(), vr.len(), tmp.as_ptr()) };
         self.chk(s, "fmi2SetBoolean")
     }
     pub fn set_string(&mut self, vr: &[ValueRef], v: &[String]) -> Result<(), FmiError> {
         same_len("fmi2SetString", vr.len(), v.len())?;
-        if vr.is_empty() { return Ok(()); }
+        if vr.is_empty() {
+            return Ok(());
+        }
         self.str_buf.clear();
         for x in v {
-            self.str_buf.push(CString::new(x.as_str()).map_err(|_| FmiError::Usage { function: "fmi2SetString", message: format!("value {x:?} contains NUL") })?);
+            self.str_buf.push(CString::new(x.as_str()).map_err(|_| FmiError::Usage {
+                function: "fmi2SetString",
+                message: format!("value {x:?} contains NUL"),
+            })?);
         }
         let ptrs: Vec<CStrP> = self.str_buf.iter().map(|c| c.as_ptr()).collect();
         let s = unsafe { (self.lib.functions.set_string)(self.component, vr.as_ptr(), vr.len(), ptrs.as_ptr()) };

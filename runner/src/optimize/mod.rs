@@ -19,6 +19,10 @@
 //! optimum found, objective, constraint metrics, evaluations, iterations, converged, feasible),
 //! `evaluations.csv` (every evaluation's summary row, in search order per case), and for each case
 //! the run at its optimum as `<id>.mcap` with `summary.csv` (as `fmu-runner run` writes them).
+
+// `!(a <= b)` on purpose: a NaN bound must fail. The errors carry the scenario's YAML spans and
+// are returned once per optimisation, not on a hot path.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::result_large_err)]
 pub mod nelder_mead;
 
 use std::path::{Path, PathBuf};
@@ -228,13 +232,14 @@ pub struct Optimization {
 
 impl Optimization {
     pub fn from_yaml_file(path: &Path) -> Result<Optimization, OptimizeError> {
-        let text = std::fs::read_to_string(path).map_err(|source| OptimizeError::Read { path: path.to_path_buf(), source })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|source| OptimizeError::Read { path: path.to_path_buf(), source })?;
         Self::from_yaml_str(&text, path)
     }
 
     pub fn from_yaml_str(text: &str, path: &Path) -> Result<Optimization, OptimizeError> {
-        let file: OptimizeFile =
-            serde_saphyr::from_str(text).map_err(|e| OptimizeError::Yaml { path: path.to_path_buf(), message: e.to_string() })?;
+        let file: OptimizeFile = serde_saphyr::from_str(text)
+            .map_err(|e| OptimizeError::Yaml { path: path.to_path_buf(), message: e.to_string() })?;
         let base = path.parent().unwrap_or(Path::new("."));
         let plan = Plan::from_yaml_file(&base.join(&file.scenario.value))?;
         let mut issues = Vec::new();
@@ -247,13 +252,17 @@ impl Optimization {
             let n = &p.name.value;
             let Some(i) = md.variables.iter().position(|v| &v.name == n) else {
                 let near = crate::scenario::validate::nearest(n, md.variables.iter().map(|v| v.name.as_str()));
-                let hint = if near.is_empty() { String::new() } else { format!(" (did you mean {}?)", near.join(", ")) };
+                let hint =
+                    if near.is_empty() { String::new() } else { format!(" (did you mean {}?)", near.join(", ")) };
                 issues.push(issue_at(&p.name, format!("parameter '{n}' is not a variable of the model{hint}")));
                 continue;
             };
             let v = &md.variables[i];
             if v.var_type != VarType::Real {
-                issues.push(issue_at(&p.name, format!("parameter '{n}' is of type {}; only Real variables can be optimised", v.var_type.as_str())));
+                issues.push(issue_at(
+                    &p.name,
+                    format!("parameter '{n}' is of type {}; only Real variables can be optimised", v.var_type.as_str()),
+                ));
                 continue;
             }
             if let Err(m) = crate::scenario::validate::check_settable_at_start(v) {
@@ -261,12 +270,18 @@ impl Optimization {
                 continue;
             }
             if !(p.min.is_finite() && p.max.is_finite() && p.min < p.max) {
-                issues.push(issue_at(&p.name, format!("parameter '{n}': min ({}) must be finite and below max ({})", p.min, p.max)));
+                issues.push(issue_at(
+                    &p.name,
+                    format!("parameter '{n}': min ({}) must be finite and below max ({})", p.min, p.max),
+                ));
                 continue;
             }
             let start = p.start.unwrap_or(0.5 * (p.min + p.max));
             if !(start >= p.min && start <= p.max) {
-                issues.push(issue_at(&p.name, format!("parameter '{n}': start {start} is outside [{}, {}]", p.min, p.max)));
+                issues.push(issue_at(
+                    &p.name,
+                    format!("parameter '{n}': start {start} is outside [{}, {}]", p.min, p.max),
+                ));
                 continue;
             }
             if parameters.iter().any(|q: &(usize, String, f64, f64, f64)| q.0 == i) {
@@ -278,7 +293,14 @@ impl Optimization {
         let columns: Vec<&str> = plan.metrics.iter().map(|m| m.column.as_str()).collect();
         let known = |sp: &Spanned<String>, role: &str, issues: &mut Vec<Issue>| {
             if !columns.contains(&sp.value.as_str()) {
-                issues.push(issue_at(sp, format!("{role} '{}' is not a metric of the scenario; its metrics are: {}", sp.value, columns.join(", "))));
+                issues.push(issue_at(
+                    sp,
+                    format!(
+                        "{role} '{}' is not a metric of the scenario; its metrics are: {}",
+                        sp.value,
+                        columns.join(", ")
+                    ),
+                ));
             }
         };
         known(&file.objective.metric, "objective metric", &mut issues);
@@ -290,14 +312,18 @@ impl Optimization {
             }
             if let (Some(a), Some(b)) = (c.min, c.max) {
                 if !(a <= b) {
-                    issues.push(issue_at(&c.metric, format!("constraint on '{}': min ({a}) is above max ({b})", c.metric.value)));
+                    issues.push(issue_at(
+                        &c.metric,
+                        format!("constraint on '{}': min ({a}) is above max ({b})", c.metric.value),
+                    ));
                 }
             }
             constraints.push(Constraint { column: c.metric.value.clone(), min: c.min, max: c.max });
         }
         let m = &file.method;
         if m.name.value != "nelder-mead" {
-            issues.push(issue_at(&m.name, format!("method '{}' is not known; the method is nelder-mead", m.name.value)));
+            issues
+                .push(issue_at(&m.name, format!("method '{}' is not known; the method is nelder-mead", m.name.value)));
         }
         if !(1..=64).contains(&m.starts) {
             issues.push(issue_at(&m.name, format!("starts ({}) must be 1..=64", m.starts)));
@@ -306,10 +332,20 @@ impl Optimization {
             issues.push(issue_at(&m.name, format!("restarts ({}) must be at most 10", m.restarts)));
         }
         if m.max_evaluations < parameters.len() + 1 {
-            issues.push(issue_at(&m.name, format!("max_evaluations ({}) must be at least the simplex size ({})", m.max_evaluations, parameters.len() + 1)));
+            issues.push(issue_at(
+                &m.name,
+                format!(
+                    "max_evaluations ({}) must be at least the simplex size ({})",
+                    m.max_evaluations,
+                    parameters.len() + 1
+                ),
+            ));
         }
         if !(m.x_tolerance > 0.0 && m.x_tolerance < 1.0) {
-            issues.push(issue_at(&m.name, format!("x_tolerance ({}) must be in (0, 1) (a fraction of each range)", m.x_tolerance)));
+            issues.push(issue_at(
+                &m.name,
+                format!("x_tolerance ({}) must be in (0, 1) (a fraction of each range)", m.x_tolerance),
+            ));
         }
         if !(m.initial_step > 0.0 && m.initial_step <= 0.5) {
             issues.push(issue_at(&m.name, format!("initial_step ({}) must be in (0, 0.5]", m.initial_step)));
@@ -380,7 +416,8 @@ impl OptimizeObserver for QuietOptimize {}
 
 /// The case with the parameters at `x` (overriding the case's own values of them).
 fn case_at(opt: &Optimization, base: &Case, x: &[f64], id: String) -> Case {
-    let mut assignments: Vec<Assignment> = base.assignments.iter().filter(|a| !opt.parameters.iter().any(|p| p.0 == a.var)).cloned().collect();
+    let mut assignments: Vec<Assignment> =
+        base.assignments.iter().filter(|a| !opt.parameters.iter().any(|p| p.0 == a.var)).cloned().collect();
     for (p, v) in opt.parameters.iter().zip(x) {
         assignments.push(Assignment { var: p.0, name: p.1.clone(), value: Typed::Real(*v) });
     }
@@ -401,16 +438,26 @@ impl Optimization {
             Goal::Maximize => -j,
             Goal::Minimize => j,
         };
-        let pen: f64 = self.constraints.iter().map(|c| c.scaled_violation(r.metric(&c.column).unwrap_or(f64::NAN)).powi(2)).sum();
+        let pen: f64 =
+            self.constraints.iter().map(|c| c.scaled_violation(r.metric(&c.column).unwrap_or(f64::NAN)).powi(2)).sum();
         s + weight * pen
     }
 
     fn feasible(&self, r: &CaseResult) -> bool {
-        r.status == CaseStatus::Passed && self.constraints.iter().all(|c| c.scaled_violation(r.metric(&c.column).unwrap_or(f64::NAN)) == 0.0)
+        r.status == CaseStatus::Passed
+            && self.constraints.iter().all(|c| c.scaled_violation(r.metric(&c.column).unwrap_or(f64::NAN)) == 0.0)
     }
 
     /// Runs one evaluation in `dir`, keeping only its record (the MCAP and log are removed).
-    fn evaluate(&self, lib: &Arc<FmuLibrary>, base: &Case, x: &[f64], k: usize, dir: &Path, cancel: &AtomicBool) -> CaseResult {
+    fn evaluate(
+        &self,
+        lib: &Arc<FmuLibrary>,
+        base: &Case,
+        x: &[f64],
+        k: usize,
+        dir: &Path,
+        cancel: &AtomicBool,
+    ) -> CaseResult {
         let case = case_at(self, base, x, format!("{}-e{k:04}", base.id));
         let r = run_case(&self.plan, lib, &case, dir, cancel);
         let _ = std::fs::remove_file(mcap_path(dir, &case.id));
@@ -420,13 +467,19 @@ impl Optimization {
     }
 
     /// Optimises every case of the plan (or those in `only`), writing into `out`.
-    pub fn run(&self, out: &Path, threads: usize, only: Option<&[usize]>, observer: &dyn OptimizeObserver) -> Result<Vec<CaseOptimum>, OptimizeError> {
+    pub fn run(
+        &self,
+        out: &Path,
+        threads: usize,
+        only: Option<&[usize]>,
+        observer: &dyn OptimizeObserver,
+    ) -> Result<Vec<CaseOptimum>, OptimizeError> {
         let out_err = |source| OptimizeError::Output { path: out.to_path_buf(), source };
         std::fs::create_dir_all(out.join("cases")).map_err(out_err)?;
         let eval_dir = out.join("evaluations");
         std::fs::create_dir_all(eval_dir.join("cases")).map_err(out_err)?;
         let lib = self.plan.fmu.load().map_err(|e| OptimizeError::Run(e.into()))?;
-        let cases: Vec<&Case> = self.plan.cases.iter().filter(|c| only.map_or(true, |o| o.contains(&c.index))).collect();
+        let cases: Vec<&Case> = self.plan.cases.iter().filter(|c| only.is_none_or(|o| o.contains(&c.index))).collect();
         observer.started(cases.len());
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
@@ -438,13 +491,20 @@ impl Optimization {
                 .par_iter()
                 .map(|base| {
                     let x0: Vec<f64> = self.parameters.iter().map(|p| p.4).collect();
-                    let bounds = nelder_mead::Bounds { lo: self.parameters.iter().map(|p| p.2).collect(), hi: self.parameters.iter().map(|p| p.3).collect() };
+                    let bounds = nelder_mead::Bounds {
+                        lo: self.parameters.iter().map(|p| p.2).collect(),
+                        hi: self.parameters.iter().map(|p| p.3).collect(),
+                    };
                     // Penalty weight: given, or 1e3 |J(x0)| from a first run at the start.
                     let first = self.evaluate(&lib, base, &x0, 0, &eval_dir, &never);
                     let j0 = first.metric(&self.objective).filter(|v| v.is_finite() && *v != 0.0).map_or(1.0, f64::abs);
                     let weight = self.penalty_weight.unwrap_or(1e3 * j0);
                     let counter = AtomicUsize::new(1);
-                    let history = std::sync::Mutex::new(vec![Evaluation { x: x0.clone(), score: self.score(&first, weight), result: first }]);
+                    let history = std::sync::Mutex::new(vec![Evaluation {
+                        x: x0.clone(),
+                        score: self.score(&first, weight),
+                        result: first,
+                    }]);
                     let mut evaluate = |xs: &[Vec<f64>]| -> Vec<f64> {
                         let start = counter.fetch_add(xs.len(), Ordering::SeqCst);
                         let evals: Vec<Evaluation> = xs
@@ -475,9 +535,8 @@ impl Optimization {
                     // searched 1 + `restarts` times: a restart begins a fresh simplex at the best
                     // point of its own start (the usual remedy for a collapsed simplex). All the
                     // searches share the evaluation budget equally.
-                    let starts: Vec<Vec<f64>> = (0..self.starts)
-                        .map(|j| if j == 0 { x0.clone() } else { halton_point(j, &bounds) })
-                        .collect();
+                    let starts: Vec<Vec<f64>> =
+                        (0..self.starts).map(|j| if j == 0 { x0.clone() } else { halton_point(j, &bounds) }).collect();
                     let runs = self.starts * (self.restarts + 1);
                     let mut done = 0;
                     let mut iterations = 0;
@@ -505,7 +564,8 @@ impl Optimization {
                     let best_case = case_at(self, base, &best_x, base.id.clone());
                     let result = run_case(&self.plan, &lib, &best_case, out, &never);
                     let objective = result.metric(&self.objective).unwrap_or(f64::NAN);
-                    let constraint_values = self.constraints.iter().map(|c| result.metric(&c.column).unwrap_or(f64::NAN)).collect();
+                    let constraint_values =
+                        self.constraints.iter().map(|c| result.metric(&c.column).unwrap_or(f64::NAN)).collect();
                     let o = CaseOptimum {
                         case: best_case,
                         x: best_x,
@@ -533,7 +593,8 @@ impl Optimization {
     pub fn write_outputs(&self, optima: &[CaseOptimum], out: &Path) -> std::io::Result<()> {
         let io = std::io::Error::other;
         let mut w = csv::Writer::from_writer(Vec::new());
-        let others: Vec<&String> = self.plan.parameter_columns.iter().filter(|c| !self.parameters.iter().any(|p| &p.1 == *c)).collect();
+        let others: Vec<&String> =
+            self.plan.parameter_columns.iter().filter(|c| !self.parameters.iter().any(|p| &p.1 == *c)).collect();
         let mut header: Vec<String> = vec!["id".into(), "name".into()];
         header.extend(others.iter().map(|c| c.to_string()));
         header.extend(self.parameters.iter().map(|p| p.1.clone()));
@@ -549,7 +610,13 @@ impl Optimization {
             row.extend(o.x.iter().map(|v| format!("{v:?}")));
             row.push(format!("{:?}", o.objective));
             row.extend(o.constraint_values.iter().map(|v| format!("{v:?}")));
-            row.extend([o.feasible.to_string(), o.evaluations.to_string(), o.iterations.to_string(), o.converged.to_string(), o.result.status.as_str().to_string()]);
+            row.extend([
+                o.feasible.to_string(),
+                o.evaluations.to_string(),
+                o.iterations.to_string(),
+                o.converged.to_string(),
+                o.result.status.as_str().to_string(),
+            ]);
             w.write_record(&row).map_err(io)?;
         }
         write_atomic(&out.join("optimum.csv"), &w.into_inner().map_err(|e| e.into_error())?)?;
@@ -567,7 +634,12 @@ impl Optimization {
                 row.push(format!("{:?}", e.score));
                 row.push(e.result.status.as_str().into());
                 row.push(e.result.error.clone().unwrap_or_default());
-                row.extend(self.plan.metrics.iter().map(|m| e.result.metric(&m.column).map(|v| format!("{v:?}")).unwrap_or_default()));
+                row.extend(
+                    self.plan
+                        .metrics
+                        .iter()
+                        .map(|m| e.result.metric(&m.column).map(|v| format!("{v:?}")).unwrap_or_default()),
+                );
                 w.write_record(&row).map_err(io)?;
             }
         }
@@ -614,8 +686,16 @@ mod tests {
         let b = nelder_mead::Bounds { lo: vec![0.0, 0.0], hi: vec![2.0, 2.0] };
         let c = Constraint { column: "m".into(), min: None, max: Some(1.0) };
         let w = 1e4;
-        let s = nelder_mead::Settings { max_evaluations: 3000, x_tolerance: 1e-6, f_tolerance: 1e-12, initial_step: 0.2 };
-        let out = nelder_mead::minimize(|xs| xs.iter().map(|x| -(x[0] + x[1]) + w * c.scaled_violation(x[0] * x[0] + x[1] * x[1]).powi(2)).collect(), &[0.2, 0.1], &b, &s);
+        let s =
+            nelder_mead::Settings { max_evaluations: 3000, x_tolerance: 1e-6, f_tolerance: 1e-12, initial_step: 0.2 };
+        let out = nelder_mead::minimize(
+            |xs| {
+                xs.iter().map(|x| -(x[0] + x[1]) + w * c.scaled_violation(x[0] * x[0] + x[1] * x[1]).powi(2)).collect()
+            },
+            &[0.2, 0.1],
+            &b,
+            &s,
+        );
         let j = out.x[0] + out.x[1];
         assert!((j - 2f64.sqrt()).abs() < 2e-3, "{out:?}");
         assert!((out.x[0] - out.x[1]).abs() < 2e-2, "{out:?}");

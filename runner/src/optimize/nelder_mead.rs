@@ -92,7 +92,11 @@ where
     let mut simplex: Vec<Vec<f64>> = vec![u0.clone()];
     for i in 0..n {
         let mut u = u0.clone();
-        u[i] = if u[i] + settings.initial_step <= 1.0 { u[i] + settings.initial_step } else { u[i] - settings.initial_step };
+        u[i] = if u[i] + settings.initial_step <= 1.0 {
+            u[i] + settings.initial_step
+        } else {
+            u[i] - settings.initial_step
+        };
         simplex.push(u);
     }
     let mut values = eval(&simplex, &mut evaluations);
@@ -105,10 +109,14 @@ where
         simplex = order.iter().map(|&i| simplex[i].clone()).collect();
         values = order.iter().map(|&i| values[i]).collect();
         let span = (0..n)
-            .map(|j| simplex.iter().map(|p| p[j]).fold(f64::NEG_INFINITY, f64::max) - simplex.iter().map(|p| p[j]).fold(f64::INFINITY, f64::min))
+            .map(|j| {
+                simplex.iter().map(|p| p[j]).fold(f64::NEG_INFINITY, f64::max)
+                    - simplex.iter().map(|p| p[j]).fold(f64::INFINITY, f64::min)
+            })
             .fold(0.0, f64::max);
         let fspread = values[n] - values[0];
-        if span < settings.x_tolerance && fspread.abs() < settings.f_tolerance.max(0.0) + f64::EPSILON * values[0].abs() {
+        if span < settings.x_tolerance && fspread.abs() < settings.f_tolerance.max(0.0) + f64::EPSILON * values[0].abs()
+        {
             converged = true;
             break;
         }
@@ -117,7 +125,12 @@ where
         let worst = simplex[n].clone();
         // Candidates: reflection (t = -1 from the centroid toward the worst), expansion (-2),
         // outside contraction (-½), inside contraction (+½).
-        let cands = vec![affine(&centroid, &worst, -1.0), affine(&centroid, &worst, -2.0), affine(&centroid, &worst, -0.5), affine(&centroid, &worst, 0.5)];
+        let cands = vec![
+            affine(&centroid, &worst, -1.0),
+            affine(&centroid, &worst, -2.0),
+            affine(&centroid, &worst, -0.5),
+            affine(&centroid, &worst, 0.5),
+        ];
         let fc = eval(&cands, &mut evaluations);
         let (fr, fe, foc, fic) = (fc[0], fc[1], fc[2], fc[3]);
         let replace = if fr < values[0] {
@@ -125,7 +138,11 @@ where
         } else if fr < values[n - 1] {
             Some((cands[0].clone(), fr))
         } else if fr < values[n] {
-            if foc <= fr { Some((cands[2].clone(), foc)) } else { None }
+            if foc <= fr {
+                Some((cands[2].clone(), foc))
+            } else {
+                None
+            }
         } else if fic < values[n] {
             Some((cands[3].clone(), fic))
         } else {
@@ -195,7 +212,12 @@ mod tests {
     fn failed_evaluations_are_avoided() {
         // f is undefined (NaN) for x > 0.6: the search must end in the defined region at 0.6-.
         let b = Bounds { lo: vec![0.0], hi: vec![1.0] };
-        let out = minimize(|xs| xs.iter().map(|x| if x[0] > 0.6 { f64::NAN } else { -x[0] }).collect(), &[0.1], &b, &Settings::default());
+        let out = minimize(
+            |xs| xs.iter().map(|x| if x[0] > 0.6 { f64::NAN } else { -x[0] }).collect(),
+            &[0.1],
+            &b,
+            &Settings::default(),
+        );
         assert!(out.x[0] <= 0.6 && out.x[0] > 0.59, "{out:?}");
     }
 

@@ -1,5 +1,9 @@
 //! Scenarios: the YAML file ([`model`]), its expansion into cases ([`expand`]) and the checks
 //! against the model description ([`validate`]), giving a [`Plan`].
+// The checks below are written `!(x > y)` on purpose: a NaN must fail them. The errors carry the
+// YAML spans of every issue found and are returned once per scenario load, not on a hot path.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::result_large_err)]
+
 pub mod expand;
 pub mod model;
 pub mod validate;
@@ -134,7 +138,8 @@ impl Plan {
 
     /// Reads, parses, opens the FMU it names, checks and expands a scenario file.
     pub fn from_yaml_file(path: &Path) -> Result<Plan, PlanError> {
-        let text = std::fs::read_to_string(path).map_err(|source| PlanError::Read { path: path.to_path_buf(), source })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|source| PlanError::Read { path: path.to_path_buf(), source })?;
         Self::from_yaml_str(&text, path)
     }
 
@@ -173,7 +178,10 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
         Some(s) if s > 0.0 && s.is_finite() => s,
         Some(s) => {
             let m = format!("step must be a positive number of seconds, got {s}");
-            issues.push(match &file.step { Some(sp) => issue_at(sp, m), None => no_loc(m) });
+            issues.push(match &file.step {
+                Some(sp) => issue_at(sp, m),
+                None => no_loc(m),
+            });
             1.0
         }
         None => {
@@ -185,19 +193,27 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
         issues.push(no_loc(format!("stop_time ({stop_time}) must be after start_time ({start_time})")));
     }
     let n_steps = (stop_time - start_time) / step;
-    if !md.co_simulation.can_handle_variable_communication_step_size && (n_steps - n_steps.round()).abs() > 1e-9 * n_steps.max(1.0) {
+    if !md.co_simulation.can_handle_variable_communication_step_size
+        && (n_steps - n_steps.round()).abs() > 1e-9 * n_steps.max(1.0)
+    {
         let m = format!(
             "the FMU cannot handle variable communication step sizes (canHandleVariableCommunicationStepSize is false), so stop_time - start_time ({}) must be a whole multiple of step ({step})",
             stop_time - start_time
         );
-        issues.push(match &file.step { Some(sp) => issue_at(sp, m), None => no_loc(m) });
+        issues.push(match &file.step {
+            Some(sp) => issue_at(sp, m),
+            None => no_loc(m),
+        });
     }
     let output_every = match &file.output_interval {
         None => 1,
         Some(oi) => {
             let r = oi.value / step;
             if !(r >= 1.0) || (r - r.round()).abs() > 1e-9 * r {
-                issues.push(issue_at(oi, format!("output_interval ({}) must be a positive whole multiple of step ({step})", oi.value)));
+                issues.push(issue_at(
+                    oi,
+                    format!("output_interval ({}) must be a positive whole multiple of step ({step})", oi.value),
+                ));
                 1
             } else {
                 r.round() as u64
@@ -216,7 +232,12 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
         if let Some(i) = recorded.iter().position(|r| r.name == v.name) {
             return i;
         }
-        recorded.push(VarRef { name: v.name.clone(), value_reference: v.value_reference, var_type: v.var_type, unit: v.unit.clone() });
+        recorded.push(VarRef {
+            name: v.name.clone(),
+            value_reference: v.value_reference,
+            var_type: v.var_type,
+            unit: v.unit.clone(),
+        });
         recorded.len() - 1
     };
     match &file.outputs {
@@ -274,36 +295,37 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
         out
     };
     let base = resolve_set(&file.parameters, "parameters", &mut issues);
-    let axes = |map: &model::SpannedMap<Vec<Value>>, role: &str, issues: &mut Vec<Issue>| -> Vec<(String, Vec<Value>)> {
-        let mut out = Vec::new();
-        for (n, values) in &map.0 {
-            match lookup(md, n, role) {
-                Ok((_, var)) => {
-                    if let Err(m) = validate::check_settable_at_start(var) {
-                        issues.push(issue_at(n, format!("in {role}: {m}")));
-                        continue;
-                    }
-                    if values.is_empty() {
-                        issues.push(issue_at(n, format!("in {role}: axis '{}' has no values", n.value)));
-                        continue;
-                    }
-                    let mut ok = true;
-                    for v in values {
-                        if let Err(m) = validate::typed(var, v) {
+    let axes =
+        |map: &model::SpannedMap<Vec<Value>>, role: &str, issues: &mut Vec<Issue>| -> Vec<(String, Vec<Value>)> {
+            let mut out = Vec::new();
+            for (n, values) in &map.0 {
+                match lookup(md, n, role) {
+                    Ok((_, var)) => {
+                        if let Err(m) = validate::check_settable_at_start(var) {
                             issues.push(issue_at(n, format!("in {role}: {m}")));
-                            ok = false;
-                            break;
+                            continue;
+                        }
+                        if values.is_empty() {
+                            issues.push(issue_at(n, format!("in {role}: axis '{}' has no values", n.value)));
+                            continue;
+                        }
+                        let mut ok = true;
+                        for v in values {
+                            if let Err(m) = validate::typed(var, v) {
+                                issues.push(issue_at(n, format!("in {role}: {m}")));
+                                ok = false;
+                                break;
+                            }
+                        }
+                        if ok {
+                            out.push((n.value.clone(), values.clone()));
                         }
                     }
-                    if ok {
-                        out.push((n.value.clone(), values.clone()));
-                    }
+                    Err(i) => issues.push(i),
                 }
-                Err(i) => issues.push(i),
             }
-        }
-        out
-    };
+            out
+        };
     let product_axes = axes(&file.matrix.product, "matrix.product", &mut issues);
     let zip_axes = axes(&file.matrix.zip, "matrix.zip", &mut issues);
     for (n, _) in &file.matrix.zip.0 {
@@ -319,7 +341,9 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
             vec![Vec::new()]
         }
     };
-    let mut named: Vec<(Option<String>, Vec<(String, Value)>)> = Vec::new();
+    // (case name, its assignments)
+    type Named = (Option<String>, Vec<(String, Value)>);
+    let mut named: Vec<Named> = Vec::new();
     for c in &file.matrix.cases {
         if named.iter().any(|(n, _)| n.as_deref() == Some(c.name.value.as_str())) {
             issues.push(issue_at(&c.name, format!("duplicate case name '{}'", c.name.value)));
@@ -361,10 +385,23 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
                         var.name, var.var_type.as_str(), var.causality.as_str())));
                 } else if points.is_empty() {
                     issues.push(issue_at(n, format!("in inputs: the table for '{}' has no points", var.name)));
-                } else if points.windows(2).any(|w| !(w[1][0] >= w[0][0])) || points.iter().any(|p| !p[0].is_finite() || !p[1].is_finite()) {
-                    issues.push(issue_at(n, format!("in inputs: the table for '{}' must have finite values and non-decreasing times", var.name)));
+                } else if points.windows(2).any(|w| !(w[1][0] >= w[0][0]))
+                    || points.iter().any(|p| !p[0].is_finite() || !p[1].is_finite())
+                {
+                    issues.push(issue_at(
+                        n,
+                        format!(
+                            "in inputs: the table for '{}' must have finite values and non-decreasing times",
+                            var.name
+                        ),
+                    ));
                 } else {
-                    inputs.push(InputTable { var: i, name: var.name.clone(), value_reference: var.value_reference, points: points.iter().map(|p| (p[0], p[1])).collect() });
+                    inputs.push(InputTable {
+                        var: i,
+                        name: var.name.clone(),
+                        value_reference: var.value_reference,
+                        points: points.iter().map(|p| (p[0], p[1])).collect(),
+                    });
                 }
             }
             Err(i) => issues.push(i),
@@ -401,17 +438,19 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
                     .iter()
                     .map(|(k, v)| {
                         let var = md.variables.iter().position(|x| &x.name == k).expect("validated");
-                        Assignment { var, name: k.clone(), value: validate::typed(&md.variables[var], v).expect("validated") }
+                        Assignment {
+                            var,
+                            name: k.clone(),
+                            value: validate::typed(&md.variables[var], v).expect("validated"),
+                        }
                     })
                     .collect();
                 cases.push(Case { index, id, name: name.clone(), assignments });
             }
         }
     }
-    let fingerprint = format!(
-        "{:016x}",
-        expand::fnv1a64(format!("{}\n{}\n{}", text, md.guid, env!("CARGO_PKG_VERSION")).as_bytes())
-    );
+    let fingerprint =
+        format!("{:016x}", expand::fnv1a64(format!("{}\n{}\n{}", text, md.guid, env!("CARGO_PKG_VERSION")).as_bytes()));
     let format = file.format;
     let compression = file.compression;
     let timeout = file.timeout_s.map(Duration::from_secs_f64);

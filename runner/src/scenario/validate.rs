@@ -39,16 +39,19 @@ pub fn issue_at<T>(s: &Spanned<T>, message: String) -> Issue {
 
 /// Up to three names closest to `name` (Levenshtein, then Jaro-Winkler for ties), for a typo.
 pub fn nearest<'a>(name: &str, candidates: impl Iterator<Item = &'a str>) -> Vec<&'a str> {
-    let mut scored: Vec<(usize, i64, &str)> = candidates
-        .map(|c| (strsim::levenshtein(name, c), -(strsim::jaro_winkler(name, c) * 1e6) as i64, c))
-        .collect();
+    let mut scored: Vec<(usize, i64, &str)> =
+        candidates.map(|c| (strsim::levenshtein(name, c), -(strsim::jaro_winkler(name, c) * 1e6) as i64, c)).collect();
     scored.sort();
     let limit = (name.len() / 2).max(3);
     scored.into_iter().filter(|s| s.0 <= limit).take(3).map(|s| s.2).collect()
 }
 
 /// Looks `name` up; an unknown name gets the nearest valid ones in the message.
-pub fn lookup<'m>(md: &'m ModelDescription, name: &Spanned<String>, role: &str) -> Result<(usize, &'m ScalarVariable), Issue> {
+pub fn lookup<'m>(
+    md: &'m ModelDescription,
+    name: &Spanned<String>,
+    role: &str,
+) -> Result<(usize, &'m ScalarVariable), Issue> {
     if let Some(i) = md.variables.iter().position(|v| v.name == name.value) {
         return Ok((i, &md.variables[i]));
     }
@@ -58,7 +61,13 @@ pub fn lookup<'m>(md: &'m ModelDescription, name: &Spanned<String>, role: &str) 
     } else {
         format!("did you mean {}?", near.iter().map(|n| format!("'{n}'")).collect::<Vec<_>>().join(", "))
     };
-    Err(issue_at(name, format!("unknown variable '{}' in {role}: the FMU '{}' has no such variable; {hint}", name.value, md.model_name)))
+    Err(issue_at(
+        name,
+        format!(
+            "unknown variable '{}' in {role}: the FMU '{}' has no such variable; {hint}",
+            name.value, md.model_name
+        ),
+    ))
 }
 
 /// Converts a YAML value to the variable's type, or says what is allowed.
@@ -70,13 +79,19 @@ pub fn typed(var: &ScalarVariable, v: &Value) -> Result<Typed, String> {
             VarType::Boolean => "true or false",
             VarType::String => "a string",
         };
-        format!("wrong type for '{}': {} ({v}) given, but the variable is {} and takes {allowed}", var.name, v.kind(), var.var_type.as_str())
+        format!(
+            "wrong type for '{}': {} ({v}) given, but the variable is {} and takes {allowed}",
+            var.name,
+            v.kind(),
+            var.var_type.as_str()
+        )
     };
     Ok(match (var.var_type, v) {
         (VarType::Real, Value::Real(r)) => Typed::Real(*r),
         (VarType::Real, Value::Int(i)) => Typed::Real(*i as f64),
         (VarType::Integer | VarType::Enumeration, Value::Int(i)) => Typed::Integer(
-            i32::try_from(*i).map_err(|_| format!("value {i} for '{}' is outside the 32-bit integer range", var.name))?,
+            i32::try_from(*i)
+                .map_err(|_| format!("value {i} for '{}' is outside the 32-bit integer range", var.name))?,
         ),
         (VarType::Boolean, Value::Bool(b)) => Typed::Boolean(*b),
         (VarType::String, Value::Str(s)) => Typed::String(s.clone()),
@@ -86,7 +101,8 @@ pub fn typed(var: &ScalarVariable, v: &Value) -> Result<Typed, String> {
 
 /// May `var` be given a value before initialisation (parameters, matrix, named cases)?
 pub fn check_settable_at_start(var: &ScalarVariable) -> Result<(), String> {
-    let ok = matches!(var.causality, Causality::Parameter | Causality::Input) && var.variability != Variability::Constant;
+    let ok =
+        matches!(var.causality, Causality::Parameter | Causality::Input) && var.variability != Variability::Constant;
     if ok {
         Ok(())
     } else {

@@ -248,7 +248,9 @@ impl std::fmt::Display for Failure {
         match self {
             Failure::Fmi(e) => write!(f, "{e}"),
             Failure::Nan { variable, time } => write!(f, "output '{variable}' is NaN at t = {time} s"),
-            Failure::Timeout { limit_s, time } => write!(f, "timeout: the case took longer than {limit_s} s of wall clock (reached t = {time} s)"),
+            Failure::Timeout { limit_s, time } => {
+                write!(f, "timeout: the case took longer than {limit_s} s of wall clock (reached t = {time} s)")
+            }
             Failure::Io(m) => write!(f, "cannot write output: {m}"),
             Failure::Cancelled => write!(f, "cancelled"),
         }
@@ -302,7 +304,13 @@ fn simulate(
     inst.exit_initialization_mode()?;
 
     let mut next_event = 0;
-    let record = |t: f64, sample: &Sample, force: bool, steps: u64, writer: &mut CaseWriter<fs::File>, accs: &mut [Acc]| -> Result<(), Failure> {
+    let record = |t: f64,
+                  sample: &Sample,
+                  force: bool,
+                  steps: u64,
+                  writer: &mut CaseWriter<fs::File>,
+                  accs: &mut [Acc]|
+     -> Result<(), Failure> {
         for (i, r) in plan.recorded.iter().enumerate() {
             if let Slot::Real(j) = readers.slots[i] {
                 if sample.reals[j].is_nan() {
@@ -335,7 +343,9 @@ fn simulate(
                 return Err(Failure::Timeout { limit_s: limit.as_secs_f64(), time: t });
             }
         }
-        while next_event < plan.events.len() && (plan.events[next_event].time <= t || close(plan.events[next_event].time, t)) {
+        while next_event < plan.events.len()
+            && (plan.events[next_event].time <= t || close(plan.events[next_event].time, t))
+        {
             set_values(inst, plan, &plan.events[next_event].set)?;
             next_event += 1;
         }
@@ -387,8 +397,10 @@ pub fn run_case(plan: &Plan, lib: &Arc<FmuLibrary>, case: &Case, out: &Path, can
 
     let outcome = (|| -> Result<(End, Progress), (Failure, Option<Progress>)> {
         let mut inst = Instance::new(lib.clone(), &case.id, false).map_err(|e| (Failure::Fmi(e), None))?;
-        let file = fs::File::create(&mcap_tmp).map_err(|e| (Failure::Io(format!("{}: {e}", mcap_tmp.display())), None))?;
-        let mut writer = CaseWriter::new(file, plan.format, plan.compression, &plan.recorded, &lib.model_identifier).map_err(|e| (Failure::from(e), None))?;
+        let file =
+            fs::File::create(&mcap_tmp).map_err(|e| (Failure::Io(format!("{}: {e}", mcap_tmp.display())), None))?;
+        let mut writer = CaseWriter::new(file, plan.format, plan.compression, &plan.recorded, &lib.model_identifier)
+            .map_err(|e| (Failure::from(e), None))?;
         let md = plan.description();
         let mut meta = BTreeMap::new();
         meta.insert("case_id".into(), case.id.clone());
@@ -517,7 +529,10 @@ pub fn run_case(plan: &Plan, lib: &Arc<FmuLibrary>, case: &Case, out: &Path, can
         result.status = CaseStatus::Failed;
         result.error = Some(format!("cannot write the case log: {e}"));
     }
-    if let Err(e) = serde_json::to_vec_pretty(&result).map_err(std::io::Error::other).and_then(|j| write_atomic(&record_path(out, &case.id), &j)) {
+    if let Err(e) = serde_json::to_vec_pretty(&result)
+        .map_err(std::io::Error::other)
+        .and_then(|j| write_atomic(&record_path(out, &case.id), &j))
+    {
         result.status = CaseStatus::Failed;
         result.error = Some(format!("cannot write the case record: {e}"));
     }

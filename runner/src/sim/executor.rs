@@ -115,7 +115,8 @@ pub fn remove_stale_temporaries(out: &Path, ids: &HashSet<&str>) {
             let name = e.file_name();
             let name = name.to_string_lossy();
             let Some((stem, _)) = name.split_once(".tmp-") else { continue };
-            let id = stem.strip_suffix(".mcap").or_else(|| stem.strip_suffix(".log")).or_else(|| stem.strip_suffix(".json"));
+            let id =
+                stem.strip_suffix(".mcap").or_else(|| stem.strip_suffix(".log")).or_else(|| stem.strip_suffix(".json"));
             if id.is_some_and(|id| ids.contains(id)) {
                 let _ = std::fs::remove_file(e.path());
             }
@@ -144,7 +145,8 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
     let previous: Vec<Option<CaseResult>> =
         selected.iter().map(|c| if opts.resume { previous_result(plan, c, out) } else { None }).collect();
     let reused = previous.iter().filter(|p| p.is_some()).count();
-    let to_run: HashSet<&str> = selected.iter().zip(&previous).filter(|(_, p)| p.is_none()).map(|(c, _)| c.id.as_str()).collect();
+    let to_run: HashSet<&str> =
+        selected.iter().zip(&previous).filter(|(_, p)| p.is_none()).map(|(c, _)| c.id.as_str()).collect();
     remove_stale_temporaries(out, &to_run);
     observer.started(selected.len(), reused);
 
@@ -176,7 +178,8 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
     // The tables are made from the rows on disk (as `merge` makes them), other runs' and shards'
     // cases included; a case of this run whose record could not be written keeps its row from
     // memory (it says why it failed).
-    let ran: HashMap<usize, &CaseResult> = results.iter().filter(|r| r.status != CaseStatus::Cancelled).map(|r| (r.index, r)).collect();
+    let ran: HashMap<usize, &CaseResult> =
+        results.iter().filter(|r| r.status != CaseStatus::Cancelled).map(|r| (r.index, r)).collect();
     let rows: Vec<CaseResult> = case_rows(plan, out)
         .into_iter()
         .zip(&plan.cases)

@@ -53,11 +53,8 @@ pub fn field_names(recorded: &[VarRef]) -> Vec<String> {
     let mut used: Vec<String> = vec!["time".into()];
     let mut out = Vec::new();
     for r in recorded {
-        let mut s: String = r
-            .name
-            .chars()
-            .map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' })
-            .collect();
+        let mut s: String =
+            r.name.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' }).collect();
         while s.contains("__") {
             s = s.replace("__", "_");
         }
@@ -114,7 +111,7 @@ fn json_schema(recorded: &[VarRef]) -> String {
 /// encapsulation header.
 pub fn encode_cdr(time: f64, sample: &Sample, slots: &[Slot], buf: &mut Vec<u8>) {
     fn align(buf: &mut Vec<u8>, n: usize) {
-        while (buf.len() - 4) % n != 0 {
+        while !(buf.len() - 4).is_multiple_of(n) {
             buf.push(0);
         }
     }
@@ -214,7 +211,13 @@ pub struct CaseWriter<W: Write + Seek> {
 pub const TOPIC: &str = "/outputs";
 
 impl<W: Write + Seek> CaseWriter<W> {
-    pub fn new(out: W, format: Format, compression: Compression, recorded: &[VarRef], model_identifier: &str) -> Result<Self, mcap::McapError> {
+    pub fn new(
+        out: W,
+        format: Format,
+        compression: Compression,
+        recorded: &[VarRef],
+        model_identifier: &str,
+    ) -> Result<Self, mcap::McapError> {
         let opts = mcap::WriteOptions::new()
             .compression(match compression {
                 Compression::Zstd => Some(mcap::Compression::Zstd),
@@ -230,14 +233,17 @@ impl<W: Write + Seek> CaseWriter<W> {
         let mut writer = opts.create(PosWriter::new(out))?;
         let fields = field_names(recorded);
         let schema = match format {
-            Format::Ros2msg => writer.add_schema("fmurunner/msg/Outputs", "ros2msg", ros2msg_schema(recorded, &fields).as_bytes())?,
+            Format::Ros2msg => {
+                writer.add_schema("fmurunner/msg/Outputs", "ros2msg", ros2msg_schema(recorded, &fields).as_bytes())?
+            }
             Format::Json => writer.add_schema("fmurunner.Outputs", "jsonschema", json_schema(recorded).as_bytes())?,
         };
         let mut meta = BTreeMap::new();
         meta.insert("model_identifier".to_string(), model_identifier.to_string());
         meta.insert(
             "field.time".to_string(),
-            serde_json::json!({"variable": null, "unit": "s", "type": "Real", "description": "simulated time"}).to_string(),
+            serde_json::json!({"variable": null, "unit": "s", "type": "Real", "description": "simulated time"})
+                .to_string(),
         );
         for (r, f) in recorded.iter().zip(&fields) {
             let key = match format {
@@ -255,7 +261,15 @@ impl<W: Write + Seek> CaseWriter<W> {
         };
         let channel = writer.add_channel(schema, TOPIC, encoding, &meta)?;
         let (slots, _) = slots(recorded);
-        Ok(Self { writer, channel, sequence: 0, format, slots, recorded: recorded.to_vec(), buf: Vec::with_capacity(256) })
+        Ok(Self {
+            writer,
+            channel,
+            sequence: 0,
+            format,
+            slots,
+            recorded: recorded.to_vec(),
+            buf: Vec::with_capacity(256),
+        })
     }
 
     pub fn write_sample(&mut self, time: f64, sample: &Sample) -> Result<(), mcap::McapError> {
@@ -264,7 +278,12 @@ impl<W: Write + Seek> CaseWriter<W> {
             Format::Json => encode_json(time, sample, &self.slots, &self.recorded, &mut self.buf),
         }
         let ns = log_time_ns(time);
-        let header = mcap::records::MessageHeader { channel_id: self.channel, sequence: self.sequence, log_time: ns, publish_time: ns };
+        let header = mcap::records::MessageHeader {
+            channel_id: self.channel,
+            sequence: self.sequence,
+            log_time: ns,
+            publish_time: ns,
+        };
         self.sequence += 1;
         self.writer.write_to_known_channel(&header, &self.buf)
     }
@@ -313,7 +332,12 @@ mod tests {
     }
     #[test]
     fn field_names_are_valid_and_unique() {
-        let rec = [v("body.Speed", VarType::Real), v("body_speed", VarType::Real), v("2x", VarType::Real), v("time", VarType::Real)];
+        let rec = [
+            v("body.Speed", VarType::Real),
+            v("body_speed", VarType::Real),
+            v("2x", VarType::Real),
+            v("time", VarType::Real),
+        ];
         assert_eq!(field_names(&rec), vec!["body_speed", "body_speed_2", "v_2x", "time_2"]);
     }
     #[test]

@@ -1,5 +1,5 @@
 //! One study, one output folder: the study's identity (`<out>/plan.json`) and the merge of the
-//! case files its shards wrote (issue 6).
+//! case files its shards wrote.
 //!
 //! **plan.json.** The first run into a folder (a whole run or any shard) writes `plan.json`: the
 //! study hash (of the canonical expanded plan and the scenario's bytes), the scenario's hash, the
@@ -105,13 +105,19 @@ impl StudyId {
             d.push(format!("plan.json format {:?} vs {:?}", self.format, other.format));
         }
         if self.scenario_hash != other.scenario_hash {
-            d.push(format!("the scenario file differs (hash {} in the folder, {} given)", self.scenario_hash, other.scenario_hash));
+            d.push(format!(
+                "the scenario file differs (hash {} in the folder, {} given)",
+                self.scenario_hash, other.scenario_hash
+            ));
         }
         if self.fmu_guid != other.fmu_guid {
             d.push(format!("the FMU differs (GUID {} in the folder, {} given)", self.fmu_guid, other.fmu_guid));
         }
         if self.runner_version != other.runner_version {
-            d.push(format!("the runner version differs ({} in the folder, {} here)", self.runner_version, other.runner_version));
+            d.push(format!(
+                "the runner version differs ({} in the folder, {} here)",
+                self.runner_version, other.runner_version
+            ));
         }
         if self.cases != other.cases {
             match self.cases.iter().zip(&other.cases).position(|(a, b)| a != b) {
@@ -170,14 +176,20 @@ pub fn foreign_files(plan: &Plan, out: &Path) -> Vec<String> {
     let mut own = 0;
     let names = |dir: &Path| -> Vec<String> {
         let mut v: Vec<String> = std::fs::read_dir(dir)
-            .map(|rd| rd.flatten().filter(|e| e.path().is_file()).map(|e| e.file_name().to_string_lossy().into_owned()).collect())
+            .map(|rd| {
+                rd.flatten()
+                    .filter(|e| e.path().is_file())
+                    .map(|e| e.file_name().to_string_lossy().into_owned())
+                    .collect()
+            })
             .unwrap_or_default();
         v.sort();
         v
     };
     for name in names(&out.join("cases")) {
         let Some(id) = name.strip_suffix(".json") else { continue };
-        let mine = ids.contains(id) && plan.cases.iter().find(|c| c.id == id).and_then(|c| case_row(plan, c, out)).is_some();
+        let mine =
+            ids.contains(id) && plan.cases.iter().find(|c| c.id == id).and_then(|c| case_row(plan, c, out)).is_some();
         if mine {
             own += 1;
         } else {
@@ -291,7 +303,9 @@ impl MergeReport {
 pub fn merge(plan: &Plan, out: &Path) -> Result<MergeReport, StudyError> {
     let nothing = |reason: String| StudyError::NothingToMerge { dir: out.to_path_buf(), reason };
     if !out.is_dir() {
-        return Err(nothing("the folder does not exist; run the study (or its shards) with --out pointing there first".into()));
+        return Err(nothing(
+            "the folder does not exist; run the study (or its shards) with --out pointing there first".into(),
+        ));
     }
     if !check_folder(plan, out, false)? {
         return Err(nothing(format!("it has no {PLAN_FILE}, so no run of this study has started there")));

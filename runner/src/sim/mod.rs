@@ -7,5 +7,5 @@ pub mod merge;
 pub mod summary;
 
 pub use case::{CaseResult, CaseStatus};
-pub use merge::{merge, MergeReport, StudyError, StudyId};
 pub use executor::{run_plan, BatchReport, Observer, Quiet, RunError, RunOptions};
+pub use merge::{merge, MergeReport, StudyError, StudyId};

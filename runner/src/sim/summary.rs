@@ -6,9 +6,9 @@
 //!   the same bytes on 1 or 16 threads, on one machine or merged from N shards
 //!   ([`super::merge`]), so it carries no wall time.
 //! - `timing.csv` (`timing-<i>of<N>.csv` for shard `i/N`): id, status, wall_time_s per case, the
-//!   runner's one non-deterministic file. Wall time lives beside the summary, not in it: issue 4
-//!   asks for wall time per case, issue 6 for a merged summary equal byte for byte to a
-//!   single-machine run's, and both hold only this way.
+//!   runner's one non-deterministic file. Wall time lives beside the summary, not in it: users
+//!   want the wall time of every case, and a merged summary equal byte for byte to a
+//!   single-machine run's; both hold only this way.
 //!
 //! Rows are read back from the case records (not taken from memory) for every table, so a
 //! single-machine run and a merge go through exactly the same bytes. The records keep metrics
@@ -125,7 +125,9 @@ pub mod exact_metrics {
                     "inf" => Ok((k, f64::INFINITY)),
                     "-inf" => Ok((k, f64::NEG_INFINITY)),
                     "NaN" => Ok((k, f64::NAN)),
-                    _ => Err(serde::de::Error::custom(format!("metric {k}: {t:?} is not a number (allowed: a JSON number, \"inf\", \"-inf\", \"NaN\")"))),
+                    _ => Err(serde::de::Error::custom(format!(
+                        "metric {k}: {t:?} is not a number (allowed: a JSON number, \"inf\", \"-inf\", \"NaN\")"
+                    ))),
                 },
             })
             .collect()
@@ -144,7 +146,8 @@ mod tests {
 
     #[test]
     fn metrics_round_trip_exactly_including_non_finite() {
-        let mut vals = vec![0.1, 1.0 / 3.0, -2.5e-300, 5e-324, f64::MAX, 123456789.12345678, f64::INFINITY, f64::NEG_INFINITY];
+        let mut vals =
+            vec![0.1, 1.0 / 3.0, -2.5e-300, 5e-324, f64::MAX, 123456789.12345678, f64::INFINITY, f64::NEG_INFINITY];
         // A spread of awkward doubles (the default serde_json parser is off by an ulp on some).
         let mut x = 0.7f64;
         for _ in 0..2000 {
@@ -158,7 +161,8 @@ mod tests {
         for ((_, a), (_, b)) in m.m.iter().zip(&back.m) {
             assert_eq!(a.to_bits(), b.to_bits(), "{a:?} came back as {b:?}");
         }
-        let nan: M = serde_json::from_str(&serde_json::to_string(&M { m: vec![("n".into(), f64::NAN)] }).unwrap()).unwrap();
+        let nan: M =
+            serde_json::from_str(&serde_json::to_string(&M { m: vec![("n".into(), f64::NAN)] }).unwrap()).unwrap();
         assert!(nan.m[0].1.is_nan());
         let bad = serde_json::from_str::<M>(r#"{"m":[["x","lots"]]}"#).err().unwrap().to_string();
         assert!(bad.contains("metric x") && bad.contains("lots"), "{bad}");

@@ -3,8 +3,8 @@
 //! travel per wing case, per-cycle energy by subsystem, HGSM vs CGSM, current effects), draws the
 //! plots and writes the findings report with the seed numbers beside the model's.
 pub mod plots;
-pub mod seeds;
 pub mod report;
+pub mod seeds;
 pub mod studies;
 
 /// The runner's generic optimiser.
@@ -31,7 +31,10 @@ impl Progress {
         let bar = std::io::stderr().is_terminal().then(|| {
             let b = indicatif::ProgressBar::new(0);
             b.set_style(
-                indicatif::ProgressStyle::with_template("{msg} {bar:40} {pos}/{len} cases  {elapsed_precise}, ETA {eta}").expect("valid template"),
+                indicatif::ProgressStyle::with_template(
+                    "{msg} {bar:40} {pos}/{len} cases  {elapsed_precise}, ETA {eta}",
+                )
+                .expect("valid template"),
             );
             b.set_message(label.to_string());
             b
@@ -59,9 +62,8 @@ impl Observer for Progress {
         if r.status != CaseStatus::Passed {
             *self.failed.lock().unwrap() += 1;
         }
-        match &self.bar {
-            Some(b) => b.inc(1),
-            None => {}
+        if let Some(b) = &self.bar {
+            b.inc(1);
         }
     }
 }

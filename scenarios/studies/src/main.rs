@@ -26,8 +26,18 @@ struct Args {
 
 fn parse() -> Result<Args> {
     let mut it = std::env::args().skip(1);
-    let cmd = it.next().ok_or_else(|| anyhow!("usage: glider-studies gen [--check] | run [--smoke] [--docs] [--only-combined] [-o DIR] [-j N]"))?;
-    let mut a = Args { cmd, smoke: false, docs: false, check: false, only_combined: false, out: repo_root().join("target/studies"), threads: 0 };
+    let cmd = it.next().ok_or_else(|| {
+        anyhow!("usage: glider-studies gen [--check] | run [--smoke] [--docs] [--only-combined] [-o DIR] [-j N]")
+    })?;
+    let mut a = Args {
+        cmd,
+        smoke: false,
+        docs: false,
+        check: false,
+        only_combined: false,
+        out: repo_root().join("target/studies"),
+        threads: 0,
+    };
     while let Some(x) = it.next() {
         match x.as_str() {
             "--smoke" => a.smoke = true,
@@ -61,7 +71,12 @@ impl OptimizeObserver for OptProgress {
     }
 }
 
-fn optimize(spec: &Path, out: &Path, threads: usize, smoke: bool) -> Result<(Optimization, Vec<glider_studies::optimize::CaseOptimum>, f64)> {
+fn optimize(
+    spec: &Path,
+    out: &Path,
+    threads: usize,
+    smoke: bool,
+) -> Result<(Optimization, Vec<glider_studies::optimize::CaseOptimum>, f64)> {
     let mut opt = Optimization::from_yaml_file(spec).map_err(|e| anyhow!("{e}"))?;
     let n = opt.plan.cases.len();
     let only: Option<Vec<usize>> = smoke.then(|| vec![0, n - 1]);
@@ -74,7 +89,10 @@ fn optimize(spec: &Path, out: &Path, threads: usize, smoke: bool) -> Result<(Opt
     use std::io::IsTerminal;
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new(0);
-        b.set_style(indicatif::ProgressStyle::with_template("{msg} {bar:40} {pos}/{len} optimisations {elapsed_precise}").expect("template"));
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{msg} {bar:40} {pos}/{len} optimisations {elapsed_precise}")
+                .expect("template"),
+        );
         b.set_message(spec.file_name().unwrap_or_default().to_string_lossy().to_string());
         b
     });
@@ -109,7 +127,10 @@ fn real_main() -> Result<bool> {
             if a.check {
                 let old = std::fs::read_to_string(&path).unwrap_or_default();
                 if old != text {
-                    eprintln!("{} is out of date with the plant's trims: run `cargo run -p glider-studies -- gen`", path.display());
+                    eprintln!(
+                        "{} is out of date with the plant's trims: run `cargo run -p glider-studies -- gen`",
+                        path.display()
+                    );
                     return Ok(false);
                 }
                 println!("{} is up to date", path.display());
@@ -129,8 +150,7 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
     std::fs::create_dir_all(out)?;
     let plots = out.join("plots");
     std::fs::create_dir_all(&plots)?;
-    let mut r = report::Report::default();
-    r.smoke = a.smoke;
+    let mut r = report::Report { smoke: a.smoke, ..Default::default() };
 
     // Combined matrix (the README's main job): full in a normal run, a slice in the smoke run.
     let comb_plan_len = 180;
@@ -152,7 +172,19 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
 
     // Seed 000 Table 3 and the sensor-power sweep at fixed settings.
     let t3 = run_scenario(&sc.join("table3.yaml"), &out.join("table3"), a.threads, None, "table 3")?;
-    r.table3 = t3.results.iter().map(|x| (x.name.clone().unwrap_or_default(), t3.metric(x, "cycle.time.final"), t3.metric(x, "cycle.range.final"), t3.metric(x, "range_per_energy.final"), t3.metric(x, "cycle.energy.final"))).collect();
+    r.table3 = t3
+        .results
+        .iter()
+        .map(|x| {
+            (
+                x.name.clone().unwrap_or_default(),
+                t3.metric(x, "cycle.time.final"),
+                t3.metric(x, "cycle.range.final"),
+                t3.metric(x, "range_per_energy.final"),
+                t3.metric(x, "cycle.energy.final"),
+            )
+        })
+        .collect();
     let only = a.smoke.then(|| vec![0, 2, 8, 9, 11, 17]);
     let sp = run_scenario(&sc.join("sensor-power.yaml"), &out.join("sensor-power"), a.threads, only, "sensor power")?;
     let prow: Vec<PowerRow> = studies::power_rows(&sp);
@@ -161,7 +193,12 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
     // Optimiser per sensor power, both strategies.
     let mut optima_pts = Vec::new();
     for (m, name) in [(1, "cgsm"), (2, "hgsm")] {
-        let (opt, optima, wall) = optimize(&sc.join(format!("optimize-{name}.yaml")), &out.join(format!("optimize-{name}")), a.threads, a.smoke)?;
+        let (opt, optima, wall) = optimize(
+            &sc.join(format!("optimize-{name}.yaml")),
+            &out.join(format!("optimize-{name}")),
+            a.threads,
+            a.smoke,
+        )?;
         let evals: usize = optima.iter().map(|o| o.evaluations).sum();
         r.optimizer_speed.push((name.to_uppercase(), optima.len(), evals, wall));
         let budget = opt.settings.max_evaluations;
@@ -193,7 +230,8 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
                 feasible: o.feasible,
                 cycle_time_s: o.result.metric("cycle.time.final").unwrap_or(f64::NAN),
                 range_m: o.result.metric("cycle.range.final").unwrap_or(f64::NAN),
-                speed_m_s: o.result.metric("cycle.range.final").unwrap_or(f64::NAN) / o.result.metric("cycle.time.final").unwrap_or(f64::NAN),
+                speed_m_s: o.result.metric("cycle.range.final").unwrap_or(f64::NAN)
+                    / o.result.metric("cycle.time.final").unwrap_or(f64::NAN),
                 stopped: if o.converged { "tolerance".into() } else { format!("budget ({budget} evaluations)") },
                 at_bounds,
             });

@@ -71,7 +71,16 @@ pub fn combined_summary(run: &Run) -> CombinedSummary {
         run.results.len() as f64 / run.wall_s.max(1e-9),
         run.out.display()
     );
-    CombinedSummary { cases: run.results.len(), passed, wall_s: run.wall_s, failed_wing_cases: failed, first_error, line, by_wing, current_dv }
+    CombinedSummary {
+        cases: run.results.len(),
+        passed,
+        wall_s: run.wall_s,
+        failed_wing_cases: failed,
+        first_error,
+        line,
+        by_wing,
+        current_dv,
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -195,7 +204,8 @@ impl Report {
     }
 
     fn fixed_curve(&self, mode: i32) -> Vec<(f64, f64)> {
-        let mut v: Vec<(f64, f64)> = self.power.iter().filter(|o| o.mode == mode).map(|o| (o.power_w, o.f_m_per_j)).collect();
+        let mut v: Vec<(f64, f64)> =
+            self.power.iter().filter(|o| o.mode == mode).map(|o| (o.power_w, o.f_m_per_j)).collect();
         v.sort_by(|a, b| a.0.total_cmp(&b.0));
         v
     }
@@ -227,7 +237,8 @@ impl Report {
         let t04s = TABLE4[3].2 - TABLE4[3].4;
         for w in &self.wing {
             let seed = TABLE4.iter().find(|t| t.0 == w.case);
-            let (sp, sm, ssm, st) = seed.map_or((f64::NAN, f64::NAN, f64::NAN, f64::NAN), |t| (t.1, t.2, t.4, t.2 - t.4));
+            let (sp, sm, ssm, st) =
+                seed.map_or((f64::NAN, f64::NAN, f64::NAN, f64::NAN), |t| (t.1, t.2, t.4, t.2 - t.4));
             let _ = writeln!(
                 s,
                 "| {:02} | {} / {} | {} / {} | {} / {} | {} / {} | {} / {} | {}, {} | {} |",
@@ -249,14 +260,22 @@ impl Report {
                 } else {
                     "diverged".into()
                 },
-                if w.dive_error.is_none() && w.dive_glide_deg.abs() <= 90.0 { f(w.dive_glide_deg, 2) } else { "—".into() },
+                if w.dive_error.is_none() && w.dive_glide_deg.abs() <= 90.0 {
+                    f(w.dive_glide_deg, 2)
+                } else {
+                    "—".into()
+                },
                 if w.stable_dive { "yes" } else { "no" }
             );
         }
         let m06 = self.travel(6) / t04m;
         let least = (1..=6u8).min_by(|a, b| self.travel(*a).total_cmp(&self.travel(*b))).unwrap_or(0);
         let order = self.travel_order();
-        let order_text = order.iter().map(|c| format!("{c:02} ({} mm)", f(self.travel(*c) * 1e3, 2))).collect::<Vec<_>>().join(" < ");
+        let order_text = order
+            .iter()
+            .map(|c| format!("{c:02} ({} mm)", f(self.travel(*c) * 1e3, 2)))
+            .collect::<Vec<_>>()
+            .join(" < ");
         let _ = writeln!(
             s,
             "\n**Travel ordering.** Seed 001 Table 4 [T]: 06 < 05 < 01 < 02 < 03 < 04. Model: {order_text} — {}.",
@@ -268,7 +287,7 @@ impl Report {
              (ratio 0.485). Model: case 06 / case 04 = {} ({} % less); the least travel of cases 01–06 is case {least:02}. \
              The piston offsets are a force balance only (ρπr² = 17.67 kg/m) and match Table 4 to {} m at most; the \
              movable-mass positions depend on the mass geometry seed 001 does not publish (the KMOU preset carries \
-             designer values, PHYSICS.md §9), so their absolute values differ from Table 4 while the ordering \
+             designer values, docs/physics.md §9), so their absolute values differ from Table 4 while the ordering \
              follows the moment coefficient K_M of each wing position.\n",
             f(m06, 3),
             f(100.0 * (1.0 - m06), 1),
@@ -315,15 +334,29 @@ impl Report {
                     let _ = writeln!(s, "| {:02} | {} | | | |", w.case, departs(w.equal_pitch_range_deg));
                 }
                 None => {
-                    let _ = writeln!(s, "| {:02} | {} | {} | {} | {} |", w.case, f(w.equal_speed, 4), f(w.equal_glide_deg, 2), f(w.equal_depth, 1), f(w.equal_x, 1));
+                    let _ = writeln!(
+                        s,
+                        "| {:02} | {} | {} | {} | {} |",
+                        w.case,
+                        f(w.equal_speed, 4),
+                        f(w.equal_glide_deg, 2),
+                        f(w.equal_depth, 1),
+                        f(w.equal_x, 1)
+                    );
                 }
             }
         }
-        let ok: Vec<&WingRow> = self.wing.iter().filter(|w| w.equal_error.is_none() && w.equal_stable && w.equal_speed.is_finite()).collect();
+        let ok: Vec<&WingRow> = self
+            .wing
+            .iter()
+            .filter(|w| w.equal_error.is_none() && w.equal_stable && w.equal_speed.is_finite())
+            .collect();
         let fastest = ok.iter().max_by(|a, b| a.equal_speed.total_cmp(&b.equal_speed)).map_or(0, |w| w.case);
         let deepest = ok.iter().max_by(|a, b| a.equal_depth.total_cmp(&b.equal_depth)).map_or(0, |w| w.case);
-        let sat: Vec<String> = self.wing.iter().filter(|w| w.case <= 6 && w.fast_saturated).map(|w| format!("{:02}", w.case)).collect();
-        let unstable: Vec<String> = self.wing.iter().filter(|w| !w.stable_dive).map(|w| format!("{:02}", w.case)).collect();
+        let sat: Vec<String> =
+            self.wing.iter().filter(|w| w.case <= 6 && w.fast_saturated).map(|w| format!("{:02}", w.case)).collect();
+        let unstable: Vec<String> =
+            self.wing.iter().filter(|w| !w.stable_dive).map(|w| format!("{:02}", w.case)).collect();
         let _ = writeln!(
             s,
             "\nWith equal inputs the fastest case is {fastest:02} and the deepest {deepest:02} (seed: case 06 for both [F]). \
@@ -347,11 +380,24 @@ impl Report {
         for (g, t, x, ff, e) in &self.table3 {
             let k = if g.ends_with('2') { 1 } else { 0 };
             let (a, b) = (TABLE3_SIM[k], TABLE3_TRIAL[k]);
-            let _ = writeln!(s, "| {g} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} |", a.1, b.1, f(t / 60.0, 1), a.2, b.2, f(*x, 0), a.4, b.4, f(*ff, 4), f(e / 1e3, 2));
+            let _ = writeln!(
+                s,
+                "| {g} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} |",
+                a.1,
+                b.1,
+                f(t / 60.0, 1),
+                a.2,
+                b.2,
+                f(*x, 0),
+                a.4,
+                b.4,
+                f(*ff, 4),
+                f(e / 1e3, 2)
+            );
         }
         let _ = writeln!(
             s,
-            "\nThe model integrates the glide with the physical sign of the buoyancy change with depth (PHYSICS.md §2); the digest's \
+            "\nThe model integrates the glide with the physical sign of the buoyancy change with depth (docs/physics.md §2); the digest's \
              quasi-steady check of the same settings [C] gives 245.5 / 356.9 min of glide alone for groups 1 / 2, so the model's \
              times are expected to sit above Table 3's, more so for group 2. Seed 000 counts the range over 50–950 m of the dive (eq. 34), \
              the model counts the whole track surface to surface.\n"
@@ -398,7 +444,11 @@ impl Report {
         let _ = writeln!(s, "| strategy | P (W) | m_b1 (g) | m_b2 (g) | dive / climb pitch (°) | F (m/J) | best known F (m/J), from the optimum at | cycle time (min) | mean speed (m/s) | evaluations | stopped by | on a bound | feasible |");
         let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
         for o in &self.optima {
-            let env = self.envelope(o.mode).into_iter().find(|e| e.0 == o.power_w).unwrap_or((o.power_w, f64::NAN, o.power_w));
+            let env = self.envelope(o.mode).into_iter().find(|e| e.0 == o.power_w).unwrap_or((
+                o.power_w,
+                f64::NAN,
+                o.power_w,
+            ));
             let _ = writeln!(
                 s,
                 "| {} | {} | {} | {} | {} / {} | {} | {} | {} | {} | {} | {} | {} | {} |",
@@ -409,7 +459,11 @@ impl Report {
                 f(o.x[2].to_degrees(), 1),
                 f(o.x[3].to_degrees(), 1),
                 f(o.f, 4),
-                if env.2 == o.power_w { format!("{} (itself)", f(env.1, 4)) } else { format!("{}, {} W", f(env.1, 4), env.2) },
+                if env.2 == o.power_w {
+                    format!("{} (itself)", f(env.1, 4))
+                } else {
+                    format!("{}, {} W", f(env.1, 4), env.2)
+                },
                 f(o.cycle_time_s / 60.0, 1),
                 f(o.speed_m_s, 3),
                 o.evaluations,
@@ -419,14 +473,20 @@ impl Report {
             );
         }
         let (ec, eh) = (self.envelope_curve(1), self.envelope_curve(2));
-        let better: Vec<String> = ec.iter().zip(&eh).filter(|(c, h)| h.1 > c.1).map(|(c, _)| format!("{}", c.0)).collect();
+        let better: Vec<String> =
+            ec.iter().zip(&eh).filter(|(c, h)| h.1 > c.1).map(|(c, _)| format!("{}", c.0)).collect();
         let crossings = crossings(&ec, &eh);
         let ballast = |m: i32, first: bool, k: usize| {
             let mut v: Vec<&OptRow> = self.optima.iter().filter(|o| o.mode == m).collect();
             v.sort_by(|a, b| a.power_w.total_cmp(&b.power_w));
             (if first { v.first() } else { v.last() }).map_or(f64::NAN, |o| o.x[k] * 1e6)
         };
-        let low_speed = self.optima.iter().filter(|o| o.mode == 1).min_by(|a, b| a.power_w.total_cmp(&b.power_w)).map_or(f64::NAN, |o| o.speed_m_s);
+        let low_speed = self
+            .optima
+            .iter()
+            .filter(|o| o.mode == 1)
+            .min_by(|a, b| a.power_w.total_cmp(&b.power_w))
+            .map_or(f64::NAN, |o| o.speed_m_s);
         let _ = writeln!(
             s,
             "\n| trend | seed 000 | model |\n|---|---|---|\n\
@@ -483,7 +543,11 @@ impl Report {
             let _ = write!(s, "| {} |", f(n.glide_deg, 1));
             for p in &profiles {
                 let r = self.currents.iter().find(|r| &r.profile == p && (r.glide_deg - n.glide_deg).abs() < 0.5);
-                let _ = write!(s, " {} |", r.map_or("—".into(), |r| format!("{}, {}", f(r.horizontal_m_s, 3), f(r.sink_m_s, 3))));
+                let _ = write!(
+                    s,
+                    " {} |",
+                    r.map_or("—".into(), |r| format!("{}, {}", f(r.horizontal_m_s, 3), f(r.sink_m_s, 3)))
+                );
             }
             let _ = writeln!(s);
         }
@@ -509,7 +573,7 @@ impl Report {
             s,
             "A uniform current moves the water, not the glider through it: the motion relative to the water is unchanged, so the ground \
              speed shifts by exactly ±U and the sink rate not at all (seed 004's Fig 7 sink-rate change comes from rotating lift and drag \
-             by Δγ, eqs 16–17, which PHYSICS.md §5 does not use). Seed 004's ±16–17 % then implies a still-water horizontal speed of \
+             by Δγ, eqs 16–17, which docs/physics.md §5 does not use). Seed 004's ±16–17 % then implies a still-water horizontal speed of \
              ≈ 0.6 m/s (or 1.2 m/s if 17 % is the whole swing) [C]; at this model's peak the same ±0.1 m/s is ±{} %. The sheared profile \
              acts only while the glider is in the sheared layer (0–400 m) and the upwelling current reduces the sink rate by its own speed.\n",
             pk.map_or("—".into(), |p| f(100.0 * 0.1 / p.1, 1))
@@ -519,7 +583,11 @@ impl Report {
         // ---------------------------------------------------------------- combined
         let _ = writeln!(s, "## 6. Combined matrix (README main job) — `scenarios/combined.yaml`\n");
         if let Some(c) = &self.combined {
-            let _ = writeln!(s, "KMOU wing cases 01–06 × sensor powers × current profiles, CGSM, two cycles: {} cases, {} passed.\n", c.cases, c.passed);
+            let _ = writeln!(
+                s,
+                "KMOU wing cases 01–06 × sensor powers × current profiles, CGSM, two cycles: {} cases, {} passed.\n",
+                c.cases, c.passed
+            );
             if !c.failed_wing_cases.is_empty() {
                 let first = c.first_error.as_deref().unwrap_or_default();
                 if first.contains("is not attainable: ") {
@@ -531,10 +599,18 @@ impl Report {
                         short_error(first)
                     );
                 } else {
-                    let _ = writeln!(s, "Failed cases are of wing case(s) {:?}. First error: `{}`\n", c.failed_wing_cases, short_error(first));
+                    let _ = writeln!(
+                        s,
+                        "Failed cases are of wing case(s) {:?}. First error: `{}`\n",
+                        c.failed_wing_cases,
+                        short_error(first)
+                    );
                 }
             }
-            let _ = writeln!(s, "| wing case | mean range per energy over the powers, no current (m/J) | cases |\n|---|---|---|");
+            let _ = writeln!(
+                s,
+                "| wing case | mean range per energy over the powers, no current (m/J) | cases |\n|---|---|---|"
+            );
             for (w, v, n) in &c.by_wing {
                 let _ = writeln!(s, "| {w:02} | {} | {n} |", f(*v, 5));
             }
@@ -550,7 +626,10 @@ impl Report {
         for (n, k, w) in &self.wall {
             let _ = writeln!(s, "| {n} | {k} | {} | {} |", f(*w, 2), f(*k as f64 / w.max(1e-9), 1));
         }
-        let _ = writeln!(s, "\n| optimiser | optimisations | evaluations | wall (s) | evaluations/s |\n|---|---|---|---|---|");
+        let _ = writeln!(
+            s,
+            "\n| optimiser | optimisations | evaluations | wall (s) | evaluations/s |\n|---|---|---|---|---|"
+        );
         for (n, k, e, w) in &self.optimizer_speed {
             let _ = writeln!(s, "| {n} | {k} | {e} | {} | {} |", f(*w, 2), f(*e as f64 / w.max(1e-9), 1));
         }
@@ -583,8 +662,11 @@ impl Report {
             self.seed_sign.0,
             f(self.seed_sign.1, 2)
         );
-        for (settings, title) in [("best", "best known settings"), ("group-1", "group-1 settings (780 / 1060 g, ±17°)")] {
-            let get = |m: i32, v: &str| self.seed_diff.iter().find(|d| d.settings == settings && d.mode == m && d.variant == v);
+        for (settings, title) in [("best", "best known settings"), ("group-1", "group-1 settings (780 / 1060 g, ±17°)")]
+        {
+            let get = |m: i32, v: &str| {
+                self.seed_diff.iter().find(|d| d.settings == settings && d.mode == m && d.variant == v)
+            };
             let _ = writeln!(s, "| {title}: variant | CGSM F (m/J) | HGSM F (m/J) | HGSM − CGSM |\n|---|---|---|---|");
             let cell = |d: &DiffRow, band: bool| {
                 if let Some(e) = &d.error {
@@ -601,9 +683,11 @@ impl Report {
                         continue;
                     }
                     let (Some(c), Some(h)) = (get(1, v), get(2, v)) else { continue };
-                    let what = if band { format!("{}, range over 50–950 m only", label(v)) } else { label(v).to_string() };
+                    let what =
+                        if band { format!("{}, range over 50–950 m only", label(v)) } else { label(v).to_string() };
                     let gain = if c.completed && h.completed {
-                        let (fc, fh) = if band { (c.f_50_950_m_per_j, h.f_50_950_m_per_j) } else { (c.f_m_per_j, h.f_m_per_j) };
+                        let (fc, fh) =
+                            if band { (c.f_50_950_m_per_j, h.f_50_950_m_per_j) } else { (c.f_m_per_j, h.f_m_per_j) };
                         format!("{:+.1} %", pct(fh, fc))
                     } else {
                         "—".to_string()
@@ -704,7 +788,12 @@ impl Report {
                 .currents
                 .iter()
                 .filter(|r| r.profile == prof)
-                .filter_map(|r| self.currents.iter().find(|n| n.profile == "none" && (n.glide_deg - r.glide_deg).abs() < 0.5).map(|n| r.horizontal_m_s - n.horizontal_m_s))
+                .filter_map(|r| {
+                    self.currents
+                        .iter()
+                        .find(|n| n.profile == "none" && (n.glide_deg - r.glide_deg).abs() < 0.5)
+                        .map(|n| r.horizontal_m_s - n.horizontal_m_s)
+                })
                 .collect();
             if v.is_empty() {
                 f64::NAN
@@ -719,7 +808,12 @@ impl Report {
         self.currents
             .iter()
             .filter(|r| r.profile == "along+0.1" || r.profile == "against-0.1")
-            .filter_map(|r| self.currents.iter().find(|n| n.profile == "none" && (n.glide_deg - r.glide_deg).abs() < 0.5).map(|n| (r.sink_m_s - n.sink_m_s).abs()))
+            .filter_map(|r| {
+                self.currents
+                    .iter()
+                    .find(|n| n.profile == "none" && (n.glide_deg - r.glide_deg).abs() < 0.5)
+                    .map(|n| (r.sink_m_s - n.sink_m_s).abs())
+            })
             .fold(0.0, f64::max)
     }
 
@@ -730,24 +824,35 @@ impl Report {
         for w in &self.wing {
             if let Some(t) = TABLE4.iter().find(|t| t.0 == w.case) {
                 if !((w.dive_d_p1 - t.1).abs() < 1e-4 && (w.surf_d_p1 - t.3).abs() < 1e-4) {
-                    bad.push(format!("case {:02}: piston offsets {:.5}/{:.5} m vs Table 4 {:.5}/{:.5} m (> 1e-4 m apart)", w.case, w.dive_d_p1, w.surf_d_p1, t.1, t.3));
+                    bad.push(format!(
+                        "case {:02}: piston offsets {:.5}/{:.5} m vs Table 4 {:.5}/{:.5} m (> 1e-4 m apart)",
+                        w.case, w.dive_d_p1, w.surf_d_p1, t.1, t.3
+                    ));
                 }
             }
             if w.stable_dive && !((w.dive_speed - 0.4).abs() < 0.01 && (w.dive_glide_deg + 25.0).abs() < 0.5) {
-                bad.push(format!("case {:02}: the steady dive flew at {:.4} m/s, {:.2}° instead of 0.4 m/s, -25°", w.case, w.dive_speed, w.dive_glide_deg));
+                bad.push(format!(
+                    "case {:02}: the steady dive flew at {:.4} m/s, {:.2}° instead of 0.4 m/s, -25°",
+                    w.case, w.dive_speed, w.dive_glide_deg
+                ));
             }
         }
         if !self.wing.is_empty() {
             let t: Vec<f64> = (1..=6u8).map(|c| self.travel(c)).collect();
             let least = (0..6).min_by(|&a, &b| t[a].total_cmp(&t[b])).unwrap_or(0) + 1;
             if least != 6 {
-                bad.push(format!("the least shifter travel of cases 01-06 is case {least:02}, not the aft wing 06 (travels {t:?})"));
+                bad.push(format!(
+                    "the least shifter travel of cases 01-06 is case {least:02}, not the aft wing 06 (travels {t:?})"
+                ));
             }
             if self.travel_order() != SEED001_TRAVEL_ORDER {
-                bad.push(format!("shifter travel order of cases 01-06 is {:?}, seed 001 Table 4 has {SEED001_TRAVEL_ORDER:?}", self.travel_order()));
+                bad.push(format!(
+                    "shifter travel order of cases 01-06 is {:?}, seed 001 Table 4 has {SEED001_TRAVEL_ORDER:?}",
+                    self.travel_order()
+                ));
             }
             let r = t[5] / t[3];
-            if !(r < 0.75) {
+            if r.is_nan() || r >= 0.75 {
                 bad.push(format!("case 06 / case 04 shifter travel is {r:.3}; seed 001 has 0.485 (51 % less)"));
             }
         }
@@ -755,7 +860,10 @@ impl Report {
         for p in &self.power {
             let want = if p.mode == 1 { 1 } else { 3 };
             if p.error.is_none() && p.kind != want {
-                bad.push(format!("sensor power: strategy {} at {} W measured a cycle of kind {} (want {want})", p.mode, p.power_w, p.kind));
+                bad.push(format!(
+                    "sensor power: strategy {} at {} W measured a cycle of kind {} (want {want})",
+                    p.mode, p.power_w, p.kind
+                ));
             }
         }
         // Sensor power at fixed settings: F falls with power.
@@ -774,7 +882,9 @@ impl Report {
             v.sort_by(|a, b| a.power_w.total_cmp(&b.power_w));
             for w in v.windows(2) {
                 let predicted = w[0].energy_j + (w[1].power_w - w[0].power_w) * w[0].cycle_time_s;
-                if !((w[1].energy_j - predicted).abs() < 0.01 * w[1].energy_j && (w[1].cycle_time_s - w[0].cycle_time_s).abs() < 1.0) {
+                if !((w[1].energy_j - predicted).abs() < 0.01 * w[1].energy_j
+                    && (w[1].cycle_time_s - w[0].cycle_time_s).abs() < 1.0)
+                {
                     bad.push(format!(
                         "strategy {m}: the cycle at {} W does not differ from {} W by the hotel energy only (E {:.0} J, predicted {:.0} J; T {:.0} / {:.0} s)",
                         w[1].power_w, w[0].power_w, w[1].energy_j, predicted, w[1].cycle_time_s, w[0].cycle_time_s
@@ -790,7 +900,10 @@ impl Report {
             if o.mode == 1 {
                 if let Some(p) = self.power.iter().find(|p| p.mode == 1 && p.power_w == o.power_w) {
                     if o.f < p.f_m_per_j * (1.0 - 1e-9) {
-                        bad.push(format!("CGSM optimum at {} W ({:.5} m/J) is worse than the start settings ({:.5} m/J)", o.power_w, o.f, p.f_m_per_j));
+                        bad.push(format!(
+                            "CGSM optimum at {} W ({:.5} m/J) is worse than the start settings ({:.5} m/J)",
+                            o.power_w, o.f, p.f_m_per_j
+                        ));
                     }
                 }
             }
@@ -800,10 +913,14 @@ impl Report {
             v.sort_by(|a, b| a.power_w.total_cmp(&b.power_w));
             if v.len() >= 2 {
                 let (a, b) = (v[0], v[v.len() - 1]);
-                if !(b.f < a.f) {
-                    bad.push(format!("strategy {m}: optimal F does not fall with power ({} W: {:.5}, {} W: {:.5})", a.power_w, a.f, b.power_w, b.f));
+                if b.f.is_nan() || a.f.is_nan() || b.f >= a.f {
+                    bad.push(format!(
+                        "strategy {m}: optimal F does not fall with power ({} W: {:.5}, {} W: {:.5})",
+                        a.power_w, a.f, b.power_w, b.f
+                    ));
                 }
-                if !(b.x[0] + b.x[1] > a.x[0] + a.x[1]) {
+                let (sb, sa) = (b.x[0] + b.x[1], a.x[0] + a.x[1]);
+                if sb.is_nan() || sa.is_nan() || sb <= sa {
                     bad.push(format!(
                         "strategy {m}: optimal ballast m_b1 + m_b2 does not grow with power ({} W: {:.0} g, {} W: {:.0} g)",
                         a.power_w,
@@ -818,21 +935,31 @@ impl Report {
         let (a, b) = self.current_change();
         if !self.currents.is_empty() {
             if !((a - 0.1).abs() < 2e-3 && (b + 0.1).abs() < 2e-3) {
-                bad.push(format!("±0.1 m/s currents changed the horizontal speed by {a:.4} / {b:.4} m/s (expected ±0.1)"));
+                bad.push(format!(
+                    "±0.1 m/s currents changed the horizontal speed by {a:.4} / {b:.4} m/s (expected ±0.1)"
+                ));
             }
             if self.sink_change() > 1e-3 {
-                bad.push(format!("a uniform horizontal current changed the sink rate by {:.5} m/s", self.sink_change()));
+                bad.push(format!(
+                    "a uniform horizontal current changed the sink rate by {:.5} m/s",
+                    self.sink_change()
+                ));
             }
             if let Some((x, _)) = peak_angle(&self.currents, "none") {
                 if !(30.0..=38.0).contains(&x) {
-                    bad.push(format!("largest horizontal speed at a glide angle of {x:.1}°; seed 004 33°, quadratic polars 35-36.5°"));
+                    bad.push(format!(
+                        "largest horizontal speed at a glide angle of {x:.1}°; seed 004 33°, quadratic polars 35-36.5°"
+                    ));
                 }
             }
         }
         if let Some(c) = &self.combined {
             for w in [1, 5, 6] {
                 if c.failed_wing_cases.contains(&w) {
-                    bad.push(format!("combined matrix: wing case {w:02} failed ({})", c.first_error.clone().unwrap_or_default()));
+                    bad.push(format!(
+                        "combined matrix: wing case {w:02} failed ({})",
+                        c.first_error.clone().unwrap_or_default()
+                    ));
                 }
             }
         }

@@ -1,6 +1,6 @@
 //! Published numbers the studies compare against, as printed in the seeds (digest:
 //! brief seed-findings; tags: [T] table, [X] text/equation, [F] figure only, [C] computed from the
-//! seed's own equations). Signs follow PHYSICS.md (dive negative).
+//! seed's own equations). Signs follow docs/physics.md (dive negative).
 
 /// Seed 001 Table 4 [T]: steady glides at V = 0.4 m/s, ξ = -25° (dive) / +25° (surfacing):
 /// (case, dive d_p1, dive d_m1, surf d_p1, surf d_m1), m. Cases 07/08 have no entry.
@@ -35,9 +35,11 @@ pub const KMOU_PISTON_STROKE_M: f64 = 0.1;
 pub const KMOU_MAX_SPEED_M_S: f64 = 1.029;
 
 /// Seed 000 Table 3 [T], simulation column: (group, time min, range m, pitch °, F m/J).
-pub const TABLE3_SIM: [(u8, f64, f64, f64, f64); 2] = [(1, 234.0, 5146.0, 17.0, 0.1204), (2, 287.0, 5635.0, 15.0, 0.1316)];
+pub const TABLE3_SIM: [(u8, f64, f64, f64, f64); 2] =
+    [(1, 234.0, 5146.0, 17.0, 0.1204), (2, 287.0, 5635.0, 15.0, 0.1316)];
 /// Seed 000 Table 3 [T], sea-trial column.
-pub const TABLE3_TRIAL: [(u8, f64, f64, f64, f64); 2] = [(1, 238.0, 4930.0, 16.8, 0.1149), (2, 291.0, 5420.0, 14.7, 0.126)];
+pub const TABLE3_TRIAL: [(u8, f64, f64, f64, f64); 2] =
+    [(1, 238.0, 4930.0, 16.8, 0.1149), (2, 291.0, 5420.0, 14.7, 0.126)];
 
 /// Seed 000 §5 [X]: HGSM range gain over CGSM at 0.2 W, %.
 pub const HGSM_GAIN_AT_0_2_W_PCT: f64 = 24.13;

@@ -16,7 +16,7 @@ const DEG: f64 = std::f64::consts::PI / 180.0;
 // ---------------------------------------------------------------------------------------------
 
 /// The model's inputs for one wing case: the steady ±25°/0.4 m/s glides (Table 4) and the
-/// -35°/2 kn glide (Table 5), from the plant's own trim solver (PHYSICS.md §6).
+/// -35°/2 kn glide (Table 5), from the plant's own trim solver (docs/physics.md §6).
 #[derive(Debug, Clone, Copy)]
 pub struct WingInputs {
     pub case: u8,
@@ -49,7 +49,8 @@ pub fn wing_inputs(case: u8) -> Result<WingInputs> {
     let n = p.neutral_engine_state(0.0);
     let dive = trim_for_glide(p, -25.0 * DEG, 0.4, 0.0).map_err(|e| anyhow!("case {case} dive trim: {e}"))?;
     let surf = trim_for_glide(p, 25.0 * DEG, 0.4, 0.0).map_err(|e| anyhow!("case {case} surfacing trim: {e}"))?;
-    let fast = trim_for_glide(p, -35.0 * DEG, crate::seeds::KMOU_MAX_SPEED_M_S, 0.0).map_err(|e| anyhow!("case {case} max-speed trim: {e}"))?;
+    let fast = trim_for_glide(p, -35.0 * DEG, crate::seeds::KMOU_MAX_SPEED_M_S, 0.0)
+        .map_err(|e| anyhow!("case {case} max-speed trim: {e}"))?;
     Ok(WingInputs {
         case,
         dive_pitch_rad: dive.theta_rad,
@@ -190,12 +191,14 @@ pub fn wing_rows(run: &Run) -> Result<Vec<WingRow>> {
         r.equal_stable = w.fast_stable;
         r.fast_d_p1_needed = w.fast_ballast_m;
         r.fast_d_m1_needed = w.fast_r_p1_m;
-        r.fast_saturated = w.fast_ballast_m > crate::seeds::KMOU_PISTON_STROKE_M || w.fast_r_p1_m.abs() > crate::seeds::KMOU_SHIFTER_TRAVEL_M;
+        r.fast_saturated = w.fast_ballast_m > crate::seeds::KMOU_PISTON_STROKE_M
+            || w.fast_r_p1_m.abs() > crate::seeds::KMOU_SHIFTER_TRAVEL_M;
         if let Some(f) = by(&format!("case{c:02}-fast")) {
             r.fast_speed = run.metric(f, "flow.speed.final");
             r.fast_glide_deg = run.metric(f, "flow.glide_angle.final") / DEG;
             r.fast_error = f.error.clone();
-            r.fast_pitch_range_deg = (run.metric(f, "attitude.pitch.min") / DEG, run.metric(f, "attitude.pitch.max") / DEG);
+            r.fast_pitch_range_deg =
+                (run.metric(f, "attitude.pitch.min") / DEG, run.metric(f, "attitude.pitch.max") / DEG);
         }
         if let Some(f) = by(&format!("case{c:02}-equal")) {
             r.equal_speed = run.metric(f, "flow.speed.final");
@@ -203,7 +206,8 @@ pub fn wing_rows(run: &Run) -> Result<Vec<WingRow>> {
             r.equal_depth = run.metric(f, "depth.max");
             r.equal_x = run.metric(f, "position.x.final");
             r.equal_error = f.error.clone();
-            r.equal_pitch_range_deg = (run.metric(f, "attitude.pitch.min") / DEG, run.metric(f, "attitude.pitch.max") / DEG);
+            r.equal_pitch_range_deg =
+                (run.metric(f, "attitude.pitch.min") / DEG, run.metric(f, "attitude.pitch.max") / DEG);
         }
         rows.push(r);
     }
@@ -222,7 +226,10 @@ pub fn wing_plots(rows: &[WingRow], run: &Run, dir: &Path) -> Result<()> {
             title: "Shifter travel dive -> surfacing at +-25 deg, 0.4 m/s, per wing case",
             y_label: "movable-mass travel (mm)",
             categories: cats,
-            members: vec![("model".into(), rows.iter().map(|r| r.travel * 1000.0).collect()), ("seed 001 Table 4".into(), seed)],
+            members: vec![
+                ("model".into(), rows.iter().map(|r| r.travel * 1000.0).collect()),
+                ("seed 001 Table 4".into(), seed),
+            ],
         },
     )?;
     // Equal-input glide paths.
@@ -237,7 +244,14 @@ pub fn wing_plots(rows: &[WingRow], run: &Run, dir: &Path) -> Result<()> {
     }
     line_chart(
         &dir.join("wing-cases-equal-inputs-glide-path"),
-        &LineChart { title: "Glide paths of the wing cases under equal inputs (600 s)", x_label: "range (m)", y_label: "depth (m)", series, invert_y: true, y_range: None },
+        &LineChart {
+            title: "Glide paths of the wing cases under equal inputs (600 s)",
+            x_label: "range (m)",
+            y_label: "depth (m)",
+            series,
+            invert_y: true,
+            y_range: None,
+        },
     )
 }
 
@@ -262,7 +276,8 @@ pub struct PowerRow {
     pub error: Option<String>,
 }
 
-pub const SUBSYSTEMS: [&str; 5] = ["energy.pump", "energy.valve", "energy.movable_mass", "energy.hotel", "energy.communication"];
+pub const SUBSYSTEMS: [&str; 5] =
+    ["energy.pump", "energy.valve", "energy.movable_mass", "energy.hotel", "energy.communication"];
 
 pub fn power_rows(run: &Run) -> Vec<PowerRow> {
     run.results
@@ -305,16 +320,27 @@ fn mode_name(m: i32) -> &'static str {
 /// Power at which `hgsm - cgsm` changes sign (linear interpolation), if it does.
 pub fn crossover(cgsm: &[(f64, f64)], hgsm: &[(f64, f64)]) -> Option<f64> {
     let d: Vec<(f64, f64)> = cgsm.iter().zip(hgsm).map(|(c, h)| (c.0, h.1 - c.1)).collect();
-    d.windows(2).find(|w| w[0].1 * w[1].1 <= 0.0 && w[0].1 != w[1].1).map(|w| w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1))
+    d.windows(2)
+        .find(|w| w[0].1 * w[1].1 <= 0.0 && w[0].1 != w[1].1)
+        .map(|w| w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1))
 }
 
 /// Every power at which `hgsm - cgsm` changes sign (linear interpolation).
 pub fn crossings(cgsm: &[(f64, f64)], hgsm: &[(f64, f64)]) -> Vec<f64> {
     let d: Vec<(f64, f64)> = cgsm.iter().zip(hgsm).map(|(c, h)| (c.0, h.1 - c.1)).collect();
-    d.windows(2).filter(|w| w[0].1 * w[1].1 < 0.0).map(|w| w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1)).collect()
+    d.windows(2)
+        .filter(|w| w[0].1 * w[1].1 < 0.0)
+        .map(|w| w[0].0 + (w[1].0 - w[0].0) * w[0].1 / (w[0].1 - w[1].1))
+        .collect()
 }
 
-pub fn power_plots(rows: &[PowerRow], optima: &[(i32, f64, f64)], envelope: &[(i32, Vec<(f64, f64)>)], run: &Run, dir: &Path) -> Result<()> {
+pub fn power_plots(
+    rows: &[PowerRow],
+    optima: &[(i32, f64, f64)],
+    envelope: &[(i32, Vec<(f64, f64)>)],
+    run: &Run,
+    dir: &Path,
+) -> Result<()> {
     let mut series = Vec::new();
     for m in [1, 2] {
         series.push(Series::marked(
@@ -330,12 +356,24 @@ pub fn power_plots(rows: &[PowerRow], optima: &[(i32, f64, f64)], envelope: &[(i
     }
     for (m, pts) in envelope {
         if !pts.is_empty() {
-            series.push(Series { name: format!("{} best known (optima re-priced)", mode_name(*m)), points: pts.clone(), markers: false, thin: true });
+            series.push(Series {
+                name: format!("{} best known (optima re-priced)", mode_name(*m)),
+                points: pts.clone(),
+                markers: false,
+                thin: true,
+            });
         }
     }
     line_chart(
         &dir.join("range-per-energy-vs-sensor-power"),
-        &LineChart { title: "Range per energy vs sensor power, Petrel-L", x_label: "sensor + control power (W)", y_label: "range per energy (m/J)", series, invert_y: false, y_range: None },
+        &LineChart {
+            title: "Range per energy vs sensor power, Petrel-L",
+            x_label: "sensor + control power (W)",
+            y_label: "range per energy (m/J)",
+            series,
+            invert_y: false,
+            y_range: None,
+        },
     )?;
     // Sawtooth track of both strategies at the lowest power.
     let mut series = Vec::new();
@@ -388,17 +426,33 @@ pub fn current_plots(rows: &[CurrentRow], dir: &Path) -> Result<()> {
     }
     let series = profiles
         .iter()
-        .map(|p| Series::marked(p.clone(), rows.iter().filter(|r| &r.profile == p).map(|r| (r.glide_deg, r.horizontal_m_s)).collect()))
+        .map(|p| {
+            Series::marked(
+                p.clone(),
+                rows.iter().filter(|r| &r.profile == p).map(|r| (r.glide_deg, r.horizontal_m_s)).collect(),
+            )
+        })
         .collect();
     line_chart(
         &dir.join("horizontal-speed-vs-glide-angle-currents"),
-        &LineChart { title: "Horizontal speed over ground vs glide angle, Petrel-L, fixed net buoyancy", x_label: "glide angle through the water (deg, dive)", y_label: "mean horizontal speed (m/s)", series, invert_y: false, y_range: None },
+        &LineChart {
+            title: "Horizontal speed over ground vs glide angle, Petrel-L, fixed net buoyancy",
+            x_label: "glide angle through the water (deg, dive)",
+            y_label: "mean horizontal speed (m/s)",
+            series,
+            invert_y: false,
+            y_range: None,
+        },
     )
 }
 
 /// The glide angle of the largest horizontal speed of a profile (parabola through the top three).
 pub fn peak_angle(rows: &[CurrentRow], profile: &str) -> Option<(f64, f64)> {
-    let pts: Vec<(f64, f64)> = rows.iter().filter(|r| r.profile == profile && r.horizontal_m_s.is_finite()).map(|r| (r.glide_deg, r.horizontal_m_s)).collect();
+    let pts: Vec<(f64, f64)> = rows
+        .iter()
+        .filter(|r| r.profile == profile && r.horizontal_m_s.is_finite())
+        .map(|r| (r.glide_deg, r.horizontal_m_s))
+        .collect();
     let i = (0..pts.len()).max_by(|&a, &b| pts[a].1.total_cmp(&pts[b].1))?;
     if i == 0 || i + 1 == pts.len() {
         return Some(pts[i]);
@@ -436,7 +490,14 @@ pub fn combined_plots(run: &Run, dir: &Path) -> Result<()> {
     }
     line_chart(
         &dir.join("combined-sawtooth-per-wing-case"),
-        &LineChart { title: "KMOU CGSM depth vs range per wing case (1 W, no current)", x_label: "range (m)", y_label: "depth (m)", series, invert_y: true, y_range: None },
+        &LineChart {
+            title: "KMOU CGSM depth vs range per wing case (1 W, no current)",
+            x_label: "range (m)",
+            y_label: "depth (m)",
+            series,
+            invert_y: true,
+            y_range: None,
+        },
     )?;
     // Range per energy vs sensor power per wing case, no current.
     let mut series = Vec::new();
@@ -454,7 +515,14 @@ pub fn combined_plots(run: &Run, dir: &Path) -> Result<()> {
     }
     line_chart(
         &dir.join("combined-range-per-energy-per-wing-case"),
-        &LineChart { title: "KMOU CGSM range per energy vs sensor power per wing case (no current)", x_label: "sensor power (W)", y_label: "range per energy (m/J)", series, invert_y: false, y_range: None },
+        &LineChart {
+            title: "KMOU CGSM range per energy vs sensor power per wing case (no current)",
+            x_label: "sensor power (W)",
+            y_label: "range per energy (m/J)",
+            series,
+            invert_y: false,
+            y_range: None,
+        },
     )
 }
 
@@ -488,7 +556,12 @@ mod tests {
     fn peak_angle_fits_a_parabola_through_the_top_three() {
         let rows: Vec<CurrentRow> = [20.0, 30.0, 40.0, 50.0]
             .iter()
-            .map(|&a: &f64| CurrentRow { profile: "none".into(), glide_deg: a, horizontal_m_s: 1.0 - (a - 36.0).powi(2) / 1000.0, ..Default::default() })
+            .map(|&a: &f64| CurrentRow {
+                profile: "none".into(),
+                glide_deg: a,
+                horizontal_m_s: 1.0 - (a - 36.0).powi(2) / 1000.0,
+                ..Default::default()
+            })
             .collect();
         let (x, y) = peak_angle(&rows, "none").expect("a peak");
         assert!((x - 36.0).abs() < 1e-9 && (y - 1.0).abs() < 1e-12, "{x} {y}");
@@ -502,7 +575,12 @@ mod tests {
             let w = wing_inputs(t.0).expect("trim");
             assert!((w.dive_ballast_m - t.1).abs() < 5e-5, "case {}: {} vs {}", t.0, w.dive_ballast_m, t.1);
             assert!((-w.surf_ballast_m - t.3).abs() < 5e-5, "case {}: {} vs {}", t.0, -w.surf_ballast_m, t.3);
-            assert!((w.dive_pitch_rad.to_degrees() + 23.25).abs() < 0.1, "case {} pitch {}", t.0, w.dive_pitch_rad.to_degrees());
+            assert!(
+                (w.dive_pitch_rad.to_degrees() + 23.25).abs() < 0.1,
+                "case {} pitch {}",
+                t.0,
+                w.dive_pitch_rad.to_degrees()
+            );
         }
     }
 }
@@ -553,7 +631,12 @@ pub const GROUP1_X: [f64; 4] = [780e-6, 1060e-6, -0.29670597283903605, 0.2967059
 /// yo-yo, for every named set of settings (`label`, CGSM `x`, HGSM `x`; `x` = dive ballast m³,
 /// climb ballast m³, dive pitch, climb pitch rad) under every variant of [`SEED_VARIANTS`], at
 /// sensor power `power_w`. Case names are `<label>/<cgsm|hgsm>-<variant>`.
-pub fn seed_difference_yaml(fmu: &Path, settings: &[(&str, [f64; 4], [f64; 4])], power_w: f64, eps_p_per_pa: f64) -> String {
+pub fn seed_difference_yaml(
+    fmu: &Path,
+    settings: &[(&str, [f64; 4], [f64; 4])],
+    power_w: f64,
+    eps_p_per_pa: f64,
+) -> String {
     let mut s = format!(
         "# GENERATED by glider-studies from the optimisation results: seed 000's choices one at a time.\n\
          fmu: {}\nstop_time: 250000.0\nstep: 5.0\noutput_interval: 10.0\nformat: json\ntimeout_s: 120\n\
