@@ -80,6 +80,22 @@ fn bench(c: &mut Criterion) {
                 black_box(d)
             })
         });
+        // Every Real output at once (as a master logging all outputs reads them each step).
+        let outputs: Vec<u32> = GliderSlave::model()
+            .variables
+            .iter()
+            .filter(|v| {
+                v.causality == fmi2_export::Causality::Output && v.kind.base_type() == fmi2_export::BaseType::Real
+            })
+            .map(|v| v.value_reference)
+            .collect();
+        let mut values = vec![0.0; outputs.len()];
+        g.bench_function(format!("C ABI fmi2GetReal({} outputs)", outputs.len()), |b| {
+            b.iter(|| {
+                fmi2GetReal(inst, outputs.as_ptr(), outputs.len(), values.as_mut_ptr());
+                black_box(values[0])
+            })
+        });
         fmi2FreeFMUstate(inst, &mut start);
         fmi2FreeInstance(inst);
     }

@@ -266,8 +266,10 @@ pub unsafe fn reset<S: Fmi2Slave>(c: fmi2Component) -> fmi2Status {
     unsafe { with_instance::<S>(c, "fmi2Reset", |i| i.reset()) }
 }
 
+/// fmi2GetReal / fmi2GetInteger: the values are written straight into the host's array (the
+/// FMI and Rust types are the same), no allocation.
 macro_rules! getter {
-    ($fname:ident, $cname:literal, $t:ty, $method:ident, $conv:expr, $inner:ty) => {
+    ($fname:ident, $cname:literal, $t:ty, $method:ident) => {
         pub unsafe fn $fname<S: Fmi2Slave>(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
@@ -278,20 +280,39 @@ macro_rules! getter {
                 with_instance::<S>(c, $cname, |i| {
                     let vrs = slice(vr, n).ok_or_else(|| null_arg("vr", n))?;
                     let out = slice_mut(value, n).ok_or_else(|| null_arg("value", n))?;
-                    let mut tmp: Vec<$inner> = vec![Default::default(); n];
-                    let s = i.$method(vrs, &mut tmp)?;
-                    for (o, v) in out.iter_mut().zip(tmp) {
-                        *o = $conv(v);
-                    }
-                    Ok(s)
+                    i.$method(vrs, out)
                 })
             }
         }
     };
 }
-getter!(get_real, "fmi2GetReal", fmi2Real, get_real, |v: f64| v, f64);
-getter!(get_integer, "fmi2GetInteger", fmi2Integer, get_integer, |v: i32| v, i32);
-getter!(get_boolean, "fmi2GetBoolean", fmi2Boolean, get_boolean, |v: bool| v as fmi2Boolean, bool);
+getter!(get_real, "fmi2GetReal", fmi2Real, get_real);
+getter!(get_integer, "fmi2GetInteger", fmi2Integer, get_integer);
+
+/// fmi2GetBoolean: Rust `bool` to `fmi2Boolean` through a stack buffer, no allocation.
+pub unsafe fn get_boolean<S: Fmi2Slave>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<S>(c, "fmi2GetBoolean", |i| {
+            let vrs = slice(vr, n).ok_or_else(|| null_arg("vr", n))?;
+            let out = slice_mut(value, n).ok_or_else(|| null_arg("value", n))?;
+            let mut buf = [false; 64];
+            let mut status = fmi2OK;
+            for (vrs, out) in vrs.chunks(64).zip(out.chunks_mut(64)) {
+                let tmp = &mut buf[..vrs.len()];
+                status = i.get_boolean(vrs, tmp)?;
+                for (o, v) in out.iter_mut().zip(tmp.iter()) {
+                    *o = *v as fmi2Boolean;
+                }
+            }
+            Ok(status)
+        })
+    }
+}
 
 pub unsafe fn set_real<S: Fmi2Slave>(
     c: fmi2Component,

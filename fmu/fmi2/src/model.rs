@@ -243,11 +243,27 @@ pub const LAYER_LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusFatal", "Messages of calls that return fmi2Fatal"),
 ];
 
+/// An unused value reference in [`Model`]'s lookup tables.
+const NONE: u32 = u32::MAX;
+/// The largest value reference a table may use (the lookup tables are dense).
+pub const MAX_VALUE_REFERENCE: u32 = 1 << 20;
+
+#[inline]
+fn base_index(t: BaseType) -> usize {
+    match t {
+        BaseType::Real => 0,
+        BaseType::Integer => 1,
+        BaseType::Boolean => 2,
+    }
+}
+
 /// The complete, immutable model: info + variables + lookup maps + GUID.
 pub struct Model<S> {
     pub info: ModelInfo,
     pub variables: Vec<Variable<S>>,
-    by_ref: HashMap<(BaseType, u32), usize>,
+    /// Value reference → index into `variables`, one dense table per base type (`NONE` where a
+    /// reference is unused): a lookup is one bounds check, no hashing.
+    by_ref: [Vec<u32>; 3],
     by_name: HashMap<String, usize>,
     guid: String,
     xml: String,
@@ -260,6 +276,10 @@ pub enum ModelError {
     DuplicateName(String),
     #[error("variable table: duplicate {0:?} value reference {1} (`{2}`)")]
     DuplicateReference(BaseType, u32, String),
+    #[error(
+        "variable table: value reference {0} of `{1}` is beyond {MAX_VALUE_REFERENCE} (references index a dense table)"
+    )]
+    ReferenceTooLarge(u32, String),
     #[error("variable table: `{output}` depends on unknown variable `{dep}`")]
     UnknownDependency { output: String, dep: String },
     #[error("variable table: `{0}` is an output with no dependencies entry allowed / or a non-output with one")]
@@ -273,15 +293,24 @@ pub enum ModelError {
 impl<S> Model<S> {
     /// Builds the model; `defaults` is a freshly instantiated slave whose getters give the start values.
     pub fn new(info: ModelInfo, variables: Vec<Variable<S>>, defaults: &S) -> Result<Model<S>, ModelError> {
-        let mut by_ref = HashMap::new();
+        let mut by_ref: [Vec<u32>; 3] = Default::default();
         let mut by_name = HashMap::new();
         for (i, v) in variables.iter().enumerate() {
             if by_name.insert(v.name.clone(), i).is_some() {
                 return Err(ModelError::DuplicateName(v.name.clone()));
             }
-            if by_ref.insert((v.kind.base_type(), v.value_reference), i).is_some() {
+            if v.value_reference > MAX_VALUE_REFERENCE {
+                return Err(ModelError::ReferenceTooLarge(v.value_reference, v.name.clone()));
+            }
+            let table = &mut by_ref[base_index(v.kind.base_type())];
+            let vr = v.value_reference as usize;
+            if table.len() <= vr {
+                table.resize(vr + 1, NONE);
+            }
+            if table[vr] != NONE {
                 return Err(ModelError::DuplicateReference(v.kind.base_type(), v.value_reference, v.name.clone()));
             }
+            table[vr] = i as u32;
         }
         for v in &variables {
             if let Deps::On(deps) = &v.dependencies {
@@ -348,8 +377,12 @@ impl<S> Model<S> {
     pub fn xml(&self) -> &str {
         &self.xml
     }
+    #[inline]
     pub fn lookup(&self, t: BaseType, vr: u32) -> Option<&Variable<S>> {
-        self.by_ref.get(&(t, vr)).map(|&i| &self.variables[i])
+        match self.by_ref[base_index(t)].get(vr as usize) {
+            Some(&i) if i != NONE => Some(&self.variables[i as usize]),
+            _ => None,
+        }
     }
     pub fn by_name(&self, name: &str) -> Option<&Variable<S>> {
         self.by_name.get(name).map(|&i| &self.variables[i])

@@ -2,6 +2,7 @@
 //! (default `target/fmu/Glider.fmu`). Packs the root modelDescription.xml (refusing to pack if it
 //! drifted from the variable table), the release cdylib as binaries/linux64/Glider.so, the
 //! generated documentation and resources/. Writes to a temporary name and renames when complete.
+//! The packed binary carries no debug info; it is kept beside the FMU (`Glider.so.debug`).
 use anyhow::{bail, Context, Result};
 use fmi2_export::Fmi2Slave;
 use glider::fmi::GliderSlave;
@@ -22,12 +23,13 @@ fn main() -> Result<()> {
         );
     }
     let so = find_cdylib()?;
-    check_binary(&so, model.guid())?;
-    let so_bytes = std::fs::read(&so).with_context(|| format!("reading {}", so.display()))?;
-
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
+    let so = stripped(&so, &out)?;
+    check_binary(&so, model.guid())?;
+    let so_bytes = std::fs::read(&so).with_context(|| format!("reading {}", so.display()))?;
+
     let tmp = out.with_extension("fmu.partial");
     // Whatever fails after the temporary file exists removes it: no half-written FMU is left.
     let packed = (|| -> Result<()> {
@@ -60,6 +62,26 @@ fn main() -> Result<()> {
         so.display()
     );
     Ok(())
+}
+
+/// The binary to pack: the cdylib without its debug info (`objcopy --strip-debug`), written beside
+/// the FMU as `<fmu>.so`; the debug info is kept beside it as `<fmu>.so.debug` for those who
+/// want it. Without `objcopy` the cdylib is packed as it is, with a warning.
+fn stripped(so: &std::path::Path, out: &std::path::Path) -> Result<PathBuf> {
+    let bin = out.with_extension("so");
+    let dbg = out.with_extension("so.debug");
+    let objcopy = |args: &[&std::ffi::OsStr]| std::process::Command::new("objcopy").args(args).status();
+    let keep = objcopy(&[std::ffi::OsStr::new("--only-keep-debug"), so.as_os_str(), dbg.as_os_str()]);
+    let strip = objcopy(&[std::ffi::OsStr::new("--strip-debug"), so.as_os_str(), bin.as_os_str()]);
+    match (keep, strip) {
+        (Ok(k), Ok(s)) if k.success() && s.success() => Ok(bin),
+        _ => {
+            eprintln!("warning: objcopy could not strip {}; packing it with its debug info", so.display());
+            let _ = std::fs::remove_file(&bin);
+            let _ = std::fs::remove_file(&dbg);
+            Ok(so.to_path_buf())
+        }
+    }
 }
 
 /// The cdylib of the same profile as this binary, (re)built now: `cargo run --bin pack-fmu`
