@@ -127,3 +127,31 @@ fn a_glider_that_leaves_the_flight_envelope_is_a_failed_case() {
     assert!(log.contains("[Error] [logStatusError]") && log.contains("flight envelope left at t = "), "{log}");
     assert!(log.contains(&format!("[fmurunner] case {} failed", bad.id)), "{log}");
 }
+
+/// The metrics-only mode (`log_samples: false`): the same rows and metrics as a logged run, an MCAP
+/// per case that holds the case's metadata and no per-step message.
+#[test]
+fn metrics_only_mode_writes_no_messages_and_the_same_metrics() {
+    let d = tempfile::tempdir().unwrap();
+    let logged = smoke_plan(d.path());
+    let text = std::fs::read_to_string(d.path().join("smoke.yaml")).unwrap();
+    let quiet_path = d.path().join("quiet.yaml");
+    std::fs::write(&quiet_path, format!("log_samples: false\n{text}")).unwrap();
+    let quiet = Plan::from_yaml_file(&quiet_path).unwrap_or_else(|e| panic!("{e}"));
+    assert!(logged.log_samples && !quiet.log_samples);
+    let (a, b) = (run(&logged, &d.path().join("a"), 2), run(&quiet, &d.path().join("b"), 2));
+    let messages = |p: &Path| {
+        let bytes = std::fs::read(p).unwrap();
+        mcap::MessageStream::new(&bytes).unwrap().count()
+    };
+    for (x, y) in a.results.iter().zip(&b.results) {
+        assert_eq!(y.status, CaseStatus::Passed, "{:?}", y.error);
+        assert_eq!((&x.metrics, x.steps), (&y.metrics, y.steps), "{}", x.id);
+        let (fa, fb) =
+            (d.path().join("a").join(format!("{}.mcap", x.id)), d.path().join("b").join(format!("{}.mcap", y.id)));
+        assert!(messages(&fa) > 100, "the logged run has its messages");
+        assert_eq!(messages(&fb), 0, "metrics only: no message");
+        let summary = mcap::read::Summary::read(&std::fs::read(&fb).unwrap()).unwrap().expect("a summary");
+        assert!(summary.metadata_indexes.iter().any(|m| m.name == "result"), "the result metadata is kept");
+    }
+}

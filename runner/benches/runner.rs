@@ -176,6 +176,24 @@ fn main() {
         (pc / direct_cpu - 1.0) * 100.0
     );
 
+    let mut quiet = Plan::from_yaml_file(&scenario).unwrap();
+    quiet.stop_time = plan.stop_time;
+    quiet.timeout = None;
+    quiet.log_samples = false;
+    let (mut qw, mut qc) = (inf, inf);
+    for i in 0..repeat {
+        let (w, c) = runner_single(&quiet, &tmp.path().join(format!("quiet{i}")));
+        qw = qw.min(w);
+        qc = qc.min(c);
+    }
+    println!(
+        "  same with `log_samples: false` (metrics only): runner {:.3} us/step wall, {:.3} us/step CPU: overhead {:+.1} % wall, {:+.1} % CPU (target <= 10 % with logging off)",
+        per(qw),
+        per(qc),
+        (qw / direct - 1.0) * 100.0,
+        (qc / direct_cpu - 1.0) * 100.0
+    );
+
     // 2. Batch on 1 and 2 threads.
     let plan = batch_plan;
     let (mut t1, mut t2, mut c1, mut c2) = (inf, inf, inf, inf);

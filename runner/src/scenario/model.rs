@@ -148,6 +148,10 @@ pub struct TimedEvent {
     pub set: SpannedMap<Value>,
 }
 
+fn yes() -> bool {
+    true
+}
+
 /// The scenario file.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -172,6 +176,11 @@ pub struct ScenarioFile {
     /// MCAP chunk compression: zstd (default) or none.
     #[serde(default)]
     pub compression: Compression,
+    /// Write the per-step messages (default true). False is the metrics-only mode: every case
+    /// still gets its MCAP file with the case and result metadata and the attachments, its row
+    /// and metrics, but no message per step.
+    #[serde(default = "yes")]
+    pub log_samples: bool,
     /// Fixed parameters of every case.
     #[serde(default)]
     pub parameters: SpannedMap<Value>,

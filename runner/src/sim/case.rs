@@ -321,7 +321,7 @@ fn simulate(
         for (acc, m) in accs.iter_mut().zip(&plan.metrics) {
             acc.push(t, readers.numeric(sample, m.recorded));
         }
-        if force || steps.is_multiple_of(plan.output_every) {
+        if plan.log_samples && (force || steps.is_multiple_of(plan.output_every)) {
             writer.write_sample(t, sample)?;
         }
         Ok(())
