@@ -5,6 +5,7 @@ step: 5.0
 output_interval: 20.0
 timeout_s: 60
 outputs: [depth, position.x]
+log_samples: false                 # evaluations need their metrics only: no per-step messages
 parameters:
   vehicle.preset: 0
   autopilot.mode: 2
