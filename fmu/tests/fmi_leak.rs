@@ -3,6 +3,7 @@
 
 mod fmi_common;
 use fmi2_export::types::*;
+use fmi2_export::Fmi2Slave;
 use fmi_common::*;
 use glider::fmi::*;
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -108,6 +109,30 @@ fn ten_thousand_instantiate_free_cycles_leak_nothing() {
     let allocs_before = ALLOCS.load(Relaxed);
     h.run(100, 1.0);
     let allocs_per_step = (ALLOCS.load(Relaxed) - allocs_before) as f64 / 100.0;
+    // The FMU's own hot path allocates nothing: fmi2DoStep, then fmi2GetReal / fmi2GetInteger /
+    // fmi2GetBoolean of every output into buffers the host owns.
+    let (r, i) = (real_outputs(), int_outputs());
+    let b: Vec<u32> = GliderSlave::model()
+        .variables
+        .iter()
+        .filter(|v| {
+            v.causality == fmi2_export::Causality::Output && v.kind.base_type() == fmi2_export::BaseType::Boolean
+        })
+        .map(|v| v.value_reference)
+        .collect();
+    let (mut rv, mut iv, mut bv) = (vec![0.0; r.len()], vec![0; i.len()], vec![0; b.len()]);
+    let fmu_allocs_before = ALLOCS.load(Relaxed);
+    for _ in 0..100 {
+        let s = h.step(1.0);
+        h.ok(s, "fmi2DoStep");
+        unsafe {
+            assert_eq!(fmi2GetReal(h.c, r.as_ptr(), r.len(), rv.as_mut_ptr()), fmi2Status::fmi2OK);
+            assert_eq!(fmi2GetInteger(h.c, i.as_ptr(), i.len(), iv.as_mut_ptr()), fmi2Status::fmi2OK);
+            assert_eq!(fmi2GetBoolean(h.c, b.as_ptr(), b.len(), bv.as_mut_ptr()), fmi2Status::fmi2OK);
+        }
+    }
+    let fmu_allocs = ALLOCS.load(Relaxed) - fmu_allocs_before;
+    assert_eq!(fmu_allocs, 0, "fmi2DoStep + reading every output allocated {fmu_allocs} times in 100 steps");
     drop(h);
     println!(
         "memory of one initialised Glider instance: {one} bytes of heap (incl. the test host's log buffer); \
