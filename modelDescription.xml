@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{15aaaaa7-a58a-3e57-a7c6-581f11d52b4f}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-fmu gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{11e836ae-9023-6367-ba68-3b5aa10cab9f}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-fmu gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -342,100 +342,100 @@
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="vehicle.g" valueReference="1003" description="Gravitational acceleration (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0" max="30" start="0"/>
+    <ScalarVariable name="vehicle.g" valueReference="1003" description="Gravitational acceleration (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.1" max="30" start="9.8"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="vehicle.hull_mass" valueReference="1004" description="Hull mass m_h (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" max="10000" start="0"/>
+    <ScalarVariable name="vehicle.hull_mass" valueReference="1004" description="Hull mass m_h (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="10000" start="77"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="vehicle.movable_mass" valueReference="1005" description="Movable mass m_mm (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" max="1000" start="0"/>
+    <ScalarVariable name="vehicle.movable_mass" valueReference="1005" description="Movable mass m_mm (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="1000" start="16.5"/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="vehicle.trim_mass" valueReference="1006" description="Fixed trim mass m_w (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" max="1000" start="0"/>
+    <ScalarVariable name="vehicle.trim_mass" valueReference="1006" description="Fixed trim mass m_w (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="1000" start="0.9"/>
     </ScalarVariable>
     <!-- 63 -->
-    <ScalarVariable name="vehicle.trim_mass_r1" valueReference="1007" description="Trim-mass position, body x1 (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.trim_mass_r1" valueReference="1007" description="Trim-mass position, body x1 (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="vehicle.trim_mass_r3" valueReference="1008" description="Trim-mass position, body x3 (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.trim_mass_r3" valueReference="1008" description="Trim-mass position, body x3 (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- 65 -->
-    <ScalarVariable name="vehicle.added_mass_x1" valueReference="1009" description="Added mass m_f1 (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" max="10000" start="0"/>
+    <ScalarVariable name="vehicle.added_mass_x1" valueReference="1009" description="Added mass m_f1 (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="10000" start="2.7374"/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="vehicle.added_mass_x3" valueReference="1010" description="Added mass m_f3 (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" max="10000" start="0"/>
+    <ScalarVariable name="vehicle.added_mass_x3" valueReference="1010" description="Added mass m_f3 (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="10000" start="105.1181"/>
     </ScalarVariable>
     <!-- 67 -->
-    <ScalarVariable name="vehicle.inertia" valueReference="1011" description="Pitch inertia J2 (hull + added) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0" max="10000" start="0"/>
+    <ScalarVariable name="vehicle.inertia" valueReference="1011" description="Pitch inertia J2 (hull + added) (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" max="10000" start="28.2689"/>
     </ScalarVariable>
     <!-- 68 -->
-    <ScalarVariable name="vehicle.r_p3" valueReference="1012" description="Movable-mass vertical offset r_p3 (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="-1" max="1" start="0"/>
+    <ScalarVariable name="vehicle.r_p3" valueReference="1012" description="Movable-mass vertical offset r_p3 (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1" max="1" start="0.02"/>
     </ScalarVariable>
     <!-- 69 -->
-    <ScalarVariable name="vehicle.hull_volume" valueReference="1013" description="Hull volume at the surface V0 (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3" displayUnit="mL" min="0" max="10" start="0"/>
+    <ScalarVariable name="vehicle.hull_volume" valueReference="1013" description="Hull volume at the surface V0 (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" displayUnit="mL" min="0" max="10" start="0.091"/>
     </ScalarVariable>
     <!-- 70 -->
-    <ScalarVariable name="vehicle.k_l0" valueReference="1014" description="Lift coefficient K_L0 (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.k_l0" valueReference="1014" description="Lift coefficient K_L0 (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s2/m2" start="0"/>
     </ScalarVariable>
     <!-- 71 -->
-    <ScalarVariable name="vehicle.k_l" valueReference="1015" description="Lift coefficient K_L per rad (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s2/m2" start="0"/>
+    <ScalarVariable name="vehicle.k_l" valueReference="1015" description="Lift coefficient K_L per rad (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/m2" start="604.2496"/>
     </ScalarVariable>
     <!-- 72 -->
-    <ScalarVariable name="vehicle.k_d0" valueReference="1016" description="Drag coefficient K_D0 (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s2/m2" min="0" start="0"/>
+    <ScalarVariable name="vehicle.k_d0" valueReference="1016" description="Drag coefficient K_D0 of the preset hull (hull.shape scales its hull share) (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/m2" min="0" start="9.4546"/>
     </ScalarVariable>
     <!-- 73 -->
-    <ScalarVariable name="vehicle.k_d" valueReference="1017" description="Drag coefficient K_D per rad2 (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s2/m2" min="0" start="0"/>
+    <ScalarVariable name="vehicle.k_d" valueReference="1017" description="Drag coefficient K_D per rad2 (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/m2" min="0" start="553.1856"/>
     </ScalarVariable>
     <!-- 74 -->
-    <ScalarVariable name="vehicle.k_m0" valueReference="1018" description="Pitch-moment coefficient K_M0 (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.k_m0" valueReference="1018" description="Pitch-moment coefficient K_M0 (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s2" start="0"/>
     </ScalarVariable>
     <!-- 75 -->
-    <ScalarVariable name="vehicle.k_m" valueReference="1019" description="Pitch-moment coefficient K_M per rad (stable hull: negative) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s2" start="0"/>
+    <ScalarVariable name="vehicle.k_m" valueReference="1019" description="Pitch-moment coefficient K_M per rad (stable hull: negative) (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2" start="-311.53"/>
     </ScalarVariable>
     <!-- 76 -->
-    <ScalarVariable name="vehicle.k_q1" valueReference="1020" description="Linear pitch damping K_q1 (constant part) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.k_q1" valueReference="1020" description="Linear pitch damping K_q1 (constant part) (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.m.s" start="0"/>
     </ScalarVariable>
     <!-- 77 -->
-    <ScalarVariable name="vehicle.k_qv" valueReference="1021" description="Speed-proportional pitch damping K_qV: moment K_qV V q (lifting surfaces, -K_L l^2) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.s2" start="0"/>
+    <ScalarVariable name="vehicle.k_qv" valueReference="1021" description="Speed-proportional pitch damping K_qV: moment K_qV V q (lifting surfaces, -K_L l^2) (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2" start="-160.61399279370642"/>
     </ScalarVariable>
     <!-- 78 -->
-    <ScalarVariable name="vehicle.k_q2" valueReference="1022" description="Quadratic pitch damping K_q2 (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m.s2" start="0"/>
+    <ScalarVariable name="vehicle.k_q2" valueReference="1022" description="Quadratic pitch damping K_q2 (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s2" start="-76.62"/>
     </ScalarVariable>
     <!-- 79 -->
-    <ScalarVariable name="vehicle.shifter_travel" valueReference="1023" description="Movable-mass travel (+-) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="2" start="0"/>
+    <ScalarVariable name="vehicle.shifter_travel" valueReference="1023" description="Movable-mass travel (+-) (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0001" max="2" start="0.04"/>
     </ScalarVariable>
     <!-- 80 -->
-    <ScalarVariable name="vehicle.shifter_speed" valueReference="1024" description="Movable-mass maximum speed v_mm (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" max="1" start="0"/>
+    <ScalarVariable name="vehicle.shifter_speed" valueReference="1024" description="Movable-mass maximum speed v_mm (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="1" start="0.002"/>
     </ScalarVariable>
     <!-- 81 -->
-    <ScalarVariable name="vehicle.shifter_tau" valueReference="1025" description="Movable-mass smoothing time constant (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="1000" start="0"/>
+    <ScalarVariable name="vehicle.shifter_tau" valueReference="1025" description="Movable-mass smoothing time constant (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="1000" start="1"/>
     </ScalarVariable>
     <!-- 82 -->
-    <ScalarVariable name="vehicle.shifter_power" valueReference="1026" description="Movable-mass motor power while moving at v_mm (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W" min="0" max="1000" start="0"/>
+    <ScalarVariable name="vehicle.shifter_power" valueReference="1026" description="Movable-mass motor power while moving at v_mm (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0" max="1000" start="6"/>
     </ScalarVariable>
     <!-- 83 -->
     <ScalarVariable name="engine.kind" valueReference="1027" description="Buoyancy engine: 0 the preset's, 1 oil bladder (volume-varied), 2 piston ballast tank, 3 water ballast pump" causality="parameter" variability="fixed" initial="exact">

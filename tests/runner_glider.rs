@@ -75,7 +75,7 @@ fn smoke_scenario_on_the_glider_is_deterministic() {
 fn a_glider_that_leaves_the_flight_envelope_is_a_failed_case() {
     let d = tempfile::tempdir().unwrap();
     // KMOU with seed 001's wing case 04 (K_M > 0), a much larger positive moment slope and no
-    // pitch damping (0 is the preset's value at the FMI, so "none" is 1e-12), flown although the
+    // pitch damping (0 is a value like any other), flown although the
     // FMU would refuse it (autopilot.refuse_unstable false): it pitches over within seconds of
     // its release. (Negative PID gains would make it worse, but the FMI
     // declares them >= 0.)
@@ -83,7 +83,7 @@ fn a_glider_that_leaves_the_flight_envelope_is_a_failed_case() {
         "fmu: {}\nstop_time: 1500.0\nstep: 1.0\noutput_interval: 1.0\ntimeout_s: 120\n\
          parameters:\n  vehicle.preset: 1\n  autopilot.max_cycles: 1\n\
          matrix:\n  cases:\n    - name: flyable\n      set: {{vehicle.wing_case: 1}}\n\
-         \x20   - name: unflyable\n      set: {{vehicle.wing_case: 4, vehicle.k_m: 200.0, vehicle.k_q1: 1.0e-12, vehicle.k_qv: 1.0e-12, vehicle.k_q2: 1.0e-12, autopilot.refuse_unstable: false}}\n\
+         \x20   - name: unflyable\n      set: {{vehicle.wing_case: 4, vehicle.k_m: 200.0, vehicle.k_q1: 0.0, vehicle.k_qv: 0.0, vehicle.k_q2: 0.0, autopilot.refuse_unstable: false}}\n\
          metrics:\n  depth: [max]\n  attitude.pitch: [min, max]\n",
         glider_fmu().display()
     );

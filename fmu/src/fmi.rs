@@ -6,7 +6,7 @@
 //! FMU state) is the `fmi2-export` crate; `fmi2_export!` below emits the `fmi2*` symbols.
 
 use crate::model::{Config, ConfigError, Glider, Inputs, Outputs, SimError};
-use fmi2_export::{Fmi2Slave, InstantiateContext, Model, StepError, StepOutcome};
+use fmi2_export::{BaseType, Fmi2Slave, InstantiateContext, Model, StepError, StepOutcome};
 use std::sync::OnceLock;
 
 /// One FMU instance's model-side state. `Clone` = fmi2GetFMUstate.
@@ -18,6 +18,57 @@ pub struct GliderSlave {
     pub out: Outputs,
     /// FMI start time; the plant's own clock starts at 0.
     pub start_time_s: f64,
+    /// The parameters the host set explicitly (by value reference): a change of `vehicle.preset`
+    /// re-derives every other parameter and keeps these.
+    pub explicit: HostSet,
+}
+
+/// A set of value references per base type (a bitset over the table's references).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct HostSet {
+    bits: [[u64; HOST_SET_WORDS]; 3],
+}
+
+impl Default for HostSet {
+    fn default() -> Self {
+        HostSet { bits: [[0; HOST_SET_WORDS]; 3] }
+    }
+}
+
+/// Words of a [`HostSet`]: value references below `64 * HOST_SET_WORDS`.
+pub const HOST_SET_WORDS: usize = 64;
+
+impl HostSet {
+    fn slot(t: BaseType) -> usize {
+        match t {
+            BaseType::Real => 0,
+            BaseType::Integer => 1,
+            BaseType::Boolean => 2,
+        }
+    }
+    pub fn insert(&mut self, t: BaseType, vr: u32) {
+        let (w, b) = ((vr / 64) as usize, vr % 64);
+        if let Some(word) = self.bits[Self::slot(t)].get_mut(w) {
+            *word |= 1 << b;
+        }
+    }
+    pub fn contains(&self, t: BaseType, vr: u32) -> bool {
+        let (w, b) = ((vr / 64) as usize, vr % 64);
+        self.bits[Self::slot(t)].get(w).is_some_and(|word| word & (1 << b) != 0)
+    }
+    fn to_bytes(self) -> Vec<u8> {
+        self.bits.iter().flatten().flat_map(|w| w.to_le_bytes()).collect()
+    }
+    fn from_bytes(b: &[u8]) -> Option<HostSet> {
+        if b.len() != 3 * HOST_SET_WORDS * 8 {
+            return None;
+        }
+        let mut s = HostSet::default();
+        for (i, c) in b.chunks(8).enumerate() {
+            s.bits[i / HOST_SET_WORDS][i % HOST_SET_WORDS] = u64::from_le_bytes(c.try_into().ok()?);
+        }
+        Some(s)
+    }
 }
 
 impl GliderSlave {
@@ -28,6 +79,7 @@ impl GliderSlave {
             glider: None,
             out: Outputs::default(),
             start_time_s: 0.0,
+            explicit: HostSet::default(),
         }
     }
 
@@ -46,8 +98,10 @@ impl Default for GliderSlave {
     }
 }
 
-/// Version byte of the slave's part of the serialised state (the plant's bytes follow).
-const SLAVE_STATE_VERSION: u8 = 1;
+/// Version byte of the slave's part of the serialised state (the explicit-parameter set and
+/// the plant's bytes follow).
+const SLAVE_STATE_VERSION: u8 = 2;
+const HOST_SET_BYTES: usize = 3 * HOST_SET_WORDS * 8;
 
 impl Fmi2Slave for GliderSlave {
     fn model() -> &'static Model<GliderSlave> {
@@ -97,9 +151,14 @@ impl Fmi2Slave for GliderSlave {
         })
     }
 
+    fn host_set(&mut self, t: BaseType, vr: u32) {
+        self.explicit.insert(t, vr);
+    }
+
     fn save_state(&self) -> Vec<u8> {
         let mut b = vec![SLAVE_STATE_VERSION];
         b.extend_from_slice(&self.start_time_s.to_le_bytes());
+        b.extend_from_slice(&self.explicit.to_bytes());
         match &self.glider {
             None => b.push(0),
             Some(g) => {
@@ -111,17 +170,21 @@ impl Fmi2Slave for GliderSlave {
     }
 
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        if bytes.len() < 10 {
-            return Err(format!("slave state is {} bytes, at least 10 expected", bytes.len()));
+        if bytes.len() < 10 + HOST_SET_BYTES {
+            return Err(format!("slave state is {} bytes, at least {} expected", bytes.len(), 10 + HOST_SET_BYTES));
         }
         if bytes[0] != SLAVE_STATE_VERSION {
             return Err(format!("slave state version {} is not supported (expected {SLAVE_STATE_VERSION})", bytes[0]));
         }
         let start = f64::from_le_bytes(bytes[1..9].try_into().unwrap());
+        let explicit =
+            HostSet::from_bytes(&bytes[9..9 + HOST_SET_BYTES]).ok_or("the explicit-parameter set is malformed")?;
+        let bytes = &bytes[HOST_SET_BYTES..];
         match bytes[9] {
             0 => {
                 self.glider = None;
                 self.start_time_s = start;
+                self.explicit = explicit;
                 Ok(())
             }
             1 => {
@@ -131,6 +194,7 @@ impl Fmi2Slave for GliderSlave {
                 self.out = g.outputs();
                 self.glider = Some(g);
                 self.start_time_s = start;
+                self.explicit = explicit;
                 Ok(())
             }
             f => Err(format!("slave state plant flag {f} is not 0 or 1")),

@@ -1482,7 +1482,13 @@ impl Glider {
             s.engine = if phase == Phase::External { neutral_surface } else { first.engine_state };
         }
         let aps = AutopilotState { phase, cycle_start_x_m: s.x_m, ..Default::default() };
-        let config_tag = fnv1a(format!("{cfg:?}").as_bytes());
+        // The tag of the resolved model (plant, autopilot, envelope, loop, substep, initial
+        // state), not of the configuration's wording: an override equal to the preset's value
+        // is the same model.
+        let config_tag = fnv1a(
+            format!("{plant:?}{ap:?}{flight_envelope:?}{pitch_loop:?}{step_s:?}{s:?}{first:?}{:?}", cfg.dynamics)
+                .as_bytes(),
+        );
         Ok(Glider {
             cfg: cfg.clone(),
             plant,

@@ -279,28 +279,36 @@ macro_rules! indexed {
     }};
 }
 
-/// `vehicle.preset`: the configuration becomes `Config::for_preset` (the preset's water model and
-/// solver step), then every other parameter the host has changed from its start value is applied
-/// again, through the same table.
+/// `vehicle.preset`: the configuration becomes `Config::for_preset` (the preset's water model,
+/// solver step and vehicle), then every parameter the host has set explicitly (tracked by value
+/// reference, whatever its value) is applied again, through the same table.
 fn set_preset(s: &mut S, code: i32) {
     let preset = Preset::from_code(code).unwrap_or_default();
-    let start = GliderSlave::new();
     let mut fresh = s.clone();
     fresh.config = Config::for_preset(preset);
     for v in &<S as fmi2_export::Fmi2Slave>::model().variables {
-        if v.causality != Causality::Parameter || v.name == "vehicle.preset" {
+        if v.causality != Causality::Parameter
+            || v.name == "vehicle.preset"
+            || !s.explicit.contains(v.kind.base_type(), v.value_reference)
+        {
             continue;
         }
         match v.kind {
-            Kind::Real { get, set: Some(set), .. } if get(s).to_bits() != get(&start).to_bits() => {
-                set(&mut fresh, get(s))
-            }
-            Kind::Integer { get, set: Some(set), .. } if get(s) != get(&start) => set(&mut fresh, get(s)),
-            Kind::Boolean { get, set: Some(set) } if get(s) != get(&start) => set(&mut fresh, get(s)),
+            Kind::Real { get, set: Some(set), .. } => set(&mut fresh, get(s)),
+            Kind::Integer { get, set: Some(set), .. } => set(&mut fresh, get(s)),
+            Kind::Boolean { get, set: Some(set) } => set(&mut fresh, get(s)),
             _ => {}
         }
     }
     s.config = fresh.config;
+}
+
+/// The vehicle the preset (and wing case) of `s` resolves to, before the host's overrides.
+fn preset_vehicle(s: &S) -> crate::vehicles::Vehicle {
+    let v = &s.config.vehicle;
+    crate::vehicles::Vehicle::preset(v.preset, v.wing_case)
+        .or_else(|| crate::vehicles::Vehicle::preset(v.preset, 1))
+        .expect("every preset resolves with wing case 1")
 }
 
 /// Every variable of the FMU, in the order of modelDescription.xml.
@@ -483,18 +491,28 @@ pub fn variables() -> Vec<Variable<S>> {
         |s| s.config.dynamics as i32,
         |s, v| s.config.dynamics = if v == 1 { DynamicsKind::Simplified } else { DynamicsKind::Full },
     );
+    // Vehicle constants: what a host reads is the value the plant uses — the override the host
+    // set (any value, 0 included), else the preset's (docs/fmu/README.md, "Parameters").
     macro_rules! ov {
         ($name:literal, $desc:literal, $r:expr, $f:ident) => {
+            ov!($name, $desc, $r, $f, |v: crate::vehicles::Vehicle| v.$f);
+        };
+        ($name:literal, $desc:literal, $r:expr, $f:ident, $pick:expr) => {
             t.par(
                 concat!("vehicle.", $name),
-                concat!($desc, " (0 = the preset's value)"),
+                concat!($desc, " (the preset's value until set)"),
                 $r,
-                |s| opt_get(s.config.vehicle.overrides.$f),
-                |s, v| s.config.vehicle.overrides.$f = opt_set(v),
+                |s| s.config.vehicle.overrides.$f.unwrap_or_else(|| ($pick)(preset_vehicle(s))),
+                |s, v| s.config.vehicle.overrides.$f = Some(v),
             );
         };
     }
-    ov!("g", "Gravitational acceleration", u("m/s2").range(0.0, 30.0), g_m_s2);
+    macro_rules! ovh {
+        ($name:literal, $desc:literal, $r:expr, $f:ident) => {
+            ov!($name, $desc, $r, $f, |v: crate::vehicles::Vehicle| v.hydro.$f);
+        };
+    }
+    ov!("g", "Gravitational acceleration", u("m/s2").range(0.1, 30.0), g_m_s2);
     ov!("hull_mass", "Hull mass m_h", u("kg").range(0.0, 1e4), hull_mass_kg);
     ov!("movable_mass", "Movable mass m_mm", u("kg").range(0.0, 1e3), movable_mass_kg);
     ov!("trim_mass", "Fixed trim mass m_w", u("kg").range(0.0, 1e3), trim_mass_kg);
@@ -505,16 +523,26 @@ pub fn variables() -> Vec<Variable<S>> {
     ov!("inertia", "Pitch inertia J2 (hull + added)", u("kg.m2").range(0.0, 1e4), inertia_kg_m2);
     ov!("r_p3", "Movable-mass vertical offset r_p3", u("m").range(-1.0, 1.0), r_p3_m);
     ov!("hull_volume", "Hull volume at the surface V0", u("m3").disp("mL").range(0.0, 10.0), hull_volume_m3);
-    ov!("k_l0", "Lift coefficient K_L0", u("N.s2/m2"), k_l0);
-    ov!("k_l", "Lift coefficient K_L per rad", u("N.s2/m2"), k_l);
-    ov!("k_d0", "Drag coefficient K_D0", u("N.s2/m2").min(0.0), k_d0);
-    ov!("k_d", "Drag coefficient K_D per rad2", u("N.s2/m2").min(0.0), k_d);
-    ov!("k_m0", "Pitch-moment coefficient K_M0", u("N.m.s2"), k_m0);
-    ov!("k_m", "Pitch-moment coefficient K_M per rad (stable hull: negative)", u("N.m.s2"), k_m);
-    ov!("k_q1", "Linear pitch damping K_q1 (constant part)", u("N.m.s"), k_q1);
-    ov!("k_qv", "Speed-proportional pitch damping K_qV: moment K_qV V q (lifting surfaces, -K_L l^2)", u("N.s2"), k_qv);
-    ov!("k_q2", "Quadratic pitch damping K_q2", u("N.m.s2"), k_q2);
-    ov!("shifter_travel", "Movable-mass travel (+-)", u("m").range(0.0, 2.0), shifter_travel_m);
+    ovh!("k_l0", "Lift coefficient K_L0", u("N.s2/m2"), k_l0);
+    ovh!("k_l", "Lift coefficient K_L per rad", u("N.s2/m2"), k_l);
+    ovh!(
+        "k_d0",
+        "Drag coefficient K_D0 of the preset hull (hull.shape scales its hull share)",
+        u("N.s2/m2").min(0.0),
+        k_d0
+    );
+    ovh!("k_d", "Drag coefficient K_D per rad2", u("N.s2/m2").min(0.0), k_d);
+    ovh!("k_m0", "Pitch-moment coefficient K_M0", u("N.m.s2"), k_m0);
+    ovh!("k_m", "Pitch-moment coefficient K_M per rad (stable hull: negative)", u("N.m.s2"), k_m);
+    ovh!("k_q1", "Linear pitch damping K_q1 (constant part)", u("N.m.s"), k_q1);
+    ovh!(
+        "k_qv",
+        "Speed-proportional pitch damping K_qV: moment K_qV V q (lifting surfaces, -K_L l^2)",
+        u("N.s2"),
+        k_qv
+    );
+    ovh!("k_q2", "Quadratic pitch damping K_q2", u("N.m.s2"), k_q2);
+    ov!("shifter_travel", "Movable-mass travel (+-)", u("m").range(1e-4, 2.0), shifter_travel_m);
     ov!("shifter_speed", "Movable-mass maximum speed v_mm", u("m/s").range(0.0, 1.0), shifter_speed_m_s);
     ov!("shifter_tau", "Movable-mass smoothing time constant", u("s").range(0.0, 1e3), shifter_tau_s);
     ov!("shifter_power", "Movable-mass motor power while moving at v_mm", u("W").range(0.0, 1e3), shifter_power_w);

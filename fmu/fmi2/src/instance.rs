@@ -369,14 +369,17 @@ impl<S: Fmi2Slave> Instance<S> {
         check: CheckValue<S, T>,
     ) -> Result<fmi2Status, Fail> {
         self.require(function, allowed::SET)?;
-        let mut todo = Vec::with_capacity(vrs.len());
+        // All or nothing, without allocating: every value is checked first, then all are written.
         for (vr, val) in vrs.iter().zip(values) {
             let v = self.lookup(t, *vr)?;
             self.check_settable(v)?;
-            todo.push((check(v, *val)?, *val));
+            check(v, *val)?;
         }
-        for (set, val) in todo {
-            set(&mut self.core.slave, val);
+        for (vr, val) in vrs.iter().zip(values) {
+            let v = self.lookup(t, *vr)?;
+            let set = check(v, *val)?;
+            set(&mut self.core.slave, *val);
+            self.core.slave.host_set(t, *vr);
         }
         self.core.dirty = true;
         Ok(fmi2OK)

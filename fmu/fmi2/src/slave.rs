@@ -52,4 +52,7 @@ pub trait Fmi2Slave: Clone + Send + Sized + 'static {
     fn save_state(&self) -> Vec<u8>;
     /// Restores `save_state` bytes; host-set variables have already been restored.
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String>;
+    /// The host set the variable `vr` of type `t` (fmi2SetXXX, after its setter ran): a slave
+    /// that derives values from others (a preset) can keep what the host chose explicitly.
+    fn host_set(&mut self, _t: crate::model::BaseType, _vr: u32) {}
 }
