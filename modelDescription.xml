@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{11e836ae-9023-6367-ba68-3b5aa10cab9f}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-fmu gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{cd3538ad-50b4-b112-39b7-15487f2701c8}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-fmu gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -442,16 +442,16 @@
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
     <!-- 84 -->
-    <ScalarVariable name="engine.dive_ballast" valueReference="1028" description="Dive ballast from neutral (seed 000 m_b1), engine unit: oil bladder m3 (1 g of seed-000 oil = 1e-6 m3), piston m, water pump kg (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+    <ScalarVariable name="engine.dive_ballast" valueReference="1028" description="Dive ballast from neutral (seed 000 m_b1), engine unit: oil bladder m3 (1 g of seed-000 oil = 1e-6 m3), piston m, water pump kg (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.00078"/>
     </ScalarVariable>
     <!-- 85 -->
-    <ScalarVariable name="engine.climb_ballast" valueReference="1029" description="Climb ballast from neutral (seed 000 m_b2), engine unit as engine.dive_ballast (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+    <ScalarVariable name="engine.climb_ballast" valueReference="1029" description="Climb ballast from neutral (seed 000 m_b2), engine unit as engine.dive_ballast (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.00106"/>
     </ScalarVariable>
     <!-- 86 -->
-    <ScalarVariable name="engine.surfacing_ballast" valueReference="1030" description="HGSM: ballast of the climb that surfaces, lighter than neutral at the surface by this amount (engine.climb_ballast when 0); the yo-yo climbs are referenced to neutral at the top depth; negative leaves the glider heavy at the surface (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="engine.surfacing_ballast" valueReference="1030" description="HGSM: ballast of the climb that surfaces, lighter than neutral at the surface by this amount (engine.climb_ballast until set); the yo-yo climbs are referenced to neutral at the top depth; negative leaves the glider heavy at the surface" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.00106"/>
     </ScalarVariable>
     <!-- 87 -->
     <ScalarVariable name="engine.state_min" valueReference="1031" description="Lower engine-state limit, engine unit (absolute) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
@@ -874,24 +874,24 @@
       <Integer min="0" max="3" start="1"/>
     </ScalarVariable>
     <!-- 192 -->
-    <ScalarVariable name="autopilot.dive_pitch" valueReference="1136" description="Dive pitch setpoint (negative) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-1.5" max="0" start="0"/>
+    <ScalarVariable name="autopilot.dive_pitch" valueReference="1136" description="Dive pitch setpoint (negative) (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-1.5" max="-0.001" start="-0.29670597283903605"/>
     </ScalarVariable>
     <!-- 193 -->
-    <ScalarVariable name="autopilot.climb_pitch" valueReference="1137" description="Climb pitch setpoint (positive) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0" max="1.5" start="0"/>
+    <ScalarVariable name="autopilot.climb_pitch" valueReference="1137" description="Climb pitch setpoint (positive) (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0.001" max="1.5" start="0.29670597283903605"/>
     </ScalarVariable>
     <!-- 194 -->
-    <ScalarVariable name="autopilot.dive_depth" valueReference="1138" description="Target (bottom) depth of the dive (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="11000" start="0"/>
+    <ScalarVariable name="autopilot.dive_depth" valueReference="1138" description="Target (bottom) depth of the dive (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1" max="11000" start="1000"/>
     </ScalarVariable>
     <!-- 195 -->
-    <ScalarVariable name="autopilot.pump_start_above" valueReference="1139" description="Start the climb ballast this far above the target depth (seed 000: 50 m) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="11000" start="0"/>
+    <ScalarVariable name="autopilot.pump_start_above" valueReference="1139" description="Start the climb ballast this far above the target depth (seed 000: 50 m) (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="11000" start="50"/>
     </ScalarVariable>
     <!-- 196 -->
-    <ScalarVariable name="autopilot.surface_depth" valueReference="1140" description="The climb ends at depth &lt;= this (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" max="100" start="0"/>
+    <ScalarVariable name="autopilot.surface_depth" valueReference="1140" description="The climb ends at depth &lt;= this (the preset's value until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" max="100" start="0.5"/>
     </ScalarVariable>
     <!-- 197 -->
     <ScalarVariable name="autopilot.hgsm_top_depth" valueReference="1141" description="HGSM top depth (Petrel-L: 331 m, neutral there)" causality="parameter" variability="fixed" initial="exact">

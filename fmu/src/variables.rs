@@ -574,18 +574,31 @@ pub fn variables() -> Vec<Variable<S>> {
             );
         };
     }
-    en!("dive_ballast", "Dive ballast from neutral (seed 000 m_b1), engine unit: oil bladder m3 (1 g of seed-000 oil = 1e-6 m3), piston m, water pump kg", NOUNIT.min(0.0), dive_ballast);
-    en!(
-        "climb_ballast",
-        "Climb ballast from neutral (seed 000 m_b2), engine unit as engine.dive_ballast",
+    // The ballast amounts read what the autopilot uses: the host's once set, else the preset's
+    // (the surfacing climb: the climb ballast's).
+    t.par(
+        "engine.dive_ballast",
+        "Dive ballast from neutral (seed 000 m_b1), engine unit: oil bladder m3 (1 g of seed-000 oil = 1e-6 m3), piston m, water pump kg (the preset's value until set)",
         NOUNIT.min(0.0),
-        climb_ballast
+        |s| s.config.engine.dive_ballast.unwrap_or_else(|| preset_vehicle(s).dive_ballast),
+        |s, v| s.config.engine.dive_ballast = Some(v),
     );
-    en!(
-        "surfacing_ballast",
-        "HGSM: ballast of the climb that surfaces, lighter than neutral at the surface by this amount (engine.climb_ballast when 0); the yo-yo climbs are referenced to neutral at the top depth; negative leaves the glider heavy at the surface",
+    t.par(
+        "engine.climb_ballast",
+        "Climb ballast from neutral (seed 000 m_b2), engine unit as engine.dive_ballast (the preset's value until set)",
+        NOUNIT.min(0.0),
+        |s| s.config.engine.climb_ballast.unwrap_or_else(|| preset_vehicle(s).climb_ballast),
+        |s, v| s.config.engine.climb_ballast = Some(v),
+    );
+    t.par(
+        "engine.surfacing_ballast",
+        "HGSM: ballast of the climb that surfaces, lighter than neutral at the surface by this amount (engine.climb_ballast until set); the yo-yo climbs are referenced to neutral at the top depth; negative leaves the glider heavy at the surface",
         NOUNIT,
-        surfacing_ballast
+        |s| {
+            let climb = s.config.engine.climb_ballast.unwrap_or_else(|| preset_vehicle(s).climb_ballast);
+            s.config.engine.surfacing_ballast.unwrap_or(climb)
+        },
+        |s, v| s.config.engine.surfacing_ballast = Some(v),
     );
     en!("state_min", "Lower engine-state limit, engine unit (absolute)", NOUNIT, state_min);
     en!("state_max", "Upper engine-state limit, engine unit (absolute)", NOUNIT, state_max);
@@ -786,27 +799,45 @@ pub fn variables() -> Vec<Variable<S>> {
     t.ipar("autopilot.mode", "Autopilot: 0 external (actuators follow control.*), 1 CGSM (seed 000), 2 HGSM (seed 000), 3 steady glide at the trim", 0, 3,
         |s| match s.config.autopilot.mode { AutopilotMode::External => 0, AutopilotMode::Cgsm => 1, AutopilotMode::Hgsm => 2, AutopilotMode::SteadyGlide => 3 },
         |s, v| s.config.autopilot.mode = match v { 0 => AutopilotMode::External, 2 => AutopilotMode::Hgsm, 3 => AutopilotMode::SteadyGlide, _ => AutopilotMode::Cgsm });
+    // Mission amounts a preset carries: what a host reads is what the autopilot flies — the
+    // host's value (any value the plant accepts) once set, else the preset's.
     macro_rules! ap {
-        ($name:literal, $desc:literal, $r:expr, $f:ident) => {
+        ($name:literal, $desc:literal, $r:expr, $f:ident, $pick:expr) => {
             t.par(
                 concat!("autopilot.", $name),
-                concat!($desc, " (0 = the preset's value)"),
+                concat!($desc, " (the preset's value until set)"),
                 $r,
-                |s| opt_get(s.config.autopilot.$f),
-                |s, v| s.config.autopilot.$f = opt_set(v),
+                |s| s.config.autopilot.$f.unwrap_or_else(|| ($pick)(preset_vehicle(s))),
+                |s, v| s.config.autopilot.$f = Some(v),
             );
         };
     }
-    ap!("dive_pitch", "Dive pitch setpoint (negative)", u("rad").disp("deg").range(-1.5, 0.0), dive_pitch_rad);
-    ap!("climb_pitch", "Climb pitch setpoint (positive)", u("rad").disp("deg").range(0.0, 1.5), climb_pitch_rad);
-    ap!("dive_depth", "Target (bottom) depth of the dive", u("m").range(0.0, 11000.0), dive_depth_m);
+    use crate::vehicles::Vehicle as V;
+    ap!(
+        "dive_pitch",
+        "Dive pitch setpoint (negative)",
+        u("rad").disp("deg").range(-1.5, -1e-3),
+        dive_pitch_rad,
+        |v: V| -v.pitch_rad
+    );
+    ap!(
+        "climb_pitch",
+        "Climb pitch setpoint (positive)",
+        u("rad").disp("deg").range(1e-3, 1.5),
+        climb_pitch_rad,
+        |v: V| v.pitch_rad
+    );
+    ap!("dive_depth", "Target (bottom) depth of the dive", u("m").range(1.0, 11000.0), dive_depth_m, |v: V| v
+        .dive_depth_m);
     ap!(
         "pump_start_above",
         "Start the climb ballast this far above the target depth (seed 000: 50 m)",
         u("m").range(0.0, 11000.0),
-        pump_start_above_m
+        pump_start_above_m,
+        |v: V| v.pump_start_above_m
     );
-    ap!("surface_depth", "The climb ends at depth <= this", u("m").range(0.0, 100.0), surface_depth_m);
+    ap!("surface_depth", "The climb ends at depth <= this", u("m").range(0.0, 100.0), surface_depth_m, |v: V| v
+        .surface_depth_m);
     t.par(
         "autopilot.hgsm_top_depth",
         "HGSM top depth (Petrel-L: 331 m, neutral there)",
