@@ -977,10 +977,13 @@ fn build_plant(cfg: &Config) -> Result<(Plant, Vehicle), ConfigError> {
                 m_p_kg: m_p,
                 r_pi1_m: finite("engine.piston_r1_m", ov(e.piston_r1_m, v.piston_r1_m))?,
                 r_pi3_m: 0.0,
-                speed_m_s: positive("engine.piston_speed_m_s", ov(e.piston_speed_m_s, 0.002))?,
+                speed_m_s: positive(
+                    "engine.piston_speed_m_s",
+                    ov(e.piston_speed_m_s, if kind_changed { 0.002 } else { v.piston_speed_m_s }),
+                )?,
                 motor_power_w: non_negative(
                     "engine.pump_power_w",
-                    ov(e.pump_power_w, if kind_changed { 5.0 } else { v.pump_power_w.max(5.0) }),
+                    ov(e.pump_power_w, if kind_changed { 5.0 } else { v.pump_power_w }),
                 )?,
                 efficiency: in_range(
                     "engine.piston_efficiency",

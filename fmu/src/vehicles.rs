@@ -101,6 +101,8 @@ pub struct Vehicle {
     pub pump_flow_m3_s: f64,
     pub pump_power_w: f64,
     pub engine_tau_s: f64,
+    /// Piston tank: piston speed at full motor power, m/s (designer: 2 mm/s).
+    pub piston_speed_m_s: f64,
     /// Piston tank: `rho π r²` kg/m, piston mass kg, positions m, efficiency.
     pub piston_mass_per_stroke_kg_m: f64,
     pub piston_mass_kg: f64,
@@ -225,6 +227,7 @@ impl Vehicle {
                 pump_flow_m3_s: 0.0,
                 pump_power_w: 0.0,
                 engine_tau_s: 2.0,
+                piston_speed_m_s: 0.002,
                 piston_mass_per_stroke_kg_m: 0.0,
                 piston_mass_kg: 0.0,
                 piston_r1_m: 0.0,
@@ -275,8 +278,9 @@ impl Vehicle {
                     valve_flow_m3_s: 0.0,
                     valve_power_w: 0.0,
                     pump_flow_m3_s: 0.0,
-                    pump_power_w: 0.0,
+                    pump_power_w: 5.0, // designer: the piston motor at full speed
                     engine_tau_s: 2.0,
+                    piston_speed_m_s: 0.002,            // designer
                     piston_mass_per_stroke_kg_m: 17.67, // reproduces seed 001 Tables 4–5
                     piston_mass_kg: m_p,
                     piston_r1_m: 0.0,
@@ -321,6 +325,7 @@ impl Vehicle {
                 pump_flow_m3_s: 5e-6,
                 pump_power_w: 10.0,
                 engine_tau_s: 1.0,
+                piston_speed_m_s: 0.002,
                 piston_mass_per_stroke_kg_m: 0.0,
                 piston_mass_kg: 0.0,
                 piston_r1_m: 0.0,
@@ -364,6 +369,7 @@ impl Vehicle {
                 pump_flow_m3_s: 1e-6,
                 pump_power_w: 3.0,
                 engine_tau_s: 1.0,
+                piston_speed_m_s: 0.002,
                 piston_mass_per_stroke_kg_m: 0.0,
                 piston_mass_kg: 0.0,
                 piston_r1_m: 0.0,
@@ -407,6 +413,7 @@ impl Vehicle {
                 pump_flow_m3_s: 20e-6,
                 pump_power_w: 10.0,
                 engine_tau_s: 1.0,
+                piston_speed_m_s: 0.002,
                 piston_mass_per_stroke_kg_m: 0.0,
                 piston_mass_kg: 0.0,
                 piston_r1_m: 0.0,
