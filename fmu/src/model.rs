@@ -1202,10 +1202,12 @@ fn resolve_pitch_loop(
         .unwrap_or_default();
     Err(match a.gains {
         GainSource::Designed => {
+            let all_unstable = candidates.iter().all(|c| c.poles.max_real_1_s >= 0.0);
             let what = match why {
-                pitch_control::FlightFailure::Unstable(_) => {
-                    "no PID gains within the shifter's box stabilise it: with the best".to_string()
-                }
+                pitch_control::FlightFailure::Unstable(_) if all_unstable => format!(
+                    "none of the {} best PID designs within the shifter's gain box is stable: with the best",
+                    candidates.len()
+                ),
                 _ => format!(
                     "none of the {} best designs flies it: the best ({gains_text}, linear poles down to {:+.4} 1/s)",
                     candidates.len(),

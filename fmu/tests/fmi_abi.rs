@@ -309,7 +309,7 @@ fn a_vehicle_the_autopilot_cannot_fly_is_refused_at_initialisation_with_the_reas
         "fmi2ExitInitializationMode",
         "KMOU wing case 03 cannot be flown",
         "open-loop eigenvalue +",
-        "no PID gains",
+        "best PID designs within the shifter's gain box is stable",
         "autopilot.refuse_unstable = false",
         "(FMI parameter `vehicle.wing_case`)",
     ]);

@@ -29,7 +29,7 @@ pub fn combined_summary(run: &Run) -> CombinedSummary {
         .collect();
     failed.sort();
     failed.dedup();
-    let first_error = run.results.iter().find_map(|r| r.error.clone()).map(|e| e.chars().take(300).collect());
+    let first_error = run.results.iter().find_map(|r| r.error.clone()).map(|e| e.chars().take(2000).collect());
     let mut by_wing = Vec::new();
     for wc in 1..=6 {
         let v: Vec<f64> = run
