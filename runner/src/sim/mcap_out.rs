@@ -140,20 +140,46 @@ pub fn encode_cdr(time: f64, sample: &Sample, slots: &[Slot], buf: &mut Vec<u8>)
     }
 }
 
-fn encode_json(time: f64, sample: &Sample, slots: &[Slot], recorded: &[VarRef], buf: &mut Vec<u8>) {
+/// The JSON message's keys in the order `serde_json`'s map writes them (sorted, or insertion
+/// order under its `preserve_order` feature: read off a map built once), each pre-encoded as
+/// `"name":`, with the slot of its value (`None`: the time).
+fn json_keys(slots: &[Slot], recorded: &[VarRef]) -> Vec<(Vec<u8>, Option<Slot>)> {
     let mut m = serde_json::Map::new();
-    m.insert("time".into(), serde_json::json!(time));
-    for (s, r) in slots.iter().zip(recorded) {
-        let v = match *s {
-            Slot::Real(i) => serde_json::json!(sample.reals[i]),
-            Slot::Int(i) => serde_json::json!(sample.ints[i]),
-            Slot::Bool(i) => serde_json::json!(sample.bools[i]),
-            Slot::Str(i) => serde_json::json!(sample.strings[i]),
-        };
-        m.insert(r.name.clone(), v);
+    m.insert("time".into(), serde_json::Value::Null);
+    for r in recorded {
+        m.insert(r.name.clone(), serde_json::Value::Null);
     }
+    m.keys()
+        .map(|k| {
+            let mut key = serde_json::to_vec(k).expect("a string encodes");
+            key.push(b':');
+            let slot = recorded.iter().position(|r| r.name == *k).map(|i| slots[i]);
+            (key, slot)
+        })
+        .collect()
+}
+
+/// One sample as a JSON object, written straight into `buf` (no map, no key copies): the same
+/// bytes `serde_json` writes for the map of time and values (checked by a test).
+fn encode_json(time: f64, sample: &Sample, keys: &[(Vec<u8>, Option<Slot>)], buf: &mut Vec<u8>) {
     buf.clear();
-    serde_json::to_writer(&mut *buf, &serde_json::Value::Object(m)).expect("in-memory JSON");
+    buf.push(b'{');
+    for (n, (key, slot)) in keys.iter().enumerate() {
+        if n > 0 {
+            buf.push(b',');
+        }
+        buf.extend_from_slice(key);
+        let w = &mut *buf;
+        let r = match *slot {
+            None => serde_json::to_writer(w, &time),
+            Some(Slot::Real(i)) => serde_json::to_writer(w, &sample.reals[i]),
+            Some(Slot::Int(i)) => serde_json::to_writer(w, &sample.ints[i]),
+            Some(Slot::Bool(i)) => serde_json::to_writer(w, &sample.bools[i]),
+            Some(Slot::Str(i)) => serde_json::to_writer(w, &sample.strings[i]),
+        };
+        r.expect("in-memory JSON");
+    }
+    buf.push(b'}');
 }
 
 /// Simulated seconds to MCAP nanoseconds.
@@ -204,7 +230,8 @@ pub struct CaseWriter<W: Write + Seek> {
     sequence: u32,
     format: Format,
     slots: Vec<Slot>,
-    recorded: Vec<VarRef>,
+    /// JSON: the keys in the order they are written, each with its value's slot.
+    json_keys: Vec<(Vec<u8>, Option<Slot>)>,
     buf: Vec<u8>,
 }
 
@@ -261,21 +288,14 @@ impl<W: Write + Seek> CaseWriter<W> {
         };
         let channel = writer.add_channel(schema, TOPIC, encoding, &meta)?;
         let (slots, _) = slots(recorded);
-        Ok(Self {
-            writer,
-            channel,
-            sequence: 0,
-            format,
-            slots,
-            recorded: recorded.to_vec(),
-            buf: Vec::with_capacity(256),
-        })
+        let json_keys = if format == Format::Json { json_keys(&slots, recorded) } else { Vec::new() };
+        Ok(Self { writer, channel, sequence: 0, format, slots, json_keys, buf: Vec::with_capacity(256) })
     }
 
     pub fn write_sample(&mut self, time: f64, sample: &Sample) -> Result<(), mcap::McapError> {
         match self.format {
             Format::Ros2msg => encode_cdr(time, sample, &self.slots, &mut self.buf),
-            Format::Json => encode_json(time, sample, &self.slots, &self.recorded, &mut self.buf),
+            Format::Json => encode_json(time, sample, &self.json_keys, &mut self.buf),
         }
         let ns = log_time_ns(time);
         let header = mcap::records::MessageHeader {
@@ -315,6 +335,43 @@ mod tests {
     fn v(n: &str, t: VarType) -> VarRef {
         VarRef { name: n.into(), value_reference: 0, var_type: t, unit: None }
     }
+    /// The direct JSON writer gives the bytes serde_json writes for the map of time and values
+    /// (key order, number formats, a non-finite Real as null, escapes, a variable named `time`).
+    #[test]
+    fn json_matches_the_serde_json_map() {
+        let rec = [
+            v("z.depth", VarType::Real),
+            v("a \"quoted\" name", VarType::Real),
+            v("n", VarType::Integer),
+            v("flag", VarType::Boolean),
+            v("label", VarType::String),
+            v("nan", VarType::Real),
+            v("time", VarType::Real),
+        ];
+        let (slots, _) = slots(&rec);
+        let s = Sample {
+            reals: vec![1234.5678901234567, -1e-300, f64::NAN, 7.0],
+            ints: vec![-42],
+            bools: vec![true],
+            strings: vec!["tab\t and \u{e9}".into()],
+        };
+        let mut reference = serde_json::Map::new();
+        reference.insert("time".into(), serde_json::json!(0.1));
+        for (sl, r) in slots.iter().zip(&rec) {
+            let v = match *sl {
+                Slot::Real(i) => serde_json::json!(s.reals[i]),
+                Slot::Int(i) => serde_json::json!(s.ints[i]),
+                Slot::Bool(i) => serde_json::json!(s.bools[i]),
+                Slot::Str(i) => serde_json::json!(s.strings[i]),
+            };
+            reference.insert(r.name.clone(), v);
+        }
+        let want = serde_json::to_vec(&serde_json::Value::Object(reference)).unwrap();
+        let mut got = Vec::new();
+        encode_json(0.1, &s, &json_keys(&slots, &rec), &mut got);
+        assert_eq!(String::from_utf8(got).unwrap(), String::from_utf8(want).unwrap());
+    }
+
     #[test]
     fn cdr_alignment() {
         let rec = [v("b", VarType::Boolean), v("x", VarType::Real), v("n", VarType::Integer), v("s", VarType::String)];
