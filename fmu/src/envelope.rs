@@ -72,15 +72,8 @@ pub struct Breach {
     pub limit: f64,
 }
 
-/// `theta` wrapped to (-π, π], rad.
-pub fn wrapped_pitch_rad(theta_rad: f64) -> f64 {
-    let w = theta_rad.rem_euclid(2.0 * PI);
-    if w > PI {
-        w - 2.0 * PI
-    } else {
-        w
-    }
-}
+/// `theta` wrapped to (-π, π], rad: the one angle wrap of the plant.
+pub use crate::physics::dynamics::wrap_angle_rad as wrapped_pitch_rad;
 
 /// Speed through the water `|v|`, m/s.
 pub fn water_speed_m_s(s: &State) -> f64 {

@@ -83,23 +83,11 @@ fn pid(t: &Trim, g: &PidGains) -> ShifterCommand {
     }
 }
 
-fn trim_state(t: &Trim) -> State {
-    State {
-        z_m: t.depth_m,
-        theta_rad: t.theta_rad,
-        v1_m_s: t.v1_m_s,
-        v3_m_s: t.v3_m_s,
-        r_p1_m: t.r_p1_m,
-        engine: t.engine_state,
-        ..Default::default()
-    }
-}
-
 /// Jacobian of the closed loop (plant, shifter, PID) at trim `t`, states
 /// `theta, q, v1, v3, r_p1, ∫e`, by central differences of [`Plant::derivative`].
 pub fn closed_loop_jacobian(p: &Plant, t: &Trim, g: &PidGains) -> Matrix6<f64> {
     let cmd = Commands::held(pid(t, g), t.engine_state);
-    let base = trim_state(t);
+    let base = t.state();
     let get = |d: &State| [d.theta_rad, d.q_rad_s, d.v1_m_s, d.v3_m_s, d.r_p1_m, d.pid_integral_rad_s];
     let set = |s: &mut State, i: usize, v: f64| match i {
         0 => s.theta_rad += v,
@@ -344,7 +332,7 @@ pub fn turns(p: &Plant, from: &Trim, to: &Trim, g: &PidGains, step_s: f64) -> Re
     let n = crate::solver::substeps(duration, step_s);
     let h = duration / n as f64;
     let cmd = Commands::held(pid(to, g), to.engine_state);
-    let mut s = trim_state(from);
+    let mut s = from.state();
     let mut max_abs: f64 = from.theta_rad.abs();
     for _ in 0..n {
         s = rk4_step(p, &s, &cmd, h);
@@ -403,7 +391,7 @@ pub fn recovers(p: &Plant, t: &Trim, g: &PidGains, step_s: f64) -> Result<(), No
     let h = duration / n as f64;
     let cmd = Commands::held(pid(t, g), t.engine_state);
     for d0 in [RECOVERY_TEST_RAD, -RECOVERY_TEST_RAD] {
-        let mut s = trim_state(t);
+        let mut s = t.state();
         s.theta_rad += d0;
         let mut max_err: f64 = d0.abs();
         let bound = (10.0 * d0.abs()).min(30f64.to_radians());

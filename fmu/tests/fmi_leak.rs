@@ -3,7 +3,6 @@
 
 mod fmi_common;
 use fmi2_export::types::*;
-use fmi2_export::Fmi2Slave;
 use fmi_common::*;
 use glider::fmi::*;
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -112,14 +111,7 @@ fn ten_thousand_instantiate_free_cycles_leak_nothing() {
     // The FMU's own hot path allocates nothing: fmi2DoStep, then fmi2GetReal / fmi2GetInteger /
     // fmi2GetBoolean of every output into buffers the host owns.
     let (r, i) = (real_outputs(), int_outputs());
-    let b: Vec<u32> = GliderSlave::model()
-        .variables
-        .iter()
-        .filter(|v| {
-            v.causality == fmi2_export::Causality::Output && v.kind.base_type() == fmi2_export::BaseType::Boolean
-        })
-        .map(|v| v.value_reference)
-        .collect();
+    let b = outputs_of(fmi2_export::BaseType::Boolean);
     let (mut rv, mut iv, mut bv) = (vec![0.0; r.len()], vec![0; i.len()], vec![0; b.len()]);
     let fmu_allocs_before = ALLOCS.load(Relaxed);
     for _ in 0..100 {

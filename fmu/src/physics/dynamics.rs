@@ -388,15 +388,20 @@ impl Plant {
     }
 }
 
-/// `a` wrapped into `[-π, π)`: the pitch error of a hull that has looped is its error modulo a
-/// turn (otherwise one loop commands full travel for ever).
+/// `a` wrapped into `(-π, π]`: the pitch error of a hull that has looped is its error modulo a
+/// turn (otherwise one loop commands full travel for ever), and the flight envelope checks the
+/// wrapped pitch.
 #[inline]
 pub fn wrap_angle_rad(a: f64) -> f64 {
     use std::f64::consts::{PI, TAU};
-    if (-PI..PI).contains(&a) {
-        a
+    if a > -PI && a <= PI {
+        return a;
+    }
+    let w = a.rem_euclid(TAU);
+    if w > PI {
+        w - TAU
     } else {
-        (a + PI).rem_euclid(TAU) - PI
+        w
     }
 }
 

@@ -74,6 +74,22 @@ pub struct Trim {
     pub stable: bool,
 }
 
+impl Trim {
+    /// The state on this trim: its pitch, velocities, movable-mass position and engine state at
+    /// its depth, at rest in pitch rate, nothing accumulated.
+    pub fn state(&self) -> State {
+        State {
+            z_m: self.depth_m,
+            theta_rad: self.theta_rad,
+            v1_m_s: self.v1_m_s,
+            v3_m_s: self.v3_m_s,
+            r_p1_m: self.r_p1_m,
+            engine: self.engine_state,
+            ..Default::default()
+        }
+    }
+}
+
 /// Smallest attainable |glide angle| (seed 000 eqs 19–20), rad: `tan|xi|min = (2 K_D/K_L)(∓K_L0/K_L + sqrt((K_L0/K_L)² + K_D0/K_D))`,
 /// upper sign for dives.
 pub fn min_glide_angle_rad(h: &HydroCoeffs, dive: bool) -> f64 {
@@ -205,15 +221,7 @@ pub fn trim_for_pitch(p: &Plant, theta_rad: f64, engine_state: f64, z_m: f64) ->
 /// the trim, with the actuators held at the trim (numerical Jacobian in `theta, q, v1, v3`).
 pub fn eigenvalue_bounds(p: &Plant, t: &Trim) -> (f64, f64) {
     let cmd = Commands::held(ShifterCommand::Fixed(t.r_p1_m), t.engine_state);
-    let base = State {
-        z_m: t.depth_m,
-        theta_rad: t.theta_rad,
-        v1_m_s: t.v1_m_s,
-        v3_m_s: t.v3_m_s,
-        r_p1_m: t.r_p1_m,
-        engine: t.engine_state,
-        ..Default::default()
-    };
+    let base = t.state();
     let get = |d: &State| [d.theta_rad, d.q_rad_s, d.v1_m_s, d.v3_m_s];
     let set = |s: &mut State, i: usize, v: f64| match i {
         0 => s.theta_rad += v,

@@ -17,22 +17,21 @@ pub fn vr(name: &str) -> u32 {
     model().by_name(name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
 }
 
-/// Every Real output's value reference, in table order.
-pub fn real_outputs() -> Vec<u32> {
+/// Every output of base type `t`: its value references, in table order.
+pub fn outputs_of(t: BaseType) -> Vec<u32> {
     model()
         .variables
         .iter()
-        .filter(|v| v.causality == Causality::Output && v.kind.base_type() == BaseType::Real)
+        .filter(|v| v.causality == Causality::Output && v.kind.base_type() == t)
         .map(|v| v.value_reference)
         .collect()
 }
+/// Every Real output's value reference, in table order.
+pub fn real_outputs() -> Vec<u32> {
+    outputs_of(BaseType::Real)
+}
 pub fn int_outputs() -> Vec<u32> {
-    model()
-        .variables
-        .iter()
-        .filter(|v| v.causality == Causality::Output && v.kind.base_type() == BaseType::Integer)
-        .map(|v| v.value_reference)
-        .collect()
+    outputs_of(BaseType::Integer)
 }
 
 pub fn resource_dir() -> std::path::PathBuf {
