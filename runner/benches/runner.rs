@@ -158,41 +158,30 @@ fn main() {
         per(runner_cpu),
         (runner_cpu / direct_cpu - 1.0) * 100.0
     );
-    let mut plain = Plan::from_yaml_file(&scenario).unwrap();
-    plain.stop_time = plan.stop_time;
-    plain.timeout = None;
-    plain.compression = fmurunner::scenario::Compression::None;
-    let (mut pw, mut pc) = (inf, inf);
-    for i in 0..repeat {
-        let (w, c) = runner_single(&plain, &tmp.path().join(format!("plain{i}")));
-        pw = pw.min(w);
-        pc = pc.min(c);
-    }
-    println!(
-        "  same with `compression: none`: runner {:.3} us/step wall, {:.3} us/step CPU: overhead {:+.1} % wall, {:+.1} % CPU",
-        per(pw),
-        per(pc),
-        (pw / direct - 1.0) * 100.0,
-        (pc / direct_cpu - 1.0) * 100.0
-    );
-
-    let mut quiet = Plan::from_yaml_file(&scenario).unwrap();
-    quiet.stop_time = plan.stop_time;
-    quiet.timeout = None;
-    quiet.log_samples = false;
-    let (mut qw, mut qc) = (inf, inf);
-    for i in 0..repeat {
-        let (w, c) = runner_single(&quiet, &tmp.path().join(format!("quiet{i}")));
-        qw = qw.min(w);
-        qc = qc.min(c);
-    }
-    println!(
-        "  same with `log_samples: false` (metrics only): runner {:.3} us/step wall, {:.3} us/step CPU: overhead {:+.1} % wall, {:+.1} % CPU (target <= 10 % with logging off)",
-        per(qw),
-        per(qc),
-        (qw / direct - 1.0) * 100.0,
-        (qc / direct_cpu - 1.0) * 100.0
-    );
+    // The same long case under other logging settings: best of `repeat`, against the direct loop.
+    let variant = |label: &str, tag: &str, change: &dyn Fn(&mut Plan)| {
+        let mut v = Plan::from_yaml_file(&scenario).unwrap();
+        v.stop_time = plan.stop_time;
+        v.timeout = None;
+        change(&mut v);
+        let (mut w, mut c) = (inf, inf);
+        for i in 0..repeat {
+            let (wi, ci) = runner_single(&v, &tmp.path().join(format!("{tag}{i}")));
+            w = w.min(wi);
+            c = c.min(ci);
+        }
+        println!(
+            "  same with {label}: runner {:.3} us/step wall, {:.3} us/step CPU: overhead {:+.1} % wall, {:+.1} % CPU",
+            per(w),
+            per(c),
+            (w / direct - 1.0) * 100.0,
+            (c / direct_cpu - 1.0) * 100.0
+        );
+    };
+    variant("`compression: none`", "plain", &|p| p.compression = fmurunner::scenario::Compression::None);
+    variant("`log_samples: false` (metrics only; target <= 10 % with logging off)", "quiet", &|p| {
+        p.log_samples = false
+    });
 
     // 2. Batch on 1 and 2 threads.
     let plan = batch_plan;
