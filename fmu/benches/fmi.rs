@@ -2,7 +2,7 @@
 //! in one run: `cargo bench -p glider-fmu --bench fmi`. Both sides do the same work per step:
 //! `Glider::step` + `Glider::outputs` (the slave refreshes its outputs after every step).
 use criterion::{criterion_group, Criterion};
-use fmi2_export::testing::CapturedLog;
+use fmi2_export::fmi2::host::HostLog;
 use fmi2_export::types::*;
 use fmi2_export::Fmi2Slave;
 use glider::fmi::*;
@@ -41,7 +41,7 @@ fn bench(c: &mut Criterion) {
     g.bench_function("GliderSlave clone (rollback copy)", |b| b.iter(|| black_box(black_box(&slave).clone())));
 
     // Through the exported C functions (same code the cdylib exports).
-    let log = CapturedLog::default();
+    let log = HostLog::default();
     let cb = log.callbacks();
     let dir = std::env::temp_dir();
     let name = CString::new("bench").unwrap();
@@ -55,7 +55,7 @@ fn bench(c: &mut Criterion) {
         fmi2EnterInitializationMode(inst);
         fmi2ExitInitializationMode(inst);
         let mut start: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(fmi2GetFMUstate(inst, &mut start), fmi2Status::fmi2OK);
+        assert_eq!(fmi2GetFMUstate(inst, &mut start), fmi2OK);
         let mut t = 0.0;
         let mut k = 0usize;
         g.bench_function("C ABI fmi2DoStep", |b| {
@@ -67,7 +67,7 @@ fn bench(c: &mut Criterion) {
                 }
                 k += 1;
                 let s = fmi2DoStep(inst, t, 1.0, 1);
-                assert!(s == fmi2Status::fmi2OK || s == fmi2Status::fmi2Warning);
+                assert!(s == fmi2OK || s == fmi2Warning);
                 t += 1.0;
                 black_box(s)
             })
@@ -109,7 +109,7 @@ fn interleaved() {
     let cfg = Config::default();
     let fresh = Glider::new(&cfg).unwrap();
     let inputs = Inputs::default();
-    let log = CapturedLog::default();
+    let log = HostLog::default();
     let cb = log.callbacks();
     let name = CString::new("bench2").unwrap();
     let guid = CString::new(GliderSlave::model().guid()).unwrap();

@@ -2,7 +2,6 @@
 //! the function, the variable and the value for every kind of bad call; the host survives.
 
 mod fmi_common;
-use fmi2_export::types::fmi2Status::*;
 use fmi2_export::types::*;
 use fmi_common::*;
 use glider::fmi::*;
@@ -175,7 +174,7 @@ fn instantiate_checks_guid_resources_and_type() {
     );
     assert!(!h.c.is_null(), "{:?}", h.log.take());
     // Model Exchange is refused.
-    let log = fmi2_export::testing::CapturedLog::default();
+    let log = fmi2_export::fmi2::host::HostLog::default();
     let cb = log.callbacks();
     let n = std::ffi::CString::new("me").unwrap();
     let g = std::ffi::CString::new(model().guid()).unwrap();
@@ -221,7 +220,7 @@ fn unsupported_functions_and_status_queries() {
     let mut b = 1;
     assert_eq!(unsafe { fmi2GetBooleanStatus(h.c, fmi2Terminated, &mut b) }, fmi2OK);
     assert_eq!(b, 0);
-    let mut st = fmi2Status::fmi2OK;
+    let mut st = fmi2OK;
     assert_eq!(unsafe { fmi2GetStatus(h.c, fmi2DoStepStatus, &mut st) }, fmi2Discard);
     h.log.assert_has(&["fmi2GetStatus", "never returns fmi2Pending"]);
     assert_eq!(unsafe { fmi2CancelStep(h.c) }, fmi2Error);

@@ -4,7 +4,7 @@
 //! `cargo run -p glider-fmu --bin gen-model-description > modelDescription.xml`.
 
 mod fmi_common;
-use fmi2_export::types::fmi2Status::*;
+use fmi2_export::types::*;
 use fmi2_export::{Causality, Kind};
 use fmi_common::*;
 
@@ -76,7 +76,7 @@ fn every_variable_attribute_matches() {
 fn start_values_are_what_the_instance_reports() {
     let mut h = Host::new("starts");
     unsafe {
-        h.ok(fmi2_export::types::fmi2Status::fmi2OK, "");
+        h.ok(fmi2_export::types::fmi2OK, "");
         h.ok(glider::fmi::fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0), "setup");
         h.ok(glider::fmi::fmi2EnterInitializationMode(h.c), "enter");
     }

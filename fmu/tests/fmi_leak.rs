@@ -118,9 +118,9 @@ fn ten_thousand_instantiate_free_cycles_leak_nothing() {
         let s = h.step(1.0);
         h.ok(s, "fmi2DoStep");
         unsafe {
-            assert_eq!(fmi2GetReal(h.c, r.as_ptr(), r.len(), rv.as_mut_ptr()), fmi2Status::fmi2OK);
-            assert_eq!(fmi2GetInteger(h.c, i.as_ptr(), i.len(), iv.as_mut_ptr()), fmi2Status::fmi2OK);
-            assert_eq!(fmi2GetBoolean(h.c, b.as_ptr(), b.len(), bv.as_mut_ptr()), fmi2Status::fmi2OK);
+            assert_eq!(fmi2GetReal(h.c, r.as_ptr(), r.len(), rv.as_mut_ptr()), fmi2OK);
+            assert_eq!(fmi2GetInteger(h.c, i.as_ptr(), i.len(), iv.as_mut_ptr()), fmi2OK);
+            assert_eq!(fmi2GetBoolean(h.c, b.as_ptr(), b.len(), bv.as_mut_ptr()), fmi2OK);
         }
     }
     let fmu_allocs = ALLOCS.load(Relaxed) - fmu_allocs_before;

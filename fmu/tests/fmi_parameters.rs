@@ -3,7 +3,7 @@
 //! explicitly survives a later change of `vehicle.preset`, whatever its value.
 
 mod fmi_common;
-use fmi2_export::types::fmi2Status::*;
+use fmi2_export::types::*;
 use fmi2_export::{Fmi2Slave, Kind};
 use fmi_common::*;
 use glider::fmi::GliderSlave;

@@ -2,7 +2,6 @@
 //! restored in a fresh process (this test binary, re-executed) continues bit-identically.
 
 mod fmi_common;
-use fmi2_export::types::fmi2Status::*;
 use fmi2_export::types::*;
 use fmi_common::*;
 use glider::fmi::*;

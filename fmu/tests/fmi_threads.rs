@@ -2,7 +2,7 @@
 //! same 8 cases run one after another.
 
 mod fmi_common;
-use fmi2_export::types::fmi2Status::*;
+use fmi2_export::types::*;
 use fmi_common::*;
 
 const STEPS: usize = 2000;

@@ -68,7 +68,12 @@ fn parameter_given_to_an_output() {
         scenario(d.path(), "mixed", "fmu: {fmu}\nstop_time: 1\nstep: 0.1\nmatrix:\n  product:\n    y: [1.0, 2.0]\n");
     let (code, err) = run_bad(d.path(), &s);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("'y' has causality output") && err.contains("line 6"), "{err}");
+    assert!(
+        err.contains("'y' cannot be given a value before initialisation: it has causality output")
+            && err.contains("it cannot be set in any state")
+            && err.contains("line 6"),
+        "{err}"
+    );
 }
 
 #[test]

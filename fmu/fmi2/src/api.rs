@@ -7,7 +7,6 @@ use crate::instance::{allowed, Fail, Instance, MachineState, Snapshot, INSTANCE_
 use crate::logger::Logger;
 use crate::serialize;
 use crate::slave::Fmi2Slave;
-use crate::types::fmi2Status::*;
 use crate::types::*;
 use std::ffi::{c_int, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -43,7 +42,7 @@ unsafe fn with_instance<S: Fmi2Slave>(
         // Logged like any refused call, but the state stays fatal (finish would make it error).
         unsafe { &*inst }.logger.log(
             fmi2Error,
-            "logStatusError",
+            fmi2Error.category(),
             &format!("{function}: the instance is in state fatal; only fmi2FreeInstance is allowed"),
         );
         return fmi2Error;
@@ -56,7 +55,7 @@ unsafe fn with_instance<S: Fmi2Slave>(
             inst.core.state = MachineState::Fatal;
             inst.logger.log(
                 fmi2Fatal,
-                "logStatusFatal",
+                fmi2Fatal.category(),
                 &format!("{function}: internal error (panic): {}", panic_text(&*p)),
             );
             fmi2Fatal
@@ -157,7 +156,7 @@ pub unsafe fn instantiate<S: Fmi2Slave>(
         let logger =
             Logger::new(f.logger, f.componentEnvironment, name.as_deref().unwrap_or("?"), cats, logging_on != 0);
         let fail = |m: String| {
-            logger.log(fmi2Error, "logStatusError", &format!("fmi2Instantiate: {m}"));
+            logger.log(fmi2Error, fmi2Error.category(), &format!("fmi2Instantiate: {m}"));
             std::ptr::null_mut()
         };
         let Some(name) = name.filter(|n| !n.is_empty()) else {

@@ -3,71 +3,11 @@
 use crate::logger::Logger;
 use crate::model::{BaseType, Kind, Model, Variable};
 use crate::slave::{Fmi2Slave, InstantiateContext, StepError, StepOutcome};
-use crate::types::fmi2Status;
-use crate::types::fmi2Status::*;
+use crate::types::*;
 use std::path::PathBuf;
 
-/// The states of the FMI 2.0 Co-Simulation state diagram. (`StepInProgress` never occurs:
-/// fmi2DoStep is synchronous.)
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum MachineState {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    StepFailed,
-    StepCanceled,
-    Terminated,
-    Error,
-    Fatal,
-}
-
-impl MachineState {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            MachineState::Instantiated => "instantiated",
-            MachineState::InitializationMode => "initializationMode",
-            MachineState::StepComplete => "stepComplete",
-            MachineState::StepFailed => "stepFailed",
-            MachineState::StepCanceled => "stepCanceled",
-            MachineState::Terminated => "terminated",
-            MachineState::Error => "error",
-            MachineState::Fatal => "fatal",
-        }
-    }
-    pub fn code(self) -> u8 {
-        self as u8
-    }
-    pub fn from_code(c: u8) -> Option<MachineState> {
-        use MachineState::*;
-        [Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error, Fatal]
-            .get(c as usize)
-            .copied()
-    }
-}
-
-/// Sets of states in which a call is allowed (FMI 2.0 CS state table).
-pub mod allowed {
-    use super::MachineState::{self, *};
-    pub const SET_DEBUG_LOGGING: &[MachineState] =
-        &[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error];
-    pub const SETUP_EXPERIMENT: &[MachineState] = &[Instantiated];
-    pub const ENTER_INIT: &[MachineState] = &[Instantiated];
-    pub const EXIT_INIT: &[MachineState] = &[InitializationMode];
-    pub const TERMINATE: &[MachineState] = &[StepComplete, StepFailed, StepCanceled];
-    pub const RESET: &[MachineState] =
-        &[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error];
-    pub const GET: &[MachineState] = &[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error];
-    pub const SET: &[MachineState] = &[Instantiated, InitializationMode, StepComplete];
-    pub const FMU_STATE: &[MachineState] =
-        &[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error];
-    pub const DIRECTIONAL: &[MachineState] =
-        &[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error];
-    pub const SET_INPUT_DERIVATIVES: &[MachineState] = &[Instantiated, InitializationMode, StepComplete];
-    pub const GET_OUTPUT_DERIVATIVES: &[MachineState] = &[StepComplete, StepFailed, StepCanceled, Terminated, Error];
-    pub const DO_STEP: &[MachineState] = &[StepComplete];
-    pub const CANCEL_STEP: &[MachineState] = &[];
-    pub const STATUS: &[MachineState] = &[StepComplete, StepFailed, StepCanceled, Terminated];
-}
+pub use fmi2::attributes::allowed;
+pub use fmi2::MachineState;
 
 /// A failed call: the status to return and the reason to log.
 #[derive(Debug, Clone)]
@@ -210,10 +150,10 @@ impl<S: Fmi2Slave> Instance<S> {
             Ok(s) => s,
             Err(f) => {
                 self.logger.log(f.status, f.status.category(), &format!("{function}: {}", f.message));
-                match f.status {
-                    fmi2Error => self.core.state = MachineState::Error,
-                    fmi2Fatal => self.core.state = MachineState::Fatal,
-                    _ => {}
+                if f.status == fmi2Error {
+                    self.core.state = MachineState::Error;
+                } else if f.status == fmi2Fatal {
+                    self.core.state = MachineState::Fatal;
                 }
                 f.status
             }

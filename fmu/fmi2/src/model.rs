@@ -4,67 +4,7 @@
 use std::collections::HashMap;
 use std::fmt::Write as _;
 
-/// FMI 2.0 `causality`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
-
-/// FMI 2.0 `variability`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-/// FMI 2.0 `initial`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Initial {
-    Exact,
-    Approx,
-    Calculated,
-}
-
-impl Causality {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-            Causality::Independent => "independent",
-        }
-    }
-}
-impl Variability {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Variability::Constant => "constant",
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
-        }
-    }
-}
-impl Initial {
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Initial::Exact => "exact",
-            Initial::Approx => "approx",
-            Initial::Calculated => "calculated",
-        }
-    }
-}
+pub use fmi2::{Causality, Initial, Variability};
 
 /// The FMI base type of a variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -159,28 +99,15 @@ impl<S> Variable<S> {
         }
     }
 
-    /// May `fmi2SetXXX` write this variable in `state`? FMI 2.0 CS §4.2.4 state table.
+    /// The attributes that decide when the variable may be set.
+    pub fn set_attributes(&self) -> fmi2::SetAttributes {
+        fmi2::SetAttributes { causality: self.causality, variability: self.variability, initial: self.initial }
+    }
+
+    /// May `fmi2SetXXX` write this variable in `state`? Only if it has a setter and the rule of
+    /// the standard ([`fmi2::SetAttributes::settable_in`]) allows it.
     pub fn settable_in(&self, state: crate::instance::MachineState) -> bool {
-        use crate::instance::MachineState as M;
-        if !self.kind.has_setter() || self.variability == Variability::Constant {
-            return false;
-        }
-        match state {
-            M::Instantiated => {
-                self.causality == Causality::Input
-                    || matches!(self.initial, Some(Initial::Exact) | Some(Initial::Approx))
-                        && self.causality == Causality::Parameter
-            }
-            M::InitializationMode => {
-                self.causality == Causality::Input
-                    || (self.causality == Causality::Parameter && self.initial == Some(Initial::Exact))
-            }
-            M::StepComplete => {
-                self.causality == Causality::Input
-                    || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
-            }
-            _ => false,
-        }
+        self.kind.has_setter() && self.set_attributes().settable_in(state)
     }
 
     /// Is this variable part of the state that serialisation carries (its value is set by the host)?
@@ -578,19 +505,11 @@ fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
-/// 64-bit FNV-1a.
-pub fn fnv1a64(seed: u64, bytes: &[u8]) -> u64 {
-    let mut h = seed;
-    for b in bytes {
-        h ^= *b as u64;
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    h
-}
+pub use fmi2::fnv1a64;
 
 /// A UUID-shaped GUID from two FNV-1a hashes of `text` (deterministic across builds and machines).
 pub fn guid_of(text: &str) -> String {
-    let a = fnv1a64(0xcbf2_9ce4_8422_2325, text.as_bytes());
+    let a = fnv1a64(fmi2::FNV_OFFSET_BASIS, text.as_bytes());
     let b = fnv1a64(0x84222325_cbf29ce4, text.as_bytes()).rotate_left(17) ^ a.rotate_right(29);
     format!(
         "{{{:08x}-{:04x}-{:04x}-{:04x}-{:012x}}}",

@@ -1,8 +1,8 @@
 //! The generic layer against a toy first-order plant `x' = k (u - x)` (exact exponential step),
 //! through the exported C functions.
 
-use fmi2_export::testing::CapturedLog;
-use fmi2_export::types::fmi2Status::{self, *};
+use fmi2_export::fmi2::host::HostLog;
+use fmi2_export::types::fmi2Status;
 use fmi2_export::types::*;
 use fmi2_export::*;
 use std::ffi::{c_void, CString};
@@ -158,12 +158,12 @@ fmi2_export!(Toy);
 
 struct Host {
     c: fmi2Component,
-    log: Box<CapturedLog>,
+    log: Box<HostLog>,
     _cb: Box<fmi2CallbackFunctions>,
 }
 
 fn instantiate(guid: Option<&str>, res: Option<&str>, kind: i32) -> Host {
-    let log = Box::new(CapturedLog::default());
+    let log = Box::new(HostLog::default());
     let cb = Box::new(log.callbacks());
     let name = CString::new("toy1").unwrap();
     let g = CString::new(guid.unwrap_or(Toy::model().guid())).unwrap();

@@ -4,7 +4,7 @@
 //! `drive-fmu target/fmu/Glider.fmu out.csv [stop_time_s [step_s]]`.
 //! The reference the fmpy conformance test compares against (tests/python/test_fmpy.py).
 use anyhow::{bail, Context, Result};
-use fmi2_export::testing::CapturedLog;
+use fmi2_export::fmi2::host::HostLog;
 use fmi2_export::types::*;
 use fmi2_export::{BaseType, Causality, Fmi2Slave};
 use glider::fmi::GliderSlave;
@@ -47,7 +47,7 @@ fn main() -> Result<()> {
             let get_int: libloading::Symbol<GetInt> = lib.get(&sym("fmi2GetInteger"))?;
             let get_bool: libloading::Symbol<GetBool> = lib.get(&sym("fmi2GetBoolean"))?;
 
-            let log = CapturedLog::default();
+            let log = HostLog::default();
             let cb = log.callbacks();
             let name = CString::new("drive")?;
             let guid = CString::new(model.guid())?;
@@ -57,13 +57,13 @@ fn main() -> Result<()> {
                 for l in log.take() {
                     eprintln!("[{:?}] {}", l.status, l.message);
                 }
-                if s as i32 > fmi2Status::fmi2Warning as i32 {
+                if s > fmi2Warning {
                     bail!("{what} returned {s:?}");
                 }
                 Ok(())
             };
             if c.is_null() {
-                check(fmi2Status::fmi2Error, "fmi2Instantiate")?;
+                check(fmi2Error, "fmi2Instantiate")?;
             }
             let outs: Vec<_> = model.variables.iter().filter(|v| v.causality == Causality::Output).collect();
             let reals: Vec<u32> =

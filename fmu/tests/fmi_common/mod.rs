@@ -2,8 +2,8 @@
 //! fmi_* tests. Value references come from the variable table by name.
 #![allow(dead_code)]
 
-use fmi2_export::testing::CapturedLog;
-use fmi2_export::types::fmi2Status::{self, *};
+use fmi2_export::fmi2::host::HostLog;
+use fmi2_export::types::fmi2Status;
 use fmi2_export::types::*;
 use fmi2_export::{BaseType, Causality, Fmi2Slave, Kind};
 use glider::fmi::*;
@@ -42,7 +42,7 @@ pub fn resource_dir() -> std::path::PathBuf {
 
 pub struct Host {
     pub c: fmi2Component,
-    pub log: Box<CapturedLog>,
+    pub log: Box<HostLog>,
     _cb: Box<fmi2CallbackFunctions>,
     pub t: f64,
 }
@@ -51,7 +51,7 @@ unsafe impl Send for Host {}
 
 impl Host {
     pub fn try_new(name: &str, guid: &str, resources: Option<&str>) -> Host {
-        let log = Box::new(CapturedLog::default());
+        let log = Box::new(HostLog::default());
         let cb = Box::new(log.callbacks());
         let n = CString::new(name).unwrap();
         let g = CString::new(guid).unwrap();

@@ -49,79 +49,17 @@ impl VarType {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
+pub use fmi2::{Causality, Initial, Variability};
 
-impl Causality {
-    fn parse(s: &str) -> Option<Self> {
-        Some(match s {
-            "parameter" => Self::Parameter,
-            "calculatedParameter" => Self::CalculatedParameter,
-            "input" => Self::Input,
-            "output" => Self::Output,
-            "local" => Self::Local,
-            "independent" => Self::Independent,
-            _ => return None,
-        })
-    }
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Parameter => "parameter",
-            Self::CalculatedParameter => "calculatedParameter",
-            Self::Input => "input",
-            Self::Output => "output",
-            Self::Local => "local",
-            Self::Independent => "independent",
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-impl Variability {
-    fn parse(s: &str) -> Option<Self> {
-        Some(match s {
-            "constant" => Self::Constant,
-            "fixed" => Self::Fixed,
-            "tunable" => Self::Tunable,
-            "discrete" => Self::Discrete,
-            "continuous" => Self::Continuous,
-            _ => return None,
-        })
-    }
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Self::Constant => "constant",
-            Self::Fixed => "fixed",
-            Self::Tunable => "tunable",
-            Self::Discrete => "discrete",
-            Self::Continuous => "continuous",
-        }
-    }
-}
-
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone)]
 pub struct ScalarVariable {
     pub name: String,
     pub value_reference: u32,
     pub description: Option<String>,
     pub causality: Causality,
     pub variability: Variability,
-    pub initial: Option<String>,
+    /// As written; `None` when the XML gives no `initial` (see [`ScalarVariable::set_attributes`]).
+    pub initial: Option<Initial>,
     pub var_type: VarType,
     pub declared_type: Option<String>,
     /// Unit: the variable's own, or its declared type's.
@@ -130,7 +68,14 @@ pub struct ScalarVariable {
     pub start: Option<String>,
 }
 
-#[derive(Debug, Clone, Default, serde::Serialize)]
+impl ScalarVariable {
+    /// The attributes that decide when the variable may be set (FMI 2.0 §4.2.4).
+    pub fn set_attributes(&self) -> fmi2::SetAttributes {
+        fmi2::SetAttributes { causality: self.causality, variability: self.variability, initial: self.initial }
+    }
+}
+
+#[derive(Debug, Clone, Default)]
 pub struct DefaultExperiment {
     pub start_time: Option<f64>,
     pub stop_time: Option<f64>,
@@ -138,7 +83,7 @@ pub struct DefaultExperiment {
     pub step_size: Option<f64>,
 }
 
-#[derive(Debug, Clone, Default, serde::Serialize)]
+#[derive(Debug, Clone, Default)]
 pub struct CoSimulation {
     pub model_identifier: String,
     pub needs_execution_tool: bool,
@@ -153,7 +98,7 @@ pub struct CoSimulation {
     pub provides_directional_derivative: bool,
 }
 
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone)]
 pub struct SimpleType {
     pub name: String,
     pub base: VarType,
@@ -161,7 +106,7 @@ pub struct SimpleType {
     pub display_unit: Option<String>,
 }
 
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone)]
 pub struct ModelDescription {
     pub fmi_version: String,
     pub model_name: String,
@@ -310,14 +255,16 @@ impl ModelDescription {
                             .ok_or_else(|| invalid(format!("variable {vname:?} has no valid valueReference")))?;
                         let causality = match va.get("causality") {
                             None => Causality::Local,
-                            Some(c) => Causality::parse(c)
-                                .ok_or_else(|| invalid(format!("variable {vname:?}: unknown causality {c:?}")))?,
+                            Some(c) => c.parse().map_err(|e| invalid(format!("variable {vname:?}: {e}")))?,
                         };
                         let variability = match va.get("variability") {
                             None if var_type == VarType::Real => Variability::Continuous,
                             None => Variability::Discrete,
-                            Some(c) => Variability::parse(c)
-                                .ok_or_else(|| invalid(format!("variable {vname:?}: unknown variability {c:?}")))?,
+                            Some(c) => c.parse().map_err(|e| invalid(format!("variable {vname:?}: {e}")))?,
+                        };
+                        let initial = match va.get("initial") {
+                            None => None,
+                            Some(c) => Some(c.parse().map_err(|e| invalid(format!("variable {vname:?}: {e}")))?),
                         };
                         let declared_type = a.get("declaredType").cloned();
                         let dt = declared_type.as_ref().and_then(|t| types.get(t));
@@ -327,7 +274,7 @@ impl ModelDescription {
                             description: va.get("description").cloned(),
                             causality,
                             variability,
-                            initial: va.get("initial").cloned(),
+                            initial,
                             var_type,
                             unit: a.get("unit").cloned().or_else(|| dt.and_then(|t| t.unit.clone())),
                             display_unit: a

@@ -1,91 +1,17 @@
 //! The FMU's shared library (libloading) with every FMI 2.0 function resolved, and RAII
 //! instances on top of it. All `fmi2Status` values become `Result` in one place: [`check`].
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_int, CStr, CString};
 use std::path::{Path, PathBuf};
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
+
+use fmi2::host::HostLog;
+use fmi2::types::*;
+use fmi2::Status;
 
 use super::description::ModelDescription;
 
-pub type Component = *mut c_void;
-pub type Fmi2Status = c_int;
-pub type ValueRef = u32;
-
-pub const FMI2_OK: Fmi2Status = 0;
-pub const FMI2_WARNING: Fmi2Status = 1;
-pub const FMI2_DISCARD: Fmi2Status = 2;
-pub const FMI2_ERROR: Fmi2Status = 3;
-pub const FMI2_FATAL: Fmi2Status = 4;
-pub const FMI2_PENDING: Fmi2Status = 5;
-const FMI2_COSIMULATION: c_int = 1;
-const FMI2_LAST_SUCCESSFUL_TIME: c_int = 2; // fmi2StatusKind::fmi2LastSuccessfulTime
-const FMI2_TERMINATED: c_int = 3; // fmi2StatusKind::fmi2Terminated
-
-/// fmi2CallbackFunctions (FMI 2.0 spec 2.1.5).
-#[repr(C)]
-pub struct CallbackFunctions {
-    pub logger: unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...),
-    pub allocate_memory: unsafe extern "C" fn(usize, usize) -> *mut c_void,
-    pub free_memory: unsafe extern "C" fn(*mut c_void),
-    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    pub component_environment: *mut c_void,
-}
-
-extern "C" {
-    fn fmurunner_logger(
-        env: *mut c_void,
-        instance: *const c_char,
-        status: c_int,
-        category: *const c_char,
-        message: *const c_char,
-        ...
-    );
-}
-
-/// Where an instance's log messages go: kept in order, read by the case after each call.
-#[derive(Debug, Default)]
-pub struct LogSink {
-    pub lines: Mutex<Vec<String>>,
-}
-
-fn status_name(s: c_int) -> &'static str {
-    match s {
-        FMI2_OK => "OK",
-        FMI2_WARNING => "Warning",
-        FMI2_DISCARD => "Discard",
-        FMI2_ERROR => "Error",
-        FMI2_FATAL => "Fatal",
-        FMI2_PENDING => "Pending",
-        _ => "?",
-    }
-}
-
-/// Called by the C shim with the formatted message.
-#[no_mangle]
-pub extern "C" fn fmurunner_log_sink(
-    env: *mut c_void,
-    instance: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-) {
-    if env.is_null() {
-        return;
-    }
-    let text = |p: *const c_char| {
-        if p.is_null() {
-            String::new()
-        } else {
-            // SAFETY: the FMU passes NUL-terminated strings (FMI 2.0 logger contract).
-            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
-        }
-    };
-    // SAFETY: env is the `LogSink` the instance owns; it outlives the FMU component.
-    let sink = unsafe { &*(env as *const LogSink) };
-    let line = format!("[{}] [{}] [{}] {}", text(instance), status_name(status), text(category), text(message));
-    if let Ok(mut l) = sink.lines.lock() {
-        l.push(line);
-    }
-}
+pub type Component = fmi2Component;
+pub type ValueRef = fmi2ValueReference;
 
 #[derive(Debug, thiserror::Error)]
 pub enum LoadError {
@@ -100,8 +26,8 @@ pub enum LoadError {
 /// A failed FMI call: the function, the status it returned and what the FMU logged.
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum FmiError {
-    #[error("{function} returned fmi2{status}{}", log_suffix(.log))]
-    Status { function: &'static str, status: &'static str, log: Vec<String> },
+    #[error("{function} returned {}{}", status_text(*.status), log_suffix(.log))]
+    Status { function: &'static str, status: fmi2Status, log: Vec<String> },
     #[error("fmi2Instantiate returned NULL for instance {instance:?}{}", log_suffix(.log))]
     Instantiate { instance: String, log: Vec<String> },
     #[error("{function}: {message}")]
@@ -118,6 +44,23 @@ fn same_len(function: &'static str, refs: usize, values: usize) -> Result<(), Fm
     }
 }
 
+impl FmiError {
+    /// The status a failed call returned, if it returned one of the standard's six.
+    pub fn status(&self) -> Option<Status> {
+        match self {
+            FmiError::Status { status, .. } => Status::from_c(*status).ok(),
+            _ => None,
+        }
+    }
+}
+
+fn status_text(s: fmi2Status) -> String {
+    match Status::from_c(s) {
+        Ok(k) => k.to_string(),
+        Err(raw) => format!("{raw}, which is not an fmi2Status"),
+    }
+}
+
 fn log_suffix(log: &[String]) -> String {
     match log.last() {
         Some(l) => format!(" (last FMU message: {l})"),
@@ -126,16 +69,16 @@ fn log_suffix(log: &[String]) -> String {
 }
 
 macro_rules! fmi2_functions {
-    ($($field:ident : $sym:literal => fn($($arg:ty),*) $(-> $ret:ty)?;)*) => {
-        /// Every FMI 2.0 (Co-Simulation) function, resolved once when the binary is loaded.
+    ($($field:ident : $sym:literal => $ty:ty;)*) => {
+        /// Every FMI 2.0 (Co-Simulation) function, resolved once when the binary is loaded, with
+        /// the types of `fmi2FunctionTypes.h` (from the fmi2 crate).
         #[allow(non_snake_case)]
-        pub struct Functions { $(pub $field: unsafe extern "C" fn($($arg),*) $(-> $ret)?,)* }
+        pub struct Functions { $(pub $field: $ty,)* }
         impl Functions {
             fn resolve(lib: &libloading::Library, fmu: &Path, identifier: &str) -> Result<Self, LoadError> {
                 Ok(Self { $($field: {
                     // SAFETY: the symbol's type is the one the FMI 2.0 standard headers declare.
-                    let s: libloading::Symbol<unsafe extern "C" fn($($arg),*) $(-> $ret)?> =
-                        unsafe { lib.get(concat!($sym, "\0").as_bytes()) }
+                    let s: libloading::Symbol<$ty> = unsafe { lib.get(concat!($sym, "\0").as_bytes()) }
                         .map_err(|_| LoadError::MissingSymbol { fmu: fmu.to_path_buf(), identifier: identifier.to_string(), symbol: $sym })?;
                     *s
                 },)* })
@@ -144,42 +87,41 @@ macro_rules! fmi2_functions {
     };
 }
 
-type CStrP = *const c_char;
 fmi2_functions! {
-    get_types_platform: "fmi2GetTypesPlatform" => fn() -> CStrP;
-    get_version: "fmi2GetVersion" => fn() -> CStrP;
-    set_debug_logging: "fmi2SetDebugLogging" => fn(Component, c_int, usize, *const CStrP) -> Fmi2Status;
-    instantiate: "fmi2Instantiate" => fn(CStrP, c_int, CStrP, CStrP, *const CallbackFunctions, c_int, c_int) -> Component;
-    free_instance: "fmi2FreeInstance" => fn(Component);
-    setup_experiment: "fmi2SetupExperiment" => fn(Component, c_int, f64, f64, c_int, f64) -> Fmi2Status;
-    enter_initialization_mode: "fmi2EnterInitializationMode" => fn(Component) -> Fmi2Status;
-    exit_initialization_mode: "fmi2ExitInitializationMode" => fn(Component) -> Fmi2Status;
-    terminate: "fmi2Terminate" => fn(Component) -> Fmi2Status;
-    reset: "fmi2Reset" => fn(Component) -> Fmi2Status;
-    get_real: "fmi2GetReal" => fn(Component, *const ValueRef, usize, *mut f64) -> Fmi2Status;
-    get_integer: "fmi2GetInteger" => fn(Component, *const ValueRef, usize, *mut c_int) -> Fmi2Status;
-    get_boolean: "fmi2GetBoolean" => fn(Component, *const ValueRef, usize, *mut c_int) -> Fmi2Status;
-    get_string: "fmi2GetString" => fn(Component, *const ValueRef, usize, *mut CStrP) -> Fmi2Status;
-    set_real: "fmi2SetReal" => fn(Component, *const ValueRef, usize, *const f64) -> Fmi2Status;
-    set_integer: "fmi2SetInteger" => fn(Component, *const ValueRef, usize, *const c_int) -> Fmi2Status;
-    set_boolean: "fmi2SetBoolean" => fn(Component, *const ValueRef, usize, *const c_int) -> Fmi2Status;
-    set_string: "fmi2SetString" => fn(Component, *const ValueRef, usize, *const CStrP) -> Fmi2Status;
-    get_fmu_state: "fmi2GetFMUstate" => fn(Component, *mut *mut c_void) -> Fmi2Status;
-    set_fmu_state: "fmi2SetFMUstate" => fn(Component, *mut c_void) -> Fmi2Status;
-    free_fmu_state: "fmi2FreeFMUstate" => fn(Component, *mut *mut c_void) -> Fmi2Status;
-    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => fn(Component, *mut c_void, *mut usize) -> Fmi2Status;
-    serialize_fmu_state: "fmi2SerializeFMUstate" => fn(Component, *mut c_void, *mut u8, usize) -> Fmi2Status;
-    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fn(Component, *const u8, usize, *mut *mut c_void) -> Fmi2Status;
-    get_directional_derivative: "fmi2GetDirectionalDerivative" => fn(Component, *const ValueRef, usize, *const ValueRef, usize, *const f64, *mut f64) -> Fmi2Status;
-    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fn(Component, *const ValueRef, usize, *const c_int, *const f64) -> Fmi2Status;
-    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => fn(Component, *const ValueRef, usize, *const c_int, *mut f64) -> Fmi2Status;
-    do_step: "fmi2DoStep" => fn(Component, f64, f64, c_int) -> Fmi2Status;
-    cancel_step: "fmi2CancelStep" => fn(Component) -> Fmi2Status;
-    get_status: "fmi2GetStatus" => fn(Component, c_int, *mut c_int) -> Fmi2Status;
-    get_real_status: "fmi2GetRealStatus" => fn(Component, c_int, *mut f64) -> Fmi2Status;
-    get_integer_status: "fmi2GetIntegerStatus" => fn(Component, c_int, *mut c_int) -> Fmi2Status;
-    get_boolean_status: "fmi2GetBooleanStatus" => fn(Component, c_int, *mut c_int) -> Fmi2Status;
-    get_string_status: "fmi2GetStringStatus" => fn(Component, c_int, *mut CStrP) -> Fmi2Status;
+    get_types_platform: "fmi2GetTypesPlatform" => fmi2GetTypesPlatformTYPE;
+    get_version: "fmi2GetVersion" => fmi2GetVersionTYPE;
+    set_debug_logging: "fmi2SetDebugLogging" => fmi2SetDebugLoggingTYPE;
+    instantiate: "fmi2Instantiate" => fmi2InstantiateTYPE;
+    free_instance: "fmi2FreeInstance" => fmi2FreeInstanceTYPE;
+    setup_experiment: "fmi2SetupExperiment" => fmi2SetupExperimentTYPE;
+    enter_initialization_mode: "fmi2EnterInitializationMode" => fmi2EnterInitializationModeTYPE;
+    exit_initialization_mode: "fmi2ExitInitializationMode" => fmi2ExitInitializationModeTYPE;
+    terminate: "fmi2Terminate" => fmi2TerminateTYPE;
+    reset: "fmi2Reset" => fmi2ResetTYPE;
+    get_real: "fmi2GetReal" => fmi2GetRealTYPE;
+    get_integer: "fmi2GetInteger" => fmi2GetIntegerTYPE;
+    get_boolean: "fmi2GetBoolean" => fmi2GetBooleanTYPE;
+    get_string: "fmi2GetString" => fmi2GetStringTYPE;
+    set_real: "fmi2SetReal" => fmi2SetRealTYPE;
+    set_integer: "fmi2SetInteger" => fmi2SetIntegerTYPE;
+    set_boolean: "fmi2SetBoolean" => fmi2SetBooleanTYPE;
+    set_string: "fmi2SetString" => fmi2SetStringTYPE;
+    get_fmu_state: "fmi2GetFMUstate" => fmi2GetFMUstateTYPE;
+    set_fmu_state: "fmi2SetFMUstate" => fmi2SetFMUstateTYPE;
+    free_fmu_state: "fmi2FreeFMUstate" => fmi2FreeFMUstateTYPE;
+    serialized_fmu_state_size: "fmi2SerializedFMUstateSize" => fmi2SerializedFMUstateSizeTYPE;
+    serialize_fmu_state: "fmi2SerializeFMUstate" => fmi2SerializeFMUstateTYPE;
+    deserialize_fmu_state: "fmi2DeSerializeFMUstate" => fmi2DeSerializeFMUstateTYPE;
+    get_directional_derivative: "fmi2GetDirectionalDerivative" => fmi2GetDirectionalDerivativeTYPE;
+    set_real_input_derivatives: "fmi2SetRealInputDerivatives" => fmi2SetRealInputDerivativesTYPE;
+    get_real_output_derivatives: "fmi2GetRealOutputDerivatives" => fmi2GetRealOutputDerivativesTYPE;
+    do_step: "fmi2DoStep" => fmi2DoStepTYPE;
+    cancel_step: "fmi2CancelStep" => fmi2CancelStepTYPE;
+    get_status: "fmi2GetStatus" => fmi2GetStatusTYPE;
+    get_real_status: "fmi2GetRealStatus" => fmi2GetRealStatusTYPE;
+    get_integer_status: "fmi2GetIntegerStatus" => fmi2GetIntegerStatusTYPE;
+    get_boolean_status: "fmi2GetBooleanStatus" => fmi2GetBooleanStatusTYPE;
+    get_string_status: "fmi2GetStringStatus" => fmi2GetStringStatusTYPE;
 }
 
 /// A loaded FMU binary. Shared by all instances (one dlopen per batch).
@@ -223,14 +165,11 @@ impl FmuLibrary {
 }
 
 /// The single place an `fmi2Status` becomes a `Result`. Warnings pass.
-pub fn check(status: Fmi2Status, function: &'static str, sink: &LogSink) -> Result<(), FmiError> {
-    match status {
-        FMI2_OK | FMI2_WARNING => Ok(()),
-        s => Err(FmiError::Status {
-            function,
-            status: status_name(s),
-            log: sink.lines.lock().map(|l| l.iter().rev().take(3).rev().cloned().collect()).unwrap_or_default(),
-        }),
+pub fn check(status: fmi2Status, function: &'static str, log: &HostLog) -> Result<(), FmiError> {
+    if Status::from_c(status).is_ok_and(Status::is_success) {
+        Ok(())
+    } else {
+        Err(FmiError::Status { function, status, log: log.last_n(3).iter().map(|l| l.to_string()).collect() })
     }
 }
 
@@ -239,8 +178,8 @@ pub struct Instance {
     lib: Arc<FmuLibrary>,
     component: Component,
     // Boxed so their addresses stay fixed while the FMU holds them.
-    _callbacks: Box<CallbackFunctions>,
-    sink: Box<LogSink>,
+    _callbacks: Box<fmi2CallbackFunctions>,
+    log: Box<HostLog>,
     fatal: bool,
     pub name: String,
     str_buf: Vec<CString>,
@@ -252,14 +191,8 @@ unsafe impl Send for Instance {}
 
 impl Instance {
     pub fn new(lib: Arc<FmuLibrary>, name: &str, logging_on: bool) -> Result<Self, FmiError> {
-        let sink = Box::new(LogSink::default());
-        let callbacks = Box::new(CallbackFunctions {
-            logger: fmurunner_logger,
-            allocate_memory: libc::calloc,
-            free_memory: libc::free,
-            step_finished: None,
-            component_environment: &*sink as *const LogSink as *mut c_void,
-        });
+        let log = Box::new(HostLog::default());
+        let callbacks = Box::new(log.callbacks());
         let cname = CString::new(name).map_err(|_| FmiError::Usage {
             function: "fmi2Instantiate",
             message: format!("instance name {name:?} contains NUL"),
@@ -270,7 +203,7 @@ impl Instance {
         let component = unsafe {
             (lib.functions.instantiate)(
                 cname.as_ptr(),
-                FMI2_COSIMULATION,
+                fmi2CoSimulation,
                 guid.as_ptr(),
                 res.as_ptr(),
                 &*callbacks,
@@ -279,14 +212,14 @@ impl Instance {
             )
         };
         if component.is_null() {
-            let log = sink.lines.lock().map(|l| l.clone()).unwrap_or_default();
+            let log = log.take().iter().map(|l| l.to_string()).collect();
             return Err(FmiError::Instantiate { instance: name.to_string(), log });
         }
         Ok(Self {
             lib,
             component,
             _callbacks: callbacks,
-            sink,
+            log,
             fatal: false,
             name: name.to_string(),
             str_buf: Vec::new(),
@@ -294,16 +227,16 @@ impl Instance {
         })
     }
 
-    fn chk(&mut self, status: Fmi2Status, f: &'static str) -> Result<(), FmiError> {
-        if status == FMI2_FATAL {
+    fn chk(&mut self, status: fmi2Status, f: &'static str) -> Result<(), FmiError> {
+        if status == fmi2Fatal {
             self.fatal = true;
         }
-        check(status, f, &self.sink)
+        check(status, f, &self.log)
     }
 
     /// Log lines the FMU has written since the last call.
     pub fn take_log(&self) -> Vec<String> {
-        self.sink.lines.lock().map(|mut l| std::mem::take(&mut *l)).unwrap_or_default()
+        self.log.take().iter().map(|l| l.to_string()).collect()
     }
 
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), FmiError> {
@@ -340,14 +273,14 @@ impl Instance {
     /// fmi2GetBooleanStatus(fmi2Terminated): the FMU asked to end the simulation.
     pub fn terminated(&mut self) -> Result<bool, FmiError> {
         let mut v: c_int = 0;
-        let s = unsafe { (self.lib.functions.get_boolean_status)(self.component, FMI2_TERMINATED, &mut v) };
+        let s = unsafe { (self.lib.functions.get_boolean_status)(self.component, fmi2Terminated, &mut v) };
         self.chk(s, "fmi2GetBooleanStatus")?;
         Ok(v != 0)
     }
     /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
     pub fn last_successful_time(&mut self) -> Result<f64, FmiError> {
         let mut v = 0.0;
-        let s = unsafe { (self.lib.functions.get_real_status)(self.component, FMI2_LAST_SUCCESSFUL_TIME, &mut v) };
+        let s = unsafe { (self.lib.functions.get_real_status)(self.component, fmi2LastSuccessfulTime, &mut v) };
         self.chk(s, "fmi2GetRealStatus")?;
         Ok(v)
     }
@@ -389,7 +322,7 @@ impl Instance {
         if vr.is_empty() {
             return Ok(());
         }
-        let mut tmp: Vec<CStrP> = vec![std::ptr::null(); vr.len()];
+        let mut tmp: Vec<fmi2String> = vec![std::ptr::null(); vr.len()];
         let s = unsafe { (self.lib.functions.get_string)(self.component, vr.as_ptr(), vr.len(), tmp.as_mut_ptr()) };
         self.chk(s, "fmi2GetString")?;
         for (o, p) in out.iter_mut().zip(tmp) {
@@ -434,7 +367,7 @@ impl Instance {
                 message: format!("value {x:?} contains NUL"),
             })?);
         }
-        let ptrs: Vec<CStrP> = self.str_buf.iter().map(|c| c.as_ptr()).collect();
+        let ptrs: Vec<fmi2String> = self.str_buf.iter().map(|c| c.as_ptr()).collect();
         let s = unsafe { (self.lib.functions.set_string)(self.component, vr.as_ptr(), vr.len(), ptrs.as_ptr()) };
         self.chk(s, "fmi2SetString")
     }

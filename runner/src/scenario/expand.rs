@@ -33,14 +33,10 @@ pub fn zip(axes: &[(String, Vec<Value>)]) -> Option<Vec<Row>> {
     Some((0..n).map(|i| axes.iter().map(|(k, v)| (k.clone(), v[i].clone())).collect()).collect())
 }
 
-/// FNV-1a, 64 bit: a stable hash that does not depend on the platform or the Rust version.
+/// FNV-1a, 64 bit, from the usual offset basis: a stable hash that does not depend on the
+/// platform or the Rust version (the fmi2 crate's, which also makes the FMU's GUID).
 pub fn fnv1a64(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf29ce484222325;
-    for &b in bytes {
-        h ^= b as u64;
-        h = h.wrapping_mul(0x100000001b3);
-    }
-    h
+    fmi2::fnv1a64(fmi2::FNV_OFFSET_BASIS, bytes)
 }
 
 /// Canonical text of an assignment: sorted by name, typed values.

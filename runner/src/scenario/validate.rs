@@ -4,7 +4,7 @@
 use serde_saphyr::Spanned;
 
 use super::model::Value;
-use crate::fmu::{Causality, ModelDescription, ScalarVariable, VarType, Variability};
+use crate::fmu::{ModelDescription, ScalarVariable, VarType};
 
 /// A value converted to the variable's FMI type.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -99,34 +99,20 @@ pub fn typed(var: &ScalarVariable, v: &Value) -> Result<Typed, String> {
     })
 }
 
-/// May `var` be given a value before initialisation (parameters, matrix, named cases)?
+/// May `var` be given a value before initialisation (parameters, matrix, named cases)? The
+/// runner sets them in the instantiated state, after fmi2SetupExperiment.
 pub fn check_settable_at_start(var: &ScalarVariable) -> Result<(), String> {
-    let ok =
-        matches!(var.causality, Causality::Parameter | Causality::Input) && var.variability != Variability::Constant;
-    if ok {
-        Ok(())
-    } else {
-        Err(format!(
-            "'{}' has causality {} and variability {}; only variables with causality parameter or input (not constant) can be given values",
-            var.name,
-            var.causality.as_str(),
-            var.variability.as_str()
-        ))
-    }
+    settable(var, fmi2::MachineState::Instantiated, "be given a value before initialisation")
 }
 
-/// May `var` be set during the run (timed events)?
+/// May `var` be set during the run (timed events, in the stepComplete state)?
 pub fn check_settable_in_run(var: &ScalarVariable) -> Result<(), String> {
-    let ok = var.causality == Causality::Input
-        || (var.causality == Causality::Parameter && var.variability == Variability::Tunable);
-    if ok {
-        Ok(())
-    } else {
-        Err(format!(
-            "'{}' has causality {} and variability {}; events can only set inputs or tunable parameters",
-            var.name,
-            var.causality.as_str(),
-            var.variability.as_str()
-        ))
+    settable(var, fmi2::MachineState::StepComplete, "be set by an event during the run")
+}
+
+fn settable(var: &ScalarVariable, state: fmi2::MachineState, what: &str) -> Result<(), String> {
+    match var.set_attributes().refusal(state) {
+        None => Ok(()),
+        Some(why) => Err(format!("'{}' cannot {what}: {why}", var.name)),
     }
 }

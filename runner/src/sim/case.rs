@@ -359,7 +359,7 @@ fn simulate(
         }
         match inst.do_step(t, next - t) {
             Ok(()) => {}
-            Err(FmiError::Status { status: "Discard", .. }) if inst.terminated().unwrap_or(false) => {
+            Err(e) if e.status() == Some(fmi2::Status::Discard) && inst.terminated().unwrap_or(false) => {
                 // The FMU ended the simulation (terminateSimulation): keep what it reached. As
                 // fmpy does, the outputs at fmi2LastSuccessfulTime are the last sample, when the
                 // FMU got past t (one that refused the step is still at t, sampled already).
