@@ -175,14 +175,12 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
     r.table3 = t3
         .results
         .iter()
-        .map(|x| {
-            (
-                x.name.clone().unwrap_or_default(),
-                t3.metric(x, "cycle.time.final"),
-                t3.metric(x, "cycle.range.final"),
-                t3.metric(x, "range_per_energy.final"),
-                t3.metric(x, "cycle.energy.final"),
-            )
+        .map(|x| report::Table3Model {
+            group: x.name.clone().unwrap_or_default(),
+            cycle_time_s: t3.metric(x, "cycle.time.final"),
+            range_m: t3.metric(x, "cycle.range.final"),
+            f_m_per_j: t3.metric(x, "range_per_energy.final"),
+            energy_j: t3.metric(x, "cycle.energy.final"),
         })
         .collect();
     let only = a.smoke.then(|| vec![0, 2, 8, 9, 11, 17]);
@@ -200,7 +198,12 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
             a.smoke,
         )?;
         let evals: usize = optima.iter().map(|o| o.evaluations).sum();
-        r.optimizer_speed.push((name.to_uppercase(), optima.len(), evals, wall));
+        r.optimizer_speed.push(report::OptimizerSpeed {
+            strategy: name.to_uppercase(),
+            optimisations: optima.len(),
+            evaluations: evals,
+            wall_s: wall,
+        });
         let budget = opt.settings.max_evaluations;
         for o in &optima {
             let p = glider_studies::Run::param(&o.result, "energy.sensor_power");
@@ -266,12 +269,10 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
     let crow = studies::current_rows(&cur);
     studies::current_plots(&crow, &plots)?;
     r.currents = crow;
-    r.wall = vec![
-        ("combined matrix".into(), comb.results.len(), comb.wall_s),
-        ("wing cases".into(), wing.results.len(), wing.wall_s),
-        ("sensor power".into(), sp.results.len(), sp.wall_s),
-        ("currents".into(), cur.results.len(), cur.wall_s),
-    ];
+    r.wall = [("combined matrix", &comb), ("wing cases", &wing), ("sensor power", &sp), ("currents", &cur)]
+        .into_iter()
+        .map(|(study, run)| report::StudyWall { study: study.into(), cases: run.results.len(), wall_s: run.wall_s })
+        .collect();
 
     let text = r.markdown();
     std::fs::write(out.join("studies.md"), &text)?;

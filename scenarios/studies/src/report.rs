@@ -112,15 +112,39 @@ pub struct Report {
     pub seed_sign: (f64, f64),
     pub combined: Option<CombinedSummary>,
     pub wing: Vec<WingRow>,
-    /// (group, cycle time s, range m, F m/J, energy J).
-    pub table3: Vec<(String, f64, f64, f64, f64)>,
+    pub table3: Vec<Table3Model>,
     pub power: Vec<PowerRow>,
     pub optima: Vec<OptRow>,
-    /// (strategy, cases, evaluations, wall s).
-    pub optimizer_speed: Vec<(String, usize, usize, f64)>,
+    pub optimizer_speed: Vec<OptimizerSpeed>,
     pub currents: Vec<CurrentRow>,
-    /// (study, cases, wall s).
-    pub wall: Vec<(String, usize, f64)>,
+    pub wall: Vec<StudyWall>,
+}
+
+/// The model's cycle for one Table 3 group.
+#[derive(Debug, Clone)]
+pub struct Table3Model {
+    pub group: String,
+    pub cycle_time_s: f64,
+    pub range_m: f64,
+    pub f_m_per_j: f64,
+    pub energy_j: f64,
+}
+
+/// How long one strategy's optimisations took.
+#[derive(Debug, Clone)]
+pub struct OptimizerSpeed {
+    pub strategy: String,
+    pub optimisations: usize,
+    pub evaluations: usize,
+    pub wall_s: f64,
+}
+
+/// How long one study's batch took.
+#[derive(Debug, Clone)]
+pub struct StudyWall {
+    pub study: String,
+    pub cases: usize,
+    pub wall_s: f64,
 }
 
 fn f(v: f64, d: usize) -> String {
@@ -223,7 +247,18 @@ impl Report {
             if self.smoke { " **This is a smoke run: reduced matrices and optimiser budgets.**" } else { "" }
         );
 
-        // ---------------------------------------------------------------- wing cases
+        self.wing_cases_section(&mut s);
+        self.table3_section(&mut s);
+        self.sensor_power_section(&mut s);
+        self.optimiser_section(&mut s);
+        self.currents_section(&mut s);
+        self.combined_section(&mut s);
+        self.speed_section(&mut s);
+        s
+    }
+
+    /// Wing cases (seed 001, KMOU preset): Table 4 and Table 5 against the model.
+    fn wing_cases_section(&self, s: &mut String) {
         let _ = writeln!(s, "## 1. Wing cases (seed 001, KMOU preset) — `scenarios/wing-cases.yaml`\n");
         let _ = writeln!(
             s,
@@ -234,11 +269,12 @@ impl Report {
         let _ = writeln!(s, "| case | dive d_p1 seed / model (m) | dive d_m1 seed / model (m) | surf d_m1 seed / model (m) | travel seed / model (mm) | travel / case 04 seed / model | flown dive V (m/s), ξ (°) | trim stable |");
         let _ = writeln!(s, "|---|---|---|---|---|---|---|---|");
         let t04m = self.travel(4);
-        let t04s = TABLE4[3].2 - TABLE4[3].4;
+        let t04s = TABLE4[3].travel_m();
         for w in &self.wing {
-            let seed = TABLE4.iter().find(|t| t.0 == w.case);
-            let (sp, sm, ssm, st) =
-                seed.map_or((f64::NAN, f64::NAN, f64::NAN, f64::NAN), |t| (t.1, t.2, t.4, t.2 - t.4));
+            let seed = table4(w.case);
+            let (sp, sm, ssm, st) = seed.map_or((f64::NAN, f64::NAN, f64::NAN, f64::NAN), |t| {
+                (t.dive_d_p1_m, t.dive_d_m1_m, t.surf_d_m1_m, t.travel_m())
+            });
             let _ = writeln!(
                 s,
                 "| {:02} | {} / {} | {} / {} | {} / {} | {} / {} | {} / {} | {}, {} | {} |",
@@ -294,7 +330,7 @@ impl Report {
             f(
                 self.wing
                     .iter()
-                    .filter_map(|w| TABLE4.iter().find(|t| t.0 == w.case).map(|t| (w.dive_d_p1 - t.1).abs().max((w.surf_d_p1 - t.3).abs())))
+                    .filter_map(|w| table4(w.case).map(|t| (w.dive_d_p1 - t.dive_d_p1_m).abs().max((w.surf_d_p1 - t.surf_d_p1_m).abs())))
                     .fold(0.0, f64::max),
                 6
             )
@@ -303,15 +339,15 @@ impl Report {
         let _ = writeln!(s, "| case | seed d_p1, d_m1 (m) | seed ξ (°), V (m/s) | model needs d_p1, d_m1 (m) | saturated | model flown ξ (°), V (m/s) |");
         let _ = writeln!(s, "|---|---|---|---|---|---|");
         for w in self.wing.iter().filter(|w| w.case <= 6) {
-            let t = TABLE5.iter().find(|t| t.0 == w.case).expect("cases 1-6");
+            let t = table5(w.case).expect("cases 1-6");
             let _ = writeln!(
                 s,
                 "| {:02} | {}, {} | {}, {} | {}, {} | {} | {} |",
                 w.case,
-                t.1,
-                t.2,
-                t.3,
-                t.4,
+                t.d_p1_m,
+                t.d_m1_m,
+                t.glide_angle_deg,
+                t.speed_m_s,
                 f(w.fast_d_p1_needed, 4),
                 f(w.fast_d_m1_needed, 4),
                 if w.fast_saturated { "yes" } else { "no" },
@@ -371,27 +407,30 @@ impl Report {
             unstable.join(", ")
         );
         let _ = writeln!(s, "\n![shifter travel](plots/shifter-travel-per-wing-case.png)\n![equal inputs](plots/wing-cases-equal-inputs-glide-path.png)\n");
+    }
 
-        // ---------------------------------------------------------------- table 3
+    /// Seed 000 Table 3 against the model's cycles.
+    fn table3_section(&self, s: &mut String) {
         let _ = writeln!(s, "## 2. Seed 000 Table 3 — `scenarios/table3.yaml`\n");
         let _ = writeln!(s, "Table 2 settings, 0.75 W, paper bookkeeping (3.08 kJ attitude per cycle, 1.244 kJ per surfacing), one CGSM cycle.\n");
         let _ = writeln!(s, "| group | time seed sim / trial / model (min) | range seed sim / trial / model (m) | F seed sim / trial / model (m/J) | model energy (kJ) |");
         let _ = writeln!(s, "|---|---|---|---|---|");
-        for (g, t, x, ff, e) in &self.table3 {
+        for m in &self.table3 {
+            let (g, t, x, ff, e) = (&m.group, m.cycle_time_s, m.range_m, m.f_m_per_j, m.energy_j);
             let k = if g.ends_with('2') { 1 } else { 0 };
             let (a, b) = (TABLE3_SIM[k], TABLE3_TRIAL[k]);
             let _ = writeln!(
                 s,
                 "| {g} | {} / {} / {} | {} / {} / {} | {} / {} / {} | {} |",
-                a.1,
-                b.1,
+                a.time_min,
+                b.time_min,
                 f(t / 60.0, 1),
-                a.2,
-                b.2,
-                f(*x, 0),
-                a.4,
-                b.4,
-                f(*ff, 4),
+                a.range_m,
+                b.range_m,
+                f(x, 0),
+                a.f_m_per_j,
+                b.f_m_per_j,
+                f(ff, 4),
                 f(e / 1e3, 2)
             );
         }
@@ -402,8 +441,10 @@ impl Report {
              times are expected to sit above Table 3's, more so for group 2. Seed 000 counts the range over 50–950 m of the dive (eq. 34), \
              the model counts the whole track surface to surface.\n"
         );
+    }
 
-        // ---------------------------------------------------------------- sensor power
+    /// Range per energy against sensor power, CGSM and HGSM.
+    fn sensor_power_section(&self, s: &mut String) {
         let _ = writeln!(s, "## 3. Sensor power, CGSM vs HGSM at fixed settings — `scenarios/sensor-power.yaml`\n");
         let _ = writeln!(s, "Petrel-L, seed-000 group-1 settings (m_b1 = 780 g, m_b2 = 1060 g, ±17°), physical bookkeeping. Like with like: the CGSM on its second surface-to-surface cycle (the first starts from neutral), the HGSM on its first yo-yo (351 ↔ 1000 m, after the descent leg from the surface); each run ends when its measured cycle completes. Energy by subsystem per cycle from the traces.\n");
         let _ = writeln!(s, "| strategy | P (W) | cycle time (min) | range (m) | energy (kJ) | pump / valve / shifter / hotel / comm (kJ) | F (m/J) | mean speed (m/s) |");
@@ -432,8 +473,10 @@ impl Report {
             fc.last().zip(fh.last()).map_or("—".into(), |(c, h)| f(pct(h.1, c.1), 1)),
             x_fixed.map_or("none in the sweep".into(), |x| format!("{} W", f(x, 2)))
         );
+    }
 
-        // ---------------------------------------------------------------- optimiser
+    /// The optimiser's optima and the envelope they sit on.
+    fn optimiser_section(&self, s: &mut String) {
         let _ = writeln!(s, "## 4. Optimum ballast and pitch per sensor power — `scenarios/optimize-cgsm.yaml`, `scenarios/optimize-hgsm.yaml`\n");
         let _ = writeln!(
             s,
@@ -523,8 +566,10 @@ impl Report {
         let _ = writeln!(s, "{}\n", self.hgsm_explanation());
         let _ = writeln!(s, "{}", self.seed_differences());
         let _ = writeln!(s, "![range per energy](plots/range-per-energy-vs-sensor-power.png)\n![sawtooth](plots/sawtooth-cgsm-hgsm.png)\n");
+    }
 
-        // ---------------------------------------------------------------- currents
+    /// Ocean currents (seed 004 and the UTP preset).
+    fn currents_section(&self, s: &mut String) {
         let _ = writeln!(s, "## 5. Currents (seed 004) — `scenarios/currents.yaml`\n");
         let _ = writeln!(s, "Petrel-L held on a steady dive at fixed net buoyancy (constant water, rigid hull) for 2000 s over pitch setpoints; mean horizontal speed over ground, mean sink rate.\n");
         let mut profiles: Vec<String> = Vec::new();
@@ -579,8 +624,10 @@ impl Report {
             pk.map_or("—".into(), |p| f(100.0 * 0.1 / p.1, 1))
         );
         let _ = writeln!(s, "![currents](plots/horizontal-speed-vs-glide-angle-currents.png)\n");
+    }
 
-        // ---------------------------------------------------------------- combined
+    /// The combined matrix: wing cases × sensor powers × currents.
+    fn combined_section(&self, s: &mut String) {
         let _ = writeln!(s, "## 6. Combined matrix (README main job) — `scenarios/combined.yaml`\n");
         if let Some(c) = &self.combined {
             let _ = writeln!(
@@ -620,20 +667,23 @@ impl Report {
             }
             let _ = writeln!(s, "\n![combined sawtooth](plots/combined-sawtooth-per-wing-case.png)\n![combined F](plots/combined-range-per-energy-per-wing-case.png)\n");
         }
+    }
 
-        // ---------------------------------------------------------------- speed
+    /// How fast the studies ran.
+    fn speed_section(&self, s: &mut String) {
         let _ = writeln!(s, "## 7. Speed of this run\n\n| study | cases | wall (s) | cases/s |\n|---|---|---|---|");
-        for (n, k, w) in &self.wall {
-            let _ = writeln!(s, "| {n} | {k} | {} | {} |", f(*w, 2), f(*k as f64 / w.max(1e-9), 1));
+        for w in &self.wall {
+            let (n, k, t) = (&w.study, w.cases, w.wall_s);
+            let _ = writeln!(s, "| {n} | {k} | {} | {} |", f(t, 2), f(k as f64 / t.max(1e-9), 1));
         }
         let _ = writeln!(
             s,
             "\n| optimiser | optimisations | evaluations | wall (s) | evaluations/s |\n|---|---|---|---|---|"
         );
-        for (n, k, e, w) in &self.optimizer_speed {
-            let _ = writeln!(s, "| {n} | {k} | {e} | {} | {} |", f(*w, 2), f(*e as f64 / w.max(1e-9), 1));
+        for o in &self.optimizer_speed {
+            let (n, k, e, w) = (&o.strategy, o.optimisations, o.evaluations, o.wall_s);
+            let _ = writeln!(s, "| {n} | {k} | {e} | {} | {} |", f(w, 2), f(e as f64 / w.max(1e-9), 1));
         }
-        s
     }
 
     /// Seed 000's choices one at a time: the HGSM's gain over the CGSM at each strategy's best
@@ -822,11 +872,11 @@ impl Report {
         let mut bad = Vec::new();
         // Wing cases: Table 4 piston offsets (force balance), flown steady glides, the travel trend.
         for w in &self.wing {
-            if let Some(t) = TABLE4.iter().find(|t| t.0 == w.case) {
-                if !((w.dive_d_p1 - t.1).abs() < 1e-4 && (w.surf_d_p1 - t.3).abs() < 1e-4) {
+            if let Some(t) = table4(w.case) {
+                if !((w.dive_d_p1 - t.dive_d_p1_m).abs() < 1e-4 && (w.surf_d_p1 - t.surf_d_p1_m).abs() < 1e-4) {
                     bad.push(format!(
                         "case {:02}: piston offsets {:.5}/{:.5} m vs Table 4 {:.5}/{:.5} m (> 1e-4 m apart)",
-                        w.case, w.dive_d_p1, w.surf_d_p1, t.1, t.3
+                        w.case, w.dive_d_p1, w.surf_d_p1, t.dive_d_p1_m, t.surf_d_p1_m
                     ));
                 }
             }

@@ -216,10 +216,8 @@ pub fn wing_rows(run: &Run) -> Result<Vec<WingRow>> {
 
 pub fn wing_plots(rows: &[WingRow], run: &Run, dir: &Path) -> Result<()> {
     let cats: Vec<String> = rows.iter().map(|r| format!("{:02}", r.case)).collect();
-    let seed: Vec<f64> = rows
-        .iter()
-        .map(|r| crate::seeds::TABLE4.iter().find(|t| t.0 == r.case).map_or(f64::NAN, |t| (t.2 - t.4) * 1000.0))
-        .collect();
+    let seed: Vec<f64> =
+        rows.iter().map(|r| crate::seeds::table4(r.case).map_or(f64::NAN, |t| t.travel_m() * 1000.0)).collect();
     bar_chart(
         &dir.join("shifter-travel-per-wing-case"),
         &BarChart {
@@ -572,13 +570,14 @@ mod tests {
     fn wing_case_piston_offsets_are_the_table_4_force_balance() {
         // Seed 001 Table 4 d_p1 follows from the force balance alone (ρπr² = 17.67 kg/m).
         for t in crate::seeds::TABLE4 {
-            let w = wing_inputs(t.0).expect("trim");
-            assert!((w.dive_ballast_m - t.1).abs() < 5e-5, "case {}: {} vs {}", t.0, w.dive_ballast_m, t.1);
-            assert!((-w.surf_ballast_m - t.3).abs() < 5e-5, "case {}: {} vs {}", t.0, -w.surf_ballast_m, t.3);
+            let w = wing_inputs(t.case).expect("trim");
+            let (dive, surf) = (t.dive_d_p1_m, t.surf_d_p1_m);
+            assert!((w.dive_ballast_m - dive).abs() < 5e-5, "case {}: {} vs {dive}", t.case, w.dive_ballast_m);
+            assert!((-w.surf_ballast_m - surf).abs() < 5e-5, "case {}: {} vs {surf}", t.case, -w.surf_ballast_m);
             assert!(
                 (w.dive_pitch_rad.to_degrees() + 23.25).abs() < 0.1,
                 "case {} pitch {}",
-                t.0,
+                t.case,
                 w.dive_pitch_rad.to_degrees()
             );
         }
