@@ -100,6 +100,67 @@ pub mod allowed {
     pub const DO_STEP: &[MachineState] = &[StepComplete];
     pub const CANCEL_STEP: &[MachineState] = &[];
     pub const STATUS: &[MachineState] = &[StepComplete, StepFailed, StepCanceled, Terminated];
+    pub const FREE_INSTANCE: &[MachineState] =
+        &[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error, Fatal];
+
+    /// Every function that takes an instance, with the states it may be called in.
+    pub const FUNCTIONS: &[(&str, &[MachineState])] = &[
+        ("fmi2SetDebugLogging", SET_DEBUG_LOGGING),
+        ("fmi2FreeInstance", FREE_INSTANCE),
+        ("fmi2SetupExperiment", SETUP_EXPERIMENT),
+        ("fmi2EnterInitializationMode", ENTER_INIT),
+        ("fmi2ExitInitializationMode", EXIT_INIT),
+        ("fmi2Terminate", TERMINATE),
+        ("fmi2Reset", RESET),
+        ("fmi2GetReal", GET),
+        ("fmi2GetInteger", GET),
+        ("fmi2GetBoolean", GET),
+        ("fmi2GetString", GET),
+        ("fmi2SetReal", SET),
+        ("fmi2SetInteger", SET),
+        ("fmi2SetBoolean", SET),
+        ("fmi2SetString", SET),
+        ("fmi2GetFMUstate", FMU_STATE),
+        ("fmi2SetFMUstate", FMU_STATE),
+        ("fmi2FreeFMUstate", FMU_STATE),
+        ("fmi2SerializedFMUstateSize", FMU_STATE),
+        ("fmi2SerializeFMUstate", FMU_STATE),
+        ("fmi2DeSerializeFMUstate", FMU_STATE),
+        ("fmi2GetDirectionalDerivative", DIRECTIONAL),
+        ("fmi2SetRealInputDerivatives", SET_INPUT_DERIVATIVES),
+        ("fmi2GetRealOutputDerivatives", GET_OUTPUT_DERIVATIVES),
+        ("fmi2DoStep", DO_STEP),
+        ("fmi2CancelStep", CANCEL_STEP),
+        ("fmi2GetStatus", STATUS),
+        ("fmi2GetRealStatus", STATUS),
+        ("fmi2GetIntegerStatus", STATUS),
+        ("fmi2GetBooleanStatus", STATUS),
+        ("fmi2GetStringStatus", STATUS),
+    ];
+
+    /// The states `function` may be called in; `None` for a name that is not an instance function.
+    pub fn states_of(function: &str) -> Option<&'static [MachineState]> {
+        FUNCTIONS.iter().find(|(f, _)| *f == function).map(|(_, s)| *s)
+    }
+
+    /// The table as Markdown: one row per function, one column per state.
+    pub fn markdown() -> String {
+        let mut s = String::from("| function |");
+        for st in MachineState::ALL {
+            s += &format!(" {st} |");
+        }
+        s += "\n|---|";
+        s += &"---|".repeat(MachineState::ALL.len());
+        s += "\n";
+        for (f, states) in FUNCTIONS {
+            s += &format!("| `{f}` |");
+            for st in MachineState::ALL {
+                s += if states.contains(st) { " ✓ |" } else { " — |" };
+            }
+            s += "\n";
+        }
+        s
+    }
 }
 
 /// An attribute value the standard does not define.
@@ -202,6 +263,21 @@ mod tests {
 
     fn a(causality: C, variability: V, initial: Option<Initial>) -> SetAttributes {
         SetAttributes { causality, variability, initial }
+    }
+
+    // Rows of the FMI 2.0 §4.2.4 Co-Simulation call table, written out from the standard.
+    #[test]
+    fn the_call_table_has_the_standards_rows() {
+        assert_eq!(allowed::states_of("fmi2DoStep"), Some(&[M::StepComplete][..]));
+        assert_eq!(allowed::states_of("fmi2SetupExperiment"), Some(&[M::Instantiated][..]));
+        assert_eq!(allowed::states_of("fmi2ExitInitializationMode"), Some(&[M::InitializationMode][..]));
+        assert_eq!(allowed::states_of("fmi2Terminate"), Some(&[M::StepComplete, M::StepFailed, M::StepCanceled][..]));
+        let get = allowed::states_of("fmi2GetReal").unwrap();
+        assert!(!get.contains(&M::Instantiated) && get.contains(&M::Error) && !get.contains(&M::Fatal));
+        assert!(!allowed::states_of("fmi2Reset").unwrap().contains(&M::Fatal));
+        assert_eq!(allowed::states_of("fmi2FreeInstance").unwrap().len(), M::ALL.len());
+        assert_eq!(allowed::states_of("fmi2Instantiate"), None);
+        assert_eq!(allowed::FUNCTIONS.len(), 31, "every fmi2 function that takes an instance");
     }
 
     #[test]

@@ -564,7 +564,12 @@ pub unsafe fn cancel_step<S: Fmi2Slave>(c: fmi2Component) -> fmi2Status {
     unsafe {
         with_instance::<S>(c, "fmi2CancelStep", |i| {
             i.require("fmi2CancelStep", allowed::CANCEL_STEP).map_err(|_| {
-                not_provided("fmi2CancelStep", "fmi2DoStep is synchronous (canRunAsynchronuously=\"false\"): there is never a step in progress to cancel")
+                Fail::error(format!(
+                    "fmi2CancelStep is not allowed in state {} nor in any other, and is not provided by this FMU: \
+                     fmi2DoStep is synchronous (canRunAsynchronuously=\"false\"), so there is never a step in \
+                     progress to cancel",
+                    i.core.state
+                ))
             })?;
             Ok(fmi2OK)
         })
