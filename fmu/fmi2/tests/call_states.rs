@@ -170,7 +170,7 @@ fn every_function_in_every_state() {
     // the 31 expected panics out of the test output.
     let default_hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
-        if !info.payload().downcast_ref::<&str>().is_some_and(|m| *m == "boom requested") {
+        if info.payload().downcast_ref::<&str>().is_none_or(|m| *m != "boom requested") {
             default_hook(info)
         }
     }));
