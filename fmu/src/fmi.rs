@@ -6,8 +6,7 @@
 //! FMU state) is the `fmi2-export` crate; `fmi2_export!` below emits the `fmi2*` symbols.
 
 use crate::model::{Config, ConfigError, Glider, Inputs, Outputs, SimError};
-use fmi2_export::{BaseType, Fmi2Slave, InstantiateContext, Model, StepError, StepOutcome};
-use std::sync::OnceLock;
+use fmi2_export::{BaseType, Fmi2Slave, InstantiateContext, Model, ModelCell, StepError, StepOutcome};
 
 /// One FMU instance's model-side state. `Clone` = fmi2GetFMUstate.
 #[derive(Clone)]
@@ -104,12 +103,14 @@ const SLAVE_STATE_VERSION: u8 = 2;
 const HOST_SET_BYTES: usize = 3 * HOST_SET_WORDS * 8;
 
 impl Fmi2Slave for GliderSlave {
-    fn model() -> &'static Model<GliderSlave> {
-        static MODEL: OnceLock<Model<GliderSlave>> = OnceLock::new();
-        MODEL.get_or_init(|| {
-            Model::new(crate::variables::model_info(), crate::variables::variables(), &GliderSlave::new())
-                .unwrap_or_else(|e| panic!("the glider variable table is inconsistent: {e}"))
-        })
+    fn model_cell() -> &'static ModelCell<GliderSlave> {
+        static MODEL: ModelCell<GliderSlave> = ModelCell::new();
+        &MODEL
+    }
+
+    fn build_model() -> Model<GliderSlave> {
+        Model::new(crate::variables::model_info(), crate::variables::variables(), &GliderSlave::new())
+            .unwrap_or_else(|e| panic!("the glider variable table is inconsistent: {e}"))
     }
 
     fn instantiate(_ctx: &InstantiateContext) -> Result<GliderSlave, String> {

@@ -195,6 +195,7 @@ pub unsafe fn instantiate<S: Fmi2Slave>(
         match Instance::<S>::new(logger.clone(), Some(dir)) {
             Ok(inst) => {
                 inst.log_call(|| format!("fmi2Instantiate: instance created, GUID {want}, resources {uri}"));
+                S::model_cell().instance_created();
                 Box::into_raw(Box::new(inst)) as fmi2Component
             }
             Err(e) => fail(e.message),
@@ -215,6 +216,7 @@ pub unsafe fn free_instance<S: Fmi2Slave>(c: fmi2Component) {
         }
         unsafe { (*inst).magic = 0 };
         drop(unsafe { Box::from_raw(inst) });
+        S::model_cell().instance_freed();
     }));
 }
 

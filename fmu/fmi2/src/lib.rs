@@ -11,6 +11,7 @@
 //! heap object; the model table is immutable after it is built.
 
 pub mod api;
+pub mod cell;
 pub mod instance;
 pub mod logger;
 pub mod model;
@@ -21,6 +22,7 @@ pub mod types;
 /// The project's one crate of FMI 2.0 definitions (types, status, attributes, host logger).
 pub use fmi2;
 
+pub use cell::ModelCell;
 pub use instance::{Fail, MachineState};
 pub use model::{
     BaseType, Causality, DefaultExperiment, Deps, Initial, Kind, Model, ModelInfo, Unit, Variability, Variable,
@@ -288,6 +290,17 @@ macro_rules! fmi2_export {
             ) -> fmi2Status {
                 unsafe { $crate::api::get_string_status::<S>(c, kind, v) }
             }
+            // Frees the variable table when the host unloads the binary (see `ModelCell`).
+            #[cfg(target_os = "linux")]
+            #[used]
+            #[link_section = ".fini_array"]
+            static RELEASE_MODEL_AT_UNLOAD: unsafe extern "C" fn() = release_model_at_unload;
+            unsafe extern "C" fn release_model_at_unload() {
+                // SAFETY: runs when the binary is unloaded (or the process exits); the cell keeps
+                // the table if an instance is still alive.
+                unsafe { <S as $crate::Fmi2Slave>::model_cell().release() }
+            }
+
             // Every export has the signature of fmi2FunctionTypes.h, checked at compile time.
             const _: () = {
                 let _: fmi2GetTypesPlatformTYPE = fmi2GetTypesPlatform;

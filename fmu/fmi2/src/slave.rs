@@ -36,8 +36,15 @@ pub enum StepError {
 /// A co-simulation slave. `Clone` is the FMU state (fmi2GetFMUstate); `save_state`/`restore_state`
 /// carry the part of it the variable table does not (the plant's internal state).
 pub trait Fmi2Slave: Clone + Send + Sized + 'static {
-    /// The variable table, built once (e.g. in a `OnceLock`); immutable afterwards.
-    fn model() -> &'static Model<Self>;
+    /// Where the variable table lives: a `static` [`ModelCell`](crate::ModelCell) of the slave's
+    /// own (released when the binary is unloaded).
+    fn model_cell() -> &'static crate::ModelCell<Self>;
+    /// Builds the variable table (once per load of the binary).
+    fn build_model() -> Model<Self>;
+    /// The variable table; immutable once built.
+    fn model() -> &'static Model<Self> {
+        Self::model_cell().get_or_init(Self::build_model)
+    }
     /// A new slave holding the start values.
     fn instantiate(ctx: &InstantiateContext) -> Result<Self, String>;
     /// In initialization mode, after the host set values and before it reads any: recompute what

@@ -7,7 +7,6 @@ use fmi2_export::fmi2::host::HostLog;
 use fmi2_export::types::*;
 use fmi2_export::*;
 use std::ffi::CString;
-use std::sync::OnceLock;
 
 #[derive(Clone)]
 pub struct Toy {
@@ -20,9 +19,12 @@ pub struct Toy {
 }
 
 impl Fmi2Slave for Toy {
-    fn model() -> &'static Model<Toy> {
-        static M: OnceLock<Model<Toy>> = OnceLock::new();
-        M.get_or_init(|| {
+    fn model_cell() -> &'static ModelCell<Toy> {
+        static M: ModelCell<Toy> = ModelCell::new();
+        &M
+    }
+    fn build_model() -> Model<Toy> {
+        {
             let real = |get: fn(&Toy) -> f64, set: Option<fn(&mut Toy, f64)>, min, max| Kind::Real {
                 get,
                 set,
@@ -120,7 +122,7 @@ impl Fmi2Slave for Toy {
                 &Toy::instantiate(&InstantiateContext { instance_name: String::new(), resource_dir: None }).unwrap(),
             )
             .unwrap()
-        })
+        }
     }
     fn instantiate(_: &InstantiateContext) -> Result<Toy, String> {
         Ok(Toy { k: 1.0, x0: 2.0, u: 0.0, x: 2.0, boom: false, mode: 0 })
