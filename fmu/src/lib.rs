@@ -1,7 +1,9 @@
 //! Underwater glider plant model (vertical plane), the reference simulation exported as an
 //! FMI 2.0 Co-Simulation FMU.
 //!
-//! - [`model`]: the instance API ([`model::Config`], [`model::Glider`], inputs/outputs, errors);
+//! - [`model`]: the instance API ([`model::Glider`], inputs/outputs, errors);
+//! - [`config`]: the configuration ([`config::Config`]) by subsystem, each validated and built in
+//!   its own file, the checks across subsystems in one place ([`config::cross::check`]);
 //! - [`physics`]: one module per physical concept (sea water, hull, hydrodynamics, engines,
 //!   currents, dynamics, trim, energy, shifter);
 //! - [`vehicles`]: presets; [`autopilot`]: CGSM/HGSM/external; [`pitch_control`]: the pitch
@@ -9,6 +11,7 @@
 //! - [`envelope`]: the flight envelope every solver substep is checked against.
 
 pub mod autopilot;
+pub mod config;
 pub mod envelope;
 pub mod fmi;
 pub mod model;

@@ -59,6 +59,78 @@ pub enum EngineType {
     WaterPump,
 }
 
+/// Limits of the engine state (engine unit).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum StateLimits {
+    /// Absolute limits, as the vehicle's own engine publishes or its designer chose them.
+    Fixed { min: f64, max: f64 },
+    /// The limits of an engine fitted to a vehicle built without one follow its neutral state
+    /// at the surface (docs/physics.md §7, "An engine of another kind"): an oil bladder
+    /// `min(0, V_n − 1.5 L) ..= V_n + 1.5 L` around the neutral oil volume `V_n`, a water tank
+    /// `0 ..= max(2 m_b,n, 0.1 kg)` above the neutral ballast `m_b,n`.
+    FromNeutral,
+}
+
+/// Oil bladder (seed 000): state limits, solenoid-valve flow and power.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OilBladderSpec {
+    pub limits_m3: StateLimits,
+    pub valve_flow_m3_s: f64,
+    pub valve_power_w: f64,
+}
+
+/// Piston ballast tank (seed 001): stroke (±), `rho π r²`, piston mass and rest position, speed
+/// at full motor power, that power, and the efficiency of expelling water.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PistonSpec {
+    pub stroke_m: f64,
+    pub mass_per_stroke_kg_m: f64,
+    pub mass_kg: f64,
+    pub r1_m: f64,
+    pub speed_m_s: f64,
+    pub motor_power_w: f64,
+    pub efficiency: f64,
+}
+
+/// Water ballast pump (seed 002): state limits, flow and fixed power `P_0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WaterPumpSpec {
+    pub limits_kg: StateLimits,
+    pub flow_m3_s: f64,
+    pub power_w: f64,
+}
+
+/// The constants of the three engine kinds on one vehicle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EngineSpecs {
+    pub oil_bladder: OilBladderSpec,
+    pub piston: PistonSpec,
+    pub water_pump: WaterPumpSpec,
+}
+
+/// An oil bladder fitted to a vehicle built with another engine (designer, docs/physics.md §7):
+/// seed 000's valve (24 mL/s at 5 W), limits around the vehicle's neutral oil volume.
+pub const FITTED_OIL_BLADDER: OilBladderSpec =
+    OilBladderSpec { limits_m3: StateLimits::FromNeutral, valve_flow_m3_s: 24e-6, valve_power_w: 5.0 };
+
+/// A piston tank fitted to a vehicle built with another engine (designer, docs/physics.md §7):
+/// seed 001's tank (±0.1 m stroke, 17.67 kg/m) with a 1 kg piston at the centre of buoyancy,
+/// 2 mm/s at 5 W, no loss in expelling water.
+pub const FITTED_PISTON: PistonSpec = PistonSpec {
+    stroke_m: 0.1,
+    mass_per_stroke_kg_m: 17.67,
+    mass_kg: 1.0,
+    r1_m: 0.0,
+    speed_m_s: 0.002,
+    motor_power_w: 5.0,
+    efficiency: 1.0,
+};
+
+/// A water pump fitted to a vehicle built with another engine (designer, docs/physics.md §7):
+/// 10 mL/s at 10 W, a tank from empty to twice the neutral ballast (at least 0.1 kg).
+pub const FITTED_WATER_PUMP: WaterPumpSpec =
+    WaterPumpSpec { limits_kg: StateLimits::FromNeutral, flow_m3_s: 10e-6, power_w: 10.0 };
+
 /// A resolved vehicle: every constant of the vertical-plane model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Vehicle {
@@ -90,26 +162,15 @@ pub struct Vehicle {
     pub shifter_speed_m_s: f64,
     pub shifter_tau_s: f64,
     pub shifter_power_w: f64,
+    /// The engine the vehicle carries; `engines` has the constants of all three kinds (its own
+    /// and the fitted ones an `engine.kind` of another kind gets, docs/physics.md §7).
     pub engine: EngineType,
-    /// Engine-state limits (engine unit, absolute for bladder/pump, displacement for piston).
-    pub engine_min: f64,
-    pub engine_max: f64,
-    /// Bladder valve flow m³/s and power W; pump flow m³/s and power W (water pump);
-    /// piston speed m/s, motor power W.
-    pub valve_flow_m3_s: f64,
-    pub valve_power_w: f64,
-    pub pump_flow_m3_s: f64,
-    pub pump_power_w: f64,
-    pub engine_tau_s: f64,
-    /// Piston tank: piston speed at full motor power, m/s (designer: 2 mm/s).
-    pub piston_speed_m_s: f64,
-    /// Piston tank: `rho π r²` kg/m, piston mass kg, positions m, efficiency.
-    pub piston_mass_per_stroke_kg_m: f64,
-    pub piston_mass_kg: f64,
-    pub piston_r1_m: f64,
+    pub engines: EngineSpecs,
+    /// Ballast-water centre of the weight-varied engines (piston tank, water pump), body x1/x3, m.
     pub ballast_r1_m: f64,
     pub ballast_r3_m: f64,
-    pub piston_efficiency: f64,
+    /// Smoothing time constant of the engine's rate law, s.
+    pub engine_tau_s: f64,
     /// Default autopilot amounts (engine unit, magnitude from neutral), pitch (rad) and depths (m).
     pub dive_ballast: f64,
     pub climb_ballast: f64,
@@ -220,20 +281,19 @@ impl Vehicle {
                 shifter_tau_s: 1.0,
                 shifter_power_w: 6.0,
                 engine: EngineType::OilBladder,
-                engine_min: 0.0,
-                engine_max: 3.0e-3,
-                valve_flow_m3_s: 24e-6,
-                valve_power_w: 5.0,
-                pump_flow_m3_s: 0.0,
-                pump_power_w: 0.0,
-                engine_tau_s: 2.0,
-                piston_speed_m_s: 0.002,
-                piston_mass_per_stroke_kg_m: 0.0,
-                piston_mass_kg: 0.0,
-                piston_r1_m: 0.0,
+                engines: EngineSpecs {
+                    // seed 000: the valve vents at 24 mL/s for 5 W; designer: 0–3 L of oil
+                    oil_bladder: OilBladderSpec {
+                        limits_m3: StateLimits::Fixed { min: 0.0, max: 3.0e-3 },
+                        valve_flow_m3_s: 24e-6,
+                        valve_power_w: 5.0,
+                    },
+                    piston: FITTED_PISTON,
+                    water_pump: FITTED_WATER_PUMP,
+                },
                 ballast_r1_m: 0.0,
                 ballast_r3_m: 0.0,
-                piston_efficiency: 1.0,
+                engine_tau_s: 2.0,
                 // seed 000 Table 2 group 1: m_b1 = 780 g, m_b2 = 1060 g of oil (1 g ≙ 1 mL), 17° pitch
                 dive_ballast: 780e-6,
                 climb_ballast: 1060e-6,
@@ -273,20 +333,22 @@ impl Vehicle {
                     shifter_tau_s: 1.0,
                     shifter_power_w: 5.0,
                     engine: EngineType::Piston,
-                    engine_min: -0.1, // seed 001 stroke ±0.1 m
-                    engine_max: 0.1,
-                    valve_flow_m3_s: 0.0,
-                    valve_power_w: 0.0,
-                    pump_flow_m3_s: 0.0,
-                    pump_power_w: 5.0, // designer: the piston motor at full speed
-                    engine_tau_s: 2.0,
-                    piston_speed_m_s: 0.002,            // designer
-                    piston_mass_per_stroke_kg_m: 17.67, // reproduces seed 001 Tables 4–5
-                    piston_mass_kg: m_p,
-                    piston_r1_m: 0.0,
+                    engines: EngineSpecs {
+                        oil_bladder: FITTED_OIL_BLADDER,
+                        piston: PistonSpec {
+                            stroke_m: 0.1,               // seed 001 stroke ±0.1 m
+                            mass_per_stroke_kg_m: 17.67, // reproduces seed 001 Tables 4–5
+                            mass_kg: m_p,
+                            r1_m: 0.0,
+                            speed_m_s: 0.002,   // designer
+                            motor_power_w: 5.0, // designer: the piston motor at full speed
+                            efficiency: 0.5,
+                        },
+                        water_pump: FITTED_WATER_PUMP,
+                    },
                     ballast_r1_m: 0.0,
                     ballast_r3_m: 0.0,
-                    piston_efficiency: 0.5,
+                    engine_tau_s: 2.0,
                     dive_ballast: 0.087, // seed 001 Table 5 case 01 piston input
                     climb_ballast: 0.087,
                     pitch_rad: 35f64.to_radians(),
@@ -318,20 +380,18 @@ impl Vehicle {
                 shifter_tau_s: 0.5,
                 shifter_power_w: 2.0,
                 engine: EngineType::WaterPump,
-                engine_min: 0.0,
-                engine_max: 0.6,
-                valve_flow_m3_s: 0.0,
-                valve_power_w: 0.0,
-                pump_flow_m3_s: 5e-6,
-                pump_power_w: 10.0,
-                engine_tau_s: 1.0,
-                piston_speed_m_s: 0.002,
-                piston_mass_per_stroke_kg_m: 0.0,
-                piston_mass_kg: 0.0,
-                piston_r1_m: 0.0,
+                engines: EngineSpecs {
+                    oil_bladder: FITTED_OIL_BLADDER,
+                    piston: FITTED_PISTON,
+                    water_pump: WaterPumpSpec {
+                        limits_kg: StateLimits::Fixed { min: 0.0, max: 0.6 },
+                        flow_m3_s: 5e-6,
+                        power_w: 10.0,
+                    },
+                },
                 ballast_r1_m: 0.0,
                 ballast_r3_m: 0.0,
-                piston_efficiency: 1.0,
+                engine_tau_s: 1.0,
                 dive_ballast: 0.1,
                 climb_ballast: 0.1,
                 pitch_rad: 25f64.to_radians(),
@@ -362,20 +422,18 @@ impl Vehicle {
                 shifter_tau_s: 0.5,
                 shifter_power_w: 1.0,
                 engine: EngineType::WaterPump,
-                engine_min: 0.0,
-                engine_max: 0.2,
-                valve_flow_m3_s: 0.0,
-                valve_power_w: 0.0,
-                pump_flow_m3_s: 1e-6,
-                pump_power_w: 3.0,
-                engine_tau_s: 1.0,
-                piston_speed_m_s: 0.002,
-                piston_mass_per_stroke_kg_m: 0.0,
-                piston_mass_kg: 0.0,
-                piston_r1_m: 0.0,
+                engines: EngineSpecs {
+                    oil_bladder: FITTED_OIL_BLADDER,
+                    piston: FITTED_PISTON,
+                    water_pump: WaterPumpSpec {
+                        limits_kg: StateLimits::Fixed { min: 0.0, max: 0.2 },
+                        flow_m3_s: 1e-6,
+                        power_w: 3.0,
+                    },
+                },
                 ballast_r1_m: 0.0,
                 ballast_r3_m: 0.0,
-                piston_efficiency: 1.0,
+                engine_tau_s: 1.0,
                 dive_ballast: 0.01,
                 climb_ballast: 0.01,
                 pitch_rad: 30f64.to_radians(),
@@ -406,20 +464,18 @@ impl Vehicle {
                 shifter_tau_s: 0.5,
                 shifter_power_w: 5.0,
                 engine: EngineType::WaterPump,
-                engine_min: 0.0,
-                engine_max: 2.0,
-                valve_flow_m3_s: 0.0,
-                valve_power_w: 0.0,
-                pump_flow_m3_s: 20e-6,
-                pump_power_w: 10.0,
-                engine_tau_s: 1.0,
-                piston_speed_m_s: 0.002,
-                piston_mass_per_stroke_kg_m: 0.0,
-                piston_mass_kg: 0.0,
-                piston_r1_m: 0.0,
+                engines: EngineSpecs {
+                    oil_bladder: FITTED_OIL_BLADDER,
+                    piston: FITTED_PISTON,
+                    water_pump: WaterPumpSpec {
+                        limits_kg: StateLimits::Fixed { min: 0.0, max: 2.0 },
+                        flow_m3_s: 20e-6,
+                        power_w: 10.0,
+                    },
+                },
                 ballast_r1_m: 0.0,
                 ballast_r3_m: 0.0,
-                piston_efficiency: 1.0,
+                engine_tau_s: 1.0,
                 // ±25° at 0.3 m/s needs m0 = ±0.0473 kg (docs/physics.md §9)
                 dive_ballast: 0.0473,
                 climb_ballast: 0.0473,

@@ -173,6 +173,15 @@ impl Engine {
         }
     }
 
+    /// Smoothing time constant of the rate law, s.
+    pub fn tau_s(&self) -> f64 {
+        match self {
+            Engine::OilBladder(o) => o.tau_s,
+            Engine::Piston(p) => p.tau_s,
+            Engine::WaterPump(w) => w.tau_s,
+        }
+    }
+
     /// Masses and volume the engine contributes at state `s`.
     #[inline]
     pub fn load(&self, s: f64) -> EngineLoad {
