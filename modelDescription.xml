@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{cd3538ad-50b4-b112-39b7-15487f2701c8}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-fmu gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{5bfb85a9-3ad8-3b84-6b6d-995f6bc27675}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-fmu gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -330,7 +330,7 @@
       <Real unit="m/s" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="vehicle.preset" valueReference="1000" description="Vehicle preset: 0 Petrel-L (seed 000), 1 KMOU (seed 001), 2 SJTU lab glider (seed 002), 3 UTP (seed 004), 4 Leonard-Graver reference. Setting it applies the preset's natural water and solver step; parameters already changed from their start values are kept (set the preset first)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vehicle.preset" valueReference="1000" description="Vehicle preset: 0 Petrel-L (seed 000), 1 KMOU (seed 001), 2 SJTU lab glider (seed 002), 3 UTP (seed 004), 4 Leonard-Graver reference. Setting it applies the preset's natural water, solver step and constants; every parameter the host has set explicitly is kept, the others follow the preset" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="4" start="0"/>
     </ScalarVariable>
     <!-- 57 -->
@@ -454,64 +454,64 @@
       <Real start="0.00106"/>
     </ScalarVariable>
     <!-- 87 -->
-    <ScalarVariable name="engine.state_min" valueReference="1031" description="Lower engine-state limit, engine unit (absolute) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.state_min" valueReference="1031" description="Lower engine-state limit, engine unit (absolute; the piston's is -engine.state_max) (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
       <Real start="0"/>
     </ScalarVariable>
     <!-- 88 -->
-    <ScalarVariable name="engine.state_max" valueReference="1032" description="Upper engine-state limit, engine unit (absolute) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="engine.state_max" valueReference="1032" description="Upper engine-state limit, engine unit (absolute; the piston's stroke) (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.003"/>
     </ScalarVariable>
     <!-- 89 -->
-    <ScalarVariable name="engine.valve_flow" valueReference="1033" description="Oil-bladder valve flow (seed 000: 24 mL/s) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/s" displayUnit="mL/s" min="0" max="1" start="0"/>
+    <ScalarVariable name="engine.valve_flow" valueReference="1033" description="Oil-bladder valve flow (seed 000: 24 mL/s) (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/s" displayUnit="mL/s" min="0" max="1" start="0.000024"/>
     </ScalarVariable>
     <!-- 90 -->
-    <ScalarVariable name="engine.valve_power" valueReference="1034" description="Oil-bladder valve power (seed 000: 5 W) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W" min="0" max="1000" start="0"/>
+    <ScalarVariable name="engine.valve_power" valueReference="1034" description="Oil-bladder valve power (seed 000: 5 W) (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0" max="1000" start="5"/>
     </ScalarVariable>
     <!-- 91 -->
-    <ScalarVariable name="engine.pump_flow" valueReference="1035" description="Water-pump flow (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m3/s" displayUnit="mL/s" min="0" max="1" start="0"/>
+    <ScalarVariable name="engine.pump_flow" valueReference="1035" description="Water-pump flow (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3/s" displayUnit="mL/s" min="0" max="1" start="0.00001"/>
     </ScalarVariable>
     <!-- 92 -->
-    <ScalarVariable name="engine.pump_power" valueReference="1036" description="Water-pump fixed power P_0 (at full flow, no head) or piston-motor power (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="W" min="0" max="10000" start="0"/>
+    <ScalarVariable name="engine.pump_power" valueReference="1036" description="Water-pump fixed power P_0 (at full flow, no head), or on a piston its motor power at full speed (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="W" min="0" max="10000" start="10"/>
     </ScalarVariable>
     <!-- 93 -->
-    <ScalarVariable name="engine.piston_speed" valueReference="1037" description="Piston speed (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" max="1" start="0"/>
+    <ScalarVariable name="engine.piston_speed" valueReference="1037" description="Piston speed (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" max="1" start="0.002"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="engine.piston_mass_per_stroke" valueReference="1038" description="Piston tank rho*pi*r^2 (seed 001: 17.67 kg/m) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m" min="0" max="1000" start="0"/>
+    <ScalarVariable name="engine.piston_mass_per_stroke" valueReference="1038" description="Piston tank rho*pi*r^2 (seed 001: 17.67 kg/m) (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" min="0" max="1000" start="17.67"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="engine.piston_mass" valueReference="1039" description="Piston mass m_p (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0" max="1000" start="0"/>
+    <ScalarVariable name="engine.piston_mass" valueReference="1039" description="Piston mass m_p (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" max="1000" start="1"/>
     </ScalarVariable>
     <!-- 96 -->
-    <ScalarVariable name="engine.piston_r1" valueReference="1040" description="Piston rest position r_pi, body x1 (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.piston_r1" valueReference="1040" description="Piston rest position r_pi, body x1 (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 97 -->
-    <ScalarVariable name="engine.piston_efficiency" valueReference="1041" description="Piston drive efficiency (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" max="1" start="0"/>
+    <ScalarVariable name="engine.piston_efficiency" valueReference="1041" description="Piston drive efficiency of expelling water against the sea pressure (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.01" max="1" start="1"/>
     </ScalarVariable>
     <!-- 98 -->
     <ScalarVariable name="engine.pump_efficiency" valueReference="1042" description="Water-pump efficiency eta in (0, 1]: draining against the sea pressure draws P = P_0 + p Q / eta, taking water in only P_0 (designer: 0.5)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0" max="1" start="0.5"/>
     </ScalarVariable>
     <!-- 99 -->
-    <ScalarVariable name="engine.ballast_r1" valueReference="1043" description="Ballast-water centre, body x1 (weight-varied engines) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.ballast_r1" valueReference="1043" description="Ballast-water centre, body x1 (weight-varied engines) (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 100 -->
-    <ScalarVariable name="engine.ballast_r3" valueReference="1044" description="Ballast-water centre, body x3 (weight-varied engines) (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="engine.ballast_r3" valueReference="1044" description="Ballast-water centre, body x3 (weight-varied engines) (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="-5" max="5" start="0"/>
     </ScalarVariable>
     <!-- 101 -->
-    <ScalarVariable name="engine.tau" valueReference="1045" description="Smoothing time constant of the engine rate law (0 = the preset's value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0" max="10000" start="0"/>
+    <ScalarVariable name="engine.tau" valueReference="1045" description="Smoothing time constant of the engine rate law (the vehicle's value for the engine in use until set)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="10000" start="2"/>
     </ScalarVariable>
     <!-- 102 -->
     <ScalarVariable name="hull.shape" valueReference="1046" description="Seed-003 hull shape: 0 Slocum-like, 1 exponents 1.7/1.7 (-6.8 % hull drag), 2 exponents 1.5/1.5 (-7.2 %); displacement is not re-derived" causality="parameter" variability="fixed" initial="exact">

@@ -6,7 +6,8 @@
 //!
 //! Value references: outputs from 1, inputs from 200, parameters from 1000, calculated
 //! parameters from 3000, each in table order. Integer codes of enum-like parameters are listed in
-//! each description. Optional preset values (`None` in the config) are `0 = the preset's value`.
+//! each description. Optional values (`None` in the config) read the value the plant uses until
+//! the host sets them; only `envelope.max_depth` keeps `0 = the mode's default depth`.
 
 use crate::fmi::GliderSlave;
 use crate::model::*;
@@ -311,6 +312,12 @@ fn preset_vehicle(s: &S) -> crate::vehicles::Vehicle {
         .expect("every preset resolves with wing case 1")
 }
 
+/// Every engine constant as the plant takes it from the configuration of `s`
+/// ([`crate::config::engine::resolve`]).
+fn engine_values(s: &S) -> crate::config::engine::EngineValues {
+    crate::config::engine::values(&s.config)
+}
+
 /// Every variable of the FMU, in the order of modelDescription.xml.
 pub fn variables() -> Vec<Variable<S>> {
     let mut t = T { vars: Vec::new(), next_out: 1, next_in: 200, next_par: 1000, next_calc: 3000 };
@@ -473,7 +480,7 @@ pub fn variables() -> Vec<Variable<S>> {
     );
 
     // ---- parameters: vehicle
-    t.ipar("vehicle.preset", "Vehicle preset: 0 Petrel-L (seed 000), 1 KMOU (seed 001), 2 SJTU lab glider (seed 002), 3 UTP (seed 004), 4 Leonard-Graver reference. Setting it applies the preset's natural water and solver step; parameters already changed from their start values are kept (set the preset first)", 0, 4,
+    t.ipar("vehicle.preset", "Vehicle preset: 0 Petrel-L (seed 000), 1 KMOU (seed 001), 2 SJTU lab glider (seed 002), 3 UTP (seed 004), 4 Leonard-Graver reference. Setting it applies the preset's natural water, solver step and constants; every parameter the host has set explicitly is kept, the others follow the preset", 0, 4,
         |s| s.config.vehicle.preset.code(), set_preset);
     t.ipar(
         "vehicle.wing_case",
@@ -563,14 +570,17 @@ pub fn variables() -> Vec<Variable<S>> {
             }
         },
     );
+    // Engine constants: what a host reads is the value the plant uses — the host's once set (any
+    // value the plant accepts, 0 included), else the vehicle's for the engine in use: its own
+    // engine's, or the fitted engine's for an engine.kind of another kind (docs/physics.md §7).
     macro_rules! en {
         ($name:literal, $desc:literal, $r:expr, $f:ident) => {
             t.par(
                 concat!("engine.", $name),
-                concat!($desc, " (0 = the preset's value)"),
+                concat!($desc, " (the vehicle's value for the engine in use until set)"),
                 $r,
-                |s| opt_get(s.config.engine.$f),
-                |s, v| s.config.engine.$f = opt_set(v),
+                |s| engine_values(s).$f,
+                |s, v| s.config.engine.$f = Some(v),
             );
         };
     }
@@ -600,8 +610,13 @@ pub fn variables() -> Vec<Variable<S>> {
         },
         |s, v| s.config.engine.surfacing_ballast = Some(v),
     );
-    en!("state_min", "Lower engine-state limit, engine unit (absolute)", NOUNIT, state_min);
-    en!("state_max", "Upper engine-state limit, engine unit (absolute)", NOUNIT, state_max);
+    en!(
+        "state_min",
+        "Lower engine-state limit, engine unit (absolute; the piston's is -engine.state_max)",
+        NOUNIT,
+        state_min
+    );
+    en!("state_max", "Upper engine-state limit, engine unit (absolute; the piston's stroke)", NOUNIT, state_max);
     en!(
         "valve_flow",
         "Oil-bladder valve flow (seed 000: 24 mL/s)",
@@ -612,7 +627,7 @@ pub fn variables() -> Vec<Variable<S>> {
     en!("pump_flow", "Water-pump flow", u("m3/s").disp("mL/s").range(0.0, 1.0), pump_flow_m3_s);
     en!(
         "pump_power",
-        "Water-pump fixed power P_0 (at full flow, no head) or piston-motor power",
+        "Water-pump fixed power P_0 (at full flow, no head), or on a piston its motor power at full speed",
         u("W").range(0.0, 1e4),
         pump_power_w
     );
@@ -625,7 +640,12 @@ pub fn variables() -> Vec<Variable<S>> {
     );
     en!("piston_mass", "Piston mass m_p", u("kg").range(0.0, 1e3), piston_mass_kg);
     en!("piston_r1", "Piston rest position r_pi, body x1", u("m").range(-5.0, 5.0), piston_r1_m);
-    en!("piston_efficiency", "Piston drive efficiency", NOUNIT.range(0.0, 1.0), piston_efficiency);
+    en!(
+        "piston_efficiency",
+        "Piston drive efficiency of expelling water against the sea pressure",
+        NOUNIT.range(0.01, 1.0),
+        piston_efficiency
+    );
     t.par(
         "engine.pump_efficiency",
         "Water-pump efficiency eta in (0, 1]: draining against the sea pressure draws P = P_0 + p Q / eta, taking water in only P_0 (designer: 0.5)",
@@ -1114,7 +1134,7 @@ pub fn documentation_html(model: &Model<S>) -> String {
          <li>Seed 003 &mdash; CFD hull study: Slocum-like hull and two reshaped hulls (hull drag ratios).</li>\n\
          <li>Seed 004 &mdash; Javaid et al. 2016: water currents (UTP glider coefficients).</li>\n\
          <li>Sea water: constant, seed-000 South China Sea fits, or TEOS-10 through a depth table.</li>\n\
-         </ul>\n<p>All quantities are SI (angles in rad, shown in deg). Optional vehicle/engine/autopilot values use 0 for the preset's value.</p>\n",
+         </ul>\n<p>All quantities are SI (angles in rad, shown in deg). Vehicle, engine and mission parameters read the value the plant uses: the preset's until set.</p>\n",
     );
     h.push_str("<h2>Variables</h2><table><tr><th>name</th><th>vr</th><th>type</th><th>causality</th><th>variability</th><th>start</th><th>unit</th><th>min</th><th>max</th><th>description</th></tr>\n");
     let d = GliderSlave::new();

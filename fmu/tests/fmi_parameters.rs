@@ -1,12 +1,14 @@
-//! Parameters that tell the truth: every `vehicle.*` constant reads the value the plant uses —
-//! the preset's until the host sets it, the host's (0 included) after — and a value the host set
-//! explicitly survives a later change of `vehicle.preset`, whatever its value.
+//! Parameters that tell the truth: every `vehicle.*` and `engine.*` constant reads the value the
+//! plant uses — the preset's (for an engine of another kind, the fitted engine's) until the host
+//! sets it, the host's (0 included) after — and a value the host set explicitly survives a later
+//! change of `vehicle.preset`, whatever its value.
 
 mod fmi_common;
 use fmi2_export::types::fmi2Status::*;
 use fmi2_export::{Fmi2Slave, Kind};
 use fmi_common::*;
 use glider::fmi::GliderSlave;
+use glider::physics::buoyancy_engine::Engine;
 use glider::physics::dynamics::Plant;
 
 /// The plant's value of each `vehicle.*` parameter (independent of the variable table).
@@ -165,4 +167,162 @@ fn values_outside_the_declared_range_are_refused() {
     assert_eq!(h.set_real("vehicle.g", 0.05), fmi2Error, "the plant needs g >= 0.1, and the XML says so");
     let h = Host::new("range2");
     assert_eq!(h.set_real("vehicle.g", 9.81), fmi2OK);
+}
+
+/// The engine constants (every `engine.*` Real parameter but the mission's ballast amounts).
+fn engine_constant_names() -> Vec<&'static str> {
+    vec![
+        "engine.state_min",
+        "engine.state_max",
+        "engine.valve_flow",
+        "engine.valve_power",
+        "engine.pump_flow",
+        "engine.pump_power",
+        "engine.piston_speed",
+        "engine.piston_mass_per_stroke",
+        "engine.piston_mass",
+        "engine.piston_r1",
+        "engine.piston_efficiency",
+        "engine.pump_efficiency",
+        "engine.ballast_r1",
+        "engine.ballast_r3",
+        "engine.tau",
+    ]
+}
+
+/// The plant's value of an engine parameter, where the plant's engine has that constant
+/// (independent of the variable table).
+fn engine_plant_value(e: &Engine, name: &str) -> Option<f64> {
+    Some(match (e, name) {
+        (Engine::OilBladder(o), "engine.state_min") => o.min_m3,
+        (Engine::OilBladder(o), "engine.state_max") => o.max_m3,
+        (Engine::OilBladder(o), "engine.valve_flow") => o.valve_flow_m3_s,
+        (Engine::OilBladder(o), "engine.valve_power") => o.valve_power_w,
+        (Engine::OilBladder(o), "engine.tau") => o.tau_s,
+        (Engine::Piston(p), "engine.state_min") => -p.stroke_m,
+        (Engine::Piston(p), "engine.state_max") => p.stroke_m,
+        (Engine::Piston(p), "engine.piston_mass_per_stroke") => p.mass_per_stroke_kg_m,
+        (Engine::Piston(p), "engine.piston_mass") => p.m_p_kg,
+        (Engine::Piston(p), "engine.piston_r1") => p.r_pi1_m,
+        (Engine::Piston(p), "engine.piston_speed") => p.speed_m_s,
+        (Engine::Piston(p), "engine.pump_power") => p.motor_power_w,
+        (Engine::Piston(p), "engine.piston_efficiency") => p.efficiency,
+        (Engine::Piston(p), "engine.ballast_r1") => p.r_bi1_m,
+        (Engine::Piston(p), "engine.ballast_r3") => p.r_b3_m,
+        (Engine::Piston(p), "engine.tau") => p.tau_s,
+        (Engine::WaterPump(w), "engine.state_min") => w.min_kg,
+        (Engine::WaterPump(w), "engine.state_max") => w.max_kg,
+        (Engine::WaterPump(w), "engine.pump_flow") => w.flow_m3_s,
+        (Engine::WaterPump(w), "engine.pump_power") => w.power_w,
+        (Engine::WaterPump(w), "engine.pump_efficiency") => w.efficiency,
+        (Engine::WaterPump(w), "engine.ballast_r1") => w.r_b1_m,
+        (Engine::WaterPump(w), "engine.ballast_r3") => w.r_b3_m,
+        (Engine::WaterPump(w), "engine.tau") => w.tau_s,
+        _ => return None,
+    })
+}
+
+fn assert_engine_reads_the_plant(s: &GliderSlave, e: &Engine, what: &str, checked: &mut Vec<&'static str>) {
+    for n in engine_constant_names() {
+        if let Some(want) = engine_plant_value(e, n) {
+            let got = get_real(s, n);
+            assert_eq!(got.to_bits(), want.to_bits(), "{what}: {n} reads {got}, the plant uses {want}");
+            if !checked.contains(&n) {
+                checked.push(n);
+            }
+        }
+    }
+}
+
+/// Every engine constant reads what the plant's engine uses, for every preset (every KMOU wing
+/// case) with its own engine through the FMU's initialisation, and with each engine kind fitted
+/// (the plant as built from the configuration: a preset's ballast amounts are in its own
+/// engine's unit, so a mission is not flown there).
+#[test]
+fn every_engine_parameter_reads_the_value_the_plant_uses_for_every_preset_and_engine_kind() {
+    let names: Vec<&str> = model()
+        .variables
+        .iter()
+        .filter(|v| v.causality == fmi2_export::Causality::Parameter)
+        .map(|v| v.name.as_str())
+        .filter(|n| n.starts_with("engine.") && !n.ends_with("_ballast") && *n != "engine.kind")
+        .collect();
+    assert_eq!(names, engine_constant_names(), "every engine constant is checked");
+    let mut checked = Vec::new();
+    for (preset, wings) in [(0, 1..=1), (1, 1..=8), (2, 1..=1), (3, 1..=1), (4, 1..=1)] {
+        for wing in wings {
+            let mut s = GliderSlave::new();
+            set_int(&mut s, "vehicle.preset", preset);
+            set_int(&mut s, "vehicle.wing_case", wing);
+            s.config.autopilot.refuse_unstable = false;
+            s.exit_initialization(0.0).unwrap_or_else(|e| panic!("preset {preset} wing {wing}: {e}"));
+            let engine = s.glider.as_ref().unwrap().plant().engine;
+            assert_engine_reads_the_plant(&s, &engine, &format!("preset {preset} wing {wing}"), &mut checked);
+            for kind in 1..=3 {
+                let mut s = s.clone();
+                set_int(&mut s, "engine.kind", kind);
+                let (plant, _) = glider::config::build_plant(&s.config)
+                    .unwrap_or_else(|e| panic!("preset {preset} engine kind {kind}: {e}"));
+                let what = format!("preset {preset} wing {wing} engine kind {kind}");
+                assert_engine_reads_the_plant(&s, &plant.engine, &what, &mut checked);
+            }
+        }
+    }
+    checked.sort();
+    let mut all = engine_constant_names();
+    all.sort();
+    assert_eq!(checked, all, "every engine constant was compared with a plant");
+}
+
+/// 0 is a value like any other where the plant accepts it: a valve and a piston motor that draw
+/// nothing.
+#[test]
+fn an_engine_zero_takes_effect() {
+    let mut s = GliderSlave::new();
+    assert_eq!(get_real(&s, "engine.valve_power"), 5.0, "Petrel-L's valve (seed 000)");
+    set_real(&mut s, "engine.valve_power", 0.0);
+    s.exit_initialization(0.0).unwrap();
+    match s.glider.as_ref().unwrap().plant().engine {
+        Engine::OilBladder(o) => assert_eq!(o.valve_power_w, 0.0),
+        e => panic!("Petrel-L carries an oil bladder, not {e:?}"),
+    }
+    assert_eq!(get_real(&s, "engine.valve_power"), 0.0);
+
+    let mut s = GliderSlave::new();
+    set_int(&mut s, "vehicle.preset", 1);
+    assert_eq!(get_real(&s, "engine.pump_power"), 5.0, "the KMOU piston motor");
+    set_real(&mut s, "engine.pump_power", 0.0);
+    s.exit_initialization(0.0).unwrap();
+    match s.glider.as_ref().unwrap().plant().engine {
+        Engine::Piston(p) => assert_eq!(p.motor_power_w, 0.0),
+        e => panic!("KMOU carries a piston tank, not {e:?}"),
+    }
+    assert_eq!(get_real(&s, "engine.pump_power"), 0.0);
+}
+
+/// An engine constant set before `vehicle.preset` is kept, also at its start value; one not set
+/// follows the new preset.
+#[test]
+fn explicit_engine_parameters_survive_a_preset_change() {
+    let mut s = GliderSlave::new();
+    assert_eq!(get_real(&s, "engine.tau"), 2.0, "Petrel-L's engine time constant is the start value");
+    set_real(&mut s, "engine.tau", 2.0);
+    set_int(&mut s, "vehicle.preset", 2);
+    assert_eq!(get_real(&s, "engine.tau"), 2.0, "explicitly set to its start value: kept");
+    assert_eq!(get_real(&s, "engine.state_max"), 0.6, "not set: the SJTU water tank's");
+    s.exit_initialization(0.0).unwrap();
+    match s.glider.as_ref().unwrap().plant().engine {
+        Engine::WaterPump(w) => assert_eq!((w.tau_s, w.max_kg), (2.0, 0.6)),
+        e => panic!("SJTU carries a water pump, not {e:?}"),
+    }
+}
+
+/// The engine's XML bounds are the plant's: an efficiency below the piston's 0.01 is refused by
+/// fmi2SetReal.
+#[test]
+fn engine_values_outside_the_plants_range_are_refused() {
+    let h = Host::new("engine-range");
+    assert_eq!(h.set_real("engine.piston_efficiency", 0.005), fmi2Error);
+    let h = Host::new("engine-range2");
+    assert_eq!(h.set_real("engine.piston_efficiency", 0.01), fmi2OK);
 }
