@@ -21,6 +21,7 @@
 use nalgebra::Matrix6;
 
 use crate::physics::dynamics::{Commands, Plant, ShifterCommand, State};
+use crate::physics::linearisation::{jacobian, Coordinate};
 use crate::physics::shifter::Shifter;
 use crate::physics::trim::Trim;
 use crate::solver::rk4_step;
@@ -87,33 +88,21 @@ fn pid(t: &Trim, g: &PidGains) -> ShifterCommand {
 /// `theta, q, v1, v3, r_p1, ∫e`, by central differences of [`Plant::derivative`].
 pub fn closed_loop_jacobian(p: &Plant, t: &Trim, g: &PidGains) -> Matrix6<f64> {
     let cmd = Commands::held(pid(t, g), t.engine_state);
-    let base = t.state();
-    let get = |d: &State| [d.theta_rad, d.q_rad_s, d.v1_m_s, d.v3_m_s, d.r_p1_m, d.pid_integral_rad_s];
-    let set = |s: &mut State, i: usize, v: f64| match i {
-        0 => s.theta_rad += v,
-        1 => s.q_rad_s += v,
-        2 => s.v1_m_s += v,
-        3 => s.v3_m_s += v,
-        4 => s.r_p1_m += v,
-        _ => s.pid_integral_rad_s += v,
-    };
-    let mut jac = Matrix6::<f64>::zeros();
-    for j in 0..6 {
-        let h = 1e-6
-            * match j {
-                2 | 3 => t.speed_m_s.max(1e-3),
-                4 => 0.01,
-                _ => 1.0,
-            };
-        let (mut sp, mut sm) = (base, base);
-        set(&mut sp, j, h);
-        set(&mut sm, j, -h);
-        let (fp, fm) = (get(&p.derivative(&sp, &cmd).0), get(&p.derivative(&sm, &cmd).0));
-        for i in 0..6 {
-            jac[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
-        }
-    }
-    jac
+    let speed_scale = t.speed_m_s.max(1e-3);
+    jacobian(
+        p,
+        &t.state(),
+        &cmd,
+        &[
+            Coordinate::Pitch,
+            Coordinate::PitchRate,
+            Coordinate::V1,
+            Coordinate::V3,
+            Coordinate::MovableMass,
+            Coordinate::PidIntegral,
+        ],
+        &[1e-6 * 1.0, 1e-6 * 1.0, 1e-6 * speed_scale, 1e-6 * speed_scale, 1e-6 * 0.01, 1e-6 * 1.0],
+    )
 }
 
 /// Eigenvalues of the closed loop at trim `t`. Without integral action (`ki = 0`) the integral

@@ -10,6 +10,7 @@ pub mod dynamics;
 pub mod energy;
 pub mod hull;
 pub mod hydrodynamics;
+pub mod linearisation;
 pub mod pitch_damping;
 pub mod seawater;
 pub mod shifter;

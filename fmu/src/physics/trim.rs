@@ -12,10 +12,9 @@
 //! `theta, q, v1, v3` with the actuators held) and the largest real part of its eigenvalues is
 //! reported.
 
-use nalgebra::Matrix4;
-
 use super::dynamics::{Commands, Plant, ShifterCommand, State};
 use super::hydrodynamics::HydroCoeffs;
+use super::linearisation::{jacobian, Coordinate};
 
 /// Why a steady glide is not attainable.
 #[derive(Debug, Clone, PartialEq)]
@@ -221,27 +220,14 @@ pub fn trim_for_pitch(p: &Plant, theta_rad: f64, engine_state: f64, z_m: f64) ->
 /// the trim, with the actuators held at the trim (numerical Jacobian in `theta, q, v1, v3`).
 pub fn eigenvalue_bounds(p: &Plant, t: &Trim) -> (f64, f64) {
     let cmd = Commands::held(ShifterCommand::Fixed(t.r_p1_m), t.engine_state);
-    let base = t.state();
-    let get = |d: &State| [d.theta_rad, d.q_rad_s, d.v1_m_s, d.v3_m_s];
-    let set = |s: &mut State, i: usize, v: f64| match i {
-        0 => s.theta_rad += v,
-        1 => s.q_rad_s += v,
-        2 => s.v1_m_s += v,
-        _ => s.v3_m_s += v,
-    };
-    let mut jac = Matrix4::<f64>::zeros();
-    for j in 0..4 {
-        let h = 1e-6 * if j >= 2 { t.speed_m_s.max(1e-3) } else { 1.0 };
-        let (mut sp, mut sm) = (base, base);
-        set(&mut sp, j, h);
-        set(&mut sm, j, -h);
-        let (dp, _) = p.derivative(&sp, &cmd);
-        let (dm, _) = p.derivative(&sm, &cmd);
-        let (fp, fm) = (get(&dp), get(&dm));
-        for i in 0..4 {
-            jac[(i, j)] = (fp[i] - fm[i]) / (2.0 * h);
-        }
-    }
+    let speed_scale = t.speed_m_s.max(1e-3);
+    let jac = jacobian(
+        p,
+        &t.state(),
+        &cmd,
+        &[Coordinate::Pitch, Coordinate::PitchRate, Coordinate::V1, Coordinate::V3],
+        &[1e-6 * 1.0, 1e-6 * 1.0, 1e-6 * speed_scale, 1e-6 * speed_scale],
+    );
     let ev = jac.complex_eigenvalues();
     (ev.iter().map(|c| c.re).fold(f64::NEG_INFINITY, f64::max), ev.iter().map(|c| c.norm()).fold(0.0, f64::max))
 }
