@@ -197,3 +197,15 @@ fn given_gains_that_make_the_pitch_loop_unstable_are_refused() {
     c.autopilot.refuse_unstable = false;
     assert!(Glider::new(&c).unwrap().outputs().pitch_loop_max_real_eigenvalue > 0.0);
 }
+
+/// A check across subsystems: the piston tank needs water at neutral, so a hull too small for the
+/// vehicle's mass (in the configured water) is refused naming the hull volume.
+#[test]
+fn a_hull_too_small_for_the_piston_tank_is_refused() {
+    let mut c = Config::for_preset(Preset::Kmou);
+    c.vehicle.overrides.hull_volume_m3 = Some(0.06);
+    let e = err(&c);
+    assert!(matches!(e, ConfigError::Unattainable { name: "vehicle.overrides.hull_volume_m3", .. }), "{e}");
+    assert_names(&e, "vehicle.overrides.hull_volume_m3", "0.06");
+    assert!(e.to_string().contains("the piston tank needs"), "{e}");
+}
