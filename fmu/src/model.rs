@@ -204,13 +204,9 @@ const N_I32: usize = 5 + 2 + CYCLE_KINDS;
 /// Length of a saved state, bytes.
 pub const STATE_BYTES: usize = 8 + 4 + 8 + 8 * N_F64 + 4 * N_I32;
 
+/// FNV-1a from the usual offset basis (the one of the FMI definitions crate).
 fn fnv1a(bytes: &[u8]) -> u64 {
-    let mut h: u64 = 0xcbf29ce484222325;
-    for b in bytes {
-        h ^= *b as u64;
-        h = h.wrapping_mul(0x100000001b3);
-    }
-    h
+    fmi2_export::fmi2::fnv1a64(fmi2_export::fmi2::FNV_OFFSET_BASIS, bytes)
 }
 
 fn leg_range_per_energy(l: Leg) -> f64 {
