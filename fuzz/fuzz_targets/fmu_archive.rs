@@ -12,7 +12,7 @@ fuzz_target!(|data: &[u8]| {
     std::fs::write(&fmu, data).unwrap();
     let dest = dir.path().join("out");
     std::fs::create_dir(&dest).unwrap();
-    let limits = ArchiveLimits { max_total_bytes: 1 << 24, max_entries: 256 };
+    let limits = ArchiveLimits { max_total_bytes: 1 << 24, max_entries: 256, ..ArchiveLimits::default() };
     if extract(&fmu, &dest, limits).is_ok() {
         // Nothing may have been written outside `dest` (the only other entry is the input).
         let mut names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();

@@ -8,18 +8,31 @@ use std::fs;
 use std::io::{self, Read, Write};
 use std::path::{Component, Path, PathBuf};
 
-/// Limits on what an archive may unpack to.
+/// Limits on what an archive may unpack to. The defaults bound what a hostile archive can cost:
+/// at most 1 GiB written to the temporary folder and 10,000 files, and an entry of more than
+/// 64 MiB that inflates more than 200-fold (zeros do; machine code and XML inflate 2 to 20-fold)
+/// is refused before a byte of it is written.
 #[derive(Debug, Clone, Copy)]
 pub struct ArchiveLimits {
     /// Largest total unpacked size, bytes.
     pub max_total_bytes: u64,
     /// Most entries.
     pub max_entries: usize,
+    /// Largest inflation ratio (unpacked / packed size) of an entry above `ratio_from_bytes`.
+    pub max_ratio: u64,
+    pub ratio_from_bytes: u64,
 }
 
 impl Default for ArchiveLimits {
     fn default() -> Self {
-        Self { max_total_bytes: 2 << 30, max_entries: 100_000 }
+        Self { max_total_bytes: 1 << 30, max_entries: 10_000, max_ratio: 200, ratio_from_bytes: 64 << 20 }
+    }
+}
+
+impl ArchiveLimits {
+    /// Is `unpacked` bytes from `packed` an inflation this archive may not have?
+    fn bomb_ratio(&self, unpacked: u64, packed: u64) -> bool {
+        unpacked > self.ratio_from_bytes && unpacked / packed.max(1) > self.max_ratio
     }
 }
 
@@ -37,6 +50,8 @@ pub enum ArchiveError {
     Symlink { path: PathBuf, entry: String },
     #[error("FMU {path} unpacks to more than {limit} bytes (entry {entry:?}); refused as absurd")]
     TooLarge { path: PathBuf, entry: String, limit: u64 },
+    #[error("FMU {path}: entry {entry:?} inflates {unpacked} bytes from {packed} ({}-fold, more than the allowed {limit}-fold for entries over 64 MiB); refused as a zip bomb", unpacked / packed.max(&1))]
+    Ratio { path: PathBuf, entry: String, unpacked: u64, packed: u64, limit: u64 },
     #[error("FMU {path} has {count} entries, more than the allowed {limit}")]
     TooManyEntries { path: PathBuf, count: usize, limit: usize },
 }
@@ -95,6 +110,15 @@ pub fn extract(fmu: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), Arc
         if entry.is_symlink() || is_symlink_mode(entry.unix_mode()) {
             return Err(ArchiveError::Symlink { path: fmu.to_path_buf(), entry: name });
         }
+        if limits.bomb_ratio(entry.size(), entry.compressed_size()) {
+            return Err(ArchiveError::Ratio {
+                path: fmu.to_path_buf(),
+                entry: name,
+                unpacked: entry.size(),
+                packed: entry.compressed_size(),
+                limit: limits.max_ratio,
+            });
+        }
         declared = declared.saturating_add(entry.size());
         if declared > limits.max_total_bytes {
             return Err(ArchiveError::TooLarge { path: fmu.to_path_buf(), entry: name, limit: limits.max_total_bytes });
@@ -115,6 +139,8 @@ pub fn extract(fmu: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), Arc
             fs::create_dir_all(parent).map_err(io_err)?;
         }
         let mut out = fs::File::create(&target).map_err(io_err)?;
+        let packed = entry.compressed_size();
+        let mut entry_written: u64 = 0;
         let budget = limits.max_total_bytes - written;
         let mut limited = (&mut entry).take(budget + 1);
         let mut buf = [0u8; 64 * 1024];
@@ -127,6 +153,17 @@ pub fn extract(fmu: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), Arc
                 }
             };
             written += n as u64;
+            entry_written += n as u64;
+            // A header that lies about the size: the ratio is checked on what actually inflates.
+            if limits.bomb_ratio(entry_written, packed) {
+                return Err(ArchiveError::Ratio {
+                    path: fmu.to_path_buf(),
+                    entry: name,
+                    unpacked: entry_written,
+                    packed,
+                    limit: limits.max_ratio,
+                });
+            }
             if written > limits.max_total_bytes {
                 return Err(ArchiveError::TooLarge {
                     path: fmu.to_path_buf(),
@@ -182,7 +219,7 @@ mod tests {
         assert!(matches!(e, ArchiveError::Escapes { .. }), "{e}");
         assert!(!d.path().join("evil").exists());
         let z = make_zip(d.path(), &[("big", &[0u8; 5000])]);
-        let lim = ArchiveLimits { max_total_bytes: 1000, max_entries: 10 };
+        let lim = ArchiveLimits { max_total_bytes: 1000, max_entries: 10, ..ArchiveLimits::default() };
         let e = extract(&z, &d.path().join("out2"), lim).unwrap_err();
         assert!(matches!(e, ArchiveError::TooLarge { .. }), "{e}");
     }

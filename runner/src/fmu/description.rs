@@ -17,6 +17,28 @@ pub enum DescriptionError {
     Invalid { path: PathBuf, message: String },
 }
 
+/// The largest modelDescription.xml read, bytes. The glider's is 78 kB; descriptions of large
+/// models reach a few MB. A bigger file is refused before it is read into memory.
+pub const MAX_DESCRIPTION_BYTES: u64 = 64 << 20;
+/// The deepest element nesting accepted (an FMI 2.0 description needs 5).
+pub const MAX_DEPTH: usize = 64;
+
+/// Reads a model description of at most [`MAX_DESCRIPTION_BYTES`] from `file`; errors name `path`.
+pub fn read_bounded(file: &Path, path: &Path) -> Result<String, DescriptionError> {
+    use std::io::Read;
+    let io = |source| DescriptionError::Io { path: path.to_path_buf(), source };
+    let file = std::fs::File::open(file).map_err(io)?;
+    let mut text = String::new();
+    file.take(MAX_DESCRIPTION_BYTES + 1).read_to_string(&mut text).map_err(io)?;
+    if text.len() as u64 > MAX_DESCRIPTION_BYTES {
+        return Err(DescriptionError::Invalid {
+            path: path.to_path_buf(),
+            message: format!("larger than {MAX_DESCRIPTION_BYTES} bytes; refused as hostile"),
+        });
+    }
+    Ok(text)
+}
+
 /// FMI 2.0 base types.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
 pub enum VarType {
@@ -139,9 +161,7 @@ fn flag(a: &BTreeMap<String, String>, k: &str) -> bool {
 
 impl ModelDescription {
     pub fn from_file(path: &Path) -> Result<Self, DescriptionError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| DescriptionError::Io { path: path.to_path_buf(), source })?;
-        Self::parse(&text, path)
+        Self::parse(&read_bounded(path, path)?, path)
     }
 
     /// Parses the XML text; `path` is only used in error messages.
@@ -299,6 +319,13 @@ impl ModelDescription {
             }
             if !empty {
                 stack.push(name);
+                if stack.len() > MAX_DEPTH {
+                    return Err(invalid(format!(
+                        "elements nested deeper than {MAX_DEPTH} levels (at byte {}); an FMI 2.0 model description \
+                         needs 5, refused as hostile",
+                        reader.buffer_position()
+                    )));
+                }
             }
         }
         let root = root.ok_or_else(|| invalid("no fmiModelDescription root element".into()))?;

@@ -37,8 +37,7 @@ impl Fmu {
         let dir = tempfile::Builder::new().prefix("fmurunner-").tempdir().map_err(OpenError::Temp)?;
         archive::extract(path, dir.path(), ArchiveLimits::default())?;
         let md_path = dir.path().join("modelDescription.xml");
-        let description_xml = std::fs::read_to_string(&md_path)
-            .map_err(|source| description::DescriptionError::Io { path: path.join("modelDescription.xml"), source })?;
+        let description_xml = description::read_bounded(&md_path, &path.join("modelDescription.xml"))?;
         let description = ModelDescription::parse(&description_xml, &path.join("modelDescription.xml"))?;
         Ok(Self { path: path.to_path_buf(), description, description_xml, dir })
     }
