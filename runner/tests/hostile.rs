@@ -147,8 +147,8 @@ fn a_yaml_alias_bomb_is_refused() {
     let y = format!("fmu: none.fmu\nstop_time: 1\nstep: 0.1\noutputs: [&a {big}, {refs}]\n");
     let p = d.path().join("bomb.yaml");
     std::fs::write(&p, &y).unwrap();
-    let r = timed("the YAML bomb", || fmurunner::scenario::Plan::from_yaml_file(&p));
-    let e = r.err().expect("the YAML bomb was accepted").to_string();
+    let r = timed("the YAML bomb", || fmurunner::scenario::Plan::from_yaml_file(&p).err().map(|e| e.to_string()));
+    let e = r.expect("the YAML bomb was accepted");
     assert!(e.contains("bomb.yaml") && e.contains("line 4") && e.contains("budget breached"), "{e}");
     assert!(!e.contains("none.fmu"), "refused while reading the YAML, before the FMU is opened: {e}");
 }
