@@ -61,6 +61,14 @@ fn wrong_order_bad_steps_nan_and_range_are_errors_with_named_log_lines() {
     assert_eq!(unsafe { fmi2DoStep(h.c, 0.0, 0.0, 1) }, fmi2Error);
     h.log.assert_has(&["fmi2DoStep", "communicationStepSize = 0.0"]);
     assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK);
+    // Negative and non-finite steps are refused too, and the state does not move.
+    for bad in [-0.1, -f64::MIN_POSITIVE, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        init(&h);
+        assert_eq!(unsafe { fmi2DoStep(h.c, 0.0, bad, 1) }, fmi2Error, "h = {bad}");
+        h.log.assert_has(&["fmi2DoStep", "communicationStepSize", "must be a finite number > 0"]);
+        assert_eq!(get(&h, 4), (fmi2OK, 2.0), "h = {bad} moved the state");
+        assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK);
+    }
     init(&h);
     assert_eq!(unsafe { fmi2DoStep(h.c, 0.5, 0.1, 1) }, fmi2Error);
     h.log.assert_has(&["fmi2DoStep", "currentCommunicationPoint = 0.5", "does not continue", "0.0"]);
