@@ -296,6 +296,22 @@ mod tests {
         assert!((petrel_pump_flow_m3_s(10.0) * 1e6 - 1.48).abs() < 0.01);
     }
 
+    /// The fits' coefficients as seed 000 prints them (eqs. 28–29), evaluated by hand at 0, 5 and
+    /// 10 MPa: every printed digit matters (a slope of 1.9186 instead of 1.9168 is 0.018 W off at
+    /// 10 MPa, inside the rounded check above).
+    #[test]
+    fn pump_fits_carry_every_printed_digit() {
+        // P_pump = 1.9168 P + 22.7191
+        for (p, want_w) in [(0.0, 22.7191), (5.0, 32.3031), (10.0, 41.8871)] {
+            assert!((petrel_pump_power_w(p) - want_w).abs() < 1e-9, "{p} MPa: {}", petrel_pump_power_w(p));
+        }
+        // Q = 0.0158 P³ − 0.2536 P² − 0.3487 P + 101.9852 mL/min
+        for (p, want_ml_min) in [(0.0, 101.9852), (5.0, 95.8767), (10.0, 88.9382)] {
+            let got = petrel_pump_flow_m3_s(p) * 60.0 * 1e6;
+            assert!((got - want_ml_min).abs() < 1e-9, "{p} MPa: {got} mL/min");
+        }
+    }
+
     /// Seed 001 eqs 26–29: the tank water `m_bi + ρπr² d_p1` sits at `r_bi + d_p1/2` (eq. 27
     /// expands that product), the piston at `r_pi + d_p1`, and `m0` changes by `ρπr² d_p1`.
     #[test]

@@ -101,6 +101,28 @@ mod tests {
     use super::*;
     /// Every seed-001 case (docs/physics.md §4 table) gives the same lift, drag and moment with alpha
     /// in radians as the per-degree set with alpha in degrees.
+    /// Pitch damping opposes the pitch rate whatever its sign: the moment of every damping term
+    /// is odd in q (a quadratic term written q² instead of q|q| would push a nose-down rotation
+    /// further) and never adds energy (M q ≤ 0).
+    #[test]
+    fn pitch_damping_is_odd_and_dissipative() {
+        let none = HydroCoeffs::from_per_degree(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+        let terms = [
+            HydroCoeffs { k_q1: -5.0, ..none },
+            HydroCoeffs { k_qv: -160.6, ..none },
+            HydroCoeffs { k_q2: -12.0, ..none },
+        ];
+        for (k, c) in terms.iter().enumerate() {
+            for q in [0.01, 0.2, 1.5] {
+                let up = c.forces(0.5, 0.0, q).moment_nm;
+                let down = c.forces(0.5, 0.0, -q).moment_nm;
+                assert!(up != 0.0, "term {k}: no moment at q = {q}");
+                assert!((up + down).abs() < 1e-12 * up.abs(), "term {k}, q = ±{q}: {up} and {down} are not opposite");
+                assert!(up * q < 0.0 && down * -q < 0.0, "term {k}, q = ±{q}: the moment drives the rotation");
+            }
+        }
+    }
+
     #[test]
     fn per_degree_conversion() {
         let table = [

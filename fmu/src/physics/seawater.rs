@@ -220,6 +220,39 @@ mod tests {
         assert!((w.density_kg_m3(0.0) - 1021.6).abs() < 1e-12);
     }
 
+    /// Simpson's rule over the density profile itself, 1 m panels: an integral computed apart
+    /// from the pressure code.
+    fn simpson_gauge_pressure_pa(w: &Water, g_m_s2: f64, z_m: f64) -> f64 {
+        let n = (z_m as usize).max(2) & !1;
+        let h = z_m / n as f64;
+        let f = |k: usize| w.density_kg_m3(k as f64 * h) * g_m_s2;
+        let mut sum = f(0) + f(n);
+        for k in 1..n {
+            sum += if k % 2 == 1 { 4.0 } else { 2.0 } * f(k);
+        }
+        sum * h / 3.0
+    }
+
+    /// The gauge pressure is the integral of ρ g over depth, for every water model, to 0.01 dbar
+    /// (100 Pa) down to 1500 m (a 1.7 dbar error at 1000 m fails).
+    #[test]
+    fn gauge_pressure_is_the_integral_of_the_density() {
+        let g = 9.81;
+        let models = [
+            Water::Constant { density_kg_m3: 1025.0, temperature_c: 10.0, g_m_s2: g },
+            Water::ScsFit { g_m_s2: g, valid_to_m: 1200.0 },
+            Water::teos10(&[0.0, 200.0, 1000.0, 2000.0], &[24.0, 15.0, 4.0, 2.5], &[34.0, 34.8, 34.6, 34.7], 2000.0, g)
+                .unwrap(),
+        ];
+        for (k, w) in models.iter().enumerate() {
+            for z in [10.0, 250.0, 1000.0, 1500.0] {
+                let want = simpson_gauge_pressure_pa(w, g, z);
+                let got = w.gauge_pressure_pa(z);
+                assert!((got - want).abs() < 100.0, "model {k}, {z} m: {got} Pa vs Simpson {want} Pa");
+            }
+        }
+    }
+
     #[test]
     fn teos10_density_and_pressure_are_sane() {
         let w = Water::teos10(&[0.0, 1000.0], &[20.0, 4.0], &[35.0, 35.0], 1000.0, 9.81).unwrap();
