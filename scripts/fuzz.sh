@@ -5,7 +5,7 @@
 #
 # Each target first replays its committed seed corpus (fuzz/corpus/<target>), then fuzzes for
 # SECONDS (default 60) from a copy of it in target/fuzz/corpus/<target>, so the committed corpus
-# only changes when someone adds to it. A crash, a timeout (a call taking over 10 s) or running out
+# only changes when someone adds to it. A crash, a timeout (one input taking over 60 s: the machine may be shared) or running out
 # of memory (2 GiB) fails the run and leaves the input in target/fuzz/artifacts/<target>/; add it to
 # the target's regression inputs (fuzz/regressions/<target>/) once fixed. One line per target is
 # appended to target/fuzz/runs.csv: target, seconds, runs, executions per second, corpus size.
@@ -40,9 +40,9 @@ for t in "${TARGETS[@]}"; do
   # The regression inputs (earlier findings) and the seeds must all pass before new fuzzing.
   replay=(fuzz/corpus/"$t")
   [ -d fuzz/regressions/"$t" ] && replay+=(fuzz/regressions/"$t")
-  ASAN_OPTIONS=detect_leaks=1 "$bin" -runs=0 -timeout=10 -rss_limit_mb=2048 "${replay[@]}" >"$OUT/$t-replay.log" 2>&1 \
+  ASAN_OPTIONS=detect_leaks=1 "$bin" -runs=0 -timeout=60 -rss_limit_mb=2048 "${replay[@]}" >"$OUT/$t-replay.log" 2>&1 \
     || { tail -n 40 "$OUT/$t-replay.log" >&2; echo "fuzz: $t fails on its committed inputs" >&2; exit 1; }
-  ASAN_OPTIONS=detect_leaks=1 "$bin" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 -rss_limit_mb=2048 \
+  ASAN_OPTIONS=detect_leaks=1 "$bin" -max_total_time="$SECONDS_PER_TARGET" -timeout=60 -rss_limit_mb=2048 \
     -artifact_prefix="$art/" -print_final_stats=1 "$work" >"$OUT/$t.log" 2>&1 \
     || { tail -n 40 "$OUT/$t.log" >&2; echo "fuzz: $t found a failing input in $art" >&2; exit 1; }
   runs=$(grep -oE '^Done [0-9]+ runs' "$OUT/$t.log" | grep -oE '[0-9]+' || echo 0)

@@ -128,8 +128,8 @@ fn a_whole_cycle_obeys_what_a_host_can_check() {
                 spent(0)
             );
         }
-        for k in 0..3 {
-            integral[k] += H * (now.energy[k].1 + prev.energy[k].1) / 2.0;
+        for (k, i) in integral.iter_mut().enumerate() {
+            *i += H * (now.energy[k].1 + prev.energy[k].1) / 2.0;
         }
         // Buoyancy: heavy on the way down, light on the way up (past the first minute of the
         // phase, when the engine has moved).
