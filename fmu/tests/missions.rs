@@ -229,14 +229,21 @@ fn teos10_water_and_generic_hull_run() {
     assert!(o.density_kg_m3 > 1020.0 && o.density_kg_m3 < 1024.0, "{}", o.density_kg_m3);
 }
 
-/// Seed 000 Table 3 (simulation: group 1 234 min / 5146 m, group 2 287 min / 5635 m) was matched
-/// with the unphysical sign of the buoyancy change; the physically signed model glides slower
-/// near the bottom, so its cycles are longer (docs/physics.md §2). Ranges stay within 5 %.
+/// Seed 000 Table 3 (simulation: group 1 234 min / 5146 m / 0.1204 m/J, group 2 287 min /
+/// 5635 m / 0.1316 m/J) was matched with the unphysical sign of the buoyancy change; the
+/// physically signed model glides slower near the bottom, so its cycles are longer (docs/physics.md
+/// §2): +4.7 % and +21.5 % in time, +2.6 % and +2.3 % in range. The model's numbers are pinned
+/// two-sided at the precision they are quoted (0.1 min, 1 m, 0.0001 m/J), so any change to the
+/// model that moves them shows here; the seed's beside them. F here books the model's default
+/// energy (every device, 0.2 W sensors); the Table 3 study (docs/studies.md §2) books the paper's
+/// and gives 0.1192 and 0.1234 m/J against the seed's 0.1204 and 0.1316.
 #[test]
 fn seed000_table3_cycles_are_longer_with_the_physical_sign() {
-    for (b1, b2, pitch_deg, t_table_min, x_table_m) in
-        [(780e-6, 1060e-6, 17f64, 234.0, 5146.0), (690e-6, 980e-6, 15f64, 287.0, 5635.0)]
-    {
+    // (m_b1, m_b2, pitch, seed time, seed range, model time, model range, model F)
+    for (b1, b2, pitch_deg, t_table_min, x_table_m, t_model_min, x_model_m, f_model) in [
+        (780e-6, 1060e-6, 17f64, 234.0, 5146.0, "245.0", "5280", "0.0858"),
+        (690e-6, 980e-6, 15f64, 287.0, 5635.0, "348.7", "5762", "0.0931"),
+    ] {
         let mut cfg = Config::default();
         cfg.autopilot.max_cycles = 2; // the second cycle starts oil-balanced
         cfg.engine.dive_ballast = Some(b1);
@@ -247,11 +254,14 @@ fn seed000_table3_cycles_are_longer_with_the_physical_sign() {
         let o = g.outputs();
         let t_min = o.cycle_time_s / 60.0;
         eprintln!(
-            "m_b1 {b1:e} m³: cycle {t_min:.1} min (Table 3: {t_table_min}), range {:.0} m (Table 3: {x_table_m})",
-            o.cycle_range_m
+            "m_b1 {b1:e} m³: cycle {t_min:.1} min (Table 3: {t_table_min}), range {:.0} m (Table 3: {x_table_m}), F {:.4} m/J",
+            o.cycle_range_m, o.range_per_energy_m_j
         );
         assert!(!o.stalled && o.cycle_count == 2);
         assert!(t_min > t_table_min, "cycle {t_min} min should exceed Table 3's {t_table_min}");
-        assert!(((o.cycle_range_m - x_table_m) / x_table_m).abs() < 0.05, "range {}", o.cycle_range_m);
+        // Pinned as quoted: the printed digits must not change.
+        assert_eq!(format!("{t_min:.1}"), t_model_min, "cycle time, min");
+        assert_eq!(format!("{:.0}", o.cycle_range_m), x_model_m, "range, m");
+        assert_eq!(format!("{:.4}", o.range_per_energy_m_j), f_model, "F, m/J");
     }
 }
