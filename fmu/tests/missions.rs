@@ -235,7 +235,7 @@ fn teos10_water_and_generic_hull_run() {
 /// §2): +4.7 % and +21.5 % in time, +2.6 % and +2.3 % in range. The model's numbers are pinned
 /// two-sided at the precision they are quoted (0.1 min, 1 m, 0.0001 m/J), so any change to the
 /// model that moves them shows here; the seed's beside them. F here books the model's default
-/// energy (every device, 0.2 W sensors); the Table 3 study (docs/studies.md §2) books the paper's
+/// energy (every device, 0.75 W sensors); the Table 3 study (docs/studies.md §2) books the paper's
 /// and gives 0.1192 and 0.1234 m/J against the seed's 0.1204 and 0.1316.
 #[test]
 fn seed000_table3_cycles_are_longer_with_the_physical_sign() {
