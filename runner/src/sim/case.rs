@@ -1,15 +1,16 @@
-//! One case, start to end: instantiate, set the case's values, initialise, step on the
-//! communication grid (events and inputs applied before each step, outputs read after it),
-//! record, reduce to metrics, terminate. Files are written under temporary names and renamed
-//! only when complete.
-use std::collections::BTreeMap;
+//! One case, start to end. The execution ([`execute`]): instantiate, set the case's values,
+//! initialise, step on the communication grid (events and inputs applied before each step,
+//! outputs read after it), reduce to metrics, terminate, telling a [`Recorder`] every sample; it
+//! writes no file. The batch path ([`run_case`]) records into the case's MCAP file and writes its
+//! log and record: files are written under temporary names and renamed only when complete.
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
 
-use super::mcap_out::{slots, CaseWriter, Sample, Slot};
+use super::mcap_out::McapRecorder;
+use super::record::{slots, Outcome, Point, RecordError, Recorder, Sample, Slot};
 use crate::fmu::{FmiError, FmuLibrary, Instance, VarType};
 use crate::scenario::{Assignment, Case, MetricKind, Plan, Typed};
 
@@ -229,9 +230,37 @@ impl Acc {
     }
 }
 
+/// The plan's metrics, reduced over the samples so far (one [`Acc`] per `Plan::metrics` entry).
+struct Metrics(Vec<Acc>);
+
+impl Metrics {
+    fn new(plan: &Plan) -> Self {
+        Metrics(vec![Acc::new(); plan.metrics.len()])
+    }
+    fn push(&mut self, plan: &Plan, readers: &Readers, t: f64, sample: &Sample) {
+        for (acc, m) in self.0.iter_mut().zip(&plan.metrics) {
+            acc.push(t, readers.numeric(sample, m.recorded));
+        }
+    }
+    /// (column, value) in `Plan::metrics` order.
+    fn values(&self, plan: &Plan) -> Vec<(String, f64)> {
+        self.0.iter().zip(&plan.metrics).map(|(a, m)| (m.column.clone(), a.get(m.kind))).collect()
+    }
+}
+
 enum End {
     Stop,
     Terminated,
+}
+
+impl End {
+    /// The summary's `end`.
+    fn as_str(&self) -> &'static str {
+        match self {
+            End::Stop => "stop_time",
+            End::Terminated => "terminated by the FMU",
+        }
+    }
 }
 
 #[derive(Debug)]
@@ -262,16 +291,38 @@ impl From<FmiError> for Failure {
         Failure::Fmi(e)
     }
 }
-impl From<mcap::McapError> for Failure {
-    fn from(e: mcap::McapError) -> Self {
-        Failure::Io(e.to_string())
+impl From<RecordError> for Failure {
+    fn from(e: RecordError) -> Self {
+        Failure::Io(e.0)
     }
 }
 
+/// How far a run got.
 struct Progress {
     time: f64,
     steps: u64,
-    accs: Vec<Acc>,
+    metrics: Metrics,
+}
+
+/// One communication point: NaN check, metrics, then the recorder.
+fn record(
+    plan: &Plan,
+    readers: &Readers,
+    at: Point,
+    sample: &Sample,
+    recorder: &mut dyn Recorder,
+    metrics: &mut Metrics,
+) -> Result<(), Failure> {
+    for (i, r) in plan.recorded.iter().enumerate() {
+        if let Slot::Real(j) = readers.slots[i] {
+            if sample.reals[j].is_nan() {
+                return Err(Failure::Nan { variable: r.name.clone(), time: at.time });
+            }
+        }
+    }
+    metrics.push(plan, readers, at.time, sample);
+    recorder.sample(at, sample)?;
+    Ok(())
 }
 
 /// The step loop. Mirrors fmpy's Co-Simulation master: communication points
@@ -283,7 +334,7 @@ fn simulate(
     inst: &mut Instance,
     plan: &Plan,
     case: &Case,
-    writer: &mut CaseWriter<fs::File>,
+    recorder: &mut dyn Recorder,
     cancel: &AtomicBool,
     p: &mut Progress,
 ) -> Result<End, Failure> {
@@ -304,30 +355,8 @@ fn simulate(
     inst.exit_initialization_mode()?;
 
     let mut next_event = 0;
-    let record = |t: f64,
-                  sample: &Sample,
-                  force: bool,
-                  steps: u64,
-                  writer: &mut CaseWriter<fs::File>,
-                  accs: &mut [Acc]|
-     -> Result<(), Failure> {
-        for (i, r) in plan.recorded.iter().enumerate() {
-            if let Slot::Real(j) = readers.slots[i] {
-                if sample.reals[j].is_nan() {
-                    return Err(Failure::Nan { variable: r.name.clone(), time: t });
-                }
-            }
-        }
-        for (acc, m) in accs.iter_mut().zip(&plan.metrics) {
-            acc.push(t, readers.numeric(sample, m.recorded));
-        }
-        if plan.log_samples && (force || steps.is_multiple_of(plan.output_every)) {
-            writer.write_sample(t, sample)?;
-        }
-        Ok(())
-    };
     readers.read(inst, &mut sample)?;
-    record(t0, &sample, true, 0, writer, &mut p.accs)?;
+    record(plan, &readers, Point { time: t0, step: 0, edge: true }, &sample, recorder, &mut p.metrics)?;
     p.time = t0;
     let mut t = t0;
     let mut k: u64 = 0;
@@ -369,7 +398,8 @@ fn simulate(
                     p.time = reached;
                     p.steps = k;
                     readers.read(inst, &mut sample)?;
-                    record(reached, &sample, true, k, writer, &mut p.accs)?;
+                    let at = Point { time: reached, step: k, edge: true };
+                    record(plan, &readers, at, &sample, recorder, &mut p.metrics)?;
                 }
                 return Ok(End::Terminated);
             }
@@ -380,161 +410,160 @@ fn simulate(
         p.time = t;
         p.steps = k;
         readers.read(inst, &mut sample)?;
-        let at_end = last || close(t, stop) || t > stop;
-        record(t, &sample, at_end, k, writer, &mut p.accs)?;
+        let at = Point { time: t, step: k, edge: last || close(t, stop) || t > stop };
+        record(plan, &readers, at, &sample, recorder, &mut p.metrics)?;
     }
 }
 
-/// Runs one case of `plan` into `out`; never panics on FMU misbehaviour, and leaves either the
-/// whole files of the case or none of them.
-pub fn run_case(plan: &Plan, lib: &Arc<FmuLibrary>, case: &Case, out: &Path, cancel: &AtomicBool) -> CaseResult {
+/// What [`run`] reached: how the run ended, how far it got (`None`: it never started stepping)
+/// and whether the recorder finished the recording.
+struct Ran {
+    end: Result<End, Failure>,
+    progress: Option<Progress>,
+    recorded: bool,
+}
+
+/// Instantiates, starts the recorder, simulates, terminates, finishes the recorder (not for a
+/// cancelled run); the FMU's log lines go to `log`.
+fn run(
+    plan: &Plan,
+    lib: &Arc<FmuLibrary>,
+    case: &Case,
+    recorder: &mut dyn Recorder,
+    cancel: &AtomicBool,
+    log: &mut Vec<String>,
+) -> Ran {
+    let unstarted = |f: Failure| Ran { end: Err(f), progress: None, recorded: false };
+    let mut inst = match Instance::new(lib.clone(), &case.id, false) {
+        Ok(i) => i,
+        Err(e) => return unstarted(e.into()),
+    };
+    if let Err(e) = recorder.start(plan, case, &lib.model_identifier) {
+        return unstarted(e.into());
+    }
+    let mut p = Progress { time: plan.start_time, steps: 0, metrics: Metrics::new(plan) };
+    let r = simulate(&mut inst, plan, case, recorder, cancel, &mut p);
+    log.extend(inst.take_log());
+    let end = r.and_then(|end| inst.terminate().map(|()| end).map_err(Failure::Fmi));
+    log.extend(inst.take_log());
+    drop(inst);
+    if matches!(end, Err(Failure::Cancelled)) {
+        return Ran { end, progress: Some(p), recorded: false };
+    }
+    // The recording is finished either way: a failed case keeps what it reached, marked failed.
+    let status = match &end {
+        Ok(End::Stop) => "passed".to_string(),
+        Ok(End::Terminated) => "passed (terminated by the FMU)".to_string(),
+        Err(f) => format!("failed: {f}"),
+    };
+    let metrics = p.metrics.values(plan);
+    let outcome = Outcome { status: &status, final_time_s: p.time, steps: p.steps, metrics: &metrics };
+    let finished = recorder.finish(&outcome);
+    // A recorder that failed on a sample may still finish, but what it holds is incomplete.
+    let recorded = finished.is_ok() && !matches!(end, Err(Failure::Io(_)));
+    let end = match (end, finished) {
+        (Err(f), _) => Err(f),
+        (Ok(_), Err(e)) => Err(e.into()),
+        (Ok(e), Ok(())) => Ok(e),
+    };
+    Ran { end, progress: Some(p), recorded }
+}
+
+/// A run of a case: its summary row, the FMU's log lines (and the runner's, for a failure), and
+/// whether the recording is complete (the recorder's `finish` succeeded on a run that was not
+/// cancelled).
+pub struct Execution {
+    pub result: CaseResult,
+    pub log: Vec<String>,
+    pub recorded: bool,
+}
+
+/// Runs one case of `plan`, telling `recorder` its samples; writes no file of its own and never
+/// panics on FMU misbehaviour. The metrics are reduced here, whatever the recorder.
+pub fn execute(
+    plan: &Plan,
+    lib: &Arc<FmuLibrary>,
+    case: &Case,
+    recorder: &mut dyn Recorder,
+    cancel: &AtomicBool,
+) -> Execution {
     let wall = Instant::now();
     let parameters = case.assignments.iter().map(|a| (a.name.clone(), value_text(&a.value))).collect();
     let mut result = CaseResult::unrun(plan, case, parameters, CaseStatus::Failed);
-    let mcap_final = mcap_path(out, &case.id);
-    let mcap_tmp = temp_name(&mcap_final);
-    let mut log: Vec<String> = Vec::new();
-
-    let outcome = (|| -> Result<(End, Progress), (Failure, Option<Progress>)> {
-        let mut inst = Instance::new(lib.clone(), &case.id, false).map_err(|e| (Failure::Fmi(e), None))?;
-        let file =
-            fs::File::create(&mcap_tmp).map_err(|e| (Failure::Io(format!("{}: {e}", mcap_tmp.display())), None))?;
-        let mut writer = CaseWriter::new(file, plan.format, plan.compression, &plan.recorded, &lib.model_identifier)
-            .map_err(|e| (Failure::from(e), None))?;
-        let md = plan.description();
-        let mut meta = BTreeMap::new();
-        meta.insert("case_id".into(), case.id.clone());
-        meta.insert("case_index".into(), case.index.to_string());
-        meta.insert("case_name".into(), case.name.clone().unwrap_or_default());
-        meta.insert("fmu_guid".into(), md.guid.clone());
-        meta.insert("fmu_model_name".into(), md.model_name.clone());
-        meta.insert("fmu_model_identifier".into(), lib.model_identifier.clone());
-        meta.insert("runner".into(), format!("fmurunner {}", env!("CARGO_PKG_VERSION")));
-        meta.insert("runner_version".into(), env!("CARGO_PKG_VERSION").into());
-        meta.insert("plan_fingerprint".into(), plan.fingerprint.clone());
-        meta.insert("start_time_s".into(), format!("{:?}", plan.start_time));
-        meta.insert("stop_time_s".into(), format!("{:?}", plan.stop_time));
-        meta.insert("step_s".into(), format!("{:?}", plan.step));
-        meta.insert("output_every_steps".into(), plan.output_every.to_string());
-        let params: serde_json::Map<String, serde_json::Value> = case
-            .assignments
-            .iter()
-            .map(|a| {
-                let v = match &a.value {
-                    Typed::Real(r) => serde_json::json!(r),
-                    Typed::Integer(i) => serde_json::json!(i),
-                    Typed::Boolean(b) => serde_json::json!(b),
-                    Typed::String(s) => serde_json::json!(s),
-                };
-                (a.name.clone(), v)
-            })
-            .collect();
-        meta.insert("parameters".into(), serde_json::Value::Object(params).to_string());
-        for a in &case.assignments {
-            meta.insert(format!("parameter.{}", a.name), value_text(&a.value));
-        }
-        let io = |e: mcap::McapError| (Failure::from(e), None);
-        writer.metadata("case", meta).map_err(io)?;
-        writer.attach("scenario.yaml", "application/yaml", plan.scenario_text.as_bytes()).map_err(io)?;
-        writer.attach("modelDescription.xml", "application/xml", plan.fmu.description_xml.as_bytes()).map_err(io)?;
-
-        let mut p = Progress { time: plan.start_time, steps: 0, accs: vec![Acc::new(); plan.metrics.len()] };
-        let r = simulate(&mut inst, plan, case, &mut writer, cancel, &mut p);
-        log.extend(inst.take_log());
-        let end = match r {
-            Ok(end) => {
-                if let Err(e) = inst.terminate() {
-                    log.extend(inst.take_log());
-                    Err(Failure::Fmi(e))
-                } else {
-                    Ok(end)
-                }
-            }
-            Err(f) => Err(f),
-        };
-        log.extend(inst.take_log());
-        drop(inst);
-        if matches!(end, Err(Failure::Cancelled)) {
-            return Err((Failure::Cancelled, Some(p)));
-        }
-        // The file is finished either way: a failed case keeps what it reached, marked failed.
-        let mut res = BTreeMap::new();
-        match &end {
-            Ok(End::Stop) => res.insert("status".to_string(), "passed".to_string()),
-            Ok(End::Terminated) => res.insert("status".to_string(), "passed (terminated by the FMU)".to_string()),
-            Err(f) => res.insert("status".to_string(), format!("failed: {f}")),
-        };
-        res.insert("final_time_s".into(), format!("{:?}", p.time));
-        res.insert("steps".into(), p.steps.to_string());
-        for (acc, m) in p.accs.iter().zip(&plan.metrics) {
-            res.insert(format!("metric.{}", m.column), format!("{:?}", acc.get(m.kind)));
-        }
-        let fin = writer.metadata("result", res).map_err(Failure::from).and_then(|_| {
-            // No fsync: the rename makes the file whole against an interrupted process; the
-            // page cache is the OS's business (an fsync per case costs more than the case).
-            writer.finish().map(drop).map_err(|e| Failure::Io(e.to_string()))
-        });
-        match (end, fin) {
-            (Ok(e), Ok(())) => Ok((e, p)),
-            (Err(f), _) | (Ok(_), Err(f)) => Err((f, Some(p))),
-        }
-    })();
-
-    let (failure, progress) = match outcome {
-        Ok((end, p)) => {
-            result.status = CaseStatus::Passed;
-            result.end = match end {
-                End::Stop => "stop_time".into(),
-                End::Terminated => "terminated by the FMU".into(),
-            };
-            (None, Some(p))
-        }
-        Err((f, p)) => (Some(f), p),
-    };
-    if let Some(p) = &progress {
+    let mut log = Vec::new();
+    let ran = run(plan, lib, case, recorder, cancel, &mut log);
+    if let Some(p) = &ran.progress {
         result.final_time_s = p.time;
         result.steps = p.steps;
-        if failure.is_none() {
-            result.metrics = p.accs.iter().zip(&plan.metrics).map(|(a, m)| (m.column.clone(), a.get(m.kind))).collect();
-        }
     }
-    result.wall_time_s = wall.elapsed().as_secs_f64();
-    if let Some(f) = &failure {
-        if matches!(f, Failure::Cancelled) {
-            let _ = fs::remove_file(&mcap_tmp);
+    match &ran.end {
+        Ok(end) => {
+            result.status = CaseStatus::Passed;
+            result.end = end.as_str().into();
+            result.metrics = ran.progress.as_ref().map(|p| p.metrics.values(plan)).unwrap_or_default();
+        }
+        Err(Failure::Cancelled) => {
             result.status = CaseStatus::Cancelled;
             result.error = Some("cancelled".into());
             result.end = "cancelled".into();
-            return result;
         }
-        result.error = Some(f.to_string());
-        result.end = "failed".into();
-        log.push(format!("[fmurunner] case {} failed: {f}", case.id));
+        Err(f) => {
+            result.error = Some(f.to_string());
+            result.end = "failed".into();
+            log.push(format!("[fmurunner] case {} failed: {f}", case.id));
+        }
+    }
+    result.wall_time_s = wall.elapsed().as_secs_f64();
+    Execution { result, log, recorded: ran.recorded }
+}
+
+/// Runs one case of `plan` into `out` (the batch path): records it into `<id>.mcap` (every
+/// `output_every`-th sample, or none under `log_samples: false`), then writes `<id>.log` and
+/// `cases/<id>.json`. Never panics on FMU misbehaviour, and leaves either the whole files of the
+/// case or none of them.
+pub fn run_case(plan: &Plan, lib: &Arc<FmuLibrary>, case: &Case, out: &Path, cancel: &AtomicBool) -> CaseResult {
+    let mcap_final = mcap_path(out, &case.id);
+    let mcap_tmp = temp_name(&mcap_final);
+    let mut recorder = McapRecorder::new(&mcap_tmp, plan.log_samples.then_some(plan.output_every));
+    let Execution { mut result, log, recorded } = execute(plan, lib, case, &mut recorder, cancel);
+    drop(recorder); // closes an unfinished file before it is removed
+    if result.status == CaseStatus::Cancelled {
+        let _ = fs::remove_file(&mcap_tmp);
+        return result;
     }
     // Rename what is complete: the MCAP (if finished), the log, then the record last.
-    let mcap_done = progress.is_some() && mcap_tmp.exists() && !matches!(failure, Some(Failure::Io(_)));
-    if mcap_done {
-        if let Err(e) = fs::rename(&mcap_tmp, &mcap_final) {
-            let _ = fs::remove_file(&mcap_tmp);
-            result.status = CaseStatus::Failed;
-            result.error = Some(format!("cannot rename {}: {e}", mcap_tmp.display()));
-        }
-    } else {
-        let _ = fs::remove_file(&mcap_tmp);
-        let _ = fs::remove_file(&mcap_final);
+    keep_if_complete(&mut result, recorded, &mcap_tmp, &mcap_final);
+    write_log(&mut result, &log, &log_path(out, &case.id));
+    write_record(&mut result, &record_path(out, &case.id));
+    result
+}
+
+/// Renames the finished file `tmp` to `path`; removes both when the recording is incomplete.
+fn keep_if_complete(result: &mut CaseResult, complete: bool, tmp: &Path, path: &Path) {
+    if !complete {
+        let _ = fs::remove_file(tmp);
+        let _ = fs::remove_file(path);
+    } else if let Err(e) = fs::rename(tmp, path) {
+        let _ = fs::remove_file(tmp);
+        result.status = CaseStatus::Failed;
+        result.error = Some(format!("cannot rename {}: {e}", tmp.display()));
     }
+}
+
+fn write_log(result: &mut CaseResult, log: &[String], path: &Path) {
     let mut text = log.join("\n");
     text.push('\n');
-    if let Err(e) = write_atomic(&log_path(out, &case.id), text.as_bytes()) {
+    if let Err(e) = write_atomic(path, text.as_bytes()) {
         result.status = CaseStatus::Failed;
         result.error = Some(format!("cannot write the case log: {e}"));
     }
-    if let Err(e) = serde_json::to_vec_pretty(&result)
-        .map_err(std::io::Error::other)
-        .and_then(|j| write_atomic(&record_path(out, &case.id), &j))
+}
+
+fn write_record(result: &mut CaseResult, path: &Path) {
+    if let Err(e) =
+        serde_json::to_vec_pretty(&*result).map_err(std::io::Error::other).and_then(|j| write_atomic(path, &j))
     {
         result.status = CaseStatus::Failed;
         result.error = Some(format!("cannot write the case record: {e}"));
     }
-    result
 }

@@ -5,47 +5,15 @@
 //! anywhere, so a rerun gives the same bytes.
 use std::borrow::Cow;
 use std::collections::BTreeMap;
+use std::fs::File;
 use std::io::{BufWriter, Seek, Write};
+use std::path::PathBuf;
 
+use super::case::value_text;
+pub use super::record::{slots, Sample, Slot};
+use super::record::{Outcome, Point, RecordError, Recorder};
 use crate::fmu::VarType;
-use crate::scenario::{Compression, Format, VarRef};
-
-/// Values of the recorded variables at one point, by type, in `Plan::recorded` order.
-#[derive(Debug, Clone, Default)]
-pub struct Sample {
-    pub reals: Vec<f64>,
-    pub ints: Vec<i32>,
-    pub bools: Vec<bool>,
-    pub strings: Vec<String>,
-}
-
-/// Where each recorded variable sits in a [`Sample`].
-#[derive(Debug, Clone, Copy)]
-pub enum Slot {
-    Real(usize),
-    Int(usize),
-    Bool(usize),
-    Str(usize),
-}
-
-/// Slots for `recorded`, and the counts per type.
-pub fn slots(recorded: &[VarRef]) -> (Vec<Slot>, [usize; 4]) {
-    let mut n = [0usize; 4];
-    let s = recorded
-        .iter()
-        .map(|r| {
-            let (k, f): (usize, fn(usize) -> Slot) = match r.var_type {
-                VarType::Real => (0, Slot::Real),
-                VarType::Integer | VarType::Enumeration => (1, Slot::Int),
-                VarType::Boolean => (2, Slot::Bool),
-                VarType::String => (3, Slot::Str),
-            };
-            n[k] += 1;
-            f(n[k] - 1)
-        })
-        .collect();
-    (s, n)
-}
+use crate::scenario::{Case, Compression, Format, Plan, Typed, VarRef};
 
 /// A ros2msg field name for an FMU variable name: lower case, `[a-z0-9_]`, starts with a
 /// letter, unique among the fields (and never `time`).
@@ -327,6 +295,107 @@ impl<W: Write + Seek> CaseWriter<W> {
         self.writer.finish().map_err(std::io::Error::other)?;
         self.writer.into_inner().into_inner()
     }
+}
+
+/// The [`Recorder`] of `fmu-runner run`: one case's MCAP file at `path`, created at `start` with
+/// the channel, the `case` metadata and the attachments; the samples kept; the `result` metadata
+/// at `finish`, which completes the file. Nothing else (the caller names and renames the file).
+pub struct McapRecorder {
+    path: PathBuf,
+    every: Option<u64>,
+    writer: Option<CaseWriter<File>>,
+}
+
+impl McapRecorder {
+    /// `every`: keep the sample of every `every`-th step, the first and the last; `None`: no
+    /// samples (the file has the case and result records only: `log_samples: false`).
+    pub fn new(path: impl Into<PathBuf>, every: Option<u64>) -> Self {
+        Self { path: path.into(), every, writer: None }
+    }
+
+    fn writer(&mut self) -> Result<&mut CaseWriter<File>, RecordError> {
+        self.writer.as_mut().ok_or_else(not_started)
+    }
+}
+
+fn not_started() -> RecordError {
+    RecordError("the MCAP recorder was not started".into())
+}
+
+impl Recorder for McapRecorder {
+    fn start(&mut self, plan: &Plan, case: &Case, model_identifier: &str) -> Result<(), RecordError> {
+        let file = File::create(&self.path).map_err(|e| RecordError(format!("{}: {e}", self.path.display())))?;
+        let mut writer = CaseWriter::new(file, plan.format, plan.compression, &plan.recorded, model_identifier)?;
+        writer.metadata("case", case_metadata(plan, case, model_identifier))?;
+        writer.attach("scenario.yaml", "application/yaml", plan.scenario_text.as_bytes())?;
+        writer.attach("modelDescription.xml", "application/xml", plan.fmu.description_xml.as_bytes())?;
+        self.writer = Some(writer);
+        Ok(())
+    }
+
+    fn sample(&mut self, at: Point, values: &Sample) -> Result<(), RecordError> {
+        if self.every.is_some_and(|n| at.edge || at.step.is_multiple_of(n)) {
+            self.writer()?.write_sample(at.time, values)?;
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self, outcome: &Outcome) -> Result<(), RecordError> {
+        let mut writer = self.writer.take().ok_or_else(not_started)?;
+        writer.metadata("result", result_metadata(outcome))?;
+        // No fsync: the caller's rename makes the file whole against an interrupted process; the
+        // page cache is the OS's business (an fsync per case costs more than the case).
+        writer.finish().map(drop).map_err(RecordError::from)
+    }
+}
+
+/// The `case` metadata record: the case, the FMU, the runner and the plan's grid.
+fn case_metadata(plan: &Plan, case: &Case, model_identifier: &str) -> BTreeMap<String, String> {
+    let md = plan.description();
+    let mut meta = BTreeMap::new();
+    meta.insert("case_id".into(), case.id.clone());
+    meta.insert("case_index".into(), case.index.to_string());
+    meta.insert("case_name".into(), case.name.clone().unwrap_or_default());
+    meta.insert("fmu_guid".into(), md.guid.clone());
+    meta.insert("fmu_model_name".into(), md.model_name.clone());
+    meta.insert("fmu_model_identifier".into(), model_identifier.to_string());
+    meta.insert("runner".into(), format!("fmurunner {}", env!("CARGO_PKG_VERSION")));
+    meta.insert("runner_version".into(), env!("CARGO_PKG_VERSION").into());
+    meta.insert("plan_fingerprint".into(), plan.fingerprint.clone());
+    meta.insert("start_time_s".into(), format!("{:?}", plan.start_time));
+    meta.insert("stop_time_s".into(), format!("{:?}", plan.stop_time));
+    meta.insert("step_s".into(), format!("{:?}", plan.step));
+    meta.insert("output_every_steps".into(), plan.output_every.to_string());
+    let params: serde_json::Map<String, serde_json::Value> = case
+        .assignments
+        .iter()
+        .map(|a| {
+            let v = match &a.value {
+                Typed::Real(r) => serde_json::json!(r),
+                Typed::Integer(i) => serde_json::json!(i),
+                Typed::Boolean(b) => serde_json::json!(b),
+                Typed::String(s) => serde_json::json!(s),
+            };
+            (a.name.clone(), v)
+        })
+        .collect();
+    meta.insert("parameters".into(), serde_json::Value::Object(params).to_string());
+    for a in &case.assignments {
+        meta.insert(format!("parameter.{}", a.name), value_text(&a.value));
+    }
+    meta
+}
+
+/// The `result` metadata record: status, final time, steps and every metric as reached.
+fn result_metadata(outcome: &Outcome) -> BTreeMap<String, String> {
+    let mut res = BTreeMap::new();
+    res.insert("status".to_string(), outcome.status.to_string());
+    res.insert("final_time_s".into(), format!("{:?}", outcome.final_time_s));
+    res.insert("steps".into(), outcome.steps.to_string());
+    for (column, value) in outcome.metrics {
+        res.insert(format!("metric.{column}"), format!("{value:?}"));
+    }
+    res
 }
 
 #[cfg(test)]

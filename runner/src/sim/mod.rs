@@ -1,11 +1,15 @@
-//! Running a plan: one case ([`case`]), the MCAP output ([`mcap_out`]), the summary table
-//! ([`summary`]), the parallel batch ([`executor`]) and the study folder and its merge ([`merge`]).
+//! Running a plan: one case ([`case`]: its execution, and the batch path writing its files), where
+//! its samples go ([`record`]), the MCAP output ([`mcap_out`]), the summary table ([`summary`]),
+//! the parallel batch ([`executor`]) and the study folder and its merge ([`merge`]).
 pub mod case;
 pub mod executor;
 pub mod mcap_out;
 pub mod merge;
+pub mod record;
 pub mod summary;
 
-pub use case::{CaseResult, CaseStatus};
+pub use case::{execute, CaseResult, CaseStatus, Execution};
 pub use executor::{run_plan, BatchReport, Observer, Quiet, RunError, RunOptions};
+pub use mcap_out::McapRecorder;
 pub use merge::{merge, MergeReport, StudyError, StudyId};
+pub use record::{NoRecorder, Outcome, Point, RecordError, Recorder, Sample};
