@@ -9,9 +9,10 @@
 //! zero when satisfied), `c_k = max(1, |bound|)` scales it, and `w` is `penalty.weight` (default
 //! 1e3 times `|J(x0)|`, so a violation of 1 % of the bound costs about a tenth of the objective).
 //! A failed evaluation (the FMU fails, a metric is NaN) scores +∞ and the search avoids it.
-//! Every evaluation is one run of the case with the parameters overridden; the batches the
-//! method allows (initial simplex, the four candidates of an iteration, a shrink) run in parallel,
-//! and the cases of the matrix run in parallel too. The optimum reported is the best point
+//! Every evaluation is one run of the case with the parameters overridden, recorded nowhere (its
+//! summary row and metrics only: no file is written per evaluation); the batches the method
+//! allows (initial simplex, the four candidates of an iteration, a shrink) run in parallel, and
+//! the cases of the matrix run in parallel too. The optimum reported is the best point
 //! evaluated (the simplex's best vertex or a better speculative candidate). The path of the
 //! search and every number written are independent of the thread count.
 //!
@@ -35,7 +36,8 @@ use serde_saphyr::Spanned;
 
 use crate::fmu::{FmuLibrary, VarType};
 use crate::scenario::{Assignment, Case, Issue, Plan, PlanError, Typed};
-use crate::sim::case::{log_path, mcap_path, record_path, run_case, write_atomic, CaseResult, CaseStatus};
+use crate::sim::case::{execute, run_case, write_atomic, CaseResult, CaseStatus};
+use crate::sim::record::NoRecorder;
 use crate::sim::summary::write_summary;
 
 /// Maximise or minimise the objective.
@@ -212,13 +214,26 @@ impl Constraint {
     }
 }
 
-/// A checked optimisation: the plan, the parameters (variable index, bounds, start), the
-/// objective and constraints.
+/// An optimised parameter, checked: a Real variable settable before initialisation, its box
+/// and its starting value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Parameter {
+    /// Index of the variable in the model description.
+    pub var: usize,
+    pub name: String,
+    /// Lower bound.
+    pub min: f64,
+    /// Upper bound.
+    pub max: f64,
+    /// Starting point, in `[min, max]`.
+    pub start: f64,
+}
+
+/// A checked optimisation: the plan, the parameters, the objective and constraints.
 pub struct Optimization {
     pub spec_path: PathBuf,
     pub plan: Plan,
-    /// (variable index in the model description, name, lower bound, upper bound, start).
-    pub parameters: Vec<(usize, String, f64, f64, f64)>,
+    pub parameters: Vec<Parameter>,
     pub objective: String,
     pub goal: Goal,
     pub constraints: Vec<Constraint>,
@@ -284,11 +299,11 @@ impl Optimization {
                 ));
                 continue;
             }
-            if parameters.iter().any(|q: &(usize, String, f64, f64, f64)| q.0 == i) {
+            if parameters.iter().any(|q: &Parameter| q.var == i) {
                 issues.push(issue_at(&p.name, format!("parameter '{n}' is listed twice")));
                 continue;
             }
-            parameters.push((i, n.clone(), p.min, p.max, start));
+            parameters.push(Parameter { var: i, name: n.clone(), min: p.min, max: p.max, start });
         }
         let columns: Vec<&str> = plan.metrics.iter().map(|m| m.column.as_str()).collect();
         let known = |sp: &Spanned<String>, role: &str, issues: &mut Vec<Issue>| {
@@ -404,6 +419,26 @@ pub struct CaseOptimum {
     pub history: Vec<Evaluation>,
 }
 
+/// What the search on one matrix case did.
+struct Search {
+    /// Every evaluation, in search order.
+    history: Vec<Evaluation>,
+    iterations: usize,
+    converged: bool,
+}
+
+/// The best point evaluated (first wins among equals): the simplex's best vertex or a
+/// speculative candidate the decision rule did not keep.
+fn best_point(history: &[Evaluation]) -> Vec<f64> {
+    let mut best = &history[0];
+    for e in history {
+        if e.score < best.score {
+            best = e;
+        }
+    }
+    best.x.clone()
+}
+
 /// Told as the optimisation goes (called from worker threads).
 pub trait OptimizeObserver: Sync {
     fn started(&self, _cases: usize) {}
@@ -417,9 +452,9 @@ impl OptimizeObserver for QuietOptimize {}
 /// The case with the parameters at `x` (overriding the case's own values of them).
 fn case_at(opt: &Optimization, base: &Case, x: &[f64], id: String) -> Case {
     let mut assignments: Vec<Assignment> =
-        base.assignments.iter().filter(|a| !opt.parameters.iter().any(|p| p.0 == a.var)).cloned().collect();
+        base.assignments.iter().filter(|a| !opt.parameters.iter().any(|p| p.var == a.var)).cloned().collect();
     for (p, v) in opt.parameters.iter().zip(x) {
-        assignments.push(Assignment { var: p.0, name: p.1.clone(), value: Typed::Real(*v) });
+        assignments.push(Assignment { var: p.var, name: p.name.clone(), value: Typed::Real(*v) });
     }
     Case { index: base.index, id, name: base.name.clone(), assignments }
 }
@@ -448,22 +483,21 @@ impl Optimization {
             && self.constraints.iter().all(|c| c.scaled_violation(r.metric(&c.column).unwrap_or(f64::NAN)) == 0.0)
     }
 
-    /// Runs one evaluation in `dir`, keeping only its record (the MCAP and log are removed).
-    fn evaluate(
-        &self,
-        lib: &Arc<FmuLibrary>,
-        base: &Case,
-        x: &[f64],
-        k: usize,
-        dir: &Path,
-        cancel: &AtomicBool,
-    ) -> CaseResult {
+    /// Runs one evaluation: the case at `x`, recorded nowhere (its summary row and metrics only;
+    /// no file is written).
+    fn evaluate(&self, lib: &Arc<FmuLibrary>, base: &Case, x: &[f64], k: usize, cancel: &AtomicBool) -> CaseResult {
         let case = case_at(self, base, x, format!("{}-e{k:04}", base.id));
-        let r = run_case(&self.plan, lib, &case, dir, cancel);
-        let _ = std::fs::remove_file(mcap_path(dir, &case.id));
-        let _ = std::fs::remove_file(log_path(dir, &case.id));
-        let _ = std::fs::remove_file(record_path(dir, &case.id));
-        r
+        execute(&self.plan, lib, &case, &mut NoRecorder, cancel).result
+    }
+
+    /// The starting point and the box of the parameters.
+    fn start_and_bounds(&self) -> (Vec<f64>, nelder_mead::Bounds) {
+        let x0 = self.parameters.iter().map(|p| p.start).collect();
+        let bounds = nelder_mead::Bounds {
+            lo: self.parameters.iter().map(|p| p.min).collect(),
+            hi: self.parameters.iter().map(|p| p.max).collect(),
+        };
+        (x0, bounds)
     }
 
     /// Optimises every case of the plan (or those in `only`), writing into `out`.
@@ -476,8 +510,6 @@ impl Optimization {
     ) -> Result<Vec<CaseOptimum>, OptimizeError> {
         let out_err = |source| OptimizeError::Output { path: out.to_path_buf(), source };
         std::fs::create_dir_all(out.join("cases")).map_err(out_err)?;
-        let eval_dir = out.join("evaluations");
-        std::fs::create_dir_all(eval_dir.join("cases")).map_err(out_err)?;
         let lib = self.plan.fmu.load().map_err(|e| OptimizeError::Run(e.into()))?;
         let cases: Vec<&Case> = self.plan.cases.iter().filter(|c| only.is_none_or(|o| o.contains(&c.index))).collect();
         observer.started(cases.len());
@@ -490,103 +522,105 @@ impl Optimization {
             cases
                 .par_iter()
                 .map(|base| {
-                    let x0: Vec<f64> = self.parameters.iter().map(|p| p.4).collect();
-                    let bounds = nelder_mead::Bounds {
-                        lo: self.parameters.iter().map(|p| p.2).collect(),
-                        hi: self.parameters.iter().map(|p| p.3).collect(),
-                    };
-                    // Penalty weight: given, or 1e3 |J(x0)| from a first run at the start.
-                    let first = self.evaluate(&lib, base, &x0, 0, &eval_dir, &never);
-                    let j0 = first.metric(&self.objective).filter(|v| v.is_finite() && *v != 0.0).map_or(1.0, f64::abs);
-                    let weight = self.penalty_weight.unwrap_or(1e3 * j0);
-                    let counter = AtomicUsize::new(1);
-                    let history = std::sync::Mutex::new(vec![Evaluation {
-                        x: x0.clone(),
-                        score: self.score(&first, weight),
-                        result: first,
-                    }]);
-                    let mut evaluate = |xs: &[Vec<f64>]| -> Vec<f64> {
-                        let start = counter.fetch_add(xs.len(), Ordering::SeqCst);
-                        let evals: Vec<Evaluation> = xs
-                            .par_iter()
-                            .enumerate()
-                            .map(|(i, x)| {
-                                let r = self.evaluate(&lib, base, x, start + i, &eval_dir, &never);
-                                Evaluation { x: x.clone(), score: self.score(&r, weight), result: r }
-                            })
-                            .collect();
-                        observer.evaluation_done(base, start + xs.len());
-                        let scores = evals.iter().map(|e| e.score).collect();
-                        history.lock().expect("history lock").extend(evals);
-                        scores
-                    };
-                    // The best point evaluated so far (first wins among equals): the simplex's best
-                    // vertex or a speculative candidate the decision rule did not keep.
-                    let best_of = |h: &[Evaluation]| -> (Vec<f64>, f64) {
-                        let mut b = (h[0].x.clone(), h[0].score);
-                        for e in h {
-                            if e.score < b.1 {
-                                b = (e.x.clone(), e.score);
-                            }
-                        }
-                        b
-                    };
-                    // `starts` starting points (the given one, then Halton points of the box), each
-                    // searched 1 + `restarts` times: a restart begins a fresh simplex at the best
-                    // point of its own start (the usual remedy for a collapsed simplex). All the
-                    // searches share the evaluation budget equally.
-                    let starts: Vec<Vec<f64>> =
-                        (0..self.starts).map(|j| if j == 0 { x0.clone() } else { halton_point(j, &bounds) }).collect();
-                    let runs = self.starts * (self.restarts + 1);
-                    let mut done = 0;
-                    let mut iterations = 0;
-                    let mut converged = false;
-                    for sx in &starts {
-                        let segment = history.lock().expect("history lock").len();
-                        let mut start_x = sx.clone();
-                        for _ in 0..=self.restarts {
-                            let left = self.settings.max_evaluations.saturating_sub(counter.load(Ordering::SeqCst));
-                            let budget = left / (runs - done).max(1);
-                            done += 1;
-                            if budget < 2 * (x0.len() + 1) {
-                                continue;
-                            }
-                            let s = nelder_mead::Settings { max_evaluations: budget, ..self.settings.clone() };
-                            let outcome = nelder_mead::minimize(&mut evaluate, &start_x, &bounds, &s);
-                            iterations += outcome.iterations;
-                            converged |= outcome.converged;
-                            start_x = best_of(&history.lock().expect("history lock")[segment..]).0;
-                        }
-                    }
-                    let history = history.into_inner().expect("history lock");
-                    let (best_x, _) = best_of(&history);
-                    // The run at the optimum, with its MCAP kept under the case's own id.
-                    let best_case = case_at(self, base, &best_x, base.id.clone());
-                    let result = run_case(&self.plan, &lib, &best_case, out, &never);
-                    let objective = result.metric(&self.objective).unwrap_or(f64::NAN);
-                    let constraint_values =
-                        self.constraints.iter().map(|c| result.metric(&c.column).unwrap_or(f64::NAN)).collect();
-                    let o = CaseOptimum {
-                        case: best_case,
-                        x: best_x,
-                        objective,
-                        constraint_values,
-                        feasible: self.feasible(&result),
-                        evaluations: history.len(),
-                        iterations,
-                        converged,
-                        result,
-                        history,
-                    };
+                    let o = self.optimize_case(&lib, base, out, observer, &never);
                     observer.case_done(&o);
                     o
                 })
                 .collect()
         });
-        let _ = std::fs::remove_dir(eval_dir.join("cases"));
-        let _ = std::fs::remove_dir(&eval_dir);
         self.write_outputs(&optima, out).map_err(out_err)?;
         Ok(optima)
+    }
+
+    /// Optimises one matrix case: the search, then the run at the best point evaluated, kept in
+    /// `out` (its MCAP file under the case's own id, as `fmu-runner run` writes it).
+    fn optimize_case(
+        &self,
+        lib: &Arc<FmuLibrary>,
+        base: &Case,
+        out: &Path,
+        observer: &dyn OptimizeObserver,
+        cancel: &AtomicBool,
+    ) -> CaseOptimum {
+        let Search { history, iterations, converged } = self.search(lib, base, observer, cancel);
+        let best_x = best_point(&history);
+        let best_case = case_at(self, base, &best_x, base.id.clone());
+        let result = run_case(&self.plan, lib, &best_case, out, cancel);
+        let objective = result.metric(&self.objective).unwrap_or(f64::NAN);
+        let constraint_values = self.constraints.iter().map(|c| result.metric(&c.column).unwrap_or(f64::NAN)).collect();
+        CaseOptimum {
+            case: best_case,
+            x: best_x,
+            objective,
+            constraint_values,
+            feasible: self.feasible(&result),
+            evaluations: history.len(),
+            iterations,
+            converged,
+            result,
+            history,
+        }
+    }
+
+    /// The search on one matrix case: every evaluation in search order.
+    fn search(
+        &self,
+        lib: &Arc<FmuLibrary>,
+        base: &Case,
+        observer: &dyn OptimizeObserver,
+        cancel: &AtomicBool,
+    ) -> Search {
+        let (x0, bounds) = self.start_and_bounds();
+        // Penalty weight: given, or 1e3 |J(x0)| from a first run at the start.
+        let first = self.evaluate(lib, base, &x0, 0, cancel);
+        let j0 = first.metric(&self.objective).filter(|v| v.is_finite() && *v != 0.0).map_or(1.0, f64::abs);
+        let weight = self.penalty_weight.unwrap_or(1e3 * j0);
+        let counter = AtomicUsize::new(1);
+        let history =
+            std::sync::Mutex::new(vec![Evaluation { x: x0.clone(), score: self.score(&first, weight), result: first }]);
+        let mut evaluate = |xs: &[Vec<f64>]| -> Vec<f64> {
+            let start = counter.fetch_add(xs.len(), Ordering::SeqCst);
+            let evals: Vec<Evaluation> = xs
+                .par_iter()
+                .enumerate()
+                .map(|(i, x)| {
+                    let r = self.evaluate(lib, base, x, start + i, cancel);
+                    Evaluation { x: x.clone(), score: self.score(&r, weight), result: r }
+                })
+                .collect();
+            observer.evaluation_done(base, start + xs.len());
+            let scores = evals.iter().map(|e| e.score).collect();
+            history.lock().expect("history lock").extend(evals);
+            scores
+        };
+        // `starts` starting points (the given one, then Halton points of the box), each searched
+        // 1 + `restarts` times: a restart begins a fresh simplex at the best point of its own
+        // start (the usual remedy for a collapsed simplex). All the searches share the evaluation
+        // budget equally.
+        let starts: Vec<Vec<f64>> =
+            (0..self.starts).map(|j| if j == 0 { x0.clone() } else { halton_point(j, &bounds) }).collect();
+        let runs = self.starts * (self.restarts + 1);
+        let mut done = 0;
+        let mut iterations = 0;
+        let mut converged = false;
+        for sx in &starts {
+            let segment = history.lock().expect("history lock").len();
+            let mut start_x = sx.clone();
+            for _ in 0..=self.restarts {
+                let left = self.settings.max_evaluations.saturating_sub(counter.load(Ordering::SeqCst));
+                let budget = left / (runs - done).max(1);
+                done += 1;
+                if budget < 2 * (x0.len() + 1) {
+                    continue;
+                }
+                let s = nelder_mead::Settings { max_evaluations: budget, ..self.settings.clone() };
+                let outcome = nelder_mead::minimize(&mut evaluate, &start_x, &bounds, &s);
+                iterations += outcome.iterations;
+                converged |= outcome.converged;
+                start_x = best_point(&history.lock().expect("history lock")[segment..]);
+            }
+        }
+        Search { history: history.into_inner().expect("history lock"), iterations, converged }
     }
 
     /// `optimum.csv`, `evaluations.csv` and `summary.csv` (the runs at the optima).
@@ -594,10 +628,10 @@ impl Optimization {
         let io = std::io::Error::other;
         let mut w = csv::Writer::from_writer(Vec::new());
         let others: Vec<&String> =
-            self.plan.parameter_columns.iter().filter(|c| !self.parameters.iter().any(|p| &p.1 == *c)).collect();
+            self.plan.parameter_columns.iter().filter(|c| !self.parameters.iter().any(|p| &p.name == *c)).collect();
         let mut header: Vec<String> = vec!["id".into(), "name".into()];
         header.extend(others.iter().map(|c| c.to_string()));
-        header.extend(self.parameters.iter().map(|p| p.1.clone()));
+        header.extend(self.parameters.iter().map(|p| p.name.clone()));
         header.push(format!("objective:{}", self.objective));
         header.extend(self.constraints.iter().map(|c| format!("constraint:{}", c.column)));
         header.extend(["feasible", "evaluations", "iterations", "converged", "status"].map(String::from));
@@ -623,7 +657,7 @@ impl Optimization {
 
         let mut w = csv::Writer::from_writer(Vec::new());
         let mut header: Vec<String> = vec!["case".into(), "evaluation".into()];
-        header.extend(self.parameters.iter().map(|p| p.1.clone()));
+        header.extend(self.parameters.iter().map(|p| p.name.clone()));
         header.extend(["score", "status", "error"].map(String::from));
         header.extend(self.plan.metrics.iter().map(|m| m.column.clone()));
         w.write_record(&header).map_err(io)?;

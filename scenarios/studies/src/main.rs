@@ -208,12 +208,12 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
                 .parameters
                 .iter()
                 .zip(&o.x)
-                .filter_map(|((_, name, lo, hi, _), v)| {
-                    let tol = 1e-3 * (hi - lo);
-                    if (v - lo).abs() <= tol {
-                        Some(format!("{name} (min)"))
-                    } else if (hi - v).abs() <= tol {
-                        Some(format!("{name} (max)"))
+                .filter_map(|(p, v)| {
+                    let tol = 1e-3 * (p.max - p.min);
+                    if (v - p.min).abs() <= tol {
+                        Some(format!("{} (min)", p.name))
+                    } else if (p.max - v).abs() <= tol {
+                        Some(format!("{} (max)", p.name))
                     } else {
                         None
                     }
