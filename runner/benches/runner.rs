@@ -5,7 +5,8 @@
 //! `--no-fmpy`. Measured side by side in one run:
 //! 1. per-step overhead of the runner over stepping the FMU directly in a tight loop (the first
 //!    case: same parameters and grid, every output read every step; the runner also logs them
-//!    all to MCAP and reduces metrics): target <= 10 %;
+//!    all to MCAP and reduces metrics): target <= 10 %; the same under other logging settings,
+//!    and with no recorder at all (an optimiser evaluation);
 //! 2. the whole batch on 1 thread and on 2 threads: target >= 1.8x;
 //! 3. the same cases through fmpy simulate_fmu one by one (Python, $GLIDER_PYTHON): the ratio.
 use std::path::{Path, PathBuf};
@@ -22,7 +23,7 @@ fn cpu_s() -> f64 {
 
 use fmurunner::fmu::{Instance, VarType};
 use fmurunner::scenario::{Plan, Typed};
-use fmurunner::sim::{run_plan, Quiet, RunOptions};
+use fmurunner::sim::{execute, run_plan, NoRecorder, Quiet, RunOptions};
 
 /// Instantiate, set the case's values, initialise, step with every output read, terminate,
 /// free: the FMU's own work for one case, with no recording.
@@ -79,6 +80,20 @@ fn runner_single(plan: &Plan, dir: &Path) -> (f64, f64) {
     let dt = t0.elapsed().as_secs_f64();
     let dc = cpu_s() - c0;
     assert!(rep.all_passed(), "{:?}", rep.results[0].error);
+    (dt, dc)
+}
+
+/// (wall s, CPU s) of the first case run through the execution with no recorder (as the
+/// optimiser evaluates), the FMU loaded beforehand as `run_plan` does.
+fn unrecorded(plan: &Plan) -> (f64, f64) {
+    let lib = plan.fmu.load().unwrap();
+    let never = std::sync::atomic::AtomicBool::new(false);
+    let t0 = Instant::now();
+    let c0 = cpu_s();
+    let run = execute(plan, &lib, &plan.cases[0], &mut NoRecorder, &never);
+    let dt = t0.elapsed().as_secs_f64();
+    let dc = cpu_s() - c0;
+    assert_eq!(run.result.status, fmurunner::sim::CaseStatus::Passed, "{:?}", run.result.error);
     (dt, dc)
 }
 
@@ -182,6 +197,20 @@ fn main() {
     variant("`log_samples: false` (metrics only; target <= 10 % with logging off)", "quiet", &|p| {
         p.log_samples = false
     });
+    // The optimiser's evaluations: the execution alone, recorded nowhere (no file at all).
+    let (mut w, mut c) = (inf, inf);
+    for _ in 0..repeat {
+        let (wi, ci) = unrecorded(&plan);
+        w = w.min(wi);
+        c = c.min(ci);
+    }
+    println!(
+        "  same with no recorder (an optimiser evaluation: no file): runner {:.3} us/step wall, {:.3} us/step CPU: overhead {:+.1} % wall, {:+.1} % CPU",
+        per(w),
+        per(c),
+        (w / direct - 1.0) * 100.0,
+        (c / direct_cpu - 1.0) * 100.0
+    );
 
     // 2. Batch on 1 and 2 threads.
     let plan = batch_plan;
