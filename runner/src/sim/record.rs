@@ -88,9 +88,9 @@ impl From<std::io::Error> for RecordError {
 
 /// Told about one run of a case, in this order: [`start`](Self::start) once (after the FMU is
 /// instantiated), [`sample`](Self::sample) at every communication point (NaN-free), then
-/// [`finish`](Self::finish) once; the recording is complete only when `finish` returned `Ok`.
-/// A cancelled run is not finished: the recorder is dropped instead. An error stops the run,
-/// which then fails.
+/// [`finish`](Self::finish) once if `start` succeeded and the run was not cancelled (a cancelled
+/// recording is abandoned). The recording is complete only when `finish` returned `Ok` and no
+/// `sample` failed. An error fails the run; one from `start` or `sample` also stops it.
 pub trait Recorder {
     /// The case about to run: its plan (the recorded variables) and the FMU's model identifier.
     fn start(&mut self, _plan: &Plan, _case: &Case, _model_identifier: &str) -> Result<(), RecordError> {
