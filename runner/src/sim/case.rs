@@ -92,11 +92,10 @@ pub fn value_text(v: &Typed) -> String {
     }
 }
 
-/// `<path>.tmp-<pid>`: the temporary name a file is written under before its rename.
+/// `<path>.tmp-<host>-<pid>`: the temporary name a file is written under before its rename
+/// ([`super::temps`]).
 pub fn temp_name(path: &Path) -> PathBuf {
-    let mut s = path.as_os_str().to_owned();
-    s.push(format!(".tmp-{}", std::process::id()));
-    PathBuf::from(s)
+    super::temps::temp_name(path)
 }
 
 /// Writes `data` to `path` atomically (temporary name, then rename).

@@ -15,6 +15,7 @@ use rayon::prelude::*;
 use super::case::{run_case, CaseResult, CaseStatus};
 use super::merge::{claim_folder, StudyError};
 use super::summary::{case_row, case_rows, write_summary, write_timing, TIMING};
+use super::temps::OwnerLock;
 use crate::fmu::LoadError;
 use crate::scenario::{Case, Plan};
 use crate::shard::Shard;
@@ -107,21 +108,10 @@ pub fn selected_cases<'p>(plan: &'p Plan, shard: Option<Shard>, only: Option<&[u
 
 /// Removes what a killed run left of these cases under temporary names (`<id>.mcap.tmp-*`,
 /// `<id>.log.tmp-*`, `cases/<id>.json.tmp-*`), before they run again. Only the run that owns the
-/// cases (their shard) does this, so no live writer loses its file. One pass over the folder.
+/// cases (their shard) does this, and only the temporaries of owners that are gone
+/// ([`super::temps::remove_stale`]): a live run of the same shard keeps its files. One pass.
 pub fn remove_stale_temporaries(out: &Path, ids: &HashSet<&str>) {
-    for dir in [out.to_path_buf(), out.join("cases")] {
-        let Ok(rd) = std::fs::read_dir(&dir) else { continue };
-        for e in rd.flatten() {
-            let name = e.file_name();
-            let name = name.to_string_lossy();
-            let Some((stem, _)) = name.split_once(".tmp-") else { continue };
-            let id =
-                stem.strip_suffix(".mcap").or_else(|| stem.strip_suffix(".log")).or_else(|| stem.strip_suffix(".json"));
-            if id.is_some_and(|id| ids.contains(id)) {
-                let _ = std::fs::remove_file(e.path());
-            }
-        }
-    }
+    super::temps::remove_stale(out, ids)
 }
 
 /// The name of shard `i/N`'s timing table: `timing-<i>of<N>.csv`.
@@ -138,6 +128,9 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
     let out = &opts.out_dir;
     let out_err = |source| RunError::Output { path: out.clone(), source };
     claim_folder(plan, out, !opts.resume && opts.shard.is_none())?;
+    // Held until the run ends: a run of the same cases that starts meanwhile leaves our
+    // temporaries alone (remove_stale_temporaries).
+    let _owner = OwnerLock::take(out).map_err(out_err)?;
     let never = AtomicBool::new(false);
     let cancel = opts.cancel.unwrap_or(&never);
 

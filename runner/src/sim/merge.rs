@@ -258,17 +258,7 @@ pub fn claim_folder(plan: &Plan, out: &Path, replace: bool) -> Result<(), StudyE
 /// `<path>.tmp-<host>-<pid>`: a temporary name no other process writes, also on a file system
 /// that several machines share (pids repeat across machines).
 fn unique_temp(path: &Path) -> PathBuf {
-    let mut buf = [0u8; 256];
-    // SAFETY: the buffer is valid for its length; gethostname NUL-terminates or truncates.
-    let host = if unsafe { libc::gethostname(buf.as_mut_ptr().cast(), buf.len()) } == 0 {
-        let n = buf.iter().position(|&b| b == 0).unwrap_or(buf.len());
-        String::from_utf8_lossy(&buf[..n]).replace(|c: char| !c.is_ascii_alphanumeric() && c != '-' && c != '.', "_")
-    } else {
-        "host".into()
-    };
-    let mut s = path.as_os_str().to_owned();
-    s.push(format!(".tmp-{host}-{}", std::process::id()));
-    PathBuf::from(s)
+    super::temps::temp_name(path)
 }
 
 /// What a merge found.

@@ -5,6 +5,7 @@ pub mod executor;
 pub mod mcap_out;
 pub mod merge;
 pub mod summary;
+pub mod temps;
 
 pub use case::{CaseResult, CaseStatus};
 pub use executor::{run_plan, BatchReport, Observer, Quiet, RunError, RunOptions};
