@@ -318,3 +318,41 @@ fn shards_started_together_write_one_whole_plan_json() {
     assert_eq!(f.iter().filter(|x| x.starts_with("timing-")).count(), 6);
     assert_eq!(merge(&s, &out).0, 0);
 }
+
+#[test]
+fn a_shard_rerun_leaves_the_temporaries_of_a_live_run_of_its_cases_alone() {
+    use std::os::unix::io::AsRawFd;
+    let d = tempfile::tempdir().unwrap();
+    let s = scenario(d.path(), "mixed", STUDY);
+    let plan = Plan::from_yaml_file(&s).unwrap();
+    let out = d.path().join("out");
+    let (code, err) = shards_then_merge(&s, &out, 3);
+    assert_eq!(code, 0, "{err}");
+    let lost = &plan.cases[4];
+    std::fs::remove_file(out.join("cases").join(format!("{}.json", lost.id))).unwrap();
+    // The same shard still running on node b (its owner lock held) and a dead run from node c.
+    let lock = std::fs::File::create(out.join(".owner-nodeb-42.lock")).unwrap();
+    assert_eq!(unsafe { libc::flock(lock.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) }, 0);
+    std::fs::File::create(out.join(".owner-nodec-7.lock")).unwrap();
+    let live = format!("{}.mcap.tmp-nodeb-42", lost.id);
+    let dead = format!("{}.mcap.tmp-nodec-7", lost.id);
+    for f in [&live, &dead] {
+        std::fs::write(out.join(f), b"partial").unwrap();
+    }
+    let (code, err) = run(&s, &out, &["--shard", "1/3", "-j", "1"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.join(&live).exists(), "the rerun removed a live run's temporary");
+    assert!(out.join(".owner-nodeb-42.lock").exists(), "the rerun removed a live run's lock file");
+    assert!(!out.join(&dead).exists() && !out.join(".owner-nodec-7.lock").exists(), "a dead run's files stayed");
+    let f = files(&out);
+    assert!(!f.iter().any(|x| x.contains(".owner-") && !x.contains("nodeb-42")), "{f:?}");
+    // Once the live run is gone, the next rerun of that case clears its files too.
+    drop(lock);
+    std::fs::remove_file(out.join("cases").join(format!("{}.json", lost.id))).unwrap();
+    let (code, err) = run(&s, &out, &["--shard", "1/3", "-j", "1"]);
+    assert_eq!(code, 0, "{err}");
+    let f = files(&out);
+    assert!(f.iter().all(|x| !x.contains(".tmp-") && !x.contains(".owner-")), "{f:?}");
+    let (code, err) = merge(&s, &out);
+    assert_eq!(code, 0, "{err}");
+}
