@@ -9,6 +9,9 @@
 #SBATCH --cpus-per-task=1
 #SBATCH --ntasks=1
 #SBATCH --output=glider-merge-%j.log
+# Merging is idempotent: on a lost node it simply runs again elsewhere.
+#SBATCH --requeue
+#SBATCH --open-mode=append
 set -euo pipefail
 
 if [ $# -ne 2 ]; then
@@ -16,5 +19,5 @@ if [ $# -ne 2 ]; then
   exit 2
 fi
 runner=${FMU_RUNNER:-fmu-runner}
-echo "glider-merge: job ${SLURM_JOB_ID:-?} on $(hostname -s): $runner merge $1 --out $2" >&2
+echo "glider-merge: job ${SLURM_JOB_ID:-?} on ${SLURMD_NODENAME:-$(hostname -s)}: $runner merge $1 --out $2" >&2
 exec "$runner" merge "$1" --out "$2"

@@ -12,11 +12,18 @@
 #
 # The runner binary: $FMU_RUNNER if set (sbatch exports the submitting shell's environment by
 # default), else `fmu-runner` on PATH.
+#
+# A task whose node dies goes back to the queue and runs again elsewhere (--requeue; the cluster
+# must declare the node DOWN: SlurmdTimeout, and not forbid it: JobRequeue). That is safe: the
+# rerun skips its shard's complete cases, clears only what dead runs left, and a run of the same
+# shard that is still alive keeps its files. The log of every run is kept (--open-mode=append).
 #SBATCH --job-name=glider-study
 #SBATCH --array=0-3
 #SBATCH --cpus-per-task=2
 #SBATCH --ntasks=1
 #SBATCH --output=glider-study-%A_%a.log
+#SBATCH --requeue
+#SBATCH --open-mode=append
 set -euo pipefail
 
 if [ $# -lt 2 ] || [ $# -gt 3 ]; then
@@ -30,5 +37,6 @@ args=(run "$scenario" --out "$out" --shard auto)
 [ $# -eq 3 ] && args+=(--shard-count "$3")
 
 echo "glider-study: array job ${SLURM_ARRAY_JOB_ID:-?} task ${SLURM_ARRAY_TASK_ID:-?}" \
-  "on $(hostname -s), ${SLURM_CPUS_PER_TASK:-?} CPUs: $runner ${args[*]}" >&2
+  "(run $(( ${SLURM_RESTART_COUNT:-0} + 1 ))) on ${SLURMD_NODENAME:-$(hostname -s)}," \
+  "${SLURM_CPUS_PER_TASK:-?} CPUs: $runner ${args[*]}" >&2
 exec "$runner" "${args[@]}"
