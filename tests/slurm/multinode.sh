@@ -436,7 +436,11 @@ mn_runner_study() {
   # requeue + ~120 s). An operator may release it at once, as here, to keep the test short.
   local pend
   for pend in $(squeue -h -r -t pending -j "$array" -o '%i'); do
-    _slurm_log "node loss: $pend requeued: $(scontrol -o show job "$pend" | grep -oE '(JobState|Reason|Restarts|EligibleTime)=[^ ]+' | tr '\n' ' ')"
+    local info eligible
+    info=$(scontrol -o show job "$pend")
+    eligible=$(grep -oE 'EligibleTime=[^ ]+' <<<"$info" | cut -d= -f2)
+    _slurm_log "node loss: $pend requeued: $(grep -oE '(JobState|Restarts|EligibleTime)=[^ ]+' <<<"$info" | tr '\n' ' ')" \
+      "(eligible in $(( $(date -d "$eligible" +%s) - $(date +%s) )) s)"
     scontrol update JobId="$pend" StartTime=now
     _slurm_log "node loss: $pend released (scontrol update JobId=$pend StartTime=now)"
   done
