@@ -11,7 +11,9 @@
 //! only if the lock of its owner is free: the owner is gone. A live run of the same cases (a
 //! shard running twice after a requeue, a stalled node that resumes) keeps its files and renames
 //! them into place as usual; both runs write the same bytes. On a cluster file system this needs
-//! locks that every node sees (NFS with its lock service, Lustre mounted with `flock`).
+//! locks that every node sees (NFS with its lock service, Lustre mounted with `flock`). Where the
+//! file system has no locks at all, a run goes on without one, and a remover, unable to lock a
+//! lock file, counts its owner as alive: what killed runs left there stays, inert.
 use std::collections::{HashMap, HashSet};
 use std::fs::{self, File};
 use std::os::unix::fs::MetadataExt;
@@ -70,7 +72,17 @@ impl OwnerLock {
             let file = fs::OpenOptions::new().create(true).truncate(false).write(true).open(&path)?;
             // SAFETY: a valid open descriptor.
             if unsafe { libc::flock(file.as_raw_fd(), libc::LOCK_EX) } != 0 {
-                return Err(std::io::Error::last_os_error());
+                let e = std::io::Error::last_os_error();
+                match e.raw_os_error() {
+                    Some(libc::EINTR) => continue,
+                    // A file system without locks (e.g. NFSv3 without its lock service): run
+                    // unprotected rather than not at all. Removers cannot lock this file either
+                    // and so leave these temporaries alone while it exists.
+                    Some(libc::ENOLCK | libc::EOPNOTSUPP | libc::ENOSYS | libc::EINVAL) => {
+                        return Ok(Self { path, _file: file })
+                    }
+                    _ => return Err(e),
+                }
             }
             let held = file.metadata()?;
             match fs::metadata(&path) {
