@@ -7,6 +7,7 @@ pub mod mcap_out;
 pub mod merge;
 pub mod record;
 pub mod summary;
+pub mod temps;
 
 pub use case::{execute, CaseResult, CaseStatus, Execution};
 pub use executor::{run_plan, BatchReport, Observer, Quiet, RunError, RunOptions};
