@@ -1,4 +1,4 @@
-# The runner benchmark's batch (cargo bench -p glider-runner --bench runner): 64 glider cases of
+# The runner benchmark's batch (cargo bench -p fmu-runner --bench runner): 64 glider cases of
 # ten simulated minutes each, every output logged at every communication step.
 fmu: ../target/fmu/Glider.fmu
 stop_time: 600.0

@@ -24,7 +24,7 @@ OUT=$PWD/target/fuzz
 mkdir -p "$OUT"
 
 command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked --quiet
-[ -f "$GLIDER_FMU" ] || cargo run --release --quiet -p glider-fmu --bin pack-fmu -- "$GLIDER_FMU" >/dev/null
+[ -f "$GLIDER_FMU" ] || cargo run --release --quiet -p glider --bin pack-fmu -- "$GLIDER_FMU" >/dev/null
 : >"$OUT/build.log"
 for t in "${TARGETS[@]}"; do
   cargo fuzz build -O "$t" >>"$OUT/build.log" 2>&1 || { tail -n 30 "$OUT/build.log" >&2; exit 1; }

@@ -8,8 +8,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT="${OUT:-out/main-job}"
-cargo build --release -p glider-fmu -p glider-studies
-cargo run --release -p glider-fmu --bin pack-fmu -- target/fmu/Glider.fmu
+cargo build --release -p glider -p glider-studies
+cargo run --release -p glider --bin pack-fmu -- target/fmu/Glider.fmu
 JOBS="$(nproc)"
 if [ "${1:-}" = "--all" ]; then
   target/release/glider-studies run --docs -o "$OUT" -j "$JOBS"

@@ -4,15 +4,15 @@
 //! test command runs first) or GLIDER_FMU pointing at a packed FMU.
 use std::path::{Path, PathBuf};
 
-use fmurunner::scenario::Plan;
-use fmurunner::sim::{run_plan, CaseStatus, Quiet, RunOptions};
+use fmu_runner::scenario::Plan;
+use fmu_runner::sim::{run_plan, CaseStatus, Quiet, RunOptions};
 
 fn glider_fmu() -> PathBuf {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let p = std::env::var_os("GLIDER_FMU").map(PathBuf::from).unwrap_or_else(|| root.join("target/fmu/Glider.fmu"));
     assert!(
         p.is_file(),
-        "{} is missing: pack it first with `cargo run --release -p glider-fmu --bin pack-fmu` (scripts/test.d/10-pack-fmu.sh) or set GLIDER_FMU",
+        "{} is missing: pack it first with `cargo run --release -p glider --bin pack-fmu` (scripts/test.d/10-pack-fmu.sh) or set GLIDER_FMU",
         p.display()
     );
     std::fs::canonicalize(p).unwrap()
@@ -28,7 +28,7 @@ fn smoke_plan(dir: &Path) -> Plan {
     Plan::from_yaml_file(&s).unwrap_or_else(|e| panic!("{e}"))
 }
 
-fn run(plan: &Plan, out: &Path, threads: usize) -> fmurunner::sim::BatchReport {
+fn run(plan: &Plan, out: &Path, threads: usize) -> fmu_runner::sim::BatchReport {
     let mut o = RunOptions::new(out);
     o.threads = threads;
     run_plan(plan, &o, &Quiet).unwrap()

@@ -1,5 +1,5 @@
 //! Cost of one fmi2DoStep of 1 s through the C ABI vs the plain Rust `Glider::step`, side by side
-//! in one run: `cargo bench -p glider-fmu --bench fmi`. Both sides do the same work per step:
+//! in one run: `cargo bench -p glider --bench fmi`. Both sides do the same work per step:
 //! `Glider::step` + `Glider::outputs` (the slave refreshes its outputs after every step).
 use criterion::{criterion_group, Criterion};
 use fmi2_export::fmi2::host::HostLog;

@@ -1,5 +1,5 @@
 //! Plant speed: one derivative evaluation, one RK4 step, one flight-envelope check, one full
-//! Petrel-L 1000 m CGSM cycle at the default accuracy (`cargo bench -p glider-fmu --bench plant`).
+//! Petrel-L 1000 m CGSM cycle at the default accuracy (`cargo bench -p glider --bench plant`).
 //! The cycle checks the envelope after every one of its ~29 000 substeps; the envelope check
 //! against the RK4 step is its share of the cycle. The cycle includes the initialisation (trims,
 //! the pitch-loop design and its flight tests), also benched alone.

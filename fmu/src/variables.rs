@@ -68,7 +68,7 @@ pub fn model_info() -> ModelInfo {
         author: "glider-suite contributors",
         version: env!("CARGO_PKG_VERSION"),
         license: "MIT OR Apache-2.0",
-        generation_tool: "glider-fmu gen-model-description (fmi2-export)",
+        generation_tool: "glider gen-model-description (fmi2-export)",
         units: units(),
         log_categories: vec![],
         // One Petrel-L CGSM 1000 m cycle takes a little over 4 h with the physical sign of the

@@ -1,7 +1,7 @@
 //! The committed root modelDescription.xml is the contract: it must be exactly what the variable
 //! table generates (names, references, types, causality, variability, initial, start, min, max,
 //! units, structure, GUID). On drift, regenerate with
-//! `cargo run -p glider-fmu --bin gen-model-description > modelDescription.xml`.
+//! `cargo run -p glider --bin gen-model-description > modelDescription.xml`.
 
 mod fmi_common;
 use fmi2_export::types::*;
@@ -26,7 +26,7 @@ fn committed_model_description_equals_the_table() {
             .unwrap_or((got.lines().count().min(want.lines().count()), ("<end of file>", "<end of file>")));
         panic!(
             "modelDescription.xml drifted from the variable table at line {}:\n  committed: {g}\n  table:     {w}\n\
-             regenerate: cargo run -p glider-fmu --bin gen-model-description > modelDescription.xml",
+             regenerate: cargo run -p glider --bin gen-model-description > modelDescription.xml",
             i + 1
         );
     }

@@ -3,7 +3,7 @@
 //! error, never a panic.
 #![no_main]
 
-use fmurunner::fmu::{extract, ArchiveLimits};
+use fmu_runner::fmu::{extract, ArchiveLimits};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

@@ -2,7 +2,7 @@
 //! never a panic.
 #![no_main]
 
-use fmurunner::fmu::ModelDescription;
+use fmu_runner::fmu::ModelDescription;
 use libfuzzer_sys::fuzz_target;
 use std::path::Path;
 

@@ -2,7 +2,7 @@
 //! description) with any text: a plan or an error naming the line, never a panic.
 #![no_main]
 
-use fmurunner::scenario::Plan;
+use fmu_runner::scenario::Plan;
 use libfuzzer_sys::fuzz_target;
 use std::path::PathBuf;
 use std::sync::OnceLock;

@@ -1,4 +1,4 @@
-//! Runner benchmark (bench binary): `cargo bench -p glider-runner --bench runner [-- OPTIONS]`
+//! Runner benchmark (bench binary): `cargo bench -p fmu-runner --bench runner [-- OPTIONS]`
 //!
 //! Options: `--scenario PATH` (default scenarios/smoke-bench.yaml: 64 glider cases),
 //! `--repeat N` (default 3; the best of N is reported), `--fmpy-cases N` (default: all),
@@ -21,9 +21,9 @@ fn cpu_s() -> f64 {
     tv(ru.ru_utime) + tv(ru.ru_stime)
 }
 
-use fmurunner::fmu::{Instance, VarType};
-use fmurunner::scenario::{Plan, Typed};
-use fmurunner::sim::{execute, run_plan, NoRecorder, Quiet, RunOptions};
+use fmu_runner::fmu::{Instance, VarType};
+use fmu_runner::scenario::{Plan, Typed};
+use fmu_runner::sim::{execute, run_plan, NoRecorder, Quiet, RunOptions};
 
 /// Instantiate, set the case's values, initialise, step with every output read, terminate,
 /// free: the FMU's own work for one case, with no recording.
@@ -93,7 +93,7 @@ fn unrecorded(plan: &Plan) -> (f64, f64) {
     let run = execute(plan, &lib, &plan.cases[0], &mut NoRecorder, &never);
     let dt = t0.elapsed().as_secs_f64();
     let dc = cpu_s() - c0;
-    assert_eq!(run.result.status, fmurunner::sim::CaseStatus::Passed, "{:?}", run.result.error);
+    assert_eq!(run.result.status, fmu_runner::sim::CaseStatus::Passed, "{:?}", run.result.error);
     (dt, dc)
 }
 
@@ -113,7 +113,7 @@ fn batch(plan: &Plan, dir: &Path, threads: usize) -> (f64, f64) {
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     if !args.iter().any(|a| a == "--bench") {
-        println!("runner benchmark: run it with `cargo bench -p glider-runner --bench runner`");
+        println!("runner benchmark: run it with `cargo bench -p fmu-runner --bench runner`");
         return;
     }
     let opt = |name: &str| args.iter().position(|a| a == name).and_then(|i| args.get(i + 1)).cloned();
@@ -193,7 +193,7 @@ fn main() {
             (c / direct_cpu - 1.0) * 100.0
         );
     };
-    variant("`compression: none`", "plain", &|p| p.compression = fmurunner::scenario::Compression::None);
+    variant("`compression: none`", "plain", &|p| p.compression = fmu_runner::scenario::Compression::None);
     variant("`log_samples: false` (metrics only; target <= 10 % with logging off)", "quiet", &|p| {
         p.log_samples = false
     });

@@ -1,4 +1,4 @@
-//! `fmurunner`: a generic FMI 2.0 Co-Simulation batch runner.
+//! `fmu_runner`: a generic FMI 2.0 Co-Simulation batch runner.
 //!
 //! A YAML scenario ([`scenario`]) names an FMU, a time grid, parameters, a matrix of cases,
 //! timed events, input tables and metrics. It is checked against the FMU's model description

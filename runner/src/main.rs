@@ -1,5 +1,5 @@
 //! `fmu-runner`: the command line of the generic FMI 2.0 Co-Simulation batch runner.
-//! Parses arguments, calls the `fmurunner` library, formats, sets the exit code.
+//! Parses arguments, calls the `fmu_runner` library, formats, sets the exit code.
 //!
 //! Exit codes: 0 every case passed; 1 some case failed; 2 bad scenario (YAML or validation
 //! against the model description); 3 FMU cannot be opened or loaded (missing, corrupt zip,
@@ -14,9 +14,9 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Mutex;
 
 use clap::{Parser, Subcommand};
-use fmurunner::scenario::Plan;
-use fmurunner::shard::{process_env, threads_from_env, ShardSpec};
-use fmurunner::sim::{run_plan, CaseResult, CaseStatus, Observer, RunOptions};
+use fmu_runner::scenario::Plan;
+use fmu_runner::shard::{process_env, threads_from_env, ShardSpec};
+use fmu_runner::sim::{run_plan, CaseResult, CaseStatus, Observer, RunOptions};
 
 #[derive(Parser)]
 #[command(
@@ -72,7 +72,7 @@ enum Command {
     },
     /// For each case of a scenario, search continuous parameters (box bounds) for the best value
     /// of a metric under constraints on metrics (bounded Nelder-Mead with an exterior penalty;
-    /// see the optimisation file format in the `fmurunner::optimize` docs).
+    /// see the optimisation file format in the `fmu_runner::optimize` docs).
     Optimize {
         /// Optimisation file (YAML: scenario, parameters, objective, constraints, method).
         spec: PathBuf,
@@ -93,14 +93,14 @@ struct OptProgress {
     bar: Option<indicatif::ProgressBar>,
 }
 
-impl fmurunner::optimize::OptimizeObserver for OptProgress {
+impl fmu_runner::optimize::OptimizeObserver for OptProgress {
     fn started(&self, cases: usize) {
         match &self.bar {
             Some(b) => b.set_length(cases as u64),
             None => eprintln!("optimising {cases} case(s)"),
         }
     }
-    fn case_done(&self, o: &fmurunner::optimize::CaseOptimum) {
+    fn case_done(&self, o: &fmu_runner::optimize::CaseOptimum) {
         let line = format!(
             "{} objective {:?} after {} evaluations ({}{})",
             o.case.id,
@@ -120,7 +120,7 @@ impl fmurunner::optimize::OptimizeObserver for OptProgress {
 }
 
 fn optimize_command(spec: PathBuf, out: PathBuf, threads: usize, cases: Option<Vec<usize>>) -> ExitCode {
-    let opt = match fmurunner::optimize::Optimization::from_yaml_file(&spec) {
+    let opt = match fmu_runner::optimize::Optimization::from_yaml_file(&spec) {
         Ok(o) => o,
         Err(e) => {
             eprintln!("error: {e}");
@@ -217,7 +217,7 @@ fn print_plan(plan: &Plan, json: bool) {
         let params: Vec<String> = c
             .assignments
             .iter()
-            .map(|a| format!("{}={}", a.name, fmurunner::sim::case::value_text(&a.value)))
+            .map(|a| format!("{}={}", a.name, fmu_runner::sim::case::value_text(&a.value)))
             .collect();
         match &c.name {
             Some(n) => println!("{}  [{n}]  {}", c.id, params.join(" ")),
@@ -370,7 +370,7 @@ fn merge_command(scenario: &std::path::Path, out: &std::path::Path) -> ExitCode 
         Ok(p) => p,
         Err(c) => return c,
     };
-    let report = match fmurunner::sim::merge(&plan, out) {
+    let report = match fmu_runner::sim::merge(&plan, out) {
         Ok(r) => r,
         Err(e) => {
             eprintln!("error: {e}");

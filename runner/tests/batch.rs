@@ -5,8 +5,8 @@ use common::*;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use fmurunner::scenario::Plan;
-use fmurunner::sim::{run_plan, BatchReport, CaseResult, CaseStatus, Observer, Quiet, RunOptions};
+use fmu_runner::scenario::Plan;
+use fmu_runner::sim::{run_plan, BatchReport, CaseResult, CaseStatus, Observer, Quiet, RunOptions};
 
 fn run(plan: &Plan, out: &Path, threads: usize) -> BatchReport {
     let mut o = RunOptions::new(out);

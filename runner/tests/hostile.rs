@@ -7,8 +7,8 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use fmurunner::fmu::description::MAX_DESCRIPTION_BYTES;
-use fmurunner::fmu::{extract, ArchiveLimits, ModelDescription};
+use fmu_runner::fmu::description::MAX_DESCRIPTION_BYTES;
+use fmu_runner::fmu::{extract, ArchiveLimits, ModelDescription};
 use zip::write::SimpleFileOptions;
 
 const BOUND: Duration = Duration::from_secs(20);
@@ -147,7 +147,7 @@ fn a_yaml_alias_bomb_is_refused() {
     let y = format!("fmu: none.fmu\nstop_time: 1\nstep: 0.1\noutputs: [&a {big}, {refs}]\n");
     let p = d.path().join("bomb.yaml");
     std::fs::write(&p, &y).unwrap();
-    let r = timed("the YAML bomb", || fmurunner::scenario::Plan::from_yaml_file(&p).err().map(|e| e.to_string()));
+    let r = timed("the YAML bomb", || fmu_runner::scenario::Plan::from_yaml_file(&p).err().map(|e| e.to_string()));
     let e = r.expect("the YAML bomb was accepted");
     assert!(e.contains("bomb.yaml") && e.contains("line 4") && e.contains("budget breached"), "{e}");
     assert!(!e.contains("none.fmu"), "refused while reading the YAML, before the FMU is opened: {e}");

@@ -2,7 +2,7 @@
 //! value references are refused before the FMU is called (it would read or write past them).
 mod common;
 
-use fmurunner::fmu::{FmiError, Fmu, Instance};
+use fmu_runner::fmu::{FmiError, Fmu, Instance};
 
 #[test]
 fn value_buffers_of_another_length_are_refused_before_the_call() {

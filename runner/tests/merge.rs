@@ -8,8 +8,8 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-use fmurunner::scenario::Plan;
-use fmurunner::sim::StudyId;
+use fmu_runner::scenario::Plan;
+use fmu_runner::sim::StudyId;
 
 fn runner(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_fmu-runner")).args(args).output().unwrap()

@@ -5,9 +5,11 @@ mod common;
 use common::*;
 use std::sync::atomic::AtomicBool;
 
-use fmurunner::optimize::{Optimization, QuietOptimize};
-use fmurunner::scenario::Plan;
-use fmurunner::sim::{execute, run_plan, NoRecorder, Outcome, Point, Quiet, RecordError, Recorder, RunOptions, Sample};
+use fmu_runner::optimize::{Optimization, QuietOptimize};
+use fmu_runner::scenario::Plan;
+use fmu_runner::sim::{
+    execute, run_plan, NoRecorder, Outcome, Point, Quiet, RecordError, Recorder, RunOptions, Sample,
+};
 
 /// An [`Outcome`], owned.
 #[derive(Debug, PartialEq)]
@@ -27,7 +29,7 @@ struct Keep {
 }
 
 impl Recorder for Keep {
-    fn start(&mut self, _plan: &Plan, case: &fmurunner::scenario::Case, _model: &str) -> Result<(), RecordError> {
+    fn start(&mut self, _plan: &Plan, case: &fmu_runner::scenario::Case, _model: &str) -> Result<(), RecordError> {
         self.started.push(case.id.clone());
         Ok(())
     }
@@ -109,7 +111,7 @@ fn the_optimiser_writes_no_file_per_evaluation() {
     let optima = opt.run(&out, 2, None, &QuietOptimize).unwrap();
     assert_eq!(optima.len(), 1);
     let o = &optima[0];
-    assert!(o.evaluations > 2 && o.history.iter().all(|e| e.result.status == fmurunner::sim::CaseStatus::Passed));
+    assert!(o.evaluations > 2 && o.history.iter().all(|e| e.result.status == fmu_runner::sim::CaseStatus::Passed));
     assert!((o.x[0] + 1.0).abs() < 1e-2, "x0 = {} (the optimum is the lower bound)", o.x[0]);
     let id = &o.case.id;
     let mut want = vec![

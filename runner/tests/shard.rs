@@ -7,9 +7,9 @@ use common::*;
 use std::path::Path;
 use std::process::{Command, Output};
 
-use fmurunner::scenario::Plan;
-use fmurunner::shard::Shard;
-use fmurunner::sim::executor::{selected_cases, shard_timing_name};
+use fmu_runner::scenario::Plan;
+use fmu_runner::shard::Shard;
+use fmu_runner::sim::executor::{selected_cases, shard_timing_name};
 
 fn runner(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_fmu-runner")).args(args).output().unwrap()

@@ -32,7 +32,7 @@ spec:
       restartPolicy: Never
       containers:
         - name: shard
-          image: glider-runner:0.1.0     # your image: fmu-runner + FMU + scenario
+          image: fmu-runner:0.1.0     # your image: fmu-runner + FMU + scenario
           command:
             - fmu-runner
             - run

@@ -19,7 +19,7 @@ spec:
       restartPolicy: Never
       containers:
         - name: merge
-          image: glider-runner:0.1.0     # your image: fmu-runner + FMU + scenario
+          image: fmu-runner:0.1.0     # your image: fmu-runner + FMU + scenario
           command: [fmu-runner, merge, /study/scenario.yaml, --out, /results/study]
           resources:
             requests:

@@ -6,6 +6,6 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 PY="${GLIDER_PYTHON:-target/venv/bin/python}"
 # Re-pack (a no-op build after stage 10) so the FMU always matches the drive-fmu binary.
-cargo run --release -p glider-fmu --bin pack-fmu -- target/fmu/Glider.fmu
-cargo build --release -p glider-fmu --bin drive-fmu
+cargo run --release -p glider --bin pack-fmu -- target/fmu/Glider.fmu
+cargo build --release -p glider --bin drive-fmu
 "$PY" tests/python/test_fmpy.py target/fmu/Glider.fmu target/release/drive-fmu

@@ -49,8 +49,8 @@ memcheck() {
   echo "memcheck $name: ${summary:-no leaks possible} ($(( $(date +%s) - t0 )) s)"
 }
 
-cargo build --release --quiet -p glider-runner --bin fmu-runner
-cargo run --release --quiet -p glider-fmu --bin pack-fmu -- target/fmu/Glider.fmu >/dev/null   # always the current FMU
+cargo build --release --quiet -p fmu-runner --bin fmu-runner
+cargo run --release --quiet -p glider --bin pack-fmu -- target/fmu/Glider.fmu >/dev/null   # always the current FMU
 
 # 1. The mission: the runner, the packed FMU and its MCAP file.
 memcheck mission target/release/fmu-runner run tests/memcheck/mission.yaml -o "$OUT/mission" -j 1
@@ -60,9 +60,9 @@ grep -q ',passed,,terminated by the FMU,' "$OUT/mission/summary.csv" \
 # 2. The FMI misuse tests (one test thread: valgrind serialises threads anyway).
 while read -r bin; do
   memcheck "$(basename "$bin")" "$bin" --test-threads=1 -q
-done < <(test_binaries -p fmi2-export --test call_states --test toy; test_binaries -p glider-fmu --test fmi_abi)
+done < <(test_binaries -p fmi2-export --test call_states --test toy; test_binaries -p glider --test fmi_abi)
 
 # 3. The runner with the C fixture FMUs.
 while read -r bin; do
   memcheck "$(basename "$bin")" "$bin" --test-threads=1 -q
-done < <(test_binaries -p glider-runner --test batch --test instance)
+done < <(test_binaries -p fmu-runner --test batch --test instance)

@@ -12,7 +12,7 @@ OUT=target/runner-check
 rm -rf "$OUT"
 mkdir -p "$OUT"
 python3 tests/fixtures/build.py "$OUT/fixtures"
-cargo build --release -p glider-runner --bin fmu-runner
+cargo build --release -p fmu-runner --bin fmu-runner
 R=target/release/fmu-runner
 
 # Fixture: parity matrix (Real/Integer/Boolean/String outputs, a last short step).
@@ -38,7 +38,7 @@ sed 's/^stop_time/format: json\nstop_time/' "$OUT/fixtures/parity.yaml" > "$OUT/
 "$PY" tests/fixtures/fmpy_parity.py "$OUT/fixtures/mixed.fmu" "$OUT/fixture-json" 1e-12
 
 # Glider.
-cargo run --release -p glider-fmu --bin pack-fmu -- target/fmu/Glider.fmu   # always the current FMU
+cargo run --release -p glider --bin pack-fmu -- target/fmu/Glider.fmu   # always the current FMU
 "$R" plan scenarios/smoke.yaml
 "$R" run scenarios/smoke.yaml -o "$OUT/smoke-j1" -j 1
 "$R" run scenarios/smoke.yaml -o "$OUT/smoke-j2" -j 2

@@ -9,8 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 OUT=target/studies-smoke
 rm -rf "$OUT"
-cargo build --release -p glider-studies -p glider-runner
-cargo run --release -p glider-fmu --bin pack-fmu -- target/fmu/Glider.fmu   # always the current FMU
+cargo build --release -p glider-studies -p fmu-runner
+cargo run --release -p glider --bin pack-fmu -- target/fmu/Glider.fmu   # always the current FMU
 target/release/glider-studies gen --check
 target/release/glider-studies run --smoke -o "$OUT" -j 2
 for f in studies.md plots/range-per-energy-vs-sensor-power.png plots/range-per-energy-vs-sensor-power.svg \

@@ -22,8 +22,8 @@ source tests/slurm/runner-study.sh
 # the missing cases, and `submit.sh --only 1` completes the study byte for byte.
 # Built before the cluster starts, so a build error leaves no daemon running meanwhile.
 runner_prepare() {
-  cargo build --release --quiet -p glider-runner --bin fmu-runner
-  cargo run --release --quiet -p glider-fmu --bin pack-fmu -- target/fmu/Glider.fmu >/dev/null   # always the current FMU
+  cargo build --release --quiet -p fmu-runner --bin fmu-runner
+  cargo run --release --quiet -p glider --bin pack-fmu -- target/fmu/Glider.fmu >/dev/null   # always the current FMU
 }
 runner_study() {
   slurm_runner_shards_check target/release/fmu-runner scenarios/smoke.yaml

@@ -20,8 +20,8 @@ source tests/slurm/same-shard-twice.sh
 
 stage_t0=$(date +%s%3N)
 # Built before the cluster starts, so a build error leaves nothing running meanwhile.
-cargo build --release --quiet -p glider-runner --bin fmu-runner
-[ -f target/fmu/Glider.fmu ] || cargo run --release --quiet -p glider-fmu --bin pack-fmu -- target/fmu/Glider.fmu >/dev/null
+cargo build --release --quiet -p fmu-runner --bin fmu-runner
+[ -f target/fmu/Glider.fmu ] || cargo run --release --quiet -p glider --bin pack-fmu -- target/fmu/Glider.fmu >/dev/null
 build_ms=$(( $(date +%s%3N) - stage_t0 ))
 mn_up
 mn_runner_study target/release/fmu-runner tests/slurm/multinode-study.yaml

@@ -1,4 +1,4 @@
-//! Builds `Glider.fmu`: `cargo run --release -p glider-fmu --bin pack-fmu [-- OUT.fmu]`
+//! Builds `Glider.fmu`: `cargo run --release -p glider --bin pack-fmu [-- OUT.fmu]`
 //! (default `target/fmu/Glider.fmu`). Packs the root modelDescription.xml (refusing to pack if it
 //! drifted from the variable table), the release cdylib as binaries/linux64/Glider.so, the
 //! generated documentation and resources/. Writes to a temporary name and renames when complete.
@@ -18,7 +18,7 @@ fn main() -> Result<()> {
     let committed = std::fs::read_to_string(&xml_path).with_context(|| format!("reading {}", xml_path.display()))?;
     if committed != model.xml() {
         bail!(
-            "{} differs from the variable table; regenerate it with\n  cargo run -p glider-fmu --bin gen-model-description > modelDescription.xml",
+            "{} differs from the variable table; regenerate it with\n  cargo run -p glider --bin gen-model-description > modelDescription.xml",
             xml_path.display()
         );
     }
@@ -94,7 +94,7 @@ fn find_cdylib() -> Result<PathBuf> {
     let exe = std::env::current_exe()?;
     let dir = exe.parent().context("binary has no directory")?.to_path_buf();
     let mut cmd = std::process::Command::new(std::env::var("CARGO").unwrap_or("cargo".into()));
-    cmd.args(["build", "-p", "glider-fmu", "--lib"]);
+    cmd.args(["build", "-p", "glider", "--lib"]);
     if !cfg!(debug_assertions) {
         cmd.arg("--release");
     }
@@ -103,7 +103,7 @@ fn find_cdylib() -> Result<PathBuf> {
     }
     let st = cmd.status().context("running cargo build for the cdylib")?;
     if !st.success() {
-        bail!("cargo build -p glider-fmu --lib failed");
+        bail!("cargo build -p glider --lib failed");
     }
     let cand = dir.join("libglider.so");
     if !cand.exists() {

@@ -1,5 +1,5 @@
 //! Glider trade studies on top of the generic runner: each study is a scenario under
-//! `scenarios/` run with `fmurunner`; this crate derives the glider-specific figures (shifter
+//! `scenarios/` run with `fmu_runner`; this crate derives the glider-specific figures (shifter
 //! travel per wing case, per-cycle energy by subsystem, HGSM vs CGSM, current effects), draws the
 //! plots and writes the findings report with the seed numbers beside the model's.
 pub mod plots;
@@ -8,15 +8,15 @@ pub mod seeds;
 pub mod studies;
 
 /// The runner's generic optimiser.
-pub use fmurunner::optimize;
+pub use fmu_runner::optimize;
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
 use anyhow::{anyhow, Context, Result};
-use fmurunner::scenario::Plan;
-use fmurunner::sim::{run_plan, CaseResult, CaseStatus, Observer, RunOptions};
+use fmu_runner::scenario::Plan;
+use fmu_runner::sim::{run_plan, CaseResult, CaseStatus, Observer, RunOptions};
 
 /// Progress bar (on a terminal) or plain lines.
 pub struct Progress {
@@ -123,7 +123,7 @@ impl Trace {
 
 /// Reads `<out>/<id>.mcap` written with `format: json`.
 pub fn read_trace(out: &Path, id: &str) -> Result<Trace> {
-    let path = fmurunner::sim::case::mcap_path(out, id);
+    let path = fmu_runner::sim::case::mcap_path(out, id);
     let bytes = std::fs::read(&path).with_context(|| format!("reading {}", path.display()))?;
     let mut t = Trace::default();
     for m in mcap::MessageStream::new(&bytes).with_context(|| format!("{}", path.display()))? {

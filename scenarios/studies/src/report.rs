@@ -24,7 +24,7 @@ pub fn combined_summary(run: &Run) -> CombinedSummary {
     let mut failed: Vec<i32> = run
         .results
         .iter()
-        .filter(|r| r.status != fmurunner::sim::CaseStatus::Passed)
+        .filter(|r| r.status != fmu_runner::sim::CaseStatus::Passed)
         .map(|r| Run::param(r, "vehicle.wing_case") as i32)
         .collect();
     failed.sort();

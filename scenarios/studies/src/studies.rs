@@ -478,7 +478,7 @@ pub fn combined_plots(run: &Run, dir: &Path) -> Result<()> {
         if r.name.as_deref() == Some("none") && (Run::param(r, "energy.sensor_power") - 1.0).abs() < 1e-9 {
             let wc = Run::param(r, "vehicle.wing_case");
             match read_trace(&run.out, &r.id) {
-                Ok(t) if r.status == fmurunner::sim::CaseStatus::Passed => {
+                Ok(t) if r.status == fmu_runner::sim::CaseStatus::Passed => {
                     let pts = t.get("position.x").iter().zip(t.get("depth")).map(|(&x, &z)| (x, z)).collect();
                     series.push(Series::line(format!("case {wc:02}"), pts));
                 }
