@@ -5,7 +5,7 @@
 //! last communication point. The generic machinery (C ABI, call-state machine, checks, logging,
 //! FMU state) is the `fmi2-export` crate; `fmi2_export!` below emits the `fmi2*` symbols.
 
-use crate::model::{Config, ConfigError, Glider, Inputs, Outputs, SimError};
+use crate::model::{Config, Glider, Inputs, Outputs, SimError};
 use fmi2_export::{BaseType, Fmi2Slave, InstantiateContext, Model, ModelCell, StepError, StepOutcome};
 
 /// One FMU instance's model-side state. `Clone` = fmi2GetFMUstate.
@@ -83,7 +83,7 @@ impl GliderSlave {
     }
 
     fn build(&mut self, start_time_s: f64) -> Result<(), String> {
-        let g = Glider::new(&self.config).map_err(config_error_text)?;
+        let g = Glider::new(&self.config).map_err(|e| e.to_string())?;
         self.out = g.outputs();
         self.glider = Some(g);
         self.start_time_s = start_time_s;
@@ -190,7 +190,7 @@ impl Fmi2Slave for GliderSlave {
             }
             1 => {
                 // Parameters were restored first, so the plant is rebuilt from the same config.
-                let mut g = Glider::new(&self.config).map_err(config_error_text)?;
+                let mut g = Glider::new(&self.config).map_err(|e| e.to_string())?;
                 g.restore_state(&bytes[10..]).map_err(|e| e.to_string())?;
                 self.out = g.outputs();
                 self.glider = Some(g);
@@ -214,19 +214,6 @@ fn on_fmi_clock(e: SimError, start_time_s: f64) -> SimError {
             SimError::NonFinite { time_s: start_time_s + time_s, phase, what }
         }
         other => other,
-    }
-}
-
-/// The plant's configuration error, with the FMI parameter it concerns where it can be found.
-fn config_error_text(e: ConfigError) -> String {
-    let path = match &e {
-        ConfigError::OutOfRange { name, .. }
-        | ConfigError::Unattainable { name, .. }
-        | ConfigError::Invalid { name, .. } => *name,
-    };
-    match crate::variables::fmi_parameter_for_config_path(path) {
-        Some(p) => format!("{e} (FMI parameter `{p}`)"),
-        None => e.to_string(),
     }
 }
 

@@ -1173,37 +1173,13 @@ pub fn documentation_html(model: &Model<S>) -> String {
     h
 }
 
-/// The FMI parameter that a plant configuration path (as named in `ConfigError`, e.g.
-/// `vehicle.overrides.hull_mass_kg`, `solver.step_s`) corresponds to, if it can be found.
-pub fn fmi_parameter_for_config_path(path: &str) -> Option<&'static str> {
+/// Is `name` (as a `ConfigError` names it) one of the FMU's parameters, or an array of them
+/// (`current.depth` for `current.depth[1]` …)? Every configuration error names the FMI parameter
+/// the host set; a test holds every error to that.
+pub fn is_fmi_parameter(name: &str) -> bool {
     let model = <S as fmi2_export::Fmi2Slave>::model();
-    let mut candidates = vec![path.to_string()];
-    for (from, to) in [
-        ("vehicle.overrides.", "vehicle."),
-        ("water.", "env."),
-        ("water.", "env.constant_"),
-        ("hull.hull_", "hull."),
-        ("current.profile_", "current."),
-        ("water.table_", "env.table."),
-    ] {
-        if let Some(rest) = path.strip_prefix(from) {
-            candidates.push(format!("{to}{rest}"));
-        }
-    }
-    const SUFFIXES: &[&str] = &[
-        "_m3_s", "_kg_m3", "_kg_m2", "_kg_m", "_m_s2", "_m_s", "_g_kg", "_per_pa", "_per_k", "_rad", "_kg", "_m", "_s",
-        "_w", "_j", "_c",
-    ];
-    for c in candidates.clone() {
-        for suf in SUFFIXES {
-            if let Some(stem) = c.strip_suffix(suf) {
-                candidates.push(stem.to_string());
-                candidates.push(stem.replace("_m_s", "").replace("profile_", ""));
-            }
-        }
-    }
-    candidates.iter().find_map(|c| {
-        let v = model.by_name(c).or_else(|| model.by_name(&format!("{c}[1]")))?;
-        (v.causality == Causality::Parameter).then_some(v.name.as_str())
-    })
+    model
+        .by_name(name)
+        .or_else(|| model.by_name(&format!("{name}[1]")))
+        .is_some_and(|v| v.causality == Causality::Parameter)
 }

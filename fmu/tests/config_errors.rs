@@ -4,12 +4,21 @@
 use glider::model::{Config, ConfigError, Glider, Inputs, SimError};
 use glider::vehicles::Preset;
 
+/// The error `cfg` gives; every error must name an FMI parameter of the FMU (what the host set),
+/// not a field of the Rust configuration.
 fn err(cfg: &Config) -> ConfigError {
-    match std::panic::catch_unwind(|| Glider::new(cfg)) {
+    let e = match std::panic::catch_unwind(|| Glider::new(cfg)) {
         Ok(Ok(_)) => panic!("config accepted: {cfg:?}"),
         Ok(Err(e)) => e,
         Err(_) => panic!("Glider::new panicked"),
-    }
+    };
+    let name = match &e {
+        ConfigError::OutOfRange { name, .. }
+        | ConfigError::Unattainable { name, .. }
+        | ConfigError::Invalid { name, .. } => *name,
+    };
+    assert!(glider::variables::is_fmi_parameter(name), "`{e}` names `{name}`, which is not an FMI parameter");
+    e
 }
 
 fn assert_names(e: &ConfigError, name: &str, value: &str) {
@@ -27,7 +36,7 @@ fn negative_mass_is_rejected() {
     let mut c = Config::default();
     c.vehicle.overrides.movable_mass_kg = Some(-3.0);
     let e = err(&c);
-    assert_names(&e, "vehicle.overrides.movable_mass_kg", "-3");
+    assert_names(&e, "vehicle.movable_mass", "-3");
     assert!(e.to_string().contains("> 0"));
 }
 
@@ -35,7 +44,7 @@ fn negative_mass_is_rejected() {
 fn zero_volume_is_rejected() {
     let mut c = Config::default();
     c.vehicle.overrides.hull_volume_m3 = Some(0.0);
-    assert_names(&err(&c), "vehicle.overrides.hull_volume_m3", "0");
+    assert_names(&err(&c), "vehicle.hull_volume", "0");
 }
 
 #[test]
@@ -45,12 +54,12 @@ fn unattainable_pitch_is_rejected() {
     let mut c = Config::default();
     c.autopilot.dive_pitch_rad = Some(-5f64.to_radians());
     let e = err(&c);
-    assert!(matches!(e, ConfigError::Unattainable { name: "autopilot.dive_pitch_rad", .. }), "{e}");
-    assert_names(&e, "autopilot.dive_pitch_rad", "-0.087");
+    assert!(matches!(e, ConfigError::Unattainable { name: "autopilot.dive_pitch", .. }), "{e}");
+    assert_names(&e, "autopilot.dive_pitch", "-0.087");
     // wrong sign
     let mut c = Config::default();
     c.autopilot.climb_pitch_rad = Some(-0.3);
-    assert_names(&err(&c), "autopilot.climb_pitch_rad", "-0.3");
+    assert_names(&err(&c), "autopilot.climb_pitch", "-0.3");
 }
 
 #[test]
@@ -70,10 +79,10 @@ fn other_bad_values_are_rejected_without_panics() {
     let mut c = Config::default();
     c.water.kind = glider::model::WaterKind::Constant;
     c.water.density_kg_m3 = f64::NAN;
-    bad.push((c, "water.density_kg_m3"));
+    bad.push((c, "env.constant_density"));
     let mut c = Config::default();
     c.solver.step_s = 0.0;
-    bad.push((c, "solver.step_s"));
+    bad.push((c, "solver.step"));
     let mut c = Config::default();
     c.engine.dive_ballast = Some(5e-3); // 5 L: beyond the bladder
     bad.push((c, "engine.dive_ballast"));
@@ -83,26 +92,26 @@ fn other_bad_values_are_rejected_without_panics() {
     let mut c = Config::default();
     c.current.kind = glider::model::CurrentKind::Profile;
     c.current.profile_count = 9;
-    bad.push((c, "current.profile_count"));
+    bad.push((c, "current.count"));
     let mut c = Config::default();
     c.current.kind = glider::model::CurrentKind::Profile;
     c.current.profile_count = 2;
     c.current.profile_depth_m[0] = 100.0;
     c.current.profile_depth_m[1] = 50.0;
-    bad.push((c, "current.profile_depth_m"));
+    bad.push((c, "current.depth"));
     let mut c = Config::default();
     c.water.kind = glider::model::WaterKind::Teos10Table;
     c.water.table_count = 0;
-    bad.push((c, "water.table_count"));
+    bad.push((c, "env.table.count"));
     let mut c = Config::default();
     c.vehicle.overrides.inertia_kg_m2 = Some(-1.0);
-    bad.push((c, "vehicle.overrides.inertia_kg_m2"));
+    bad.push((c, "vehicle.inertia"));
     let mut c = Config::default();
     c.energy.sensor_power_w = -0.5;
-    bad.push((c, "energy.sensor_power_w"));
+    bad.push((c, "energy.sensor_power"));
     let mut c = Config::default();
     c.init.start_depth_m = 2000.0;
-    bad.push((c, "init.start_depth_m"));
+    bad.push((c, "init.depth"));
     for eta in [0.0, 1.5, f64::NAN] {
         let mut c = Config::for_preset(Preset::SjtuLab);
         c.engine.pump_efficiency = eta;
@@ -139,10 +148,10 @@ fn envelope_limits_must_be_finite_and_nonzero() {
     use glider::model::EnvelopeConfig;
     type Set = fn(&mut EnvelopeConfig, f64);
     let limits: [(&str, Set, &[f64]); 4] = [
-        ("envelope.max_pitch_rad", |e, v| e.max_pitch_rad = v, &[0.0, -0.5, 3.5, f64::NAN, f64::INFINITY]),
-        ("envelope.max_depth_m", |e, v| e.max_depth_m = Some(v), &[0.0, -10.0, f64::NAN, f64::INFINITY]),
-        ("envelope.max_speed_m_s", |e, v| e.max_speed_m_s = v, &[0.0, -1.0, f64::NAN, f64::INFINITY]),
-        ("envelope.min_depth_m", |e, v| e.min_depth_m = v, &[0.0, 2.0, f64::NAN, f64::NEG_INFINITY]),
+        ("envelope.max_pitch", |e, v| e.max_pitch_rad = v, &[0.0, -0.5, 3.5, f64::NAN, f64::INFINITY]),
+        ("envelope.max_depth", |e, v| e.max_depth_m = Some(v), &[0.0, -10.0, f64::NAN, f64::INFINITY]),
+        ("envelope.max_speed", |e, v| e.max_speed_m_s = v, &[0.0, -1.0, f64::NAN, f64::INFINITY]),
+        ("envelope.min_depth", |e, v| e.min_depth_m = v, &[0.0, 2.0, f64::NAN, f64::NEG_INFINITY]),
     ];
     for (name, set, values) in limits {
         for &v in values {
@@ -157,7 +166,7 @@ fn envelope_limits_must_be_finite_and_nonzero() {
     let mut s = glider::fmi::GliderSlave::new();
     s.config.envelope.max_speed_m_s = 0.0;
     let msg = fmi2_export::Fmi2Slave::exit_initialization(&mut s, 0.0).unwrap_err();
-    assert!(msg.contains("FMI parameter `envelope.max_speed`"), "{msg}");
+    assert!(msg.contains("parameter `envelope.max_speed`"), "{msg}");
     // the defaults resolve as documented: 1.25 × the dive depth for the missions, 11000 m else
     let g = Glider::new(&Config::default()).unwrap();
     assert_eq!(g.envelope().max_depth_m, 1250.0);
@@ -182,7 +191,7 @@ fn given_gains_that_make_the_pitch_loop_unstable_are_refused() {
     c.autopilot.kd_m_s_rad = 0.0;
     let e = Glider::new(&c).unwrap_err().to_string();
     assert!(
-        e.contains("autopilot.kp_m_rad")
+        e.contains("autopilot.kp")
             && e.contains("-0.5")
             && e.contains("the closed loop fails, its closed-loop eigenvalue is +"),
         "{e}"
@@ -205,7 +214,7 @@ fn a_hull_too_small_for_the_piston_tank_is_refused() {
     let mut c = Config::for_preset(Preset::Kmou);
     c.vehicle.overrides.hull_volume_m3 = Some(0.06);
     let e = err(&c);
-    assert!(matches!(e, ConfigError::Unattainable { name: "vehicle.overrides.hull_volume_m3", .. }), "{e}");
-    assert_names(&e, "vehicle.overrides.hull_volume_m3", "0.06");
+    assert!(matches!(e, ConfigError::Unattainable { name: "vehicle.hull_volume", .. }), "{e}");
+    assert_names(&e, "vehicle.hull_volume", "0.06");
     assert!(e.to_string().contains("the piston tank needs"), "{e}");
 }

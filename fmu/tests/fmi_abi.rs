@@ -148,7 +148,7 @@ fn an_invalid_configuration_fails_at_initialisation_with_the_reason() {
         "fmi2ExitInitializationMode",
         "pump_start_above",
         "150",
-        "(FMI parameter `autopilot.pump_start_above`)",
+        "parameter `autopilot.pump_start_above`",
     ]);
 }
 
@@ -310,7 +310,7 @@ fn a_vehicle_the_autopilot_cannot_fly_is_refused_at_initialisation_with_the_reas
         "open-loop eigenvalue +",
         "best PID designs within the shifter's gain box is stable",
         "autopilot.refuse_unstable = false",
-        "(FMI parameter `vehicle.wing_case`)",
+        "parameter `vehicle.wing_case`",
     ]);
     assert_eq!(h.step(1.0), fmi2Error, "error state");
     assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK, "reset recovers");

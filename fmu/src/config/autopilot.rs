@@ -131,11 +131,10 @@ impl Mission {
 /// The mission of vehicle `v`, every depth, pitch and stall option checked against the others
 /// of the mission (the pitches' attainability needs the plant: [`super::cross::check`]).
 pub fn mission(a: &AutopilotConfig, v: &Vehicle) -> Result<Mission, ConfigError> {
-    let dive_depth =
-        in_range("autopilot.dive_depth_m", ov(a.dive_depth_m, v.dive_depth_m), 1.0, 11000.0, "1..=11000 m")?;
+    let dive_depth = in_range("autopilot.dive_depth", ov(a.dive_depth_m, v.dive_depth_m), 1.0, 11000.0, "1..=11000 m")?;
     let pump_above = ov(a.pump_start_above_m, v.pump_start_above_m);
     in_range(
-        "autopilot.pump_start_above_m",
+        "autopilot.pump_start_above",
         pump_above,
         0.0,
         dive_depth,
@@ -143,7 +142,7 @@ pub fn mission(a: &AutopilotConfig, v: &Vehicle) -> Result<Mission, ConfigError>
     )?;
     let surface = ov(a.surface_depth_m, v.surface_depth_m);
     in_range(
-        "autopilot.surface_depth_m",
+        "autopilot.surface_depth",
         surface,
         0.0,
         dive_depth - pump_above,
@@ -151,26 +150,26 @@ pub fn mission(a: &AutopilotConfig, v: &Vehicle) -> Result<Mission, ConfigError>
     )?;
     let dive_pitch = ov(a.dive_pitch_rad, -v.pitch_rad);
     let climb_pitch = ov(a.climb_pitch_rad, v.pitch_rad);
-    in_range("autopilot.dive_pitch_rad", dive_pitch, -1.5, -1e-3, "-1.5..=-0.001 rad (a dive pitches nose down)")?;
-    in_range("autopilot.climb_pitch_rad", climb_pitch, 1e-3, 1.5, "0.001..=1.5 rad (a climb pitches nose up)")?;
+    in_range("autopilot.dive_pitch", dive_pitch, -1.5, -1e-3, "-1.5..=-0.001 rad (a dive pitches nose down)")?;
+    in_range("autopilot.climb_pitch", climb_pitch, 1e-3, 1.5, "0.001..=1.5 rad (a climb pitches nose up)")?;
     if a.mode == AutopilotMode::Hgsm {
         in_range(
-            "autopilot.hgsm_top_depth_m",
+            "autopilot.hgsm_top_depth",
             a.hgsm_top_depth_m,
             surface,
             dive_depth - pump_above,
             &format!("{surface}..={} m (between surface and pump start)", dive_depth - pump_above),
         )?;
         in_range(
-            "autopilot.hgsm_turn_margin_m",
+            "autopilot.hgsm_turn_margin",
             a.hgsm_turn_margin_m,
             0.0,
             dive_depth - pump_above - a.hgsm_top_depth_m,
             "0.. (top + margin above the pump start depth)",
         )?;
     }
-    positive("autopilot.stall_speed_m_s", a.stall_speed_m_s)?;
-    positive("autopilot.stall_time_s", a.stall_time_s)?;
+    positive("autopilot.stall_speed", a.stall_speed_m_s)?;
+    positive("autopilot.stall_time", a.stall_time_s)?;
     Ok(Mission {
         dive_depth_m: dive_depth,
         pump_start_above_m: pump_above,
@@ -250,9 +249,9 @@ pub fn pitch_loop(
     let a = &cfg.autopilot;
     let trims = [*t_dive, *t_climb];
     let given = PidGains {
-        kp_m_rad: finite("autopilot.kp_m_rad", a.kp_m_rad)?,
-        ki_m_rad_s: finite("autopilot.ki_m_rad_s", a.ki_m_rad_s)?,
-        kd_m_s_rad: finite("autopilot.kd_m_s_rad", a.kd_m_s_rad)?,
+        kp_m_rad: finite("autopilot.kp", a.kp_m_rad)?,
+        ki_m_rad_s: finite("autopilot.ki", a.ki_m_rad_s)?,
+        kd_m_s_rad: finite("autopilot.kd", a.kd_m_s_rad)?,
     };
     let flies_pid = matches!(a.mode, AutopilotMode::Cgsm | AutopilotMode::Hgsm);
     let given_design = Design { gains: given, poles: pitch_control::worst_poles(plant, &trims, &given) };
@@ -331,7 +330,7 @@ pub fn pitch_loop(
             }
         }
         GainSource::Given => ConfigError::OutOfRange {
-            name: "autopilot.kp_m_rad",
+            name: "autopilot.kp",
             value: g.kp_m_rad,
             allowed: format!(
                 "gains that fly {name} ({gains_text}: the closed loop fails, {why}); the designed gains \

@@ -53,7 +53,7 @@ pub fn check(cfg: &Config, plant: &Plant, m: &Mission, amounts: &Amounts) -> Res
     if let Engine::Piston(p) = plant.engine {
         if p.m_bi_kg < 0.0 {
             return Err(ConfigError::Unattainable {
-                name: "vehicle.overrides.hull_volume_m3",
+                name: "vehicle.hull_volume",
                 value: plant.hull.v0_m3,
                 reason: format!(
                     "the piston tank needs {:.4} kg of water at neutral (hull volume too small for the vehicle mass)",
@@ -66,17 +66,11 @@ pub fn check(cfg: &Config, plant: &Plant, m: &Mission, amounts: &Amounts) -> Res
     // 2. the start depth
     let flies_mission = matches!(a.mode, AutopilotMode::Cgsm | AutopilotMode::Hgsm);
     let max_start = if flies_mission { m.dive_depth_m } else { 11000.0 };
-    let start_z = super::checks::in_range(
-        "init.start_depth_m",
-        cfg.init.start_depth_m,
-        0.0,
-        max_start,
-        &format!("0..={max_start} m"),
-    )?;
+    let start_z =
+        super::checks::in_range("init.depth", cfg.init.start_depth_m, 0.0, max_start, &format!("0..={max_start} m"))?;
 
     // 3. attainable pitch setpoints
-    for (name, p) in [("autopilot.dive_pitch_rad", m.dive_pitch_rad), ("autopilot.climb_pitch_rad", m.climb_pitch_rad)]
-    {
+    for (name, p) in [("autopilot.dive_pitch", m.dive_pitch_rad), ("autopilot.climb_pitch", m.climb_pitch_rad)] {
         if let Err(e) = trim::glide_for_pitch(&plant.hydro, p) {
             return Err(ConfigError::Unattainable { name, value: p, reason: e.to_string() });
         }
@@ -166,7 +160,7 @@ pub fn check(cfg: &Config, plant: &Plant, m: &Mission, amounts: &Amounts) -> Res
     };
 
     // 6. the trims within the shifter's travel
-    for (t, name) in [(&t_dive, "autopilot.dive_pitch_rad"), (&t_climb, "autopilot.climb_pitch_rad")] {
+    for (t, name) in [(&t_dive, "autopilot.dive_pitch"), (&t_climb, "autopilot.climb_pitch")] {
         if t.r_p1_m.abs() > plant.shifter.travel_m {
             return Err(ConfigError::Unattainable {
                 name,

@@ -30,15 +30,15 @@ pub fn build(c: &CurrentConfig) -> Result<Current, ConfigError> {
     Ok(match c.kind {
         CurrentKind::None => Current::None,
         CurrentKind::Uniform => Current::Uniform {
-            cx_m_s: in_range("current.uniform_x_m_s", c.uniform_x_m_s, -5.0, 5.0, "-5..=5 m/s")?,
-            cz_m_s: in_range("current.uniform_z_m_s", c.uniform_z_m_s, -1.0, 1.0, "-1..=1 m/s")?,
+            cx_m_s: in_range("current.uniform_x", c.uniform_x_m_s, -5.0, 5.0, "-5..=5 m/s")?,
+            cz_m_s: in_range("current.uniform_z", c.uniform_z_m_s, -1.0, 1.0, "-1..=1 m/s")?,
         },
         CurrentKind::Profile => {
-            let n = table_rows("current.profile_count", c.profile_count, PROFILE_MAX)?;
+            let n = table_rows("current.count", c.profile_count, PROFILE_MAX)?;
             for i in 0..n {
-                table_depth("current.profile_depth_m", &c.profile_depth_m, i)?;
-                in_range("current.profile_cx_m_s", c.profile_cx_m_s[i], -5.0, 5.0, "-5..=5 m/s")?;
-                in_range("current.profile_cz_m_s", c.profile_cz_m_s[i], -1.0, 1.0, "-1..=1 m/s")?;
+                table_depth("current.depth", &c.profile_depth_m, i)?;
+                in_range("current.cx", c.profile_cx_m_s[i], -5.0, 5.0, "-5..=5 m/s")?;
+                in_range("current.cz", c.profile_cz_m_s[i], -1.0, 1.0, "-1..=1 m/s")?;
             }
             Current::Profile { n, depth_m: c.profile_depth_m, cx_m_s: c.profile_cx_m_s, cz_m_s: c.profile_cz_m_s }
         }

@@ -42,9 +42,9 @@ impl Default for EnergyConfig {
 
 /// Check the energy options.
 pub fn validate(en: &EnergyConfig) -> Result<(), ConfigError> {
-    in_range("energy.sensor_power_w", en.sensor_power_w, 0.0, 1000.0, "0..=1000 W")?;
-    non_negative("energy.communication_energy_j", en.communication_energy_j)?;
-    positive("energy.communication_time_s", en.communication_time_s)?;
-    non_negative("energy.attitude_energy_per_cycle_j", en.attitude_energy_per_cycle_j)?;
+    in_range("energy.sensor_power", en.sensor_power_w, 0.0, 1000.0, "0..=1000 W")?;
+    non_negative("energy.communication_energy", en.communication_energy_j)?;
+    positive("energy.communication_time", en.communication_time_s)?;
+    non_negative("energy.attitude_per_cycle", en.attitude_energy_per_cycle_j)?;
     Ok(())
 }

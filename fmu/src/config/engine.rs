@@ -249,19 +249,19 @@ pub fn values(cfg: &super::Config) -> EngineValues {
 pub fn build(e: &EngineConfig, v: &Vehicle, surface: &Surface) -> Result<Engine, ConfigError> {
     let x = resolve(e, v, || Some(*surface));
     let rho0 = surface.rho0_kg_m3;
-    let tau = positive("engine.tau_s", x.tau_s)?;
+    let tau = positive("engine.tau", x.tau_s)?;
     let engine = match x.kind {
         EngineType::OilBladder => Engine::OilBladder(OilBladder {
             min_m3: finite("engine.state_min", x.state_min)?,
             max_m3: finite("engine.state_max", x.state_max)?,
-            valve_flow_m3_s: positive("engine.valve_flow_m3_s", x.valve_flow_m3_s)?,
-            valve_power_w: non_negative("engine.valve_power_w", x.valve_power_w)?,
+            valve_flow_m3_s: positive("engine.valve_flow", x.valve_flow_m3_s)?,
+            valve_power_w: non_negative("engine.valve_power", x.valve_power_w)?,
             tau_s: tau,
             fit_rho_kg_m3: rho0,
         }),
         EngineType::Piston => {
-            let mps = positive("engine.piston_mass_per_stroke_kg_m", x.piston_mass_per_stroke_kg_m)?;
-            let m_p = non_negative("engine.piston_mass_kg", x.piston_mass_kg)?;
+            let mps = positive("engine.piston_mass_per_stroke", x.piston_mass_per_stroke_kg_m)?;
+            let m_p = non_negative("engine.piston_mass", x.piston_mass_kg)?;
             let stroke_max = finite("engine.state_max", x.state_max)?;
             let stroke_min = finite("engine.state_min", x.state_min)?;
             if (stroke_min + stroke_max).abs() > 1e-12 {
@@ -274,13 +274,13 @@ pub fn build(e: &EngineConfig, v: &Vehicle, surface: &Surface) -> Result<Engine,
                 mass_per_stroke_kg_m: mps,
                 stroke_m: positive("engine.state_max", stroke_max)?,
                 m_bi_kg: surface.piston_tank_water_kg(m_p),
-                r_bi1_m: finite("engine.ballast_r1_m", x.ballast_r1_m)?,
-                r_b3_m: finite("engine.ballast_r3_m", x.ballast_r3_m)?,
+                r_bi1_m: finite("engine.ballast_r1", x.ballast_r1_m)?,
+                r_b3_m: finite("engine.ballast_r3", x.ballast_r3_m)?,
                 m_p_kg: m_p,
-                r_pi1_m: finite("engine.piston_r1_m", x.piston_r1_m)?,
+                r_pi1_m: finite("engine.piston_r1", x.piston_r1_m)?,
                 r_pi3_m: 0.0,
-                speed_m_s: positive("engine.piston_speed_m_s", x.piston_speed_m_s)?,
-                motor_power_w: non_negative("engine.pump_power_w", x.pump_power_w)?,
+                speed_m_s: positive("engine.piston_speed", x.piston_speed_m_s)?,
+                motor_power_w: non_negative("engine.pump_power", x.pump_power_w)?,
                 efficiency: in_range("engine.piston_efficiency", x.piston_efficiency, 0.01, 1.0, "0.01..=1")?,
                 tau_s: tau,
                 rho_ref_kg_m3: rho0,
@@ -289,8 +289,8 @@ pub fn build(e: &EngineConfig, v: &Vehicle, surface: &Surface) -> Result<Engine,
         EngineType::WaterPump => Engine::WaterPump(WaterPump {
             min_kg: finite("engine.state_min", x.state_min)?,
             max_kg: finite("engine.state_max", x.state_max)?,
-            flow_m3_s: positive("engine.pump_flow_m3_s", x.pump_flow_m3_s)?,
-            power_w: non_negative("engine.pump_power_w", x.pump_power_w)?,
+            flow_m3_s: positive("engine.pump_flow", x.pump_flow_m3_s)?,
+            power_w: non_negative("engine.pump_power", x.pump_power_w)?,
             efficiency: in_range(
                 "engine.pump_efficiency",
                 x.pump_efficiency,
@@ -298,8 +298,8 @@ pub fn build(e: &EngineConfig, v: &Vehicle, surface: &Surface) -> Result<Engine,
                 1.0,
                 "a finite value > 0 and <= 1",
             )?,
-            r_b1_m: finite("engine.ballast_r1_m", x.ballast_r1_m)?,
-            r_b3_m: finite("engine.ballast_r3_m", x.ballast_r3_m)?,
+            r_b1_m: finite("engine.ballast_r1", x.ballast_r1_m)?,
+            r_b3_m: finite("engine.ballast_r3", x.ballast_r3_m)?,
             tau_s: tau,
             rho_ref_kg_m3: rho0,
         }),

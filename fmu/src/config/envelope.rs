@@ -41,16 +41,16 @@ pub fn build(e: &EnvelopeConfig, mode: AutopilotMode, dive_depth_m: f64) -> Resu
     };
     Ok(Envelope {
         max_pitch_rad: in_range(
-            "envelope.max_pitch_rad",
+            "envelope.max_pitch",
             e.max_pitch_rad,
             f64::MIN_POSITIVE,
             std::f64::consts::PI,
             "a finite value > 0 and <= π rad (180°)",
         )?,
-        max_depth_m: positive("envelope.max_depth_m", ov(e.max_depth_m, default_depth_m))?,
-        max_speed_m_s: positive("envelope.max_speed_m_s", e.max_speed_m_s)?,
+        max_depth_m: positive("envelope.max_depth", ov(e.max_depth_m, default_depth_m))?,
+        max_speed_m_s: positive("envelope.max_speed", e.max_speed_m_s)?,
         min_depth_m: in_range(
-            "envelope.min_depth_m",
+            "envelope.min_depth",
             e.min_depth_m,
             f64::MIN,
             -f64::MIN_POSITIVE,

@@ -57,7 +57,7 @@ pub fn shape_drag_factor(hc: &HullConfig) -> Result<f64, ConfigError> {
         value: hc.shape as f64,
         allowed: "0, 1 or 2 (seed 003 hulls)".into(),
     })?;
-    let share = in_range("hull.hull_drag_share", hc.hull_drag_share, 0.0, 1.0, "0..=1")?;
+    let share = in_range("hull.drag_share", hc.hull_drag_share, 0.0, 1.0, "0..=1")?;
     Ok(1.0 - share + share * ratio)
 }
 
@@ -67,13 +67,13 @@ pub fn build(hc: &HullConfig, v: &Vehicle) -> Result<Hull, ConfigError> {
         CompressionKind::Preset => v.compression,
         CompressionKind::None => Compression::None,
         CompressionKind::Fit => Compression::Fit {
-            r1_ml_m2: finite("hull.fit_r1_ml_m2", hc.fit_r1_ml_m2)?,
-            r2_ml_m: finite("hull.fit_r2_ml_m", hc.fit_r2_ml_m)?,
+            r1_ml_m2: finite("hull.fit_r1", hc.fit_r1_ml_m2)?,
+            r2_ml_m: finite("hull.fit_r2", hc.fit_r2_ml_m)?,
         },
         CompressionKind::Generic => Compression::Generic {
-            eps_p_per_pa: in_range("hull.eps_p_per_pa", hc.eps_p_per_pa, -1e-8, 1e-8, "-1e-8..=1e-8 1/Pa")?,
-            eps_t_per_k: in_range("hull.eps_t_per_k", hc.eps_t_per_k, -1e-3, 1e-3, "-1e-3..=1e-3 1/K")?,
-            t0_c: in_range("hull.t0_c", hc.t0_c, -5.0, 50.0, "-5..=50 °C")?,
+            eps_p_per_pa: in_range("hull.eps_p", hc.eps_p_per_pa, -1e-8, 1e-8, "-1e-8..=1e-8 1/Pa")?,
+            eps_t_per_k: in_range("hull.eps_t", hc.eps_t_per_k, -1e-3, 1e-3, "-1e-3..=1e-3 1/K")?,
+            t0_c: in_range("hull.t0", hc.t0_c, -5.0, 50.0, "-5..=50 °C")?,
         },
     };
     Ok(Hull { v0_m3: v.hull_volume_m3, compression })

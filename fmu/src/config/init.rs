@@ -26,8 +26,8 @@ impl Default for InitConfig {
 
 /// Check the start position and the release offset.
 pub fn validate(ini: &InitConfig) -> Result<(), ConfigError> {
-    finite("init.start_x_m", ini.start_x_m)?;
-    in_range("init.pitch_offset_rad", ini.pitch_offset_rad, -0.5, 0.5, "-0.5..=0.5 rad")?;
+    finite("init.x", ini.start_x_m)?;
+    in_range("init.pitch_offset", ini.pitch_offset_rad, -0.5, 0.5, "-0.5..=0.5 rad")?;
     Ok(())
 }
 

@@ -31,7 +31,7 @@ impl Default for SolverConfig {
 
 /// Check the host's largest substep.
 pub fn validate(s: &SolverConfig) -> Result<(), ConfigError> {
-    in_range("solver.step_s", s.step_s, 1e-4, 100.0, "1e-4..=100 s")?;
+    in_range("solver.step", s.step_s, 1e-4, 100.0, "1e-4..=100 s")?;
     Ok(())
 }
 

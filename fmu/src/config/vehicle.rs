@@ -57,41 +57,31 @@ pub fn resolve(vc: &VehicleConfig) -> Result<Vehicle, ConfigError> {
     let mut v = Vehicle::preset(vc.preset, wing)
         .ok_or(ConfigError::Invalid { name: "vehicle.preset", reason: "unknown preset".into() })?;
     let o = &vc.overrides;
-    v.g_m_s2 = in_range("vehicle.overrides.g_m_s2", ov(o.g_m_s2, v.g_m_s2), 0.1, 30.0, "0.1..=30 m/s²")?;
-    v.hull_mass_kg = positive("vehicle.overrides.hull_mass_kg", ov(o.hull_mass_kg, v.hull_mass_kg))?;
-    v.movable_mass_kg = positive("vehicle.overrides.movable_mass_kg", ov(o.movable_mass_kg, v.movable_mass_kg))?;
-    v.trim_mass_kg = non_negative("vehicle.overrides.trim_mass_kg", ov(o.trim_mass_kg, v.trim_mass_kg))?;
-    v.trim_mass_r1_m =
-        in_range("vehicle.overrides.trim_mass_r1_m", ov(o.trim_mass_r1_m, v.trim_mass_r1_m), -5.0, 5.0, "-5..=5 m")?;
-    v.trim_mass_r3_m =
-        in_range("vehicle.overrides.trim_mass_r3_m", ov(o.trim_mass_r3_m, v.trim_mass_r3_m), -1.0, 1.0, "-1..=1 m")?;
-    v.added_mass_x1_kg =
-        non_negative("vehicle.overrides.added_mass_x1_kg", ov(o.added_mass_x1_kg, v.added_mass_x1_kg))?;
-    v.added_mass_x3_kg =
-        non_negative("vehicle.overrides.added_mass_x3_kg", ov(o.added_mass_x3_kg, v.added_mass_x3_kg))?;
-    v.inertia_kg_m2 = positive("vehicle.overrides.inertia_kg_m2", ov(o.inertia_kg_m2, v.inertia_kg_m2))?;
-    v.r_p3_m = in_range("vehicle.overrides.r_p3_m", ov(o.r_p3_m, v.r_p3_m), -1.0, 1.0, "-1..=1 m")?;
-    v.hull_volume_m3 = positive("vehicle.overrides.hull_volume_m3", ov(o.hull_volume_m3, v.hull_volume_m3))?;
+    v.g_m_s2 = in_range("vehicle.g", ov(o.g_m_s2, v.g_m_s2), 0.1, 30.0, "0.1..=30 m/s²")?;
+    v.hull_mass_kg = positive("vehicle.hull_mass", ov(o.hull_mass_kg, v.hull_mass_kg))?;
+    v.movable_mass_kg = positive("vehicle.movable_mass", ov(o.movable_mass_kg, v.movable_mass_kg))?;
+    v.trim_mass_kg = non_negative("vehicle.trim_mass", ov(o.trim_mass_kg, v.trim_mass_kg))?;
+    v.trim_mass_r1_m = in_range("vehicle.trim_mass_r1", ov(o.trim_mass_r1_m, v.trim_mass_r1_m), -5.0, 5.0, "-5..=5 m")?;
+    v.trim_mass_r3_m = in_range("vehicle.trim_mass_r3", ov(o.trim_mass_r3_m, v.trim_mass_r3_m), -1.0, 1.0, "-1..=1 m")?;
+    v.added_mass_x1_kg = non_negative("vehicle.added_mass_x1", ov(o.added_mass_x1_kg, v.added_mass_x1_kg))?;
+    v.added_mass_x3_kg = non_negative("vehicle.added_mass_x3", ov(o.added_mass_x3_kg, v.added_mass_x3_kg))?;
+    v.inertia_kg_m2 = positive("vehicle.inertia", ov(o.inertia_kg_m2, v.inertia_kg_m2))?;
+    v.r_p3_m = in_range("vehicle.r_p3", ov(o.r_p3_m, v.r_p3_m), -1.0, 1.0, "-1..=1 m")?;
+    v.hull_volume_m3 = positive("vehicle.hull_volume", ov(o.hull_volume_m3, v.hull_volume_m3))?;
     let h = &mut v.hydro;
-    h.k_l0 = finite("vehicle.overrides.k_l0", ov(o.k_l0, h.k_l0))?;
-    h.k_l = positive("vehicle.overrides.k_l", ov(o.k_l, h.k_l))?;
-    h.k_d0 = positive("vehicle.overrides.k_d0", ov(o.k_d0, h.k_d0))?;
-    h.k_d = positive("vehicle.overrides.k_d", ov(o.k_d, h.k_d))?;
-    h.k_m0 = finite("vehicle.overrides.k_m0", ov(o.k_m0, h.k_m0))?;
-    h.k_m = finite("vehicle.overrides.k_m", ov(o.k_m, h.k_m))?;
-    h.k_q1 = finite("vehicle.overrides.k_q1", ov(o.k_q1, h.k_q1))?;
-    h.k_qv = finite("vehicle.overrides.k_qv", ov(o.k_qv, h.k_qv))?;
-    h.k_q2 = finite("vehicle.overrides.k_q2", ov(o.k_q2, h.k_q2))?;
-    v.shifter_travel_m = in_range(
-        "vehicle.overrides.shifter_travel_m",
-        ov(o.shifter_travel_m, v.shifter_travel_m),
-        1e-4,
-        2.0,
-        "1e-4..=2 m",
-    )?;
-    v.shifter_speed_m_s =
-        positive("vehicle.overrides.shifter_speed_m_s", ov(o.shifter_speed_m_s, v.shifter_speed_m_s))?;
-    v.shifter_tau_s = positive("vehicle.overrides.shifter_tau_s", ov(o.shifter_tau_s, v.shifter_tau_s))?;
-    v.shifter_power_w = non_negative("vehicle.overrides.shifter_power_w", ov(o.shifter_power_w, v.shifter_power_w))?;
+    h.k_l0 = finite("vehicle.k_l0", ov(o.k_l0, h.k_l0))?;
+    h.k_l = positive("vehicle.k_l", ov(o.k_l, h.k_l))?;
+    h.k_d0 = positive("vehicle.k_d0", ov(o.k_d0, h.k_d0))?;
+    h.k_d = positive("vehicle.k_d", ov(o.k_d, h.k_d))?;
+    h.k_m0 = finite("vehicle.k_m0", ov(o.k_m0, h.k_m0))?;
+    h.k_m = finite("vehicle.k_m", ov(o.k_m, h.k_m))?;
+    h.k_q1 = finite("vehicle.k_q1", ov(o.k_q1, h.k_q1))?;
+    h.k_qv = finite("vehicle.k_qv", ov(o.k_qv, h.k_qv))?;
+    h.k_q2 = finite("vehicle.k_q2", ov(o.k_q2, h.k_q2))?;
+    v.shifter_travel_m =
+        in_range("vehicle.shifter_travel", ov(o.shifter_travel_m, v.shifter_travel_m), 1e-4, 2.0, "1e-4..=2 m")?;
+    v.shifter_speed_m_s = positive("vehicle.shifter_speed", ov(o.shifter_speed_m_s, v.shifter_speed_m_s))?;
+    v.shifter_tau_s = positive("vehicle.shifter_tau", ov(o.shifter_tau_s, v.shifter_tau_s))?;
+    v.shifter_power_w = non_negative("vehicle.shifter_power", ov(o.shifter_power_w, v.shifter_power_w))?;
     Ok(v)
 }

@@ -52,14 +52,14 @@ impl Default for WaterConfig {
 pub fn build(w: &WaterConfig, g: f64, dive_depth_m: f64) -> Result<Water, ConfigError> {
     Ok(match w.kind {
         WaterKind::Constant => Water::Constant {
-            density_kg_m3: in_range("water.density_kg_m3", w.density_kg_m3, 950.0, 1100.0, "950..=1100 kg/m³")?,
-            temperature_c: in_range("water.temperature_c", w.temperature_c, -3.0, 40.0, "-3..=40 °C")?,
+            density_kg_m3: in_range("env.constant_density", w.density_kg_m3, 950.0, 1100.0, "950..=1100 kg/m³")?,
+            temperature_c: in_range("env.constant_temperature", w.temperature_c, -3.0, 40.0, "-3..=40 °C")?,
             g_m_s2: g,
         },
         WaterKind::ScsFit => Water::ScsFit {
             g_m_s2: g,
             valid_to_m: in_range(
-                "water.fit_valid_to_m",
+                "env.fit_valid_to",
                 w.fit_valid_to_m,
                 0.0,
                 1000.0,
@@ -67,27 +67,21 @@ pub fn build(w: &WaterConfig, g: f64, dive_depth_m: f64) -> Result<Water, Config
             )?,
         },
         WaterKind::Teos10Table => {
-            let n = table_rows("water.table_count", w.table_count, TABLE_MAX)?;
+            let n = table_rows("env.table.count", w.table_count, TABLE_MAX)?;
             for i in 0..n {
-                table_depth("water.table_depth_m", &w.table_depth_m, i)?;
+                table_depth("env.table.depth", &w.table_depth_m, i)?;
                 in_range(
-                    "water.table_temperature_c",
+                    "env.table.temperature",
                     w.table_temperature_c[i],
                     -3.0,
                     40.0,
                     "-3..=40 °C (Conservative Temperature)",
                 )?;
-                in_range(
-                    "water.table_salinity_g_kg",
-                    w.table_salinity_g_kg[i],
-                    0.0,
-                    42.0,
-                    "0..=42 g/kg (Absolute Salinity)",
-                )?;
+                in_range("env.table.salinity", w.table_salinity_g_kg[i], 0.0, 42.0, "0..=42 g/kg (Absolute Salinity)")?;
             }
             let max_depth = dive_depth_m.max(w.table_depth_m[n - 1]);
             Water::teos10(&w.table_depth_m[..n], &w.table_temperature_c[..n], &w.table_salinity_g_kg[..n], max_depth, g)
-                .map_err(|e| ConfigError::Invalid { name: "water.table", reason: e.0 })?
+                .map_err(|e| ConfigError::Invalid { name: "env.table", reason: e.0 })?
         }
     })
 }
