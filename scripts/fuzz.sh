@@ -8,7 +8,8 @@
 # only changes when someone adds to it. A crash, a timeout (one input taking over 60 s: the machine may be shared) or running out
 # of memory (2 GiB) fails the run and leaves the input in target/fuzz/artifacts/<target>/; add it to
 # the target's regression inputs (fuzz/regressions/<target>/) once fixed. One line per target is
-# appended to target/fuzz/runs.csv: target, seconds, runs, executions per second, corpus size.
+# appended to target/fuzz/runs.csv (or $FUZZ_OUT/runs.csv): target, seconds, runs, executions per
+# second, corpus size.
 #
 # Needs cargo-fuzz (installed with `cargo install cargo-fuzz --locked` if missing). The machine's
 # stable toolchain builds the targets with RUSTC_BOOTSTRAP=1 (libFuzzer's flags are unstable).
@@ -20,7 +21,7 @@ ALL=(fmi_calls fmu_state model_description fmu_archive scenario)
 TARGETS=("${@:-${ALL[@]}}")
 export RUSTC_BOOTSTRAP=1
 export GLIDER_FMU=${GLIDER_FMU:-$PWD/target/fmu/Glider.fmu}
-OUT=$PWD/target/fuzz
+OUT=${FUZZ_OUT:-$PWD/target/fuzz}
 mkdir -p "$OUT"
 
 command -v cargo-fuzz >/dev/null || cargo install cargo-fuzz --locked --quiet
@@ -45,7 +46,7 @@ for t in "${TARGETS[@]}"; do
   ASAN_OPTIONS=detect_leaks=1 "$bin" -max_total_time="$SECONDS_PER_TARGET" -timeout=60 -rss_limit_mb=2048 \
     -artifact_prefix="$art/" -print_final_stats=1 "$work" >"$OUT/$t.log" 2>&1 \
     || { tail -n 40 "$OUT/$t.log" >&2; echo "fuzz: $t found a failing input in $art" >&2; exit 1; }
-  runs=$(grep -oE '^Done [0-9]+ runs' "$OUT/$t.log" | grep -oE '[0-9]+' || echo 0)
+  runs=$(grep -oE '^Done [0-9]+ runs' "$OUT/$t.log" | tail -n 1 | grep -oE '[0-9]+' || echo 0)
   eps=$(awk -v r="$runs" -v s="$SECONDS_PER_TARGET" 'BEGIN { printf "%.0f", r / s }')
   files=$(find "$work" -type f | wc -l)
   echo "$t,$SECONDS_PER_TARGET,$runs,$eps,$files" >>"$OUT/runs.csv"

@@ -4,4 +4,5 @@
 # `bash scripts/fuzz.sh 600`. See scripts/fuzz.sh and docs/reliability.md.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-bash scripts/fuzz.sh "${FUZZ_SECONDS:-15}"
+# Its own folder, so that a longer campaign running meanwhile keeps its logs and figures apart.
+FUZZ_OUT=${FUZZ_OUT:-$PWD/target/fuzz-ci} bash scripts/fuzz.sh "${FUZZ_SECONDS:-15}"
