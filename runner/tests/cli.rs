@@ -52,6 +52,19 @@ fn unknown_variable_names_line_and_nearest() {
     );
 }
 
+/// Found by the scenario fuzz target: a timeout too large for a Duration made the runner panic.
+#[test]
+fn timeouts_that_are_not_a_duration_are_refused() {
+    for t in ["1e30", "0", "-5", ".inf", ".nan"] {
+        let d = tempfile::tempdir().unwrap();
+        let s = scenario(d.path(), "mixed", &format!("fmu: {{fmu}}\nstop_time: 1\nstep: 0.1\ntimeout_s: {t}\n"));
+        let (code, err) = run_bad(d.path(), &s);
+        assert_eq!(code, 2, "timeout_s {t}: {err}");
+        assert!(err.contains("timeout_s must be a positive number of seconds up to 1e9"), "timeout_s {t}: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+}
+
 #[test]
 fn wrong_type() {
     let d = tempfile::tempdir().unwrap();

@@ -161,6 +161,9 @@ impl Plan {
     }
 }
 
+/// The longest per-case wall-time limit a scenario may set, s (about 31 years).
+pub const MAX_TIMEOUT_S: f64 = 1e9;
+
 fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, PlanError> {
     let md = &fmu.description;
     let mut issues: Vec<Issue> = Vec::new();
@@ -223,8 +226,10 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
         }
     };
     if let Some(t) = file.timeout_s {
-        if !(t > 0.0) {
-            issues.push(no_loc(format!("timeout_s must be positive, got {t}")));
+        if !(t > 0.0 && t <= MAX_TIMEOUT_S) {
+            issues.push(no_loc(format!(
+                "timeout_s must be a positive number of seconds up to {MAX_TIMEOUT_S:e}, got {t}"
+            )));
         }
     }
 
@@ -455,7 +460,8 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
         format!("{:016x}", expand::fnv1a64(format!("{}\n{}\n{}", text, md.guid, env!("CARGO_PKG_VERSION")).as_bytes()));
     let format = file.format;
     let compression = file.compression;
-    let timeout = file.timeout_s.map(Duration::from_secs_f64);
+    // Checked above; a value that still cannot be a Duration means no timeout, never a panic.
+    let timeout = file.timeout_s.and_then(|t| Duration::try_from_secs_f64(t).ok());
     Ok(Plan {
         scenario_path: path.to_path_buf(),
         scenario_text: text.to_string(),
