@@ -281,6 +281,29 @@ mod tests {
     }
 
     #[test]
+    fn machine_state_codes_round_trip_and_differ() {
+        let codes: Vec<u8> = M::ALL.iter().map(|s| s.code()).collect();
+        assert_eq!(codes, (0..M::ALL.len() as u8).collect::<Vec<_>>());
+        for s in M::ALL {
+            assert_eq!(M::from_code(s.code()), Some(*s));
+        }
+        assert_eq!(M::from_code(M::ALL.len() as u8), None);
+    }
+
+    #[test]
+    fn the_call_table_in_markdown() {
+        let md = allowed::markdown();
+        let lines: Vec<&str> = md.lines().collect();
+        assert_eq!(lines.len(), 2 + allowed::FUNCTIONS.len());
+        assert!(
+            lines[0].starts_with("| function | instantiated | initializationMode | stepComplete |"),
+            "{}",
+            lines[0]
+        );
+        assert!(md.contains("| `fmi2DoStep` | — | — | ✓ | — | — | — | — | — |"), "{md}");
+    }
+
+    #[test]
     fn attributes_parse_as_the_xml_spells_them() {
         for c in C::ALL {
             assert_eq!(c.as_str().parse::<C>(), Ok(*c));

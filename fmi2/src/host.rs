@@ -175,6 +175,9 @@ mod tests {
                 clong.as_ptr(),
             )
         };
+        assert_eq!(log.last_n(2).len(), 2);
+        assert_eq!(log.last().map(|l| l.message.len()), Some(long.len()));
+        assert!(format!("{:?}", *log).contains("depth 120 m"), "Debug shows the lines");
         let lines = log.take();
         assert_eq!(lines.len(), 3);
         assert_eq!(lines[0].to_string(), "[glider] [Warning] [logStatusWarning] depth 120 m, deep");

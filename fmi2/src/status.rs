@@ -105,4 +105,24 @@ mod tests {
         assert_eq!(fmi2Status(9).name(), "status 9");
         assert_eq!(Status::Discard.to_string(), "fmi2Discard");
     }
+
+    // FMI 2.0 §2.2.4: the log categories the standard suggests, written out.
+    #[test]
+    fn categories_and_success_are_the_standards() {
+        let want = [
+            "logCalls",
+            "logStatusWarning",
+            "logStatusDiscard",
+            "logStatusError",
+            "logStatusFatal",
+            "logStatusPending",
+        ];
+        for (s, w) in Status::ALL.into_iter().zip(want) {
+            assert_eq!(s.category(), w);
+            assert_eq!(s.to_c().category(), w);
+        }
+        assert_eq!(fmi2Status(42).category(), "logStatusError", "an unknown status is logged as an error");
+        let success: Vec<bool> = Status::ALL.iter().map(|s| s.is_success()).collect();
+        assert_eq!(success, [true, true, false, false, false, false], "OK and Warning only");
+    }
 }
