@@ -44,6 +44,7 @@ fn at_the_surface_the_glider_drifts_with_the_surface_current() {
         let mut g = Glider::new(&cfg).unwrap();
         let (x0, z0) = (g.state().x_m, g.state().z_m);
         while g.phase() != Phase::Dive {
+            assert!(g.time_s() < 10_000.0, "no dive within 10000 s");
             g.step(cfg.solver.step_s, &inputs).unwrap();
             assert_eq!(g.state().z_m, z0, "the depth is held at the surface");
             if g.phase() == Phase::Communication {

@@ -39,6 +39,7 @@ fn first_substep(cfg: &Config, value_of: impl Fn(&State) -> Option<f64>) -> (f64
     let mut g = Glider::new(&open).unwrap();
     let h = open.solver.step_s;
     loop {
+        assert!(g.time_s() < 200_000.0, "the unconstrained mission ran 200000 s");
         let phase = g.phase().code();
         let r = g.step(h, &Inputs::default()).unwrap();
         // the autopilot may edit the state after the substep (surface hold, release pitch); the
@@ -77,6 +78,7 @@ fn an_unflyable_glider_ends_with_an_envelope_error_naming_pitch() {
     let release_s = {
         let mut g = g0.clone();
         while g.phase().code() != 3 {
+            assert!(g.time_s() < 10_000.0, "no dive within 10000 s");
             g.step(cfg.solver.step_s, &Inputs::default()).unwrap();
         }
         g.time_s()
