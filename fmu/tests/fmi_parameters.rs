@@ -77,25 +77,33 @@ fn every_vehicle_parameter_reads_the_value_the_plant_uses_for_every_preset() {
         .filter(|n| n.starts_with("vehicle.") && plant_value_names().contains(n))
         .collect();
     assert_eq!(names.len(), plant_value_names().len(), "every vehicle constant is a parameter");
-    for (preset, wings) in [(0, 1..=1), (1, 1..=8), (2, 1..=1), (3, 1..=1), (4, 1..=1)] {
-        for wing in wings {
+    for (preset, wing, s) in every_preset_initialised() {
+        let plant = s.glider.as_ref().unwrap().plant().clone();
+        for n in &names {
+            let (got, want) = (get_real(&s, n), plant_value(&plant, n).unwrap());
+            assert_eq!(
+                got.to_bits(),
+                want.to_bits(),
+                "preset {preset} wing {wing}: {n} reads {got}, the plant uses {want}"
+            );
+        }
+    }
+}
+
+/// Every preset (the KMOU one with each of its eight wing cases) through initialisation, as
+/// (preset, wing case, slave). What the FMU would refuse is flown too: the tests using this are
+/// about the parameters.
+fn every_preset_initialised() -> impl Iterator<Item = (i32, i32, GliderSlave)> {
+    [(0, 1..=1), (1, 1..=8), (2, 1..=1), (3, 1..=1), (4, 1..=1)].into_iter().flat_map(|(preset, wings)| {
+        wings.map(move |wing| {
             let mut s = GliderSlave::new();
             set_int(&mut s, "vehicle.preset", preset);
             set_int(&mut s, "vehicle.wing_case", wing);
-            // fly what the FMU would refuse too: this test is about the parameters
             s.config.autopilot.refuse_unstable = false;
             s.exit_initialization(0.0).unwrap_or_else(|e| panic!("preset {preset} wing {wing}: {e}"));
-            let plant = s.glider.as_ref().unwrap().plant().clone();
-            for n in &names {
-                let (got, want) = (get_real(&s, n), plant_value(&plant, n).unwrap());
-                assert_eq!(
-                    got.to_bits(),
-                    want.to_bits(),
-                    "preset {preset} wing {wing}: {n} reads {got}, the plant uses {want}"
-                );
-            }
-        }
-    }
+            (preset, wing, s)
+        })
+    })
 }
 
 fn plant_value_names() -> Vec<&'static str> {
@@ -249,23 +257,16 @@ fn every_engine_parameter_reads_the_value_the_plant_uses_for_every_preset_and_en
         .collect();
     assert_eq!(names, engine_constant_names(), "every engine constant is checked");
     let mut checked = Vec::new();
-    for (preset, wings) in [(0, 1..=1), (1, 1..=8), (2, 1..=1), (3, 1..=1), (4, 1..=1)] {
-        for wing in wings {
-            let mut s = GliderSlave::new();
-            set_int(&mut s, "vehicle.preset", preset);
-            set_int(&mut s, "vehicle.wing_case", wing);
-            s.config.autopilot.refuse_unstable = false;
-            s.exit_initialization(0.0).unwrap_or_else(|e| panic!("preset {preset} wing {wing}: {e}"));
-            let engine = s.glider.as_ref().unwrap().plant().engine;
-            assert_engine_reads_the_plant(&s, &engine, &format!("preset {preset} wing {wing}"), &mut checked);
-            for kind in 1..=3 {
-                let mut s = s.clone();
-                set_int(&mut s, "engine.kind", kind);
-                let (plant, _) = glider::config::build_plant(&s.config)
-                    .unwrap_or_else(|e| panic!("preset {preset} engine kind {kind}: {e}"));
-                let what = format!("preset {preset} wing {wing} engine kind {kind}");
-                assert_engine_reads_the_plant(&s, &plant.engine, &what, &mut checked);
-            }
+    for (preset, wing, s) in every_preset_initialised() {
+        let engine = s.glider.as_ref().unwrap().plant().engine;
+        assert_engine_reads_the_plant(&s, &engine, &format!("preset {preset} wing {wing}"), &mut checked);
+        for kind in 1..=3 {
+            let mut s = s.clone();
+            set_int(&mut s, "engine.kind", kind);
+            let (plant, _) = glider::config::build_plant(&s.config)
+                .unwrap_or_else(|e| panic!("preset {preset} engine kind {kind}: {e}"));
+            let what = format!("preset {preset} wing {wing} engine kind {kind}");
+            assert_engine_reads_the_plant(&s, &plant.engine, &what, &mut checked);
         }
     }
     checked.sort();
