@@ -57,6 +57,35 @@ slurm_install() {
   _slurm_log "installed in ${SLURM_INSTALL_MS} ms ($(slurmctld -V))"
 }
 
+# The settings every test cluster of this folder shares (lib.sh's one node, multinode.sh's
+# several): daemons as root, authentication by the munge socket under $1, no cgroups, no
+# accounting, scheduling within 0.2 s of a submit or an ended job (default 2 s: keeps the tests
+# short), jobs kept 600 s after they end.
+_slurm_conf_common() {
+  local d=$1
+  cat <<EOF
+SlurmUser=root
+SlurmdUser=root
+AuthType=auth/munge
+AuthInfo=socket=$d/munge/munge.socket
+MpiDefault=none
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_CPU
+SchedulerType=sched/backfill
+SchedulerParameters=sched_min_interval=200000
+MailProg=/bin/true
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+SlurmctldDebug=info
+SlurmdDebug=info
+InactiveLimit=0
+MinJobAge=600
+KillWait=5
+EOF
+}
+
 # Writes slurm.conf for one node (this host, 2 CPUs or what nproc says, the memory it finds).
 slurm_write_conf() {
   local d=$SLURM_HARNESS_DIR node cpus mem_mb
@@ -70,21 +99,7 @@ ClusterName=glidertest
 SlurmctldHost=$node(127.0.0.1)
 SlurmctldPort=$SLURM_PORT_CTLD
 SlurmdPort=$SLURM_PORT_D
-SlurmUser=root
-SlurmdUser=root
-AuthType=auth/munge
-AuthInfo=socket=$d/munge/munge.socket
-MpiDefault=none
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-SelectType=select/cons_tres
-SelectTypeParameters=CR_CPU
-SchedulerType=sched/backfill
-# Schedule within 0.2 s of a submit or an ended job (default 2 s): keeps the test short.
-SchedulerParameters=sched_min_interval=200000
-MailProg=/bin/true
-JobAcctGatherType=jobacct_gather/none
-AccountingStorageType=accounting_storage/none
+$(_slurm_conf_common "$d")
 JobCompType=jobcomp/none
 ReturnToService=2
 DependencyParameters=kill_invalid_depend
@@ -94,12 +109,7 @@ SlurmctldPidFile=$d/slurmctld.pid
 SlurmdPidFile=$d/slurmd.pid
 SlurmctldLogFile=$d/log/slurmctld.log
 SlurmdLogFile=$d/log/slurmd.log
-SlurmctldDebug=info
-SlurmdDebug=info
 SlurmdTimeout=60
-InactiveLimit=0
-MinJobAge=600
-KillWait=5
 NodeName=$node NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem_mb State=UNKNOWN
 PartitionName=test Nodes=$node Default=YES MaxTime=INFINITE State=UP
 EOF

@@ -132,20 +132,7 @@ mn_write_conf() {
 # $MN_NODE_COUNT compute nodes, each in its own network namespace on $MN_NET.0/24.
 ClusterName=glidermn
 SlurmctldHost=$MN_CTL($MN_NET.1)
-SlurmUser=root
-SlurmdUser=root
-AuthType=auth/munge
-AuthInfo=socket=$d/munge/munge.socket
-MpiDefault=none
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-SelectType=select/cons_tres
-SelectTypeParameters=CR_CPU
-SchedulerType=sched/backfill
-SchedulerParameters=sched_min_interval=200000
-MailProg=/bin/true
-JobAcctGatherType=jobacct_gather/none
-AccountingStorageType=accounting_storage/none
+$(_slurm_conf_common "$d")
 # Slurm's own record of every run of every job, with its NodeList (there is no slurmdbd here).
 JobCompType=jobcomp/filetxt
 JobCompLoc=$d/log/jobcomp.txt
@@ -165,11 +152,6 @@ SlurmctldPidFile=$d/run/slurmctld.pid
 SlurmdPidFile=$d/run/slurmd-%n.pid
 SlurmctldLogFile=$d/log/slurmctld.log
 SlurmdLogFile=$d/log/slurmd-%n.log
-SlurmctldDebug=info
-SlurmdDebug=info
-InactiveLimit=0
-MinJobAge=600
-KillWait=5
 NodeName=$nodes NodeAddr=$addrs CPUs=1 State=UNKNOWN
 PartitionName=test Nodes=$nodes Default=YES MaxTime=INFINITE State=UP
 EOF
