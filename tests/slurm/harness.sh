@@ -64,9 +64,7 @@ slurm_scripts_study() {
 
   ids=$("$root/scripts/slurm/submit.sh" -n 4 -c 1 --logs "$out/logs" "$scenario" "$out/ok")
   read -r array merge <<<"$ids"
-  slurm_wait "$array" "$merge"
-  slurm_expect_completed "$array"
-  slurm_expect_completed "$merge"
+  slurm_wait_study "$array" "$merge" "$out/logs"
   local want="" i
   for i in 0 1 2 3; do want+="$scenario --out $out/ok --shard auto --shard-count 4 "$'\n'; done
   [ "$(cat "$out/ok/merged.txt")"$'\n' = "$want" ] \
@@ -87,9 +85,7 @@ slurm_scripts_study() {
   [ "$(slurm_state "$merge" | awk '{print $2}')" != COMPLETED ] || { _slurm_die "merge completed after a failed shard"; return 1; }
   ids=$("$root/scripts/slurm/submit.sh" -n 4 -c 1 --only 2 --logs "$out/logs" "$scenario" "$out/retry")
   read -r array merge <<<"$ids"
-  slurm_wait "$array" "$merge"
-  slurm_expect_completed "$array"
-  slurm_expect_completed "$merge"
+  slurm_wait_study "$array" "$merge" "$out/logs"
   want=""
   for i in 0 1 2 3; do want+="$scenario --out $out/retry --shard auto --shard-count 4 "$'\n'; done
   [ "$(cat "$out/retry/merged.txt")"$'\n' = "$want" ] \

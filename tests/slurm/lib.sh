@@ -257,6 +257,15 @@ slurm_wait() {
   done
 }
 
+# Waits for a study submitted by submit.sh (array $1, merge $2) and fails unless every task and
+# the merge ended COMPLETED, showing the end of the jobs' logs in folder $3 if not.
+slurm_wait_study() {
+  local array=$1 merge=$2 logs=$3
+  slurm_wait "$array" "$merge" || return 1
+  slurm_expect_completed "$array" || { tail -n 20 "$logs"/* >&2; return 1; }
+  slurm_expect_completed "$merge" || { tail -n 20 "$logs"/* >&2; return 1; }
+}
+
 # Fails unless every task of job $1 ended COMPLETED.
 slurm_expect_completed() {
   local states; states=$(slurm_state "$1")

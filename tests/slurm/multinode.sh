@@ -388,9 +388,7 @@ mn_runner_study() {
   t0=$(_slurm_now_ms)
   ids=$(FMU_RUNNER=$runner "$submit" -n 4 -c 1 --logs "$work/logs" "$scenario" "$work/spread") || return 1
   read -r array merge <<<"$ids"
-  slurm_wait "$array" "$merge" || return 1
-  slurm_expect_completed "$array" || { tail -n 20 "$work"/logs/* >&2; return 1; }
-  slurm_expect_completed "$merge" || { tail -n 20 "$work"/logs/* >&2; return 1; }
+  slurm_wait_study "$array" "$merge" "$work/logs" || return 1
   _slurm_log "study on 3 nodes: array $array + merge $merge in $(( $(_slurm_now_ms) - t0 )) ms; where each shard ran (scontrol):"
   mn_job_nodes "$array" | sed 's/^/[slurm]   /' >&2
   nodes=$(mn_job_nodes "$array" | awk '{print $3}' | sort -u)
@@ -426,9 +424,7 @@ mn_runner_study() {
     scontrol update JobId="$pend" StartTime=now
     _slurm_log "node loss: $pend released (scontrol update JobId=$pend StartTime=now)"
   done
-  slurm_wait "$array" "$merge" || return 1
-  slurm_expect_completed "$array" || { tail -n 20 "$work"/logs/* >&2; return 1; }
-  slurm_expect_completed "$merge" || { tail -n 20 "$work"/logs/* >&2; return 1; }
+  slurm_wait_study "$array" "$merge" "$work/logs" || return 1
   _slurm_log "node loss: every task completed; where each ran in the end (scontrol):"
   mn_job_nodes "$array" | sed 's/^/[slurm]   /' >&2
   _slurm_log "node loss: the job completion log, every run of every task:"

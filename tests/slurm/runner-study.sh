@@ -113,9 +113,7 @@ slurm_runner_study() {
   t0=$(_slurm_now_ms)
   ids=$(FMU_RUNNER=$runner "$submit" -n 4 -c 1 --logs "$work/logs" "$scenario" "$work/slurm") || return 1
   read -r array merge <<<"$ids"
-  slurm_wait "$array" "$merge" || return 1
-  slurm_expect_completed "$array" || { tail -n 20 "$work"/logs/* >&2; return 1; }
-  slurm_expect_completed "$merge" || { tail -n 20 "$work"/logs/* >&2; return 1; }
+  slurm_wait_study "$array" "$merge" "$work/logs" || return 1
   cmp "$work/ref/summary.csv" "$work/slurm/summary.csv" \
     || { diff "$work/ref/summary.csv" "$work/slurm/summary.csv" | head -n 20 >&2 || true
          _slurm_die "merged summary.csv differs from the single-machine run"; return 1; }
@@ -167,9 +165,7 @@ slurm_runner_study() {
   t0=$(_slurm_now_ms)
   ids=$(FMU_RUNNER=$runner "$submit" -n 4 -c 1 --only 1 --logs "$work/logs" "$scenario" "$work/killed") || return 1
   read -r array merge <<<"$ids"
-  slurm_wait "$array" "$merge" || return 1
-  slurm_expect_completed "$array" || { tail -n 20 "$work"/logs/* >&2; return 1; }
-  slurm_expect_completed "$merge" || { tail -n 20 "$work"/logs/* >&2; return 1; }
+  slurm_wait_study "$array" "$merge" "$work/logs" || return 1
   grep -q "${#done_ids[@]} of ${#shard1[@]} case(s) already complete" "$work/logs/glider-study-${array}_1.log" \
     || [ ${#done_ids[@]} = 0 ] || { cat "$work/logs/glider-study-${array}_1.log" >&2; _slurm_die "the rerun of shard 1 did not skip its ${#done_ids[@]} finished cases"; return 1; }
   cmp "$work/ref/summary.csv" "$work/killed/summary.csv" \
