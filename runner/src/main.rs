@@ -6,7 +6,7 @@
 //! unsafe entry, bad model description, missing binary or fmi2 symbol); 4 output folder error
 //! (also: the folder holds another study, or `merge` finds nothing to merge); 130 interrupted
 //! (Ctrl-C). `merge`: 0 every case present and passed; 1 some case missing (then no summary.csv
-//! is written) or failed.
+//! is written) or failed. 5 the case worker processes cannot start (`--isolation process`).
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -16,7 +16,7 @@ use std::sync::Mutex;
 use clap::{Parser, Subcommand};
 use fmu_runner::scenario::Plan;
 use fmu_runner::shard::{process_env, threads_from_env, ShardSpec};
-use fmu_runner::sim::{run_plan, CaseResult, CaseStatus, Observer, RunOptions};
+use fmu_runner::sim::{run_plan, CaseResult, CaseStatus, Isolation, Observer, RunOptions, WorkerCommand};
 
 #[derive(Parser)]
 #[command(
@@ -60,7 +60,16 @@ enum Command {
         /// The number of shards, for `--shard auto` outside Slurm (or as a check).
         #[arg(long)]
         shard_count: Option<usize>,
+        /// Where the cases run: `process`, each in a child process of its own (an FMU that
+        /// crashes, hangs or runs out of memory fails its case only; `memory_limit_mb` and a
+        /// `timeout_s` that stops a stuck FMU need it), or `none`, on the runner's own threads.
+        #[arg(long, value_enum, default_value_t = IsolationArg::Process)]
+        isolation: IsolationArg,
     },
+    /// A case worker of `run --isolation process` (started by the runner itself, not by hand):
+    /// reads its setup and then case requests on stdin, answers on stdout.
+    #[command(hide = true)]
+    Worker,
     /// Check an output folder that shards of a scenario ran into against the plan, list missing
     /// and failed cases by id, and (when every case is there) write the combined summary.csv,
     /// byte for byte what one `run` of the whole scenario writes, and timing.csv.
@@ -86,6 +95,12 @@ enum Command {
         #[arg(long, value_delimiter = ',')]
         cases: Option<Vec<usize>>,
     },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum IsolationArg {
+    Process,
+    None,
 }
 
 /// Progress of `optimize`: one bar tick per finished case optimisation.
@@ -173,8 +188,12 @@ static CANCEL: AtomicBool = AtomicBool::new(false);
 
 extern "C" fn on_sigint(_: libc::c_int) {
     CANCEL.store(true, Ordering::SeqCst);
-    // A second Ctrl-C kills the process the usual way.
-    unsafe { libc::signal(libc::SIGINT, libc::SIG_DFL) };
+    // A second Ctrl-C or SIGTERM kills the process the usual way (in-process cases stuck inside
+    // an FMU call cannot be stopped otherwise).
+    unsafe {
+        libc::signal(libc::SIGINT, libc::SIG_DFL);
+        libc::signal(libc::SIGTERM, libc::SIG_DFL);
+    }
 }
 
 fn install_sigint() {
@@ -276,7 +295,14 @@ fn main() -> ExitCode {
             }
             Err(c) => c,
         },
-        Command::Run { scenario, out, threads, no_resume, cases, shard, shard_count } => {
+        Command::Worker => match fmu_runner::sim::isolate::serve() {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("error: case worker: {e}");
+                ExitCode::from(5)
+            }
+        },
+        Command::Run { scenario, out, threads, no_resume, cases, shard, shard_count, isolation } => {
             if let (None, Some(n)) = (&shard, shard_count) {
                 eprintln!("error: --shard-count {n} without --shard: the count only goes with --shard auto (or checks --shard i/N); allowed: --shard auto --shard-count N, --shard i/N, or neither");
                 return ExitCode::from(2);
@@ -327,6 +353,16 @@ fn main() -> ExitCode {
             opts.cancel = Some(&CANCEL);
             opts.only = cases;
             opts.shard = shard;
+            opts.isolation = match isolation {
+                IsolationArg::None => Isolation::InProcess,
+                IsolationArg::Process => match WorkerCommand::current_exe() {
+                    Ok(cmd) => Isolation::Process(cmd),
+                    Err(e) => {
+                        eprintln!("error: --isolation process: cannot find the runner's own executable: {e}");
+                        return ExitCode::from(5);
+                    }
+                },
+            };
             let report = match run_plan(&plan, &opts, &progress) {
                 Ok(r) => r,
                 Err(e) => {

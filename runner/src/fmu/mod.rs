@@ -23,12 +23,28 @@ pub enum OpenError {
     Temp(std::io::Error),
 }
 
-/// An FMU unpacked into a temporary folder (removed on drop) with its model description.
+/// Where an FMU's files are: a temporary folder of its own (removed on drop), or a folder that
+/// another process unpacked it into and owns (a case worker borrows its parent's).
+pub enum Folder {
+    Own(tempfile::TempDir),
+    Borrowed(PathBuf),
+}
+
+impl Folder {
+    pub fn path(&self) -> &Path {
+        match self {
+            Folder::Own(d) => d.path(),
+            Folder::Borrowed(p) => p,
+        }
+    }
+}
+
+/// An unpacked FMU with its model description.
 pub struct Fmu {
     pub path: PathBuf,
     pub description: ModelDescription,
     pub description_xml: String,
-    pub dir: tempfile::TempDir,
+    pub dir: Folder,
 }
 
 impl Fmu {
@@ -36,6 +52,16 @@ impl Fmu {
     pub fn open(path: &Path) -> Result<Self, OpenError> {
         let dir = tempfile::Builder::new().prefix("fmurunner-").tempdir().map_err(OpenError::Temp)?;
         archive::extract(path, dir.path(), ArchiveLimits::default())?;
+        Self::described(path, Folder::Own(dir))
+    }
+
+    /// The FMU `path` as already unpacked into `dir` by another process, which keeps the folder;
+    /// parses the model description there.
+    pub fn unpacked(path: &Path, dir: &Path) -> Result<Self, OpenError> {
+        Self::described(path, Folder::Borrowed(dir.to_path_buf()))
+    }
+
+    fn described(path: &Path, dir: Folder) -> Result<Self, OpenError> {
         let md_path = dir.path().join("modelDescription.xml");
         let description_xml = description::read_bounded(&md_path, &path.join("modelDescription.xml"))?;
         let description = ModelDescription::parse(&description_xml, &path.join("modelDescription.xml"))?;

@@ -117,6 +117,8 @@ pub struct Plan {
     /// Record every `output_every` communication steps (and the last point).
     pub output_every: u64,
     pub timeout: Option<Duration>,
+    /// Per-case memory limit, bytes (`memory_limit_mb`); needs process isolation.
+    pub memory_limit_bytes: Option<u64>,
     pub format: Format,
     pub compression: Compression,
     /// Per-step messages are written (false: metrics only).
@@ -147,11 +149,26 @@ impl Plan {
 
     /// As [`Self::from_yaml_file`], with the text given; `path` locates the FMU and names errors.
     pub fn from_yaml_str(text: &str, path: &Path) -> Result<Plan, PlanError> {
+        Self::from_yaml_with(text, path, Fmu::open)
+    }
+
+    /// As [`Self::from_yaml_str`], with the scenario's FMU already unpacked into `unpacked` by
+    /// another process (a case worker rebuilding its parent's plan): the same cases, ids and
+    /// fingerprint, without unpacking the archive again.
+    pub fn from_yaml_str_unpacked(text: &str, path: &Path, unpacked: &Path) -> Result<Plan, PlanError> {
+        Self::from_yaml_with(text, path, |fmu_path| Fmu::unpacked(fmu_path, unpacked))
+    }
+
+    fn from_yaml_with(
+        text: &str,
+        path: &Path,
+        open: impl FnOnce(&Path) -> Result<Fmu, crate::fmu::OpenError>,
+    ) -> Result<Plan, PlanError> {
         let file: ScenarioFile = serde_saphyr::from_str(text)
             .map_err(|e| PlanError::Yaml { path: path.to_path_buf(), message: e.to_string() })?;
         let base = path.parent().unwrap_or(Path::new("."));
         let fmu_path = base.join(&file.fmu.value);
-        let fmu = Fmu::open(&fmu_path).map_err(|source| PlanError::Fmu {
+        let fmu = open(&fmu_path).map_err(|source| PlanError::Fmu {
             scenario: path.to_path_buf(),
             fmu: fmu_path.clone(),
             line: file.fmu.referenced.line(),
@@ -163,6 +180,9 @@ impl Plan {
 
 /// The longest per-case wall-time limit a scenario may set, s (about 31 years).
 pub const MAX_TIMEOUT_S: f64 = 1e9;
+/// The smallest and largest per-case memory limits a scenario may set, MiB: below 16 MiB the
+/// runner's own process cannot start; above 2^40 MiB (1 EiB) is no limit at all.
+pub const MEMORY_LIMIT_MB: (f64, f64) = (16.0, 1_099_511_627_776.0);
 
 fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, PlanError> {
     let md = &fmu.description;
@@ -232,6 +252,23 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
             )));
         }
     }
+
+    let memory_limit_bytes = match &file.memory_limit_mb {
+        None => None,
+        Some(m) if m.value >= MEMORY_LIMIT_MB.0 && m.value <= MEMORY_LIMIT_MB.1 => {
+            Some((m.value * 1024.0 * 1024.0) as u64)
+        }
+        Some(m) => {
+            issues.push(issue_at(
+                m,
+                format!(
+                    "memory_limit_mb must be a number of MiB from {} to {:e}, got {}",
+                    MEMORY_LIMIT_MB.0, MEMORY_LIMIT_MB.1, m.value
+                ),
+            ));
+            None
+        }
+    };
 
     // Recorded variables.
     let mut recorded: Vec<VarRef> = Vec::new();
@@ -471,6 +508,7 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
         step,
         output_every,
         timeout,
+        memory_limit_bytes,
         format,
         compression,
         log_samples: file.log_samples,

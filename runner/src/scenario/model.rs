@@ -170,6 +170,9 @@ pub struct ScenarioFile {
     pub outputs: Option<Vec<Spanned<String>>>,
     /// Per-case wall-clock limit, s.
     pub timeout_s: Option<f64>,
+    /// Per-case memory limit, MiB: the data segment of the case's process (heap and anonymous
+    /// mappings, `RLIMIT_DATA`). Enforced only when cases run in their own processes.
+    pub memory_limit_mb: Option<Spanned<f64>>,
     /// Message encoding: ros2msg (default) or json.
     #[serde(default)]
     pub format: Format,

@@ -79,9 +79,23 @@ impl CaseResult {
         }
     }
 
+    /// The row of a case stopped by Ctrl-C (or SIGTERM) before it ended; `why` says when.
+    pub fn cancelled(plan: &Plan, case: &Case, why: &str) -> Self {
+        CaseResult {
+            error: Some(why.into()),
+            end: "cancelled".into(),
+            ..CaseResult::unrun(plan, case, parameters(case), CaseStatus::Cancelled)
+        }
+    }
+
     pub fn metric(&self, column: &str) -> Option<f64> {
         self.metrics.iter().find(|m| m.0 == column).map(|m| m.1)
     }
+}
+
+/// The case's assignments as (variable, value as text), the summary's parameter columns.
+pub fn parameters(case: &Case) -> Vec<(String, String)> {
+    case.assignments.iter().map(|a| (a.name.clone(), value_text(&a.value))).collect()
 }
 
 pub fn value_text(v: &Typed) -> String {
@@ -487,8 +501,7 @@ pub fn execute(
     cancel: &AtomicBool,
 ) -> Execution {
     let wall = Instant::now();
-    let parameters = case.assignments.iter().map(|a| (a.name.clone(), value_text(&a.value))).collect();
-    let mut result = CaseResult::unrun(plan, case, parameters, CaseStatus::Failed);
+    let mut result = CaseResult::unrun(plan, case, parameters(case), CaseStatus::Failed);
     let mut log = Vec::new();
     let ran = run(plan, lib, case, recorder, cancel, &mut log);
     if let Some(p) = &ran.progress {
@@ -509,7 +522,7 @@ pub fn execute(
         Err(f) => {
             result.error = Some(f.to_string());
             result.end = "failed".into();
-            log.push(format!("[fmurunner] case {} failed: {f}", case.id));
+            log.push(failure_line(case, &f.to_string()));
         }
     }
     result.wall_time_s = wall.elapsed().as_secs_f64();
@@ -532,6 +545,34 @@ pub fn run_case(plan: &Plan, lib: &Arc<FmuLibrary>, case: &Case, out: &Path, can
     }
     // Rename what is complete: the MCAP (if finished), the log, then the record last.
     keep_if_complete(&mut result, recorded, &mcap_tmp, &mcap_final);
+    write_log(&mut result, &log, &log_path(out, &case.id));
+    write_record(&mut result, &record_path(out, &case.id));
+    result
+}
+
+/// The runner's line in a failed case's log.
+fn failure_line(case: &Case, error: &str) -> String {
+    format!("[fmurunner] case {} failed: {error}", case.id)
+}
+
+/// Writes the files of a case that failed where [`run_case`] could not say so itself (its process
+/// died, or was killed at its time limit): no MCAP (an earlier one is removed, as for a failed
+/// recording), `log` and the runner's line as `<id>.log`, and the failed record. `wall_time_s`
+/// is the time the case took.
+pub fn record_failure(
+    plan: &Plan,
+    case: &Case,
+    out: &Path,
+    error: String,
+    mut log: Vec<String>,
+    wall_time_s: f64,
+) -> CaseResult {
+    let mut result = CaseResult::unrun(plan, case, parameters(case), CaseStatus::Failed);
+    log.push(failure_line(case, &error));
+    result.error = Some(error);
+    result.end = "failed".into();
+    result.wall_time_s = wall_time_s;
+    let _ = fs::remove_file(mcap_path(out, &case.id));
     write_log(&mut result, &log, &log_path(out, &case.id));
     write_record(&mut result, &record_path(out, &case.id));
     result

@@ -13,6 +13,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use rayon::prelude::*;
 
 use super::case::{run_case, CaseResult, CaseStatus};
+use super::isolate::{Isolation, WorkerError, Workers};
 use super::merge::{claim_folder, StudyError};
 use super::summary::{case_row, case_rows, write_summary, write_timing, TIMING};
 use super::temps::OwnerLock;
@@ -30,13 +31,20 @@ pub enum RunError {
     Study(#[from] StudyError),
     #[error("cannot start {threads} worker threads: {message}")]
     Pool { threads: usize, message: String },
+    #[error(transparent)]
+    Worker(#[from] WorkerError),
+    #[error("{scenario}: memory_limit_mb needs the cases in processes of their own (--isolation process); a run in the runner's own process cannot limit a case's memory")]
+    MemoryLimitInProcess { scenario: PathBuf },
 }
 
 impl RunError {
-    /// 3 for an FMU that cannot be loaded, 4 for the output folder.
+    /// 2 for a scenario this run cannot honour, 3 for an FMU that cannot be loaded, 4 for the
+    /// output folder, 5 for case workers that cannot start.
     pub fn exit_code(&self) -> i32 {
         match self {
+            RunError::MemoryLimitInProcess { .. } => 2,
             RunError::Load(_) => 3,
+            RunError::Worker(_) => 5,
             _ => 4,
         }
     }
@@ -55,11 +63,22 @@ pub struct RunOptions<'a> {
     /// Run as this shard of the study: its cases only (intersected with `only`), its own files
     /// only (`timing-<i>of<N>.csv`, no `summary.csv`).
     pub shard: Option<Shard>,
+    /// Where cases run: on this process's threads (the default of the library), or each in a
+    /// case worker process ([`super::isolate`]).
+    pub isolation: Isolation,
 }
 
 impl<'a> RunOptions<'a> {
     pub fn new(out_dir: impl Into<PathBuf>) -> Self {
-        Self { out_dir: out_dir.into(), threads: 0, resume: true, cancel: None, only: None, shard: None }
+        Self {
+            out_dir: out_dir.into(),
+            threads: 0,
+            resume: true,
+            cancel: None,
+            only: None,
+            shard: None,
+            isolation: Isolation::InProcess,
+        }
     }
 }
 
@@ -125,6 +144,9 @@ pub fn shard_timing_name(shard: Shard) -> String {
 /// before anything is written; `resume: false` on a whole run takes such a folder over instead.
 pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Result<BatchReport, RunError> {
     let lib = plan.fmu.load()?;
+    if matches!(opts.isolation, Isolation::InProcess) && plan.memory_limit_bytes.is_some() {
+        return Err(RunError::MemoryLimitInProcess { scenario: plan.scenario_path.clone() });
+    }
     let out = &opts.out_dir;
     let out_err = |source| RunError::Output { path: out.clone(), source };
     claim_folder(plan, out, !opts.resume && opts.shard.is_none())?;
@@ -141,6 +163,10 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
     let to_run: HashSet<&str> =
         selected.iter().zip(&previous).filter(|(_, p)| p.is_none()).map(|(c, _)| c.id.as_str()).collect();
     remove_stale_temporaries(out, &to_run);
+    let workers = match &opts.isolation {
+        Isolation::Process(cmd) if !to_run.is_empty() => Some(Workers::start(plan, cmd, out)?),
+        _ => None,
+    };
     observer.started(selected.len(), reused);
 
     let pool = rayon::ThreadPoolBuilder::new()
@@ -156,7 +182,9 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
                     return p;
                 }
                 let r = if cancel.load(Ordering::Relaxed) {
-                    cancelled(plan, case)
+                    CaseResult::cancelled(plan, case, "not started: cancelled")
+                } else if let Some(w) = &workers {
+                    w.run_case(case, cancel)
                 } else {
                     run_case(plan, &lib, case, out, cancel)
                 };
@@ -167,6 +195,7 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
             })
             .collect()
     });
+    drop(workers); // every worker ends before the tables are written
     let interrupted = cancel.load(Ordering::Relaxed);
     // The tables are made from the rows on disk (as `merge` makes them), other runs' and shards'
     // cases included; a case of this run whose record could not be written keeps its row from
@@ -189,12 +218,4 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
         }
     }
     Ok(BatchReport { results, interrupted })
-}
-
-fn cancelled(plan: &Plan, case: &Case) -> CaseResult {
-    CaseResult {
-        error: Some("not started: cancelled".into()),
-        end: "cancelled".into(),
-        ..CaseResult::unrun(plan, case, Vec::new(), CaseStatus::Cancelled)
-    }
 }

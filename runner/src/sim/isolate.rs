@@ -1,0 +1,704 @@
+//! Process isolation: cases run in child processes ("case workers"), so an FMU that crashes,
+//! aborts, overflows its stack, hangs or allocates without bound fails its own case and the
+//! batch goes on.
+//!
+//! A worker is this runner's own executable started with a hidden subcommand (`fmu-runner
+//! worker`). It reads a [`Setup`] line on its standard input: the scenario text and path, the
+//! folder the parent unpacked the FMU into, the output folder and the plan's fingerprint. It
+//! rebuilds the same plan ([`Plan::from_yaml_str_unpacked`]: same cases, ids and fingerprint),
+//! loads the FMU's binary, takes its own owner lock on the output folder and answers
+//! [`Reply::Ready`]. It then runs one case per request line with [`run_case`], the batch path of
+//! an in-process run, so it writes exactly the files an in-process run writes, and answers each
+//! with the case's row. Its standard output carries only this protocol: the FMU's own prints go
+//! to standard error (stdout is moved there), which the parent passes on to its own and keeps
+//! the end of for the case log.
+//!
+//! The parent keeps up to one worker per thread and reuses it case after case. It enforces the
+//! limits: the wall time (`timeout_s`; the worker stops a case itself between steps, the parent
+//! kills a worker that has not answered [`kill_grace`] later, stuck inside an FMU call) and the
+//! memory (`memory_limit_mb`: the worker's resident memory, read every 20 ms from
+//! `/proc/<pid>/statm`, the worker killed above it; and, against an allocation faster than that,
+//! its data segment, `RLIMIT_DATA`, at twice the limit, where allocations fail). A worker that
+//! dies fails the case it was running with the reason read from its end (the signal, a stack
+//! overflow, the memory limit; [`death_reason`]); the parent removes its temporaries,
+//! writes the case's log and record ([`super::case::record_failure`]) and starts a fresh worker
+//! for the next case. Workers run in a process group of their own (a Ctrl-C on the terminal
+//! reaches the runner only, which stops them) and die with the runner (`PR_SET_PDEATHSIG`), and
+//! they never dump core.
+use std::collections::HashSet;
+use std::io::{BufRead, BufReader, Read, Write};
+use std::os::unix::io::FromRawFd;
+use std::os::unix::process::CommandExt;
+use std::path::{Path, PathBuf};
+use std::process::{Child, ChildStdin, Command, Stdio};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
+use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use super::case::{record_failure, run_case, CaseResult};
+use super::temps::{remove_stale, OwnerLock};
+use crate::scenario::{Case, Plan};
+
+/// How a run executes its cases.
+#[derive(Debug, Clone, Default)]
+pub enum Isolation {
+    /// On the runner's own threads: cheapest, but a crashing FMU takes the batch with it.
+    #[default]
+    InProcess,
+    /// Each case in a case worker started as `program args…` (the runner's executable and the
+    /// arguments that make it a worker: `fmu-runner worker`).
+    Process(WorkerCommand),
+}
+
+/// The command that starts a case worker.
+#[derive(Debug, Clone)]
+pub struct WorkerCommand {
+    pub program: PathBuf,
+    pub args: Vec<String>,
+}
+
+impl WorkerCommand {
+    /// This process's own executable with `worker`: what `fmu-runner run` uses.
+    pub fn current_exe() -> std::io::Result<Self> {
+        Ok(Self { program: std::env::current_exe()?, args: vec!["worker".into()] })
+    }
+}
+
+/// The first line a worker reads: what it needs to rebuild the parent's plan.
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
+pub struct Setup {
+    pub scenario_path: PathBuf,
+    pub scenario_text: String,
+    /// The folder the parent unpacked the FMU into (kept by the parent while workers run).
+    pub unpacked: PathBuf,
+    pub out_dir: PathBuf,
+    /// The parent's plan fingerprint; a worker whose plan differs refuses to run.
+    pub fingerprint: String,
+}
+
+/// A request: run case `case` (its index in the plan).
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
+pub struct Request {
+    pub case: usize,
+}
+
+/// A worker's answers, one JSON line each.
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
+pub enum Reply {
+    Ready,
+    SetupFailed(String),
+    Done(Box<CaseResult>),
+}
+
+/// The body of `fmu-runner worker`: serves requests until its standard input ends. An error is
+/// a setup that failed (also told to the parent as [`Reply::SetupFailed`]).
+pub fn serve() -> Result<(), String> {
+    // The protocol keeps the original stdout; the FMU's prints go to stderr from here on.
+    // SAFETY: dup/dup2 on the process's own standard descriptors; `proto` is a fresh descriptor
+    // owned by the File from here on.
+    let proto = unsafe {
+        let fd = libc::dup(1);
+        if fd < 0 || libc::dup2(2, 1) < 0 {
+            return Err(format!("cannot set up the worker's output: {}", std::io::Error::last_os_error()));
+        }
+        std::io::BufWriter::new(std::fs::File::from_raw_fd(fd))
+    };
+    // Cases run on a thread of the standard size, as the runner's own threads run them in
+    // process: an FMU gets the same stack either way, and an overflow of it hits the thread's
+    // guard page, which the Rust runtime reports ("has overflowed its stack").
+    let case_thread = std::thread::Builder::new().name("case".into()).spawn(move || {
+        overflow::watch_this_thread();
+        serve_on(proto)
+    });
+    match case_thread {
+        Ok(h) => h.join().unwrap_or_else(|_| Err("the case thread panicked".into())),
+        Err(e) => Err(format!("cannot start the case thread: {e}")),
+    }
+}
+
+fn serve_on(mut proto: impl Write) -> Result<(), String> {
+    let mut send = |reply: &Reply| -> Result<(), String> {
+        let line = serde_json::to_string(reply).map_err(|e| e.to_string())?;
+        writeln!(proto, "{line}").and_then(|_| proto.flush()).map_err(|e| format!("the runner is gone: {e}"))
+    };
+    let stdin = std::io::stdin();
+    let mut input = stdin.lock();
+    let mut line = String::new();
+    let setup = match input.read_line(&mut line) {
+        Ok(0) => return Ok(()),
+        Ok(_) => serde_json::from_str::<Setup>(&line).map_err(|e| format!("bad setup line: {e}")),
+        Err(e) => Err(format!("cannot read the setup: {e}")),
+    };
+    let ready = setup.and_then(|s| {
+        let plan =
+            Plan::from_yaml_str_unpacked(&s.scenario_text, &s.scenario_path, &s.unpacked).map_err(|e| e.to_string())?;
+        if plan.fingerprint != s.fingerprint {
+            return Err(format!(
+                "the worker's plan has fingerprint {}, the runner's {}: different runner versions",
+                plan.fingerprint, s.fingerprint
+            ));
+        }
+        let lib = plan.fmu.load().map_err(|e| e.to_string())?;
+        let lock = OwnerLock::take(&s.out_dir).map_err(|e| format!("output folder {}: {e}", s.out_dir.display()))?;
+        Ok((plan, lib, lock, s.out_dir))
+    });
+    let (plan, lib, _lock, out) = match ready {
+        Ok(r) => r,
+        Err(e) => {
+            let _ = send(&Reply::SetupFailed(e.clone()));
+            return Err(e);
+        }
+    };
+    send(&Reply::Ready)?;
+    let never = AtomicBool::new(false);
+    loop {
+        line.clear();
+        match input.read_line(&mut line) {
+            Ok(0) => return Ok(()),
+            Ok(_) => {}
+            Err(e) => return Err(format!("cannot read a request: {e}")),
+        }
+        let req: Request = serde_json::from_str(&line).map_err(|e| format!("bad request {line:?}: {e}"))?;
+        let case = plan.cases.get(req.case).ok_or_else(|| format!("no case {} in the plan", req.case))?;
+        let result = run_case(&plan, &lib, case, &out, &never);
+        send(&Reply::Done(Box::new(result)))?;
+    }
+}
+
+/// Telling a stack overflow of the case thread from other invalid memory references. The Rust
+/// runtime recognises only a fault in the thread's guard page; a C function with frames larger
+/// than a page (common) jumps over it and faults further down. This handler counts any fault
+/// within [`WINDOW`] below the case thread's stack as its overflow, says so on stderr (where the
+/// parent reads it) and lets the fault kill the process as it would have.
+mod overflow {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    /// How far below the stack's end a fault still counts as its overflow, bytes.
+    pub const WINDOW: usize = 1 << 20;
+    pub const MESSAGE: &str = "fmu-runner worker: the case thread has overflowed its stack\n";
+    static STACK_END: AtomicUsize = AtomicUsize::new(0);
+
+    extern "C" fn on_fault(sig: libc::c_int, info: *mut libc::siginfo_t, _: *mut libc::c_void) {
+        // SAFETY: the kernel passes a valid siginfo; write and sigaction are async-signal-safe.
+        unsafe {
+            let addr = (*info).si_addr() as usize;
+            let end = STACK_END.load(Ordering::Relaxed);
+            if end != 0 && addr < end + 4096 && addr + WINDOW >= end {
+                libc::write(2, MESSAGE.as_ptr().cast(), MESSAGE.len());
+            }
+            // Back to the default action: the faulting access runs again and ends the process.
+            let mut dfl: libc::sigaction = std::mem::zeroed();
+            dfl.sa_sigaction = libc::SIG_DFL;
+            libc::sigaction(sig, &dfl, std::ptr::null_mut());
+        }
+    }
+
+    /// Records the calling thread's stack end and installs the handler (on the alternate signal
+    /// stack the Rust runtime gives every thread it starts).
+    pub fn watch_this_thread() {
+        // SAFETY: pthread_getattr_np fills `attr` for the calling thread, destroyed after use;
+        // sigaction is given a fully initialised action.
+        unsafe {
+            let mut attr: libc::pthread_attr_t = std::mem::zeroed();
+            if libc::pthread_getattr_np(libc::pthread_self(), &mut attr) == 0 {
+                let mut addr: *mut libc::c_void = std::ptr::null_mut();
+                let mut size = 0;
+                if libc::pthread_attr_getstack(&attr, &mut addr, &mut size) == 0 {
+                    STACK_END.store(addr as usize, Ordering::Relaxed);
+                }
+                libc::pthread_attr_destroy(&mut attr);
+            }
+            let mut act: libc::sigaction = std::mem::zeroed();
+            act.sa_sigaction = on_fault as *const () as usize;
+            act.sa_flags = libc::SA_SIGINFO | libc::SA_ONSTACK;
+            libc::sigemptyset(&mut act.sa_mask);
+            libc::sigaction(libc::SIGSEGV, &act, std::ptr::null_mut());
+            libc::sigaction(libc::SIGBUS, &act, std::ptr::null_mut());
+        }
+    }
+}
+
+/// How long after its time limit the parent waits for a case before it kills the worker: 1 s
+/// plus a tenth of the limit (the worker itself stops a case between two steps).
+pub fn kill_grace(limit: Duration) -> Duration {
+    Duration::from_secs(1) + limit / 10
+}
+
+/// How often a waiting parent looks at Ctrl-C and the deadline.
+const POLL: Duration = Duration::from_millis(20);
+/// The end of a worker's standard error kept for the case log, bytes.
+const TAIL_BYTES: usize = 8192;
+/// A worker's data segment limit, in memory limits: allocations fail there.
+const DATA_LIMIT_FACTOR: u64 = 2;
+
+/// The resident memory of process `pid`, bytes (`None` once it is gone).
+fn resident_bytes(pid: libc::pid_t) -> Option<u64> {
+    let statm = std::fs::read_to_string(format!("/proc/{pid}/statm")).ok()?;
+    let pages: u64 = statm.split_whitespace().nth(1)?.parse().ok()?;
+    // SAFETY: sysconf has no preconditions.
+    let page = unsafe { libc::sysconf(libc::_SC_PAGESIZE) }.max(1) as u64;
+    Some(pages * page)
+}
+
+/// How a worker process ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Exit {
+    Code(i32),
+    Signal(i32),
+}
+
+/// The name and meaning of the signals an FMU ends a process with.
+pub fn signal_name(sig: i32) -> (&'static str, &'static str) {
+    match sig {
+        libc::SIGSEGV => ("SIGSEGV", "invalid memory reference"),
+        libc::SIGABRT => ("SIGABRT", "aborted"),
+        libc::SIGBUS => ("SIGBUS", "bus error"),
+        libc::SIGFPE => ("SIGFPE", "arithmetic exception"),
+        libc::SIGILL => ("SIGILL", "illegal instruction"),
+        libc::SIGKILL => ("SIGKILL", "killed"),
+        libc::SIGTERM => ("SIGTERM", "terminated"),
+        libc::SIGINT => ("SIGINT", "interrupted"),
+        libc::SIGTRAP => ("SIGTRAP", "trap"),
+        libc::SIGSYS => ("SIGSYS", "bad system call"),
+        libc::SIGXCPU => ("SIGXCPU", "CPU time limit"),
+        _ => ("signal", "unknown"),
+    }
+}
+
+/// Why a worker that died during a case ended, from its exit, the end of its standard error,
+/// its peak resident memory and the memory limit it ran under.
+pub fn death_reason(exit: Exit, stderr_tail: &str, peak_rss_bytes: u64, memory_limit_bytes: Option<u64>) -> String {
+    let how = match exit {
+        Exit::Signal(s) => {
+            let (name, meaning) = signal_name(s);
+            format!("{name} ({meaning}, signal {s})")
+        }
+        Exit::Code(c) => format!("exit status {c}"),
+    };
+    if stderr_tail.contains("has overflowed its stack") || stderr_tail.contains(overflow::MESSAGE.trim_end()) {
+        return format!(
+            "stack overflow: the case overflowed its thread's stack (in the FMU); its process ended by {how}"
+        );
+    }
+    if let Some(limit) = memory_limit_bytes {
+        // Allocations fail at the data segment's limit (twice the memory limit), faster than the
+        // parent looks; what the FMU does then differs (a null pointer written, an abort). Its
+        // resident memory has passed the limit by then, or Rust's allocator said so.
+        if stderr_tail.contains("memory allocation of") || peak_rss_bytes >= limit {
+            return format!(
+                "memory limit: the case's process reached its limit of {:.0} MiB and ended by {how}",
+                mib(limit)
+            );
+        }
+    }
+    match exit {
+        Exit::Signal(_) => format!("the case's process was killed by {how}"),
+        Exit::Code(_) => format!("the case's process ended with {how} before the case did"),
+    }
+}
+
+fn mib(bytes: u64) -> f64 {
+    bytes as f64 / (1024.0 * 1024.0)
+}
+
+/// The last `TAIL_BYTES` of a worker's standard error.
+#[derive(Default)]
+struct Tail(Vec<u8>);
+
+impl Tail {
+    fn push(&mut self, b: &[u8]) {
+        self.0.extend_from_slice(b);
+        if self.0.len() > TAIL_BYTES {
+            let cut = self.0.len() - TAIL_BYTES;
+            self.0.drain(..cut);
+        }
+    }
+    fn text(&self) -> String {
+        String::from_utf8_lossy(&self.0).into_owned()
+    }
+}
+
+/// One live worker process and the threads that read its two outputs.
+struct Worker {
+    child: Child,
+    stdin: Option<ChildStdin>,
+    replies: Receiver<String>,
+    stderr: Arc<Mutex<Tail>>,
+    readers: Vec<JoinHandle<()>>,
+    reaped: bool,
+}
+
+/// What a worker's end tells: how it ended, the end of its stderr, its peak resident memory.
+struct Death {
+    exit: Exit,
+    stderr: String,
+    peak_rss_bytes: u64,
+}
+
+impl Death {
+    /// No worker ended (none could start).
+    fn none() -> Self {
+        Death { exit: Exit::Code(0), stderr: String::new(), peak_rss_bytes: 0 }
+    }
+}
+
+impl Worker {
+    fn spawn(cmd: &WorkerCommand, memory_limit_bytes: Option<u64>) -> std::io::Result<Worker> {
+        let parent = std::process::id() as libc::pid_t;
+        let mut c = Command::new(&cmd.program);
+        c.args(&cmd.args).stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped());
+        // SAFETY: between fork and exec only async-signal-safe calls (setpgid, prctl, getppid,
+        // setrlimit, _exit), on values copied in before the fork.
+        unsafe {
+            c.pre_exec(move || {
+                libc::setpgid(0, 0);
+                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL);
+                if libc::getppid() != parent {
+                    libc::_exit(1); // the runner died before the line above took effect
+                }
+                let none = libc::rlimit { rlim_cur: 0, rlim_max: 0 };
+                libc::setrlimit(libc::RLIMIT_CORE, &none);
+                if let Some(b) = memory_limit_bytes {
+                    let b = b.saturating_mul(DATA_LIMIT_FACTOR) as libc::rlim_t;
+                    let lim = libc::rlimit { rlim_cur: b, rlim_max: b };
+                    if libc::setrlimit(libc::RLIMIT_DATA, &lim) != 0 {
+                        return Err(std::io::Error::last_os_error());
+                    }
+                }
+                Ok(())
+            });
+        }
+        let mut child = c.spawn()?;
+        let stdin = child.stdin.take();
+        let mut out = BufReader::new(child.stdout.take().expect("piped"));
+        let mut err = child.stderr.take().expect("piped");
+        let (tx, replies) = mpsc::channel();
+        let stderr = Arc::new(Mutex::new(Tail::default()));
+        let tail = stderr.clone();
+        let readers = vec![
+            std::thread::spawn(move || {
+                let mut line = String::new();
+                while matches!(out.read_line(&mut line), Ok(n) if n > 0) {
+                    if tx.send(std::mem::take(&mut line)).is_err() {
+                        break;
+                    }
+                }
+            }),
+            std::thread::spawn(move || {
+                let mut buf = [0u8; 4096];
+                while let Ok(n @ 1..) = err.read(&mut buf) {
+                    let _ = std::io::stderr().write_all(&buf[..n]);
+                    tail.lock().unwrap_or_else(|p| p.into_inner()).push(&buf[..n]);
+                }
+            }),
+        ];
+        Ok(Worker { child, stdin, replies, stderr, readers, reaped: false })
+    }
+
+    fn send(&mut self, line: &str) -> bool {
+        match &mut self.stdin {
+            Some(s) => writeln!(s, "{line}").and_then(|_| s.flush()).is_ok(),
+            None => false,
+        }
+    }
+
+    fn pid(&self) -> libc::pid_t {
+        self.child.id() as libc::pid_t
+    }
+
+    /// Kills the worker (its whole process group) and reaps it.
+    fn kill(&mut self) -> Death {
+        if !self.reaped {
+            // SAFETY: signals our own child's process group, which exists until it is reaped.
+            unsafe {
+                libc::kill(-self.pid(), libc::SIGKILL);
+                libc::kill(self.pid(), libc::SIGKILL);
+            }
+        }
+        self.reap()
+    }
+
+    /// Waits for the worker to end (its output has ended or it was killed), then for its
+    /// readers, so the end of its stderr is complete.
+    fn reap(&mut self) -> Death {
+        let mut status = 0;
+        // SAFETY: an all-zero rusage is a valid value for wait4 to fill.
+        let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+        if !self.reaped {
+            loop {
+                // SAFETY: waits for our own child, not yet reaped; the pointers are valid.
+                let r = unsafe { libc::wait4(self.pid(), &mut status, 0, &mut usage) };
+                if r >= 0 || std::io::Error::last_os_error().raw_os_error() != Some(libc::EINTR) {
+                    break;
+                }
+            }
+            self.reaped = true;
+        }
+        self.stdin = None;
+        for r in self.readers.drain(..) {
+            let _ = r.join();
+        }
+        let exit = if libc::WIFSIGNALED(status) {
+            Exit::Signal(libc::WTERMSIG(status))
+        } else {
+            Exit::Code(libc::WEXITSTATUS(status))
+        };
+        let stderr = self.stderr.lock().unwrap_or_else(|p| p.into_inner()).text();
+        Death { exit, stderr, peak_rss_bytes: usage.ru_maxrss.max(0) as u64 * 1024 }
+    }
+
+    /// Waits for the next reply line until `deadline`, watching `cancel` and the resident
+    /// memory against `memory_limit`.
+    fn next_reply(&self, deadline: Option<Instant>, memory_limit: Option<u64>, cancel: &AtomicBool) -> Wait {
+        loop {
+            match self.replies.recv_timeout(POLL) {
+                Ok(line) => return Wait::Line(line),
+                Err(RecvTimeoutError::Disconnected) => return Wait::Gone,
+                Err(RecvTimeoutError::Timeout) => {
+                    if cancel.load(Ordering::Relaxed) {
+                        return Wait::Cancelled;
+                    }
+                    if deadline.is_some_and(|d| Instant::now() >= d) {
+                        return Wait::Late;
+                    }
+                    if let Some(limit) = memory_limit {
+                        match resident_bytes(self.pid()) {
+                            Some(rss) if rss > limit => return Wait::OverMemory(rss),
+                            _ => {}
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
+
+impl Drop for Worker {
+    fn drop(&mut self) {
+        if self.reaped {
+            return;
+        }
+        // Asked to end (its input closes); killed if it has not after a second.
+        self.stdin = None;
+        let end = Instant::now() + Duration::from_secs(1);
+        while Instant::now() < end {
+            let mut status = 0;
+            // SAFETY: polls our own child, not yet reaped.
+            if unsafe { libc::waitpid(self.pid(), &mut status, libc::WNOHANG) } != 0 {
+                self.reaped = true;
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(2));
+        }
+        self.kill();
+    }
+}
+
+enum Wait {
+    Line(String),
+    Gone,
+    Late,
+    /// Resident memory above the limit, bytes.
+    OverMemory(u64),
+    Cancelled,
+}
+
+/// Why starting a worker failed.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot start a case worker ({program}): {message}")]
+pub struct WorkerError {
+    pub program: PathBuf,
+    pub message: String,
+}
+
+/// The case workers of one run, reused case after case.
+pub struct Workers<'p> {
+    plan: &'p Plan,
+    cmd: WorkerCommand,
+    out: PathBuf,
+    setup: String,
+    idle: Mutex<Vec<Worker>>,
+}
+
+impl<'p> Workers<'p> {
+    /// Starts one worker for `plan` writing into `out` and waits until it is ready, so a worker
+    /// that cannot start at all is one error before any case runs.
+    pub fn start(plan: &'p Plan, cmd: &WorkerCommand, out: &Path) -> Result<Self, WorkerError> {
+        let setup = Setup {
+            scenario_path: plan.scenario_path.clone(),
+            scenario_text: plan.scenario_text.clone(),
+            unpacked: plan.fmu.dir.path().to_path_buf(),
+            out_dir: out.to_path_buf(),
+            fingerprint: plan.fingerprint.clone(),
+        };
+        let setup = serde_json::to_string(&setup).expect("a setup is serialisable");
+        let w = Workers { plan, cmd: cmd.clone(), out: out.to_path_buf(), setup, idle: Mutex::new(Vec::new()) };
+        let first = w.spawn_ready(&AtomicBool::new(false))?;
+        w.idle.lock().unwrap_or_else(|p| p.into_inner()).push(first);
+        Ok(w)
+    }
+
+    fn error(&self, message: String) -> WorkerError {
+        WorkerError { program: self.cmd.program.clone(), message }
+    }
+
+    fn spawn_ready(&self, cancel: &AtomicBool) -> Result<Worker, WorkerError> {
+        let mut w = Worker::spawn(&self.cmd, self.plan.memory_limit_bytes).map_err(|e| self.error(e.to_string()))?;
+        if !w.send(&self.setup) {
+            let d = w.reap();
+            return Err(self.error(format!("it ended at once ({})", death_reason(d.exit, &d.stderr, 0, None))));
+        }
+        match w.next_reply(None, None, cancel) {
+            Wait::Line(l) => match serde_json::from_str::<Reply>(&l) {
+                Ok(Reply::Ready) => Ok(w),
+                Ok(Reply::SetupFailed(m)) => Err(self.error(m)),
+                _ => Err(self.error(format!("it answered {:?} instead of being ready", l.trim_end()))),
+            },
+            Wait::Gone => {
+                let d = w.reap();
+                Err(self.error(format!(
+                    "{} before it was ready; its standard error ends: {}",
+                    death_reason(d.exit, &d.stderr, d.peak_rss_bytes, self.plan.memory_limit_bytes),
+                    d.stderr.trim_end()
+                )))
+            }
+            Wait::Late | Wait::OverMemory(_) | Wait::Cancelled => {
+                w.kill();
+                Err(self.error("cancelled before it was ready".into()))
+            }
+        }
+    }
+
+    /// Runs `case` in a worker (an idle one, or a new one) and returns its row; a worker that
+    /// dies or is killed fails the case, with its files written here.
+    pub fn run_case(&self, case: &Case, cancel: &AtomicBool) -> CaseResult {
+        let plan = self.plan;
+        let wall = Instant::now();
+        let idle = self.idle.lock().unwrap_or_else(|p| p.into_inner()).pop();
+        let mut w = match idle.map_or_else(|| self.spawn_ready(cancel), Ok) {
+            Ok(w) => w,
+            Err(_) if cancel.load(Ordering::Relaxed) => return CaseResult::cancelled(plan, case, "cancelled"),
+            Err(e) => return self.failed(case, e.to_string(), &Death::none(), wall),
+        };
+        w.stderr.lock().unwrap_or_else(|p| p.into_inner()).0.clear();
+        let request = serde_json::to_string(&Request { case: case.index }).expect("a request is serialisable");
+        let deadline = plan.timeout.map(|t| wall + t + kill_grace(t));
+        let limit = plan.memory_limit_bytes;
+        let wait = if w.send(&request) { w.next_reply(deadline, limit, cancel) } else { Wait::Gone };
+        match wait {
+            Wait::Line(l) => match serde_json::from_str::<Reply>(&l) {
+                Ok(Reply::Done(r)) if r.index == case.index => {
+                    self.idle.lock().unwrap_or_else(|p| p.into_inner()).push(w);
+                    *r
+                }
+                _ => {
+                    let d = w.kill();
+                    self.clear(case);
+                    let why =
+                        format!("the case worker answered {:?} to a request for case {}", l.trim_end(), case.index);
+                    self.failed(case, why, &d, wall)
+                }
+            },
+            Wait::Gone => {
+                let d = w.reap();
+                self.clear(case);
+                let why = death_reason(d.exit, &d.stderr, d.peak_rss_bytes, plan.memory_limit_bytes);
+                self.failed(case, why, &d, wall)
+            }
+            Wait::Late => {
+                let d = w.kill();
+                self.clear(case);
+                let limit = plan.timeout.expect("a deadline comes from a timeout");
+                let why = format!(
+                    "timeout: the case took longer than {} s of wall clock and had not returned from the FMU {} s later; its process was killed",
+                    limit.as_secs_f64(),
+                    kill_grace(limit).as_secs_f64()
+                );
+                self.failed(case, why, &d, wall)
+            }
+            Wait::OverMemory(rss) => {
+                let d = w.kill();
+                self.clear(case);
+                let why = format!(
+                    "memory limit: the case's process held more than its limit of {:.0} MiB; it was killed",
+                    mib(limit.unwrap_or(0))
+                );
+                let mut d = d;
+                d.peak_rss_bytes = d.peak_rss_bytes.max(rss);
+                self.failed(case, why, &d, wall)
+            }
+            Wait::Cancelled => {
+                w.kill();
+                self.clear(case);
+                CaseResult::cancelled(plan, case, "cancelled")
+            }
+        }
+    }
+
+    /// Removes what a dead worker left of `case` under temporary names.
+    fn clear(&self, case: &Case) {
+        let ids: HashSet<&str> = [case.id.as_str()].into_iter().collect();
+        remove_stale(&self.out, &ids);
+    }
+
+    /// The failure of `case`, its worker's end `d` told in the log (its stderr's end and its
+    /// peak memory: measured values stay out of the summary, which a rerun reproduces).
+    fn failed(&self, case: &Case, why: String, d: &Death, wall: Instant) -> CaseResult {
+        let mut log: Vec<String> = Vec::new();
+        if !d.stderr.trim().is_empty() {
+            log.push("[fmurunner] the end of the case process's standard error:".into());
+            log.extend(d.stderr.lines().map(str::to_string));
+        }
+        if d.peak_rss_bytes > 0 {
+            log.push(format!("[fmurunner] the case's process held at most {:.1} MiB", mib(d.peak_rss_bytes)));
+        }
+        record_failure(self.plan, case, &self.out, why, log, wall.elapsed().as_secs_f64())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reasons_name_the_signal_the_stack_and_the_memory_limit() {
+        let segv = death_reason(Exit::Signal(libc::SIGSEGV), "", 10 << 20, None);
+        assert_eq!(segv, "the case's process was killed by SIGSEGV (invalid memory reference, signal 11)");
+        let abrt = death_reason(Exit::Signal(libc::SIGABRT), "boom\n", 10 << 20, Some(256 << 20));
+        assert!(abrt.contains("SIGABRT (aborted, signal 6)") && !abrt.contains("memory"), "{abrt}");
+        let stack = "\nthread 'main' has overflowed its stack\nfatal runtime error: stack overflow\n";
+        let so = death_reason(Exit::Signal(libc::SIGABRT), stack, 10 << 20, Some(256 << 20));
+        assert!(so.starts_with("stack overflow: "), "{so}");
+        let mem = death_reason(Exit::Signal(libc::SIGSEGV), "", 260 << 20, Some(256 << 20));
+        assert_eq!(mem, "memory limit: the case's process reached its limit of 256 MiB and ended by SIGSEGV (invalid memory reference, signal 11)");
+        let rust_oom = death_reason(
+            Exit::Signal(libc::SIGABRT),
+            "memory allocation of 64 bytes failed\n",
+            1 << 20,
+            Some(256 << 20),
+        );
+        assert!(rust_oom.starts_with("memory limit"), "{rust_oom}");
+        // Below the limit and no allocation failure said: not the memory limit.
+        let low = death_reason(Exit::Signal(libc::SIGSEGV), "", 255 << 20, Some(256 << 20));
+        assert!(low.starts_with("the case's process was killed by SIGSEGV"), "{low}");
+        let code = death_reason(Exit::Code(3), "", 0, None);
+        assert_eq!(code, "the case's process ended with exit status 3 before the case did");
+    }
+
+    #[test]
+    fn the_stderr_tail_keeps_the_last_bytes() {
+        let mut t = Tail::default();
+        t.push(&vec![b'a'; TAIL_BYTES]);
+        t.push(b"end");
+        assert_eq!(t.0.len(), TAIL_BYTES);
+        assert!(t.text().ends_with("aend"));
+    }
+
+    #[test]
+    fn the_grace_grows_with_the_limit() {
+        assert_eq!(kill_grace(Duration::from_secs(2)), Duration::from_millis(1200));
+        assert_eq!(kill_grace(Duration::from_secs(100)), Duration::from_secs(11));
+    }
+}
