@@ -8,7 +8,9 @@
 //!    all to MCAP and reduces metrics): target <= 10 %; the same under other logging settings,
 //!    and with no recorder at all (an optimiser evaluation);
 //! 2. the whole batch on 1 thread and on 2 threads: target >= 1.8x;
-//! 3. the same cases through fmpy simulate_fmu one by one (Python, $GLIDER_PYTHON): the ratio.
+//! 3. the same cases through fmpy simulate_fmu one by one (Python, $GLIDER_PYTHON): the ratio;
+//! 4. process isolation (each case in a case worker) against in-process: the long case, the
+//!    batch on 2 threads, and the batch cut to 10 steps a case (the cost per case).
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -23,7 +25,12 @@ fn cpu_s() -> f64 {
 
 use fmu_runner::fmu::{Instance, VarType};
 use fmu_runner::scenario::{Plan, Typed};
-use fmu_runner::sim::{execute, run_plan, NoRecorder, Quiet, RunOptions};
+use fmu_runner::sim::{execute, run_plan, Isolation, NoRecorder, Quiet, RunOptions, WorkerCommand};
+
+/// The runner's own executable as the case worker.
+fn isolated() -> Isolation {
+    Isolation::Process(WorkerCommand { program: env!("CARGO_BIN_EXE_fmu-runner").into(), args: vec!["worker".into()] })
+}
 
 /// Instantiate, set the case's values, initialise, step with every output read, terminate,
 /// free: the FMU's own work for one case, with no recording.
@@ -69,8 +76,9 @@ fn direct_loop(plan: &Plan) -> (f64, u64, f64, f64) {
     (t_all.elapsed().as_secs_f64(), n, loop_s, cpu_s() - c_all)
 }
 
-fn runner_single(plan: &Plan, dir: &Path) -> (f64, f64) {
+fn runner_single(plan: &Plan, dir: &Path, isolation: Isolation) -> (f64, f64) {
     let mut o = RunOptions::new(dir);
+    o.isolation = isolation;
     o.threads = 1;
     o.resume = false;
     o.only = Some(vec![0]);
@@ -97,9 +105,11 @@ fn unrecorded(plan: &Plan) -> (f64, f64) {
     (dt, dc)
 }
 
-/// (wall s, CPU s) of the whole batch on `threads` threads.
-fn batch(plan: &Plan, dir: &Path, threads: usize) -> (f64, f64) {
+/// (wall s, CPU s) of the whole batch on `threads` threads (CPU: the runner's own; with
+/// isolation the workers' CPU time is not in it).
+fn batch(plan: &Plan, dir: &Path, threads: usize, isolation: Isolation) -> (f64, f64) {
     let mut o = RunOptions::new(dir);
+    o.isolation = isolation;
     o.threads = threads;
     o.resume = false;
     let t0 = Instant::now();
@@ -146,6 +156,8 @@ fn main() {
     long.timeout = None;
     let batch_plan = plan;
     let plan = long;
+    let long_plan = Plan::from_yaml_file(&scenario).unwrap();
+    let long_plan = Plan { stop_time: plan.stop_time, timeout: None, ..long_plan };
     let inf = f64::INFINITY;
     let (mut direct, mut runner, mut steps, mut loop_only, mut direct_cpu, mut runner_cpu) =
         (inf, inf, 0, inf, inf, inf);
@@ -155,7 +167,7 @@ fn main() {
         loop_only = loop_only.min(l);
         direct_cpu = direct_cpu.min(dc);
         steps = n;
-        let (r, rc) = runner_single(&plan, &tmp.path().join(format!("single{i}")));
+        let (r, rc) = runner_single(&plan, &tmp.path().join(format!("single{i}")), Isolation::InProcess);
         runner = runner.min(r);
         runner_cpu = runner_cpu.min(rc);
     }
@@ -181,7 +193,7 @@ fn main() {
         change(&mut v);
         let (mut w, mut c) = (inf, inf);
         for i in 0..repeat {
-            let (wi, ci) = runner_single(&v, &tmp.path().join(format!("{tag}{i}")));
+            let (wi, ci) = runner_single(&v, &tmp.path().join(format!("{tag}{i}")), Isolation::InProcess);
             w = w.min(wi);
             c = c.min(ci);
         }
@@ -216,9 +228,9 @@ fn main() {
     let plan = batch_plan;
     let (mut t1, mut t2, mut c1, mut c2) = (inf, inf, inf, inf);
     for i in 0..repeat {
-        let (w, c) = batch(&plan, &tmp.path().join(format!("j1-{i}")), 1);
+        let (w, c) = batch(&plan, &tmp.path().join(format!("j1-{i}")), 1, Isolation::InProcess);
         (t1, c1) = if w < t1 { (w, c) } else { (t1, c1) };
-        let (w, c) = batch(&plan, &tmp.path().join(format!("j2-{i}")), 2);
+        let (w, c) = batch(&plan, &tmp.path().join(format!("j2-{i}")), 2, Isolation::InProcess);
         (t2, c2) = if w < t2 { (w, c) } else { (t2, c2) };
     }
     println!(
@@ -231,6 +243,39 @@ fn main() {
         c2 / t2,
         t1 / t2
     );
+
+    // 4. Process isolation against in-process, interleaved, best of `repeat` each: the long case
+    //    (cost per step), the batch on 2 threads, and the batch cut to 10 steps a case (cost per
+    //    case: starting workers, the request and the answer, the parent's bookkeeping).
+    let (mut li, mut lp) = (inf, inf);
+    for i in 0..repeat {
+        li = li.min(runner_single(&long_plan, &tmp.path().join(format!("li{i}")), isolated()).0);
+        lp = lp.min(runner_single(&long_plan, &tmp.path().join(format!("lp{i}")), Isolation::InProcess).0);
+    }
+    println!(
+        "isolation, the long case: in-process {:.3} us/step, isolated {:.3} us/step: {:+.1} %",
+        per(lp),
+        per(li),
+        (li / lp - 1.0) * 100.0
+    );
+    let mut short = Plan::from_yaml_file(&scenario).unwrap();
+    short.stop_time = short.start_time + 10.0 * short.step;
+    for (label, p) in [("the batch", &plan), ("the batch cut to 10 steps a case", &short)] {
+        let (mut bi, mut bp) = (inf, inf);
+        for i in 0..repeat {
+            bi = bi.min(batch(p, &tmp.path().join(format!("bi{i}")), 2, isolated()).0);
+            bp = bp.min(batch(p, &tmp.path().join(format!("bp{i}")), 2, Isolation::InProcess).0);
+        }
+        let n = p.cases.len() as f64;
+        println!(
+            "isolation, {label} ({} cases, 2 threads): in-process {:.3} s, isolated {:.3} s: {:+.1} %, {:+.3} ms a case",
+            p.cases.len(),
+            bp,
+            bi,
+            (bi / bp - 1.0) * 100.0,
+            (bi - bp) / n * 2.0 * 1e3
+        );
+    }
 
     // 3. fmpy, case by case, on the same cases.
     if args.iter().any(|a| a == "--no-fmpy") {

@@ -194,3 +194,16 @@ fn ctrl_c_stops_cleanly_and_a_rerun_finishes() {
     assert!(err.contains(&format!("{done} of 32 case(s) already complete")), "{err}");
     assert_eq!(files(&out).iter().filter(|x| x.ends_with(".mcap")).count(), 32);
 }
+
+#[test]
+fn an_output_path_that_is_a_file() {
+    let d = tempfile::tempdir().unwrap();
+    let s = scenario(d.path(), "mixed", GOOD);
+    let file = d.path().join("results");
+    std::fs::write(&file, "keep me").unwrap();
+    let o = runner(&["run", s.to_str().unwrap(), "-o", file.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(4), "{err}");
+    assert!(err.contains("is a file, not a folder"), "{err}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep me");
+}

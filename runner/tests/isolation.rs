@@ -51,7 +51,9 @@ fn workers_write_what_an_in_process_run_writes() {
          inputs:\n  u: [[0.0, 1.0], [1.0, 2.0]]\nmatrix:\n  product:\n    k: [0.5, 1.0, 2.0]\n    x0: [0.0, 1.0]\n\
          metrics:\n  lag.x: [final, integral]\n",
     );
-    let plan = Plan::from_yaml_file(&s).unwrap();
+    let mut plan = Plan::from_yaml_file(&s).unwrap();
+    // Changed after it was built (as the benches do): the workers get the plan as it is.
+    plan.stop_time = 0.6;
     let (a, b) = (d.path().join("in-process"), d.path().join("isolated"));
     assert!(run(&plan, &a, Isolation::InProcess).all_passed());
     assert!(run(&plan, &b, Isolation::Process(worker())).all_passed());
@@ -61,6 +63,8 @@ fn workers_write_what_an_in_process_run_writes() {
     for ((name, x), (_, y)) in fa.iter().zip(&fb) {
         assert!(x == y, "{name} differs between an in-process and an isolated run");
     }
+    let summary = String::from_utf8_lossy(&fb.iter().find(|f| f.0 == "summary.csv").unwrap().1).into_owned();
+    assert!(summary.lines().skip(1).all(|l| l.contains(",stop_time,0.6000000000000001,6,")), "{summary}");
 }
 
 const FAULTS: [(i64, &str); 6] = [

@@ -40,7 +40,7 @@ pub fn read_bounded(file: &Path, path: &Path) -> Result<String, DescriptionError
 }
 
 /// FMI 2.0 base types.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Serialize, serde::Deserialize)]
 pub enum VarType {
     Real,
     Integer,

@@ -40,7 +40,7 @@ impl PlanError {
 }
 
 /// A variable the plan touches, resolved against the model description.
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct VarRef {
     pub name: String,
     pub value_reference: u32,
@@ -49,20 +49,20 @@ pub struct VarRef {
 }
 
 /// A value for a variable.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Assignment {
     pub var: usize,
     pub name: String,
     pub value: Typed,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct PlannedEvent {
     pub time: f64,
     pub set: Vec<Assignment>,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct InputTable {
     pub var: usize,
     pub name: String,
@@ -88,7 +88,7 @@ impl InputTable {
     }
 }
 
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct MetricSpec {
     /// Index into `Plan::recorded`.
     pub recorded: usize,
@@ -98,7 +98,7 @@ pub struct MetricSpec {
 }
 
 /// One case: its stable id and every value it gives before initialisation.
-#[derive(Debug, Clone, serde::Serialize)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Case {
     pub index: usize,
     pub id: String,
@@ -149,26 +149,11 @@ impl Plan {
 
     /// As [`Self::from_yaml_file`], with the text given; `path` locates the FMU and names errors.
     pub fn from_yaml_str(text: &str, path: &Path) -> Result<Plan, PlanError> {
-        Self::from_yaml_with(text, path, Fmu::open)
-    }
-
-    /// As [`Self::from_yaml_str`], with the scenario's FMU already unpacked into `unpacked` by
-    /// another process (a case worker rebuilding its parent's plan): the same cases, ids and
-    /// fingerprint, without unpacking the archive again.
-    pub fn from_yaml_str_unpacked(text: &str, path: &Path, unpacked: &Path) -> Result<Plan, PlanError> {
-        Self::from_yaml_with(text, path, |fmu_path| Fmu::unpacked(fmu_path, unpacked))
-    }
-
-    fn from_yaml_with(
-        text: &str,
-        path: &Path,
-        open: impl FnOnce(&Path) -> Result<Fmu, crate::fmu::OpenError>,
-    ) -> Result<Plan, PlanError> {
         let file: ScenarioFile = serde_saphyr::from_str(text)
             .map_err(|e| PlanError::Yaml { path: path.to_path_buf(), message: e.to_string() })?;
         let base = path.parent().unwrap_or(Path::new("."));
         let fmu_path = base.join(&file.fmu.value);
-        let fmu = open(&fmu_path).map_err(|source| PlanError::Fmu {
+        let fmu = Fmu::open(&fmu_path).map_err(|source| PlanError::Fmu {
             scenario: path.to_path_buf(),
             fmu: fmu_path.clone(),
             line: file.fmu.referenced.line(),

@@ -10,7 +10,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use super::mcap_out::McapRecorder;
-use super::record::{slots, Outcome, Point, RecordError, Recorder, Sample, Slot};
+use super::record::{slots, storage_full, Outcome, Point, RecordError, Recorder, Sample, Slot};
 use crate::fmu::{FmiError, FmuLibrary, Instance, VarType};
 use crate::scenario::{Assignment, Case, MetricKind, Plan, Typed};
 
@@ -57,6 +57,10 @@ pub struct CaseResult {
     /// True if this result was read back from an earlier run.
     #[serde(skip)]
     pub reused: bool,
+    /// The case's files could not be kept because the output's storage is full or read-only
+    /// (the batch then stops). Written only when true (a record that could still be written).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub output_full: bool,
 }
 
 impl CaseResult {
@@ -76,6 +80,7 @@ impl CaseResult {
             metrics: Vec::new(),
             fingerprint: plan.fingerprint.clone(),
             reused: false,
+            output_full: false,
         }
     }
 
@@ -122,6 +127,7 @@ pub fn write_atomic(path: &Path, data: &[u8]) -> std::io::Result<()> {
 pub fn write_via(path: &Path, tmp: &Path, data: &[u8]) -> std::io::Result<()> {
     let r = fs::write(tmp, data).and_then(|_| fs::rename(tmp, path));
     if r.is_err() {
+        // A file that could not be written whole is not left behind, also on a full disk.
         let _ = fs::remove_file(tmp);
     }
     r
@@ -281,7 +287,7 @@ enum Failure {
     Fmi(FmiError),
     Nan { variable: String, time: f64 },
     Timeout { limit_s: f64, time: f64 },
-    Io(String),
+    Io(RecordError),
     Cancelled,
 }
 
@@ -293,7 +299,7 @@ impl std::fmt::Display for Failure {
             Failure::Timeout { limit_s, time } => {
                 write!(f, "timeout: the case took longer than {limit_s} s of wall clock (reached t = {time} s)")
             }
-            Failure::Io(m) => write!(f, "cannot write output: {m}"),
+            Failure::Io(e) => write!(f, "cannot write output: {e}"),
             Failure::Cancelled => write!(f, "cancelled"),
         }
     }
@@ -306,7 +312,7 @@ impl From<FmiError> for Failure {
 }
 impl From<RecordError> for Failure {
     fn from(e: RecordError) -> Self {
-        Failure::Io(e.0)
+        Failure::Io(e)
     }
 }
 
@@ -522,6 +528,7 @@ pub fn execute(
         Err(f) => {
             result.error = Some(f.to_string());
             result.end = "failed".into();
+            result.output_full = matches!(f, Failure::Io(e) if e.storage_full);
             log.push(failure_line(case, &f.to_string()));
         }
     }
@@ -587,6 +594,7 @@ fn keep_if_complete(result: &mut CaseResult, complete: bool, tmp: &Path, path: &
         let _ = fs::remove_file(tmp);
         result.status = CaseStatus::Failed;
         result.error = Some(format!("cannot rename {}: {e}", tmp.display()));
+        result.output_full |= storage_full(&e);
     }
 }
 
@@ -596,6 +604,7 @@ fn write_log(result: &mut CaseResult, log: &[String], path: &Path) {
     if let Err(e) = write_atomic(path, text.as_bytes()) {
         result.status = CaseStatus::Failed;
         result.error = Some(format!("cannot write the case log: {e}"));
+        result.output_full |= storage_full(&e);
     }
 }
 
@@ -605,5 +614,6 @@ fn write_record(result: &mut CaseResult, path: &Path) {
     {
         result.status = CaseStatus::Failed;
         result.error = Some(format!("cannot write the case record: {e}"));
+        result.output_full |= storage_full(&e);
     }
 }

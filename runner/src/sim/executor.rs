@@ -33,6 +33,8 @@ pub enum RunError {
     Pool { threads: usize, message: String },
     #[error(transparent)]
     Worker(#[from] WorkerError),
+    #[error("output folder {path}: {error} (case {case}); the batch stopped: {kept} case(s) of this run are complete and kept, no summary.csv was written; make room and run again to go on from there")]
+    OutputFull { path: PathBuf, case: String, error: String, kept: usize },
     #[error("{scenario}: memory_limit_mb needs the cases in processes of their own (--isolation process); a run in the runner's own process cannot limit a case's memory")]
     MemoryLimitInProcess { scenario: PathBuf },
 }
@@ -173,6 +175,10 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
         .num_threads(opts.threads)
         .build()
         .map_err(|e| RunError::Pool { threads: opts.threads, message: e.to_string() })?;
+    // Set by the first case whose files the storage refused (full, read-only): no case starts
+    // after it, and the run is an error.
+    let full = AtomicBool::new(false);
+    let first_full: std::sync::Mutex<Option<(String, String)>> = std::sync::Mutex::new(None);
     let results: Vec<CaseResult> = pool.install(|| {
         selected
             .par_iter()
@@ -183,11 +189,17 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
                 }
                 let r = if cancel.load(Ordering::Relaxed) {
                     CaseResult::cancelled(plan, case, "not started: cancelled")
+                } else if full.load(Ordering::Relaxed) {
+                    CaseResult::cancelled(plan, case, "not started: the output's storage is full")
                 } else if let Some(w) = &workers {
                     w.run_case(case, cancel)
                 } else {
                     run_case(plan, &lib, case, out, cancel)
                 };
+                if r.output_full && !full.swap(true, Ordering::Relaxed) {
+                    let why = r.error.clone().unwrap_or_default();
+                    *first_full.lock().unwrap_or_else(|p| p.into_inner()) = Some((r.id.clone(), why));
+                }
                 if r.status != CaseStatus::Cancelled {
                     observer.case_done(&r);
                 }
@@ -196,6 +208,13 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
             .collect()
     });
     drop(workers); // every worker ends before the tables are written
+                   // Once more at the end: a worker of a killed run may have outlived it by a moment (it dies
+                   // with its runner, but not at once), still holding its lock when this run began.
+    remove_stale_temporaries(out, &to_run);
+    if let Some((case, error)) = first_full.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        let kept = results.iter().filter(|r| !r.reused && r.status != CaseStatus::Cancelled && !r.output_full).count();
+        return Err(RunError::OutputFull { path: out.clone(), case, error, kept });
+    }
     let interrupted = cancel.load(Ordering::Relaxed);
     // The tables are made from the rows on disk (as `merge` makes them), other runs' and shards'
     // cases included; a case of this run whose record could not be written keeps its row from

@@ -3,11 +3,10 @@
 //! batch goes on.
 //!
 //! A worker is this runner's own executable started with a hidden subcommand (`fmu-runner
-//! worker`). It reads a [`Setup`] line on its standard input: the scenario text and path, the
-//! folder the parent unpacked the FMU into, the output folder and the plan's fingerprint. It
-//! rebuilds the same plan ([`Plan::from_yaml_str_unpacked`]: same cases, ids and fingerprint),
-//! loads the FMU's binary, takes its own owner lock on the output folder and answers
-//! [`Reply::Ready`]. It then runs one case per request line with [`run_case`], the batch path of
+//! worker`). It reads a [`Setup`] line on its standard input: the parent's plan as it is (also
+//! a plan a library user changed after building it), the folder the parent unpacked the FMU
+//! into and the output folder. It parses the model description there, loads the FMU's binary,
+//! takes its own owner lock on the output folder and answers [`Reply::Ready`]. It then runs one case per request line with [`run_case`], the batch path of
 //! an in-process run, so it writes exactly the files an in-process run writes, and answers each
 //! with the case's row. Its standard output carries only this protocol: the FMU's own prints go
 //! to standard error (stdout is moved there), which the parent passes on to its own and keeps
@@ -39,7 +38,8 @@ use std::time::{Duration, Instant};
 
 use super::case::{record_failure, run_case, CaseResult};
 use super::temps::{remove_stale, OwnerLock};
-use crate::scenario::{Case, Plan};
+use crate::fmu::Fmu;
+use crate::scenario::{Case, Compression, Format, InputTable, MetricSpec, Plan, PlannedEvent, VarRef};
 
 /// How a run executes its cases.
 #[derive(Debug, Clone, Default)]
@@ -66,16 +66,89 @@ impl WorkerCommand {
     }
 }
 
-/// The first line a worker reads: what it needs to rebuild the parent's plan.
+/// The first line a worker reads: the parent's plan and where its FMU and output are.
 #[derive(Debug, serde::Serialize, serde::Deserialize)]
 pub struct Setup {
+    /// The FMU's path (names errors) and the folder the parent unpacked it into (kept by the
+    /// parent while workers run).
+    pub fmu: PathBuf,
+    pub unpacked: PathBuf,
+    /// The model's GUID in the parent's description; the worker's must be the same.
+    pub guid: String,
+    pub out_dir: PathBuf,
+    pub plan: PlanParts,
+}
+
+/// Everything of a [`Plan`] but its FMU, as the parent holds it.
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
+pub struct PlanParts {
     pub scenario_path: PathBuf,
     pub scenario_text: String,
-    /// The folder the parent unpacked the FMU into (kept by the parent while workers run).
-    pub unpacked: PathBuf,
-    pub out_dir: PathBuf,
-    /// The parent's plan fingerprint; a worker whose plan differs refuses to run.
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step: f64,
+    pub output_every: u64,
+    pub timeout: Option<Duration>,
+    pub memory_limit_bytes: Option<u64>,
+    pub format: Format,
+    pub compression: Compression,
+    pub log_samples: bool,
+    pub recorded: Vec<VarRef>,
+    pub events: Vec<PlannedEvent>,
+    pub inputs: Vec<InputTable>,
+    pub metrics: Vec<MetricSpec>,
+    pub parameter_columns: Vec<String>,
+    pub cases: Vec<Case>,
     pub fingerprint: String,
+}
+
+impl PlanParts {
+    pub fn of(p: &Plan) -> Self {
+        PlanParts {
+            scenario_path: p.scenario_path.clone(),
+            scenario_text: p.scenario_text.clone(),
+            start_time: p.start_time,
+            stop_time: p.stop_time,
+            step: p.step,
+            output_every: p.output_every,
+            timeout: p.timeout,
+            memory_limit_bytes: p.memory_limit_bytes,
+            format: p.format,
+            compression: p.compression,
+            log_samples: p.log_samples,
+            recorded: p.recorded.clone(),
+            events: p.events.clone(),
+            inputs: p.inputs.clone(),
+            metrics: p.metrics.clone(),
+            parameter_columns: p.parameter_columns.clone(),
+            cases: p.cases.clone(),
+            fingerprint: p.fingerprint.clone(),
+        }
+    }
+
+    pub fn with(self, fmu: Fmu) -> Plan {
+        Plan {
+            scenario_path: self.scenario_path,
+            scenario_text: self.scenario_text,
+            fmu,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            step: self.step,
+            output_every: self.output_every,
+            timeout: self.timeout,
+            memory_limit_bytes: self.memory_limit_bytes,
+            format: self.format,
+            compression: self.compression,
+            log_samples: self.log_samples,
+            recorded: self.recorded,
+            events: self.events,
+            inputs: self.inputs,
+            metrics: self.metrics,
+            parameter_columns: self.parameter_columns,
+            cases: self.cases,
+            fingerprint: self.fingerprint,
+        }
+    }
 }
 
 /// A request: run case `case` (its index in the plan).
@@ -132,14 +205,16 @@ fn serve_on(mut proto: impl Write) -> Result<(), String> {
         Err(e) => Err(format!("cannot read the setup: {e}")),
     };
     let ready = setup.and_then(|s| {
-        let plan =
-            Plan::from_yaml_str_unpacked(&s.scenario_text, &s.scenario_path, &s.unpacked).map_err(|e| e.to_string())?;
-        if plan.fingerprint != s.fingerprint {
+        let fmu = Fmu::unpacked(&s.fmu, &s.unpacked).map_err(|e| e.to_string())?;
+        if fmu.description.guid != s.guid {
             return Err(format!(
-                "the worker's plan has fingerprint {}, the runner's {}: different runner versions",
-                plan.fingerprint, s.fingerprint
+                "the FMU in {} has GUID {}, the runner's {}",
+                s.unpacked.display(),
+                fmu.description.guid,
+                s.guid
             ));
         }
+        let plan = s.plan.with(fmu);
         let lib = plan.fmu.load().map_err(|e| e.to_string())?;
         let lock = OwnerLock::take(&s.out_dir).map_err(|e| format!("output folder {}: {e}", s.out_dir.display()))?;
         Ok((plan, lib, lock, s.out_dir))
@@ -527,13 +602,17 @@ impl<'p> Workers<'p> {
     /// that cannot start at all is one error before any case runs.
     pub fn start(plan: &'p Plan, cmd: &WorkerCommand, out: &Path) -> Result<Self, WorkerError> {
         let setup = Setup {
-            scenario_path: plan.scenario_path.clone(),
-            scenario_text: plan.scenario_text.clone(),
+            fmu: plan.fmu.path.clone(),
             unpacked: plan.fmu.dir.path().to_path_buf(),
+            guid: plan.description().guid.clone(),
             out_dir: out.to_path_buf(),
-            fingerprint: plan.fingerprint.clone(),
+            plan: PlanParts::of(plan),
         };
-        let setup = serde_json::to_string(&setup).expect("a setup is serialisable");
+        // A value JSON cannot carry (a non-finite number) is an error here, not a changed plan.
+        let setup = serde_json::to_string(&setup).map_err(|e| WorkerError {
+            program: cmd.program.clone(),
+            message: format!("the plan cannot be passed to a worker: {e}"),
+        })?;
         let w = Workers { plan, cmd: cmd.clone(), out: out.to_path_buf(), setup, idle: Mutex::new(Vec::new()) };
         let first = w.spawn_ready(&AtomicBool::new(false))?;
         w.idle.lock().unwrap_or_else(|p| p.into_inner()).push(first);

@@ -319,33 +319,37 @@ impl McapRecorder {
 }
 
 fn not_started() -> RecordError {
-    RecordError("the MCAP recorder was not started".into())
+    RecordError::new("the MCAP recorder was not started")
 }
 
 impl Recorder for McapRecorder {
     fn start(&mut self, plan: &Plan, case: &Case, model_identifier: &str) -> Result<(), RecordError> {
-        let file = File::create(&self.path).map_err(|e| RecordError(format!("{}: {e}", self.path.display())))?;
-        let mut writer = CaseWriter::new(file, plan.format, plan.compression, &plan.recorded, model_identifier)?;
-        writer.metadata("case", case_metadata(plan, case, model_identifier))?;
-        writer.attach("scenario.yaml", "application/yaml", plan.scenario_text.as_bytes())?;
-        writer.attach("modelDescription.xml", "application/xml", plan.fmu.description_xml.as_bytes())?;
+        let file = File::create(&self.path).map_err(|e| RecordError::io(self.path.display(), &e))?;
+        let at = |e: mcap::McapError| RecordError::from(e).at(&self.path);
+        let mut writer =
+            CaseWriter::new(file, plan.format, plan.compression, &plan.recorded, model_identifier).map_err(at)?;
+        writer.metadata("case", case_metadata(plan, case, model_identifier)).map_err(at)?;
+        writer.attach("scenario.yaml", "application/yaml", plan.scenario_text.as_bytes()).map_err(at)?;
+        writer.attach("modelDescription.xml", "application/xml", plan.fmu.description_xml.as_bytes()).map_err(at)?;
         self.writer = Some(writer);
         Ok(())
     }
 
     fn sample(&mut self, at: Point, values: &Sample) -> Result<(), RecordError> {
         if self.every.is_some_and(|n| at.edge || at.step.is_multiple_of(n)) {
-            self.writer()?.write_sample(at.time, values)?;
+            let path = self.path.clone();
+            self.writer()?.write_sample(at.time, values).map_err(|e| RecordError::from(e).at(&path))?;
         }
         Ok(())
     }
 
     fn finish(&mut self, outcome: &Outcome) -> Result<(), RecordError> {
         let mut writer = self.writer.take().ok_or_else(not_started)?;
-        writer.metadata("result", result_metadata(outcome))?;
+        let at = |e: mcap::McapError| RecordError::from(e).at(&self.path);
+        writer.metadata("result", result_metadata(outcome)).map_err(at)?;
         // No fsync: the caller's rename makes the file whole against an interrupted process; the
         // page cache is the OS's business (an fsync per case costs more than the case).
-        writer.finish().map(drop).map_err(RecordError::from)
+        writer.finish().map(drop).map_err(|e| RecordError::from(e).at(&self.path))
     }
 }
 

@@ -144,6 +144,8 @@ pub enum StudyError {
     NothingToMerge { dir: PathBuf, reason: String },
     #[error("output folder {path}: {source}")]
     Io { path: PathBuf, source: std::io::Error },
+    #[error("output folder {path} is a file, not a folder; give --out a folder (it is created if missing)")]
+    NotAFolder { path: PathBuf },
 }
 
 fn list(files: &[String]) -> String {
@@ -236,6 +238,9 @@ pub fn check_folder(plan: &Plan, out: &Path, replace: bool) -> Result<bool, Stud
 /// Checks `out` as [`check_folder`] does, then creates it (with `cases/`) and writes plan.json if
 /// it is not this study's yet. Nothing is written when the check fails.
 pub fn claim_folder(plan: &Plan, out: &Path, replace: bool) -> Result<(), StudyError> {
+    if out.exists() && !out.is_dir() {
+        return Err(StudyError::NotAFolder { path: out.to_path_buf() });
+    }
     if check_folder(plan, out, replace)? {
         return Ok(());
     }

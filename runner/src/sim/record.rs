@@ -72,17 +72,45 @@ pub struct Outcome<'a> {
 
 /// A recorder could not keep what it was given.
 #[derive(Debug, Clone, thiserror::Error)]
-#[error("{0}")]
-pub struct RecordError(pub String);
+#[error("{message}")]
+pub struct RecordError {
+    pub message: String,
+    /// The storage is full or read-only ([`storage_full`]): no later case can be kept either.
+    pub storage_full: bool,
+}
+
+impl RecordError {
+    pub fn new(message: impl Into<String>) -> Self {
+        Self { message: message.into(), storage_full: false }
+    }
+    /// `e`, told with `context` (a path) in front.
+    pub fn io(context: impl std::fmt::Display, e: &std::io::Error) -> Self {
+        Self { message: format!("{context}: {e}"), storage_full: storage_full(e) }
+    }
+    /// The same error, told as one of the file `path`.
+    pub fn at(self, path: &std::path::Path) -> Self {
+        Self { message: format!("{}: {}", path.display(), self.message), ..self }
+    }
+}
+
+/// True for the errors of a storage that takes no more data: no space left (ENOSPC), a quota
+/// reached (EDQUOT), a file system mounted read-only (EROFS).
+pub fn storage_full(e: &std::io::Error) -> bool {
+    matches!(e.raw_os_error(), Some(libc::ENOSPC | libc::EDQUOT | libc::EROFS))
+}
 
 impl From<mcap::McapError> for RecordError {
     fn from(e: mcap::McapError) -> Self {
-        RecordError(e.to_string())
+        match &e {
+            // The operating system's words ("No space left on device"), not the wrapper's.
+            mcap::McapError::Io(io) => Self { message: io.to_string(), storage_full: storage_full(io) },
+            _ => Self { message: e.to_string(), storage_full: false },
+        }
     }
 }
 impl From<std::io::Error> for RecordError {
     fn from(e: std::io::Error) -> Self {
-        RecordError(e.to_string())
+        Self { message: e.to_string(), storage_full: storage_full(&e) }
     }
 }
 
