@@ -353,6 +353,8 @@ fn main() -> ExitCode {
             opts.cancel = Some(&CANCEL);
             opts.only = cases;
             opts.shard = shard;
+            // The rows are in the output folder; the report keeps counts and the failures only.
+            opts.keep_passed = false;
             opts.isolation = match isolation {
                 IsolationArg::None => Isolation::InProcess,
                 IsolationArg::Process => match WorkerCommand::current_exe() {
@@ -386,7 +388,7 @@ fn main() -> ExitCode {
             eprintln!(
                 "{passed} passed, {failed} failed{} of {} case(s); {written}",
                 if cancelled > 0 { format!(", {cancelled} cancelled") } else { String::new() },
-                report.results.len(),
+                report.counts.total(),
             );
             if report.interrupted {
                 eprintln!("interrupted: finished cases are kept; run again to do the rest");

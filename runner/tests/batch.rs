@@ -277,3 +277,31 @@ fn cancel_leaves_only_whole_files_and_a_rerun_finishes() {
     assert!(rep2.all_passed());
     assert_eq!(rep2.results.iter().filter(|r| r.reused).count(), done);
 }
+
+#[test]
+fn a_report_of_failures_only_counts_every_case_and_writes_the_same_tables() {
+    let d = tempfile::tempdir().unwrap();
+    let s = scenario(
+        d.path(),
+        "failer",
+        "fmu: {fmu}\nstop_time: 1.0\nstep: 0.1\nmatrix:\n  cases:\n    - name: error\n      set: {fail_time: 0.3}\n    - name: fine\n    - name: also-fine\n      set: {nan_time: 5.0}\n",
+    );
+    let plan = Plan::from_yaml_file(&s).unwrap();
+    let (all, slim) = (d.path().join("all"), d.path().join("slim"));
+    let full = run(&plan, &all, 2);
+    let mut o = RunOptions::new(&slim);
+    o.keep_passed = false;
+    let rep = run_plan(&plan, &o, &Quiet).unwrap();
+    assert_eq!(rep.results.len(), 1, "passed cases were kept");
+    assert_eq!(rep.results[0].name.as_deref(), Some("error"));
+    let expected = fmu_runner::sim::Counts { passed: 2, failed: 1, cancelled: 0, reused: 0, ran: 3, output_full: 0 };
+    assert_eq!((rep.counts, full.counts), (expected, expected));
+    assert_eq!(rep.count(CaseStatus::Passed), 2);
+    assert!(!rep.all_passed());
+    let read = |p: &Path| std::fs::read(p.join("summary.csv")).unwrap();
+    assert_eq!(read(&all), read(&slim));
+    // A rerun reuses the two passed cases and runs the failed one again.
+    let again = run_plan(&plan, &o, &Quiet).unwrap();
+    assert_eq!((again.counts.reused, again.counts.ran, again.counts.passed), (2, 1, 2));
+    assert_eq!(read(&slim), read(&all));
+}

@@ -117,13 +117,19 @@ def kill_campaign(a, command):
     reference, wall, cases, ref_code = reference_run(a, command)
     counts = {"kills": 0, "files_checked": 0, "torn": 0, "temporaries_after_kill": 0,
               "cases_complete_at_kill": 0, "reruns_completed": 0, "summaries_identical": 0}
+    counts["runs_ended_before_their_kill"] = 0
     for i in range(a.kills):
         out = os.path.join(a.work, f"kill-{i:03d}")
-        delay = rng.uniform(0.02, 0.98) * wall
-        p = subprocess.Popen(command(out), stderr=subprocess.DEVNULL)
-        time.sleep(delay)
-        if p.poll() is not None:
-            raise SystemExit(f"kill {i}: the run ended before the kill at {delay:.3f} s (reference {wall:.3f} s)")
+        while True:
+            # A run faster than the reference may end before its kill: it is not counted, and
+            # the trial starts again in a fresh folder at another moment.
+            delay = rng.uniform(0.02, 0.98) * wall
+            shutil.rmtree(out, ignore_errors=True)
+            p = subprocess.Popen(command(out), stderr=subprocess.DEVNULL)
+            time.sleep(delay)
+            if p.poll() is None:
+                break
+            counts["runs_ended_before_their_kill"] += 1
         p.send_signal(signal.SIGKILL)
         p.wait()
         counts["kills"] += 1

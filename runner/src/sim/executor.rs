@@ -8,14 +8,15 @@
 //! shards ever write the same file (plan.json aside: same bytes, atomic).
 use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Mutex;
 
 use rayon::prelude::*;
 
 use super::case::{run_case, CaseResult, CaseStatus};
 use super::isolate::{Isolation, WorkerError, Workers};
 use super::merge::{claim_folder, StudyError};
-use super::summary::{case_row, case_rows, write_summary, write_timing, TIMING};
+use super::summary::{case_row, write_summary, write_timing, TIMING};
 use super::temps::OwnerLock;
 use crate::fmu::LoadError;
 use crate::scenario::{Case, Plan};
@@ -68,6 +69,10 @@ pub struct RunOptions<'a> {
     /// Where cases run: on this process's threads (the default of the library), or each in a
     /// case worker process ([`super::isolate`]).
     pub isolation: Isolation,
+    /// Keep every passed case's row in the report (the default). False keeps only the cases
+    /// that did not pass, and counts: the runner's memory then does not grow with the study's
+    /// size beyond its plan (the command line's choice; the rows are in the output folder).
+    pub keep_passed: bool,
 }
 
 impl<'a> RunOptions<'a> {
@@ -80,6 +85,7 @@ impl<'a> RunOptions<'a> {
             only: None,
             shard: None,
             isolation: Isolation::InProcess,
+            keep_passed: true,
         }
     }
 }
@@ -96,17 +102,24 @@ impl Observer for Quiet {}
 
 #[derive(Debug)]
 pub struct BatchReport {
-    /// One per selected case, in plan order (cancelled cases included, marked so).
+    /// One per selected case, in plan order (cancelled cases included, marked so); with
+    /// `RunOptions::keep_passed` false, only the cases that did not pass.
     pub results: Vec<CaseResult>,
+    /// Every selected case, counted by how it ended.
+    pub counts: Counts,
     pub interrupted: bool,
 }
 
 impl BatchReport {
     pub fn all_passed(&self) -> bool {
-        !self.interrupted && self.results.iter().all(|r| r.status == CaseStatus::Passed)
+        !self.interrupted && self.counts.passed == self.counts.total()
     }
     pub fn count(&self, s: CaseStatus) -> usize {
-        self.results.iter().filter(|r| r.status == s).count()
+        match s {
+            CaseStatus::Passed => self.counts.passed,
+            CaseStatus::Failed => self.counts.failed,
+            CaseStatus::Cancelled => self.counts.cancelled,
+        }
     }
 }
 
@@ -159,11 +172,11 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
     let cancel = opts.cancel.unwrap_or(&never);
 
     let selected = selected_cases(plan, opts.shard, opts.only.as_deref());
-    let previous: Vec<Option<CaseResult>> =
-        selected.iter().map(|c| if opts.resume { previous_result(plan, c, out) } else { None }).collect();
-    let reused = previous.iter().filter(|p| p.is_some()).count();
+    // Which cases an earlier run completed (their rows are read again when they are reported).
+    let complete: Vec<bool> = selected.iter().map(|c| opts.resume && previous_result(plan, c, out).is_some()).collect();
+    let reused = complete.iter().filter(|&&c| c).count();
     let to_run: HashSet<&str> =
-        selected.iter().zip(&previous).filter(|(_, p)| p.is_none()).map(|(c, _)| c.id.as_str()).collect();
+        selected.iter().zip(&complete).filter(|(_, &done)| !done).map(|(c, _)| c.id.as_str()).collect();
     remove_stale_temporaries(out, &to_run);
     let workers = match &opts.isolation {
         Isolation::Process(cmd) if !to_run.is_empty() => Some(Workers::start(plan, cmd, out)?),
@@ -178,14 +191,16 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
     // Set by the first case whose files the storage refused (full, read-only): no case starts
     // after it, and the run is an error.
     let full = AtomicBool::new(false);
-    let first_full: std::sync::Mutex<Option<(String, String)>> = std::sync::Mutex::new(None);
-    let results: Vec<CaseResult> = pool.install(|| {
+    let first_full: Mutex<Option<(String, String)>> = Mutex::new(None);
+    let tally = Tally::default();
+    let kept: Vec<CaseResult> = pool.install(|| {
         selected
             .par_iter()
-            .zip(previous.into_par_iter())
-            .map(|(case, prev)| {
-                if let Some(p) = prev {
-                    return p;
+            .zip(complete.par_iter())
+            .filter_map(|(case, &done)| {
+                if done {
+                    tally.add(CaseStatus::Passed, true);
+                    return if opts.keep_passed { previous_result(plan, case, out) } else { None };
                 }
                 let r = if cancel.load(Ordering::Relaxed) {
                     CaseResult::cancelled(plan, case, "not started: cancelled")
@@ -200,10 +215,14 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
                     let why = r.error.clone().unwrap_or_default();
                     *first_full.lock().unwrap_or_else(|p| p.into_inner()) = Some((r.id.clone(), why));
                 }
+                if r.output_full {
+                    tally.output_full.fetch_add(1, Ordering::Relaxed);
+                }
+                tally.add(r.status, false);
                 if r.status != CaseStatus::Cancelled {
                     observer.case_done(&r);
                 }
-                r
+                (opts.keep_passed || r.status != CaseStatus::Passed).then_some(r)
             })
             .collect()
     });
@@ -211,30 +230,89 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
                    // Once more at the end: a worker of a killed run may have outlived it by a moment (it dies
                    // with its runner, but not at once), still holding its lock when this run began.
     remove_stale_temporaries(out, &to_run);
+    let counts = tally.counts();
     if let Some((case, error)) = first_full.into_inner().unwrap_or_else(|p| p.into_inner()) {
-        let kept = results.iter().filter(|r| !r.reused && r.status != CaseStatus::Cancelled && !r.output_full).count();
+        let kept = counts.ran - counts.output_full;
         return Err(RunError::OutputFull { path: out.clone(), case, error, kept });
     }
     let interrupted = cancel.load(Ordering::Relaxed);
     // The tables are made from the rows on disk (as `merge` makes them), other runs' and shards'
-    // cases included; a case of this run whose record could not be written keeps its row from
-    // memory (it says why it failed).
-    let ran: HashMap<usize, &CaseResult> =
-        results.iter().filter(|r| r.status != CaseStatus::Cancelled).map(|r| (r.index, r)).collect();
-    let rows: Vec<CaseResult> = case_rows(plan, out)
-        .into_iter()
-        .zip(&plan.cases)
-        .filter_map(|(row, c)| row.or_else(|| ran.get(&c.index).map(|r| (*r).clone())))
-        .collect();
+    // cases included, read one at a time; a case of this run whose record could not be written
+    // (it failed, and so is kept) has its row from memory (it says why it failed).
+    let unwritten: HashMap<usize, &CaseResult> =
+        kept.iter().filter(|r| r.status == CaseStatus::Failed).map(|r| (r.index, r)).collect();
+    let rows = |shard: Option<Shard>| {
+        plan.cases
+            .iter()
+            .filter(move |c| shard.is_none_or(|s| s.contains(c.index)))
+            .filter_map(|c| case_row(plan, c, out).or_else(|| unwritten.get(&c.index).map(|r| (*r).clone())))
+    };
     match opts.shard {
         None => {
-            write_summary(plan, &rows, out).map_err(out_err)?;
-            write_timing(&rows, out, TIMING).map_err(out_err)?;
+            write_summary(plan, rows(None), out).map_err(out_err)?;
+            write_timing(rows(None), out, TIMING).map_err(out_err)?;
         }
-        Some(shard) => {
-            let own: Vec<CaseResult> = rows.into_iter().filter(|r| shard.contains(r.index)).collect();
-            write_timing(&own, out, &shard_timing_name(shard)).map_err(out_err)?;
+        Some(shard) => write_timing(rows(Some(shard)), out, &shard_timing_name(shard)).map_err(out_err)?,
+    }
+    Ok(BatchReport { results: kept, counts, interrupted })
+}
+
+/// How many cases ended how, counted from the worker threads.
+#[derive(Default)]
+struct Tally {
+    passed: AtomicUsize,
+    failed: AtomicUsize,
+    cancelled: AtomicUsize,
+    reused: AtomicUsize,
+    ran: AtomicUsize,
+    output_full: AtomicUsize,
+}
+
+impl Tally {
+    fn add(&self, status: CaseStatus, reused: bool) {
+        let n = match status {
+            CaseStatus::Passed => &self.passed,
+            CaseStatus::Failed => &self.failed,
+            CaseStatus::Cancelled => &self.cancelled,
+        };
+        n.fetch_add(1, Ordering::Relaxed);
+        if reused {
+            self.reused.fetch_add(1, Ordering::Relaxed);
+        } else if status != CaseStatus::Cancelled {
+            self.ran.fetch_add(1, Ordering::Relaxed);
         }
     }
-    Ok(BatchReport { results, interrupted })
+    fn counts(&self) -> Counts {
+        let get = |a: &AtomicUsize| a.load(Ordering::Relaxed);
+        Counts {
+            passed: get(&self.passed),
+            failed: get(&self.failed),
+            cancelled: get(&self.cancelled),
+            reused: get(&self.reused),
+            ran: get(&self.ran),
+            output_full: get(&self.output_full),
+        }
+    }
+}
+
+/// The cases of a run by how they ended.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Counts {
+    /// Passed, those reused from an earlier run included.
+    pub passed: usize,
+    pub failed: usize,
+    /// Not run to their end (Ctrl-C, or a full storage).
+    pub cancelled: usize,
+    /// Complete from an earlier run, kept.
+    pub reused: usize,
+    /// Run by this run (passed or failed).
+    pub ran: usize,
+    /// Of those, the ones whose files the storage refused.
+    pub output_full: usize,
+}
+
+impl Counts {
+    pub fn total(&self) -> usize {
+        self.passed + self.failed + self.cancelled
+    }
 }

@@ -329,7 +329,9 @@ impl Recorder for McapRecorder {
         let mut writer =
             CaseWriter::new(file, plan.format, plan.compression, &plan.recorded, model_identifier).map_err(at)?;
         writer.metadata("case", case_metadata(plan, case, model_identifier)).map_err(at)?;
-        writer.attach("scenario.yaml", "application/yaml", plan.scenario_text.as_bytes()).map_err(at)?;
+        if plan.scenario_text.len() <= SCENARIO_ATTACHMENT_MAX_BYTES {
+            writer.attach("scenario.yaml", "application/yaml", plan.scenario_text.as_bytes()).map_err(at)?;
+        }
         writer.attach("modelDescription.xml", "application/xml", plan.fmu.description_xml.as_bytes()).map_err(at)?;
         self.writer = Some(writer);
         Ok(())
@@ -353,6 +355,13 @@ impl Recorder for McapRecorder {
     }
 }
 
+/// The largest scenario attached to every case file, bytes. A scenario grows with its matrix
+/// (a generated axis of 10,000 values is about 100 kB), and a copy in each of its cases' files
+/// would make a study's size and time grow with the square of its cases; a larger scenario is
+/// named by its size in the case metadata (`scenario_attached`), the case's own values being
+/// there in full.
+pub const SCENARIO_ATTACHMENT_MAX_BYTES: usize = 64 * 1024;
+
 /// The `case` metadata record: the case, the FMU, the runner and the plan's grid.
 fn case_metadata(plan: &Plan, case: &Case, model_identifier: &str) -> BTreeMap<String, String> {
     let md = plan.description();
@@ -370,6 +379,17 @@ fn case_metadata(plan: &Plan, case: &Case, model_identifier: &str) -> BTreeMap<S
     meta.insert("stop_time_s".into(), format!("{:?}", plan.stop_time));
     meta.insert("step_s".into(), format!("{:?}", plan.step));
     meta.insert("output_every_steps".into(), plan.output_every.to_string());
+    let scenario_bytes = plan.scenario_text.len();
+    meta.insert(
+        "scenario_attached".into(),
+        if scenario_bytes <= SCENARIO_ATTACHMENT_MAX_BYTES {
+            "yes".into()
+        } else {
+            format!(
+                "no: {scenario_bytes} bytes, more than {SCENARIO_ATTACHMENT_MAX_BYTES}; the scenario is the file whose FNV-1a 64 is plan.json's scenario_hash (plan_fingerprint covers it too)"
+            )
+        },
+    );
     let params: serde_json::Map<String, serde_json::Value> = case
         .assignments
         .iter()

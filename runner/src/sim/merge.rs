@@ -16,7 +16,7 @@
 //! means the study is not done (rerun its shard; the rerun fills exactly the gaps), so nothing is
 //! written; a failed case is a row of the summary, as on one machine, and makes the merge report
 //! it and exit non-zero.
-use std::collections::HashSet;
+use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 use super::case::{write_via, CaseResult, CaseStatus};
@@ -173,7 +173,7 @@ pub fn read_study(out: &Path) -> Result<Option<StudyId>, StudyError> {
 /// case records that do not parse or carry another plan's fingerprint or case id, MCAP files not
 /// named after a case of this plan, and a summary.csv when no record is this plan's.
 pub fn foreign_files(plan: &Plan, out: &Path) -> Vec<String> {
-    let ids: HashSet<&str> = plan.cases.iter().map(|c| c.id.as_str()).collect();
+    let ids: HashMap<&str, &crate::scenario::Case> = plan.cases.iter().map(|c| (c.id.as_str(), c)).collect();
     let mut foreign = Vec::new();
     let mut own = 0;
     let names = |dir: &Path| -> Vec<String> {
@@ -190,8 +190,7 @@ pub fn foreign_files(plan: &Plan, out: &Path) -> Vec<String> {
     };
     for name in names(&out.join("cases")) {
         let Some(id) = name.strip_suffix(".json") else { continue };
-        let mine =
-            ids.contains(id) && plan.cases.iter().find(|c| c.id == id).and_then(|c| case_row(plan, c, out)).is_some();
+        let mine = ids.get(id).and_then(|c| case_row(plan, c, out)).is_some();
         if mine {
             own += 1;
         } else {
@@ -199,7 +198,7 @@ pub fn foreign_files(plan: &Plan, out: &Path) -> Vec<String> {
         }
     }
     for name in names(out) {
-        if name.strip_suffix(".mcap").is_some_and(|id| !ids.contains(id)) {
+        if name.strip_suffix(".mcap").is_some_and(|id| !ids.contains_key(id)) {
             foreign.push(name);
         }
     }

@@ -12,7 +12,7 @@ pub mod summary;
 pub mod temps;
 
 pub use case::{execute, CaseResult, CaseStatus, Execution};
-pub use executor::{run_plan, BatchReport, Observer, Quiet, RunError, RunOptions};
+pub use executor::{run_plan, BatchReport, Counts, Observer, Quiet, RunError, RunOptions};
 pub use isolate::{Isolation, WorkerCommand};
 pub use mcap_out::McapRecorder;
 pub use merge::{merge, MergeReport, StudyError, StudyId};

@@ -14,20 +14,35 @@
 //! single-machine run and a merge go through exactly the same bytes. The records keep metrics
 //! exactly ([`exact_metrics`]): finite values as shortest round-trip JSON numbers (serde_json
 //! with `float_roundtrip`), non-finite ones as the strings `inf`, `-inf`, `NaN`.
+use std::borrow::Borrow;
+use std::io::Write;
 use std::path::Path;
 
-use super::case::{mcap_path, record_path, write_atomic, CaseResult, CaseStatus};
+use super::case::{mcap_path, record_path, temp_name, CaseResult, CaseStatus};
 use crate::scenario::{Case, Plan};
 
 /// The summary table as CSV text (no wall time: see the module docs).
 pub fn summary_csv(plan: &Plan, results: &[CaseResult]) -> Result<Vec<u8>, csv::Error> {
-    let mut w = csv::Writer::from_writer(Vec::new());
+    let mut bytes = Vec::new();
+    write_summary_to(plan, results, &mut bytes)?;
+    Ok(bytes)
+}
+
+/// Writes the summary table of `results` (taken one at a time: a study's rows need not all be
+/// in memory at once) to `out`.
+pub fn write_summary_to<R: Borrow<CaseResult>>(
+    plan: &Plan,
+    results: impl IntoIterator<Item = R>,
+    out: impl Write,
+) -> Result<(), csv::Error> {
+    let mut w = csv::Writer::from_writer(out);
     let mut header: Vec<String> = vec!["id".into(), "name".into()];
     header.extend(plan.parameter_columns.iter().cloned());
     header.extend(["status", "error", "end", "final_time_s", "steps"].map(String::from));
     header.extend(plan.metrics.iter().map(|m| m.column.clone()));
     w.write_record(&header)?;
     for r in results {
+        let r = r.borrow();
         let mut row: Vec<String> = vec![r.id.clone(), r.name.clone().unwrap_or_default()];
         for c in &plan.parameter_columns {
             row.push(r.parameters.iter().find(|p| &p.0 == c).map(|p| p.1.clone()).unwrap_or_default());
@@ -42,29 +57,67 @@ pub fn summary_csv(plan: &Plan, results: &[CaseResult]) -> Result<Vec<u8>, csv::
         }
         w.write_record(&row)?;
     }
-    w.into_inner().map_err(|e| e.into_error().into())
+    w.flush()?;
+    Ok(())
 }
 
-/// The timing table as CSV text: id, status, wall_time_s (µs resolution), in the given order.
-pub fn timing_csv(results: &[CaseResult]) -> Result<Vec<u8>, csv::Error> {
-    let mut w = csv::Writer::from_writer(Vec::new());
+/// Writes the timing table of `results`: id, status, wall_time_s (µs resolution), in the given
+/// order.
+pub fn write_timing_to<R: Borrow<CaseResult>>(
+    results: impl IntoIterator<Item = R>,
+    out: impl Write,
+) -> Result<(), csv::Error> {
+    let mut w = csv::Writer::from_writer(out);
     w.write_record(["id", "status", "wall_time_s"])?;
     for r in results {
+        let r = r.borrow();
         w.write_record([r.id.as_str(), r.status.as_str(), &format!("{:.6}", r.wall_time_s)])?;
     }
-    w.into_inner().map_err(|e| e.into_error().into())
+    w.flush()?;
+    Ok(())
 }
 
-/// Writes `<out>/summary.csv` atomically.
-pub fn write_summary(plan: &Plan, results: &[CaseResult], out: &Path) -> std::io::Result<()> {
-    let bytes = summary_csv(plan, results).map_err(std::io::Error::other)?;
-    write_atomic(&out.join(SUMMARY), &bytes)
+/// Writes `path` through `write` into a temporary file that is renamed into place when whole;
+/// removed if anything fails.
+fn write_file_atomic(
+    path: &Path,
+    write: impl FnOnce(&mut std::io::BufWriter<&std::fs::File>) -> Result<(), csv::Error>,
+) -> std::io::Result<()> {
+    let tmp = temp_name(path);
+    let r = (|| {
+        let file = std::fs::File::create(&tmp)?;
+        let mut w = std::io::BufWriter::new(&file);
+        write(&mut w).map_err(|e| match e.into_kind() {
+            csv::ErrorKind::Io(io) => io,
+            other => std::io::Error::other(format!("{other:?}")),
+        })?;
+        w.flush()?;
+        drop(w);
+        std::fs::rename(&tmp, path)
+    })();
+    if r.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    r
 }
 
-/// Writes `<out>/<name>` (`timing.csv`, `timing-<i>of<N>.csv`) atomically.
-pub fn write_timing(results: &[CaseResult], out: &Path, name: &str) -> std::io::Result<()> {
-    let bytes = timing_csv(results).map_err(std::io::Error::other)?;
-    write_atomic(&out.join(name), &bytes)
+/// Writes `<out>/summary.csv` atomically, the rows taken one at a time.
+pub fn write_summary<R: Borrow<CaseResult>>(
+    plan: &Plan,
+    results: impl IntoIterator<Item = R>,
+    out: &Path,
+) -> std::io::Result<()> {
+    write_file_atomic(&out.join(SUMMARY), |w| write_summary_to(plan, results, w))
+}
+
+/// Writes `<out>/<name>` (`timing.csv`, `timing-<i>of<N>.csv`) atomically, the rows taken one at
+/// a time.
+pub fn write_timing<R: Borrow<CaseResult>>(
+    results: impl IntoIterator<Item = R>,
+    out: &Path,
+    name: &str,
+) -> std::io::Result<()> {
+    write_file_atomic(&out.join(name), |w| write_timing_to(results, w))
 }
 
 /// `summary.csv`.
