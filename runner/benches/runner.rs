@@ -9,8 +9,8 @@
 //!    and with no recorder at all (an optimiser evaluation);
 //! 2. the whole batch on 1 thread and on 2 threads: target >= 1.8x;
 //! 3. the same cases through fmpy simulate_fmu one by one (Python, $GLIDER_PYTHON): the ratio;
-//! 4. process isolation (each case in a case worker) against in-process: the long case, the
-//!    batch on 2 threads, and the batch cut to 10 steps a case (the cost per case).
+//! 4. process isolation (each case in a case worker) against in-process: the long case (cost a
+//!    step), the batch on 2 threads, and short cases (cost a run and cost a case).
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -156,8 +156,6 @@ fn main() {
     long.timeout = None;
     let batch_plan = plan;
     let plan = long;
-    let long_plan = Plan::from_yaml_file(&scenario).unwrap();
-    let long_plan = Plan { stop_time: plan.stop_time, timeout: None, ..long_plan };
     let inf = f64::INFINITY;
     let (mut direct, mut runner, mut steps, mut loop_only, mut direct_cpu, mut runner_cpu) =
         (inf, inf, 0, inf, inf, inf);
@@ -247,35 +245,84 @@ fn main() {
     // 4. Process isolation against in-process, interleaved, best of `repeat` each: the long case
     //    (cost per step), the batch on 2 threads, and the batch cut to 10 steps a case (cost per
     //    case: starting workers, the request and the answer, the parent's bookkeeping).
-    let (mut li, mut lp) = (inf, inf);
+    // A case of 100,000 steps and its first 10 steps, each in-process and isolated: the
+    // difference of the differences is the cost a step, the rest the cost a run (one worker
+    // started and stopped). Shorter cases leave the cost a step in the noise.
+    let iso_steps = 100_000u64;
+    let fresh = || Plan { timeout: None, ..Plan::from_yaml_file(&scenario).unwrap() };
+    let long_plan = Plan { stop_time: plan.start_time + iso_steps as f64 * plan.step, ..fresh() };
+    let first10 = Plan { stop_time: plan.start_time + 10.0 * plan.step, ..fresh() };
+    let steps = iso_steps;
+    let (mut li, mut lp, mut si, mut sp) = (inf, inf, inf, inf);
     for i in 0..repeat {
         li = li.min(runner_single(&long_plan, &tmp.path().join(format!("li{i}")), isolated()).0);
         lp = lp.min(runner_single(&long_plan, &tmp.path().join(format!("lp{i}")), Isolation::InProcess).0);
+        si = si.min(runner_single(&first10, &tmp.path().join(format!("fi{i}")), isolated()).0);
+        sp = sp.min(runner_single(&first10, &tmp.path().join(format!("fp{i}")), Isolation::InProcess).0);
+    }
+    let per_step_us = ((li - si) - (lp - sp)) / (steps - 10) as f64 * 1e6;
+    println!(
+        "isolation, one case on 1 thread: {} steps in-process {:.1} ms, isolated {:.1} ms; its first 10 steps {:.1} ms and {:.1} ms: {:.1} ms a run, {:+.3} us a step ({:+.1} % of the in-process step)",
+        steps,
+        lp * 1e3,
+        li * 1e3,
+        sp * 1e3,
+        si * 1e3,
+        (si - sp) * 1e3,
+        per_step_us,
+        per_step_us / ((lp - sp) / (steps - 10) as f64 * 1e6) * 100.0
+    );
+    let (mut bi, mut bp) = (inf, inf);
+    for i in 0..repeat {
+        bi = bi.min(batch(&plan, &tmp.path().join(format!("bi{i}")), 2, isolated()).0);
+        bp = bp.min(batch(&plan, &tmp.path().join(format!("bp{i}")), 2, Isolation::InProcess).0);
     }
     println!(
-        "isolation, the long case: in-process {:.3} us/step, isolated {:.3} us/step: {:+.1} %",
-        per(lp),
-        per(li),
-        (li / lp - 1.0) * 100.0
+        "isolation, the batch ({} cases, 2 threads): in-process {:.3} s, isolated {:.3} s: {:+.1} %",
+        plan.cases.len(),
+        bp,
+        bi,
+        (bi / bp - 1.0) * 100.0
     );
-    let mut short = Plan::from_yaml_file(&scenario).unwrap();
-    short.stop_time = short.start_time + 10.0 * short.step;
-    for (label, p) in [("the batch", &plan), ("the batch cut to 10 steps a case", &short)] {
-        let (mut bi, mut bp) = (inf, inf);
-        for i in 0..repeat {
-            bi = bi.min(batch(p, &tmp.path().join(format!("bi{i}")), 2, isolated()).0);
-            bp = bp.min(batch(p, &tmp.path().join(format!("bp{i}")), 2, Isolation::InProcess).0);
+    // The cost a run and the cost a case: the batch cut to 10 steps a case, and the same with
+    // every case four times (new ids), the difference of the differences.
+    let short = |copies: usize| {
+        let mut p = Plan::from_yaml_file(&scenario).unwrap();
+        p.stop_time = p.start_time + 10.0 * p.step;
+        let one = std::mem::take(&mut p.cases);
+        for k in 0..copies {
+            for c in &one {
+                let index = p.cases.len();
+                p.cases.push(fmu_runner::scenario::Case { index, id: format!("{}-{k}", c.id), ..c.clone() });
+            }
         }
-        let n = p.cases.len() as f64;
-        println!(
-            "isolation, {label} ({} cases, 2 threads): in-process {:.3} s, isolated {:.3} s: {:+.1} %, {:+.3} ms a case",
-            p.cases.len(),
-            bp,
-            bi,
-            (bi / bp - 1.0) * 100.0,
-            (bi - bp) / n * 2.0 * 1e3
-        );
+        p
+    };
+    let (s1, s4) = (short(1), short(4));
+    let (mut d1, mut d4) = (inf, inf);
+    let (mut p1, mut p4) = (inf, inf);
+    for i in 0..repeat {
+        let i1 = batch(&s1, &tmp.path().join(format!("si1-{i}")), 2, isolated()).0;
+        let n1 = batch(&s1, &tmp.path().join(format!("sn1-{i}")), 2, Isolation::InProcess).0;
+        let i4 = batch(&s4, &tmp.path().join(format!("si4-{i}")), 2, isolated()).0;
+        let n4 = batch(&s4, &tmp.path().join(format!("sn4-{i}")), 2, Isolation::InProcess).0;
+        (d1, p1) = if i1 - n1 < d1 { (i1 - n1, n1) } else { (d1, p1) };
+        (d4, p4) = if i4 - n4 < d4 { (i4 - n4, n4) } else { (d4, p4) };
     }
+    let extra_cases = (s4.cases.len() - s1.cases.len()) as f64;
+    let per_case = (d4 - d1) / extra_cases;
+    println!(
+        "isolation, short cases (10 steps, 2 threads): {} cases in-process {:.3} s, isolated {:+.3} s; {} cases {:.3} s, {:+.3} s: {:.1} ms a run (starting and ending the workers), {:+.1} us a case of thread time ({:.1} us a case in-process)",
+        s1.cases.len(),
+        p1,
+        d1,
+        s4.cases.len(),
+        p4,
+        d4,
+        (d1 - per_case * s1.cases.len() as f64) * 1e3,
+        per_case * 2.0 * 1e6,
+        p4 / s4.cases.len() as f64 * 2.0 * 1e6
+    );
 
     // 3. fmpy, case by case, on the same cases.
     if args.iter().any(|a| a == "--no-fmpy") {

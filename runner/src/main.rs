@@ -2,11 +2,13 @@
 //! Parses arguments, calls the `fmu_runner` library, formats, sets the exit code.
 //!
 //! Exit codes: 0 every case passed; 1 some case failed; 2 bad scenario (YAML or validation
-//! against the model description); 3 FMU cannot be opened or loaded (missing, corrupt zip,
-//! unsafe entry, bad model description, missing binary or fmi2 symbol); 4 output folder error
-//! (also: the folder holds another study, or `merge` finds nothing to merge); 130 interrupted
-//! (Ctrl-C). `merge`: 0 every case present and passed; 1 some case missing (then no summary.csv
-//! is written) or failed. 5 the case worker processes cannot start (`--isolation process`).
+//! against the model description, or `memory_limit_mb` with `--isolation none`); 3 FMU cannot be
+//! opened or loaded (missing, corrupt zip, unsafe entry, bad model description, missing binary or
+//! fmi2 symbol); 4 output folder error (also: the folder holds another study, is a file, is on a
+//! read-only file system, `merge` finds nothing to merge, or the storage filled up during the
+//! run: the batch stops, complete cases kept); 5 the case worker processes cannot start
+//! (`--isolation process`); 130 interrupted (Ctrl-C or SIGTERM). `merge`: 0 every case present
+//! and passed; 1 some case missing (then no summary.csv is written) or failed.
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
