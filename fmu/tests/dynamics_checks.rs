@@ -29,28 +29,36 @@ fn run_for(g: &mut Glider, t_s: f64) {
     }
 }
 
+/// Every preset's open-loop stability is known before the model runs: the published pitch-moment
+/// slope `K_M` is negative (restoring) for Petrel-L, Leonard–Graver, SJTU and the KMOU wing cases
+/// 01, 05, 06, and positive for KMOU 02 (seed 001 Table 3) and UTP (seed 004, `K_M = +2.442`;
+/// docs/physics.md §4 and §10). A stable one released 5° off its trim must settle on it; an
+/// unstable one must be refused for a steady glide (which holds the actuators) and its trim must
+/// be unstable. Neither may turn into the other.
 #[test]
 fn released_off_trim_settles_on_trim_for_stable_presets() {
     let cases = [
-        (Preset::PetrelL, 1u8),
-        (Preset::LeonardGraver, 1),
-        (Preset::SjtuLab, 1),
-        (Preset::Kmou, 5),
-        (Preset::Kmou, 6),
-        (Preset::Utp, 1),
-        (Preset::Kmou, 1),
-        (Preset::Kmou, 2),
+        (Preset::PetrelL, 1u8, true),
+        (Preset::LeonardGraver, 1, true),
+        (Preset::SjtuLab, 1, true),
+        (Preset::Kmou, 5, true),
+        (Preset::Kmou, 6, true),
+        (Preset::Utp, 1, false),
+        (Preset::Kmou, 1, true),
+        (Preset::Kmou, 2, false),
     ];
-    let mut checked = 0;
-    for (preset, case) in cases {
+    for (preset, case, stable) in cases {
         let cfg = steady(preset, case, 5.0);
         let mut g = match Glider::new(&cfg) {
-            Ok(g) => g,
+            Ok(g) => {
+                assert!(stable, "{preset:?}/{case}: an open-loop unstable trim was flown in a steady glide");
+                g
+            }
             Err(e) => {
-                // a steady glide holds the actuators: an open-loop unstable trim is refused
                 let mut fly = cfg.clone();
                 fly.autopilot.refuse_unstable = false;
                 let t = *Glider::new(&fly).unwrap().trim();
+                assert!(!stable, "{preset:?}/{case}: a stable trim was refused: {e}");
                 assert!(!t.stable && e.to_string().contains("open-loop unstable"), "{preset:?}/{case}: {e}");
                 continue;
             }
@@ -63,9 +71,7 @@ fn released_off_trim_settles_on_trim_for_stable_presets() {
             t.stable,
             t.max_real_eigenvalue
         );
-        if !t.stable {
-            continue;
-        }
+        assert!(t.stable, "{preset:?}/{case}: the trim is unstable (max Re {})", t.max_real_eigenvalue);
         // settle: 14 time constants of the slowest mode, at least 600 s
         let t_end = (14.0 / -t.max_real_eigenvalue).clamp(600.0, 20_000.0);
         run_for(&mut g, t_end.ceil());
@@ -83,9 +89,7 @@ fn released_off_trim_settles_on_trim_for_stable_presets() {
             t.speed_m_s
         );
         assert!((o.alpha_rad - t.alpha_rad).abs() < 1e-6);
-        checked += 1;
     }
-    assert!(checked >= 4, "only {checked} stable presets checked");
 }
 
 /// External mode on a steady glide, then the movable-mass command steps by 4 mm: the mass moves

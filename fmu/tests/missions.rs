@@ -59,42 +59,116 @@ fn petrel_cgsm_cycle_runs_all_phases_and_surfaces() {
     assert!(o.depth_m <= 0.5);
     assert!(o.cycle_range_m > 3000.0 && o.cycle_range_m < 8000.0, "range {}", o.cycle_range_m);
     assert!(o.cycle_time_s > 3.0 * 3600.0 && o.cycle_time_s < 6.0 * 3600.0, "time {}", o.cycle_time_s);
+    // The cycle's bookkeeping against the motion: it started at x = 0, t = 0 and ended within the
+    // last 10 s step, during which the glider, surfaced and holding its buoyancy, drifts little.
+    assert!(o.x_m > 0.0 && (o.x_m - o.cycle_range_m).abs() < 10.0 * 0.5, "range {} vs x {}", o.cycle_range_m, o.x_m);
+    assert!((0.0..=10.0).contains(&(o.time_s - o.cycle_time_s)), "cycle time {} at t = {}", o.cycle_time_s, o.time_s);
+    assert!((o.range_per_energy_m_j - o.cycle_range_m / o.cycle_energy_j).abs() < 1e-12 * o.range_per_energy_m_j);
 }
 
-#[test]
-fn energy_closes() {
-    let (g, ..) = run(&cgsm_one_cycle(), 10.0, 40_000.0);
-    let o = g.outputs();
-    let sum =
-        o.energy_pump_j + o.energy_valve_j + o.energy_movable_mass_j + o.energy_hotel_j + o.energy_communication_j;
-    assert!((sum - o.energy_total_j).abs() <= 1e-9 * o.energy_total_j);
-    assert!((o.energy_communication_j - 1244.0).abs() < 1e-6, "comm {}", o.energy_communication_j);
-    assert!((o.energy_hotel_j - 0.75 * o.time_s).abs() < 1e-6 * o.energy_hotel_j);
-    // the mission ended within the last 10 s output step; only hotel load runs after it
-    assert!(
-        (o.energy_total_j - o.cycle_energy_j) >= 0.0 && (o.energy_total_j - o.cycle_energy_j) <= 0.75 * 10.0 + 1e-6
-    );
+/// Seed 000 eq. 28, typed here from the paper: the oil pump's flow at gauge pressure `p_mpa`,
+/// mL/min.
+fn seed000_pump_flow_ml_min(p_mpa: f64) -> f64 {
+    0.0158 * p_mpa.powi(3) - 0.2536 * p_mpa.powi(2) - 0.3487 * p_mpa + 101.9852
 }
 
+/// Seed 000 eq. 29, typed here from the paper: the oil pump's electrical power, W.
+fn seed000_pump_power_w(p_mpa: f64) -> f64 {
+    1.9168 * p_mpa + 22.7191
+}
+
+/// Each subsystem's energy over one Petrel-L cycle, derived from the motion alone (the engine's
+/// oil volume, the shifter's position, the depth and the time) and the published constants,
+/// never from a power or energy output of the model, and then the total:
+/// - pump: the pump moves oil at the seed-000 flow `Q(P)` for the seed-000 power `P_pump(P)`,
+///   `P = rho0 g z` (the surface density, g = 9.8 m/s² of the preset), so pumping `dV` costs
+///   `P_pump / Q dV`;
+/// - valve: venting at 24 mL/s for 5 W costs `5 W / 24 mL/s` per mL;
+/// - shifter: 6 W at its 2 mm/s top speed costs `3000 J/m` of travel;
+/// - hotel: 0.75 W all the time; communication: 1.244 kJ once, at the surfacing.
+///
+/// Steps of 0.5 s: in one step the depth changes by at most 5 cm (under 0.2 m/s), so the fits'
+/// pressure by 5e-4 MPa and the pump's cost per mL by under 3e-5 of itself; the pump and the
+/// valve never run in the same step, and the shifter turns round at most once in one. The
+/// tolerances follow from that: 1e-4 for the pump and the valve, and for the shifter the travel of
+/// one turn-round step at top speed per turn-round counted (sign changes of its motion).
 #[test]
-fn pump_energy_is_the_integral_of_pump_power() {
-    // Trapezoid integral of the reported pump power with a fine output step
-    let mut g = Glider::new(&cgsm_one_cycle()).unwrap();
+fn energies_follow_from_the_motion_and_the_published_fits() {
+    let cfg = cgsm_one_cycle();
+    assert_eq!(cfg.energy.booking, glider::model::EnergyBooking::Physical);
+    let mut g = Glider::new(&cfg).unwrap();
     let mut last = g.outputs();
-    let mut integral = 0.0;
+    assert!(last.depth_m.abs() < 1e-9, "the cycle starts at the surface");
+    let rho0 = last.density_kg_m3;
     let dt = 0.5;
+    let (mut e_pump, mut e_valve, mut travel, mut turns) = (0.0, 0.0, 0.0, 0u32);
+    let mut last_move = 0.0f64;
     loop {
+        assert!(g.time_s() < 40_000.0, "the cycle did not end");
         let r = g.step(dt, &Inputs::default()).unwrap();
         let o = g.outputs();
-        integral += 0.5 * dt * (last.pump_power_w + o.pump_power_w);
+        let dv_m3 = o.engine_state - last.engine_state;
+        let p_mpa = rho0 * 9.8 * 0.5 * (o.depth_m + last.depth_m).max(0.0) / 1e6;
+        if dv_m3 > 0.0 {
+            let q_m3_s = seed000_pump_flow_ml_min(p_mpa) * 1e-6 / 60.0;
+            e_pump += seed000_pump_power_w(p_mpa) / q_m3_s * dv_m3;
+        } else {
+            e_valve += 5.0 / 24e-6 * -dv_m3;
+        }
+        let dr = o.movable_mass_m - last.movable_mass_m;
+        travel += dr.abs();
+        if dr * last_move < 0.0 {
+            turns += 1;
+        }
+        if dr != 0.0 {
+            last_move = dr;
+        }
         last = o;
         if r.finished {
             break;
         }
     }
-    let e = last.energy_pump_j;
-    assert!(e > 1000.0, "pump energy {e}");
-    assert!(((integral - e) / e).abs() < 2e-3, "∫P dt = {integral} vs {e}");
+    let o = last;
+    let e_mm = 6.0 / 0.002 * travel;
+    let e_hotel = 0.75 * o.time_s;
+    let e_comm = 1244.0;
+    eprintln!(
+        "pump {:.3} J (model {:.3}), valve {:.3} J (model {:.3}), shifter {:.3} J over {turns} turn-rounds (model {:.3}), total {:.3} J (model {:.3})",
+        e_pump,
+        o.energy_pump_j,
+        e_valve,
+        o.energy_valve_j,
+        e_mm,
+        o.energy_movable_mass_j,
+        e_pump + e_valve + e_mm + e_hotel + e_comm,
+        o.energy_total_j
+    );
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    assert!(
+        e_pump > 1000.0 && rel(o.energy_pump_j, e_pump) < 1e-4,
+        "pump {} J, from the motion {e_pump} J",
+        o.energy_pump_j
+    );
+    assert!(
+        e_valve > 100.0 && rel(o.energy_valve_j, e_valve) < 1e-4,
+        "valve {} J, from the motion {e_valve} J",
+        o.energy_valve_j
+    );
+    // A turn-round inside a step hides at most one step's travel at top speed from `travel`.
+    let mm_slack = 6.0 * dt * f64::from(turns + 1);
+    assert!(
+        e_mm > 10.0 && (o.energy_movable_mass_j - e_mm).abs() <= mm_slack,
+        "shifter {} J, from the motion {e_mm} J",
+        o.energy_movable_mass_j
+    );
+    assert!(rel(o.energy_hotel_j, e_hotel) < 1e-9, "hotel {} J", o.energy_hotel_j);
+    assert!((o.energy_communication_j - e_comm).abs() < 1e-6, "communication {} J", o.energy_communication_j);
+    let total = e_pump + e_valve + e_mm + e_hotel + e_comm;
+    let slack = 1e-4 * (e_pump + e_valve) + mm_slack + 1e-6;
+    assert!((o.energy_total_j - total).abs() <= slack, "total {} J, from the motion {total} J", o.energy_total_j);
+    // The mission ended within its last step; only the hotel load runs after the cycle's end.
+    let after = o.energy_total_j - o.cycle_energy_j;
+    assert!((0.0..=0.75 * dt + 1e-6).contains(&after), "{after} J after the cycle");
 }
 
 #[test]

@@ -52,10 +52,26 @@ memcheck() {
 cargo build --release --quiet -p fmu-runner --bin fmu-runner
 cargo run --release --quiet -p glider --bin pack-fmu -- target/fmu/Glider.fmu >/dev/null   # always the current FMU
 
-# 1. The mission: the runner, the packed FMU and its MCAP file.
-memcheck mission target/release/fmu-runner run tests/memcheck/mission.yaml -o "$OUT/mission" -j 1
+# 1. The mission: the runner, the packed FMU and its MCAP file, in the runner's own process.
+memcheck mission target/release/fmu-runner run tests/memcheck/mission.yaml -o "$OUT/mission" -j 1 --isolation none
 grep -q ',passed,,terminated by the FMU,' "$OUT/mission/summary.csv" \
   || { cat "$OUT/mission/summary.csv" >&2; echo "the memcheck mission did not fly its cycle to the end" >&2; exit 1; }
+
+# 1b. The same mission with its case in a worker process (the command line's default): the
+# runner and its worker both checked, each process into its own log.
+t0=$(date +%s)
+valgrind --trace-children=yes --leak-check=full --errors-for-leak-kinds=definite --show-leak-kinds=definite \
+  --num-callers=30 --log-file="$OUT/worker-mission.%p.log" \
+  target/release/fmu-runner run tests/memcheck/mission.yaml -o "$OUT/worker-mission" -j 1 --isolation process \
+  >"$OUT/worker-mission.out" 2>&1 || { tail -n 40 "$OUT/worker-mission.out" >&2; exit 1; }
+cmp "$OUT/mission/summary.csv" "$OUT/worker-mission/summary.csv"
+logs=("$OUT"/worker-mission.*.log)
+[ "${#logs[@]}" -ge 2 ] || { echo "memcheck worker-mission: expected the runner's and its worker's logs, got ${#logs[@]}" >&2; exit 1; }
+for log in "${logs[@]}"; do
+  grep -q 'ERROR SUMMARY: 0 errors' "$log" || { tail -n 80 "$log" >&2; echo "memcheck worker-mission FAILED: $log" >&2; exit 1; }
+  if grep -q 'definitely lost: [1-9]' "$log"; then tail -n 80 "$log" >&2; echo "memcheck worker-mission: a definite leak in $log" >&2; exit 1; fi
+done
+echo "memcheck worker-mission: ${#logs[@]} processes, 0 errors and 0 bytes definitely lost in each ($(( $(date +%s) - t0 )) s)"
 
 # 2. The FMI misuse tests (one test thread: valgrind serialises threads anyway).
 while read -r bin; do
