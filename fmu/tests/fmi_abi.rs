@@ -26,6 +26,115 @@ fn a_default_run_steps_and_reports_sensible_outputs() {
     assert_eq!(h.real("time"), 610.0);
 }
 
+/// Every Real output through the C ABI against the model quantity its name means, by a map
+/// written here from the documented names (docs/fmu/README.md), not taken from the binding: the
+/// same default flight stepped in the library directly. A getter that reads another quantity (say
+/// `depth` reading x) or another sign fails here, whatever the values are.
+#[test]
+fn every_real_output_reads_the_quantity_its_name_means() {
+    use glider::model::{Config, Glider, Inputs, Outputs};
+    let mut h = Host::new("meaning");
+    h.init();
+    let mut g = Glider::new(&Config::default()).unwrap();
+    let meaning: [(&str, fn(&Outputs) -> f64); 48] = [
+        ("time", |o| o.time_s),
+        ("position.x", |o| o.x_m),
+        ("depth", |o| o.depth_m),
+        ("attitude.pitch", |o| o.pitch_rad),
+        ("attitude.pitch_rate", |o| o.pitch_rate_rad_s),
+        ("flow.speed", |o| o.speed_m_s),
+        ("flow.angle_of_attack", |o| o.alpha_rad),
+        ("flow.glide_angle", |o| o.glide_angle_rad),
+        ("velocity.vertical", |o| o.vertical_speed_m_s),
+        ("velocity.horizontal", |o| o.horizontal_speed_m_s),
+        ("buoyancy.net", |o| o.net_buoyancy_n),
+        ("engine.state", |o| o.engine_state),
+        ("engine.offset", |o| o.engine_offset),
+        ("movable_mass.position", |o| o.movable_mass_m),
+        ("movable_mass.command", |o| o.movable_mass_cmd_m),
+        ("env.density", |o| o.density_kg_m3),
+        ("env.temperature", |o| o.temperature_c),
+        ("env.pressure", |o| o.pressure_pa),
+        ("current.x", |o| o.current_x_m_s),
+        ("current.z", |o| o.current_z_m_s),
+        ("power.drag", |o| o.drag_power_w),
+        ("power.pump", |o| o.pump_power_w),
+        ("power.valve", |o| o.valve_power_w),
+        ("power.movable_mass", |o| o.movable_mass_power_w),
+        ("energy.pump", |o| o.energy_pump_j),
+        ("energy.valve", |o| o.energy_valve_j),
+        ("energy.movable_mass", |o| o.energy_movable_mass_j),
+        ("energy.hotel", |o| o.energy_hotel_j),
+        ("energy.communication", |o| o.energy_communication_j),
+        ("energy.total", |o| o.energy_total_j),
+        ("cycle.range", |o| o.cycle_range_m),
+        ("cycle.energy", |o| o.cycle_energy_j),
+        ("cycle.time", |o| o.cycle_time_s),
+        ("range_per_energy", |o| o.range_per_energy_m_j),
+        ("yoyo.range", |o| o.yoyo.range_m),
+        ("yoyo.energy", |o| o.yoyo.energy_j),
+        ("yoyo.time", |o| o.yoyo.time_s),
+        ("yoyo.range_per_energy", |o| o.yoyo_range_per_energy_m_j),
+        ("surfacing.range", |o| o.surfacing.range_m),
+        ("surfacing.energy", |o| o.surfacing.energy_j),
+        ("surfacing.time", |o| o.surfacing.time_s),
+        ("surfacing.range_per_energy", |o| o.surfacing_range_per_energy_m_j),
+        ("descent.range", |o| o.descent.range_m),
+        ("descent.energy", |o| o.descent.energy_j),
+        ("descent.time", |o| o.descent.time_s),
+        ("descent.range_per_energy", |o| o.descent_range_per_energy_m_j),
+        ("deployment.range_per_energy", |o| o.deployment_range_per_energy_m_j),
+        ("trim.speed", |o| o.trim_speed_m_s),
+    ];
+    // A whole cycle of the default mission (dive, bottom turn, climb, surfacing: about 14,650 s)
+    // and the start of the next, every second: what a cycle moves, moves at some point.
+    let mut moved = vec![false; meaning.len()];
+    let mut first = vec![f64::NAN; meaning.len()];
+    for k in 0..=16_000 {
+        if k > 0 {
+            let s = h.step(1.0);
+            h.ok(s, "fmi2DoStep");
+            g.step(1.0, &Inputs::default()).unwrap();
+        }
+        let o = g.outputs();
+        for (i, (name, quantity)) in meaning.iter().enumerate() {
+            let (abi, lib) = (h.real(name), quantity(&o));
+            assert!(
+                abi.to_bits() == lib.to_bits(),
+                "{name} at t = {k} s: the FMU says {abi}, the model's quantity is {lib}"
+            );
+            if k == 0 {
+                first[i] = lib;
+            } else if lib != first[i] {
+                moved[i] = true;
+            }
+        }
+    }
+    let still: Vec<&str> = meaning.iter().zip(&moved).filter(|(_, m)| !**m).map(|((n, _), _)| *n).collect();
+    eprintln!("constant over the run (so compared only as constants): {still:?}");
+    // Those that must move in a dive and a climb (a getter stuck on a constant fails).
+    for must in [
+        "position.x",
+        "depth",
+        "attitude.pitch",
+        "flow.speed",
+        "velocity.vertical",
+        "engine.state",
+        "energy.pump",
+        "energy.valve",
+        "energy.total",
+        "env.pressure",
+        "movable_mass.position",
+        "power.pump",
+        "cycle.range",
+        "cycle.energy",
+        "cycle.time",
+        "range_per_energy",
+    ] {
+        assert!(!still.contains(&must), "{must} never changed");
+    }
+}
+
 #[test]
 fn wrong_call_order_is_an_error_naming_the_function_and_state() {
     let mut h = Host::new("order");
