@@ -4,6 +4,7 @@
 #   bash scripts/mutants.sh fmi2          # the FMI definitions, tested by fmi2 and fmi2-export
 #   bash scripts/mutants.sh fmi2-export   # the export layer, tested by fmi2-export and glider
 #   bash scripts/mutants.sh glider [FILE_GLOB...]   # e.g. 'fmu/src/physics/*.rs'
+#   SHARD=0/20 bash scripts/mutants.sh glider 'fmu/src/physics/*.rs'   # a fixed sample: every 20th
 #
 # Writes target/mutants/<package>/mutants.out (caught.txt, missed.txt, timeout.txt, unviable.txt)
 # and prints the counts. A missed mutant is a change to the code that no test notices: kill it
@@ -23,10 +24,13 @@ case "$pkg" in
 esac
 files=()
 for f in "$@"; do files+=(--file "$f"); done
-out=target/mutants/$pkg
+# A fixed sample: cargo-mutants' shard k/n without shuffling is the same mutants every time.
+sample=()
+[ -n "${SHARD:-}" ] && sample=(--shard "$SHARD" --no-shuffle)
+out=target/mutants/$pkg${SHARD:+-shard-${SHARD/\//of}}
 mkdir -p "$out"
 rc=0
-cargo mutants -p "$pkg" "${tests[@]}" "${files[@]}" -o "$out" || rc=$?
+cargo mutants -p "$pkg" --profile mutants "${tests[@]}" "${files[@]}" "${sample[@]}" -o "$out" || rc=$?
 # cargo-mutants exits 2 when mutants were missed, 3 on timeouts: the report is the result.
 for k in caught missed timeout unviable; do
   printf '%-9s %s\n' "$k" "$(wc -l <"$out/mutants.out/$k.txt" 2>/dev/null || echo 0)"

@@ -36,7 +36,8 @@ fn every_real_output_reads_the_quantity_its_name_means() {
     let mut h = Host::new("meaning");
     h.init();
     let mut g = Glider::new(&Config::default()).unwrap();
-    let meaning: [(&str, fn(&Outputs) -> f64); 48] = [
+    type Quantity = fn(&Outputs) -> f64;
+    let meaning: [(&str, Quantity); 48] = [
         ("time", |o| o.time_s),
         ("position.x", |o| o.x_m),
         ("depth", |o| o.depth_m),
