@@ -24,9 +24,9 @@ case "$pkg" in
 esac
 files=()
 for f in "$@"; do files+=(--file "$f"); done
-# A fixed sample: cargo-mutants' shard k/n without shuffling is the same mutants every time.
+# A fixed sample: shard k/n, round robin (every n-th mutant), the same mutants every time.
 sample=()
-[ -n "${SHARD:-}" ] && sample=(--shard "$SHARD" --no-shuffle)
+[ -n "${SHARD:-}" ] && sample=(--shard "$SHARD" --sharding round-robin)
 out=target/mutants/$pkg${SHARD:+-shard-${SHARD/\//of}}
 mkdir -p "$out"
 rc=0

@@ -566,6 +566,43 @@ mod tests {
         assert!(peak_angle(&rows, "other").is_none());
     }
 
+    /// The README quotes the shifter travel of wing cases 06 < 05 < 01 < 02 < 03 < 04 in mm to
+    /// one decimal (seed 001 Table 4 gives the order) and the aft wing's saving against case 04
+    /// in whole percent: both are read from the README here and pinned two-sided at that
+    /// precision against the trims, so a quoted number the model no longer gives fails.
+    #[test]
+    fn the_readme_quotes_the_trims_shifter_travel() {
+        let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../README.md")).unwrap();
+        let line = readme.lines().find(|l| l.starts_with("| shifter travel ordering")).expect("the README's row");
+        let quoted = line.rsplit('|').nth(1).unwrap();
+        let mm: Vec<f64> = quoted
+            .trim()
+            .trim_start_matches("the same:")
+            .trim_end_matches("mm")
+            .split('<')
+            .map(|v| v.trim().parse().unwrap_or_else(|e| panic!("{v:?} in {quoted:?}: {e}")))
+            .collect();
+        let order = [6u8, 5, 1, 2, 3, 4];
+        assert_eq!(mm.len(), order.len(), "{quoted}");
+        let travel_mm = |c: u8| {
+            let w = wing_inputs(c).expect("trim");
+            (w.dive_r_p1_m - w.surf_r_p1_m).abs() * 1000.0
+        };
+        for (c, q) in order.iter().zip(&mm) {
+            let t = travel_mm(*c);
+            assert!((t - q).abs() <= 0.05, "case {c:02}: the README says {q} mm, the trims give {t:.3} mm");
+        }
+        let saving = readme.lines().find(|l| l.starts_with("| aft wing (case 06)")).expect("the README's row");
+        let pct: f64 = saving
+            .split("yes; ")
+            .nth(1)
+            .and_then(|r| r.split(" %").next())
+            .and_then(|v| v.parse().ok())
+            .expect("a percentage");
+        let got = (1.0 - travel_mm(6) / travel_mm(4)) * 100.0;
+        assert!((got - pct).abs() <= 0.5, "the README says {pct} % less, the trims give {got:.2} %");
+    }
+
     #[test]
     fn wing_case_piston_offsets_are_the_table_4_force_balance() {
         // Seed 001 Table 4 d_p1 follows from the force balance alone (ρπr² = 17.67 kg/m).
