@@ -345,6 +345,38 @@ mod tests {
         assert_eq!(e.dm0_ds(1025.0), 17.67);
     }
 
+    /// The piston (seed 001) expelling water at depth pays the hydraulic work: its power is the
+    /// motor's share plus `p A |d_p1'| / η` with the bore `A = (rho π r²) / rho`; drawing water in,
+    /// the sea pressure pushes the piston and only the motor's share is paid.
+    #[test]
+    fn piston_pays_the_sea_pressure_only_when_expelling() {
+        let p = Piston {
+            mass_per_stroke_kg_m: 17.67,
+            stroke_m: 0.1,
+            m_bi_kg: 2.0,
+            r_bi1_m: -0.3,
+            r_b3_m: 0.01,
+            m_p_kg: 1.0,
+            r_pi1_m: -0.25,
+            r_pi3_m: 0.0,
+            speed_m_s: 0.002,
+            motor_power_w: 5.0,
+            efficiency: 0.5,
+            tau_s: 2.0,
+            rho_ref_kg_m3: 1025.0,
+        };
+        let e = Engine::Piston(p);
+        let p_pa = 1e6;
+        let bore_m2 = 17.67 / 1025.0; // 0.01724 m², r ≈ 74 mm
+        let out = e.rate(0.05, -0.1, p_pa, 9.81, 100.0);
+        assert!(out.rate < 0.0 && (out.rate / -0.002 - 1.0).abs() < 1e-3, "{}", out.rate);
+        let speed = out.rate.abs();
+        let want = 5.0 * speed / 0.002 + p_pa * bore_m2 * speed / 0.5; // ≈ 5 W + 69 W
+        assert!((out.pump_power_w - want).abs() < 1e-9 * want && out.pump_power_w > 73.0, "{}", out.pump_power_w);
+        let inward = e.rate(-0.05, 0.1, p_pa, 9.81, 100.0);
+        assert!(inward.rate > 0.0 && (inward.pump_power_w - 5.0 * inward.rate / 0.002).abs() < 1e-12);
+    }
+
     /// The water pump draws `P_0 + p Q / η` draining against the sea pressure and only `P_0`
     /// taking water in (both at full flow); scaled by the share of full flow it runs at.
     #[test]
