@@ -5,6 +5,7 @@
 #   bash scripts/mutants.sh fmi2-export   # the export layer, tested by fmi2-export and glider
 #   bash scripts/mutants.sh glider [FILE_GLOB...]   # e.g. 'fmu/src/physics/*.rs'
 #   SHARD=0/20 bash scripts/mutants.sh glider 'fmu/src/physics/*.rs'   # a fixed sample: every 20th
+#   JOBS=2 ...                            # two mutants at a time
 #
 # Writes target/mutants/<package>/mutants.out (caught.txt, missed.txt, timeout.txt, unviable.txt)
 # and prints the counts. A missed mutant is a change to the code that no test notices: kill it
@@ -30,7 +31,7 @@ sample=()
 out=target/mutants/$pkg${SHARD:+-shard-${SHARD/\//of}}
 mkdir -p "$out"
 rc=0
-cargo mutants -p "$pkg" --profile mutants "${tests[@]}" "${files[@]}" "${sample[@]}" -o "$out" || rc=$?
+cargo mutants -p "$pkg" --profile mutants --jobs "${JOBS:-1}" "${tests[@]}" "${files[@]}" "${sample[@]}" -o "$out" || rc=$?
 # cargo-mutants exits 2 when mutants were missed, 3 on timeouts: the report is the result.
 for k in caught missed timeout unviable; do
   printf '%-9s %s\n' "$k" "$(wc -l <"$out/mutants.out/$k.txt" 2>/dev/null || echo 0)"

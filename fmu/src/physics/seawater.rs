@@ -235,6 +235,18 @@ mod tests {
 
     /// The gauge pressure is the integral of ρ g over depth, for every water model, to 0.01 dbar
     /// (100 Pa) down to 1500 m (a 1.7 dbar error at 1000 m fails).
+    /// The state's pressure is absolute: one standard atmosphere (101,325 Pa) at the surface,
+    /// plus the water column, about 1.0 MPa more per 100 m (`rho g` ≈ 1025 · 9.81 Pa/m).
+    #[test]
+    fn the_water_state_carries_the_absolute_pressure() {
+        let w = Water::Constant { density_kg_m3: 1025.0, temperature_c: 10.0, g_m_s2: 9.81 };
+        assert_eq!(w.at(0.0).pressure_pa, 101_325.0);
+        let p100 = w.at(100.0).pressure_pa;
+        assert!((p100 - (101_325.0 + 1025.0 * 9.81 * 100.0)).abs() < 1e-6, "{p100}");
+        let s = w.at(500.0);
+        assert_eq!((s.density_kg_m3, s.temperature_c), (1025.0, 10.0));
+    }
+
     #[test]
     fn gauge_pressure_is_the_integral_of_the_density() {
         let g = 9.81;
