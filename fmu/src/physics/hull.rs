@@ -69,6 +69,20 @@ pub fn seed003_hull_drag_ratio(shape: u8) -> Option<f64> {
 mod tests {
     use super::*;
 
+    /// The generic hull: `V = V0 (1 − ε_p p + ε_T (T − T0))`, by hand: 50 L, 3e-10 /Pa at 10 MPa
+    /// (−0.3 %), 1e-4 /K at 16 K below T0 (−0.16 %): 49.77 L; depth enters only through `p`.
+    #[test]
+    fn the_generic_hull_shrinks_with_pressure_and_cold() {
+        let h = Hull {
+            v0_m3: 0.05,
+            compression: Compression::Generic { eps_p_per_pa: 3e-10, eps_t_per_k: 1e-4, t0_c: 20.0 },
+        };
+        let v = h.volume_m3(1000.0, 1e7, 4.0);
+        assert!((v - 0.05 * (1.0 - 0.003 - 0.0016)).abs() < 1e-15, "{v}");
+        assert!((h.volume_m3(0.0, 1e7, 20.0) - 0.05 * 0.997).abs() < 1e-15);
+        assert_eq!(h.volume_m3(500.0, 0.0, 20.0), 0.05);
+    }
+
     #[test]
     fn petrel_fit_loses_248_ml_at_1000_m() {
         let h =

@@ -98,6 +98,43 @@ mod tests {
 
     /// The wing-position cases lie on one line in the arm: a wing lift slope close to (below)
     /// the vehicle's total lift slope, a destabilising hull moment, small residuals.
+    /// The arms as the paper describes the wing cases: case 01 at 245 mm, cases 02/03/04 moved
+    /// 150/250/360 mm forward, 05/06 moved 250/460 mm aft.
+    #[test]
+    fn seed001_wing_arms_follow_the_papers_moves() {
+        let moves_mm = [0.0, -150.0, -250.0, -360.0, 250.0, 460.0];
+        for (i, m) in moves_mm.iter().enumerate() {
+            let want = (245.0 + m) / 1000.0;
+            assert!(
+                (SEED001_WING_ARM_M[i] - want).abs() < 1e-12,
+                "case {:02}: {} m vs {want} m",
+                i + 1,
+                SEED001_WING_ARM_M[i]
+            );
+        }
+    }
+
+    /// The fit against the closed-form least-squares line `slope = (n Σxy − Σx Σy) / (n Σx² − (Σx)²)`,
+    /// computed here from the raw sums (a second derivation).
+    #[test]
+    fn the_wing_fit_is_the_least_squares_line() {
+        let d = 180.0 / std::f64::consts::PI;
+        let (mut sx, mut sy, mut sxx, mut sxy) = (0.0, 0.0, 0.0, 0.0);
+        for i in 0..6 {
+            let (x, y) = (SEED001_WING_ARM_M[i], SEED001_CASES_PER_DEG[i][5] * d);
+            sx += x;
+            sy += y;
+            sxx += x * x;
+            sxy += x * y;
+        }
+        let n = 6.0;
+        let slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+        let intercept = (sy - slope * sx) / n;
+        let f = seed001_wing_fit();
+        assert!((f.wing_lift_slope + slope).abs() < 1e-9 * slope.abs(), "{f:?} vs slope {slope}");
+        assert!((f.hull_moment_slope - intercept).abs() < 1e-9 * intercept.abs(), "{f:?} vs intercept {intercept}");
+    }
+
     #[test]
     fn seed001_moment_slopes_are_a_line_in_the_wing_arm() {
         let f = seed001_wing_fit();
