@@ -135,6 +135,23 @@ mod tests {
         assert!((f.hull_moment_slope - intercept).abs() < 1e-9 * intercept.abs(), "{f:?} vs intercept {intercept}");
     }
 
+    /// The swept wings 07/08 have the fitted wing lift slope scaled by their total lift slope
+    /// against case 01's (seed 001 Table 3), at their own arms; cases 01–06 the fitted slope.
+    #[test]
+    fn swept_wings_scale_the_wing_lift_by_their_total_lift() {
+        let f = seed001_wing_fit();
+        for case in 1..=8u8 {
+            let i = (case - 1) as usize;
+            let scale = if case >= 7 { SEED001_CASES_PER_DEG[i][1] / SEED001_CASES_PER_DEG[0][1] } else { 1.0 };
+            let want = -(f.wing_lift_slope * scale) * SEED001_WING_ARM_M[i].powi(2);
+            let got = seed001_wing_damping_n_s2(case).unwrap();
+            assert!((got - want).abs() < 1e-12 * want.abs(), "case {case:02}: {got} vs {want}");
+        }
+        assert!((SEED001_CASES_PER_DEG[6][1] / SEED001_CASES_PER_DEG[0][1] - 1.0).abs() > 1e-3, "case 07's scale is 1");
+        assert_eq!(seed001_wing_damping_n_s2(0), None);
+        assert_eq!(seed001_wing_damping_n_s2(9), None);
+    }
+
     #[test]
     fn seed001_moment_slopes_are_a_line_in_the_wing_arm() {
         let f = seed001_wing_fit();
