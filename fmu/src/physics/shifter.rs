@@ -61,9 +61,15 @@ impl Shifter {
 #[cfg(test)]
 mod tests {
     use super::*;
+    /// At time constants other than 1 s too (with 1 s, `/ tau` and `* tau` agree).
     #[test]
     fn acceleration_matches_finite_difference_of_the_rate() {
-        let sh = Shifter { travel_m: 0.05, speed_m_s: 0.002, tau_s: 1.0, power_w: 5.0 };
+        for tau_s in [1.0, 2.5, 0.4] {
+            check_acceleration(Shifter { travel_m: 0.05, speed_m_s: 0.002, tau_s, power_w: 5.0 });
+        }
+    }
+
+    fn check_acceleration(sh: Shifter) {
         let (r, cmd) = (0.001, 0.004);
         let k = sh.rate(r, cmd);
         // d/dt r_p1' at fixed command, by finite difference along r_p1' itself
