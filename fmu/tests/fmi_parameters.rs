@@ -5,7 +5,7 @@
 
 mod fmi_common;
 use fmi2_export::types::*;
-use fmi2_export::{Fmi2Slave, Kind};
+use fmi2_export::{Causality, Fmi2Slave, Kind};
 use fmi_common::*;
 use glider::fmi::GliderSlave;
 use glider::physics::buoyancy_engine::Engine;
@@ -326,4 +326,33 @@ fn engine_values_outside_the_plants_range_are_refused() {
     assert_eq!(h.set_real("engine.piston_efficiency", 0.005), fmi2Error);
     let h = Host::new("engine-range2");
     assert_eq!(h.set_real("engine.piston_efficiency", 0.01), fmi2OK);
+}
+
+/// Every Integer parameter (the enumerations among them: engine kind, autopilot mode, current
+/// kind, …) takes every value its modelDescription allows (the ends and the middle of a count)
+/// and reads it back through the variable table: a value the setter maps to another one (a lost
+/// match arm) reads back as that other value. And a Real parameter whose unset value is
+/// documented as 0 (`envelope.max_depth`: 0 means 1.25 × the dive depth) reads what was set.
+#[test]
+fn every_integer_parameter_reads_back_every_allowed_value() {
+    let mut checked = 0;
+    for v in &model().variables {
+        let Kind::Integer { get, set: Some(set), min, max } = v.kind else { continue };
+        if v.causality != Causality::Parameter {
+            continue;
+        }
+        let (lo, hi) = (min.unwrap_or(0), max.unwrap_or(3));
+        let values: Vec<i32> = if hi - lo <= 8 { (lo..=hi).collect() } else { vec![lo, lo + (hi - lo) / 2, hi] };
+        for value in values {
+            let mut s = GliderSlave::new();
+            set(&mut s, value);
+            s.host_set(v.kind.base_type(), v.value_reference);
+            assert_eq!(get(&s), value, "{} set to {value} reads {}", v.name, get(&s));
+            checked += 1;
+        }
+    }
+    assert!(checked >= 60, "only {checked} values checked");
+    let mut s = GliderSlave::new();
+    set_real(&mut s, "envelope.max_depth", 500.0);
+    assert_eq!(get_real(&s, "envelope.max_depth"), 500.0);
 }
