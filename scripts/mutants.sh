@@ -18,8 +18,8 @@ pkg=${1:?package: fmi2, fmi2-export or glider}
 shift
 command -v cargo-mutants >/dev/null || cargo install cargo-mutants --locked --quiet
 case "$pkg" in
-  fmi2) tests=(--test-package fmi2 --test-package fmi2-export) ;;
-  fmi2-export) tests=(--test-package fmi2-export --test-package glider) ;;
+  fmi2) tests=(--test-package fmi2,fmi2-export) ;;
+  fmi2-export) tests=(--test-package fmi2-export,glider) ;;
   glider) tests=(--test-package glider) ;;
   *) echo "unknown package $pkg" >&2; exit 2 ;;
 esac
