@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Mutation testing with cargo-mutants (configuration in .cargo/mutants.toml):
 #
-#   bash scripts/mutants.sh fmi2          # the FMI definitions, tested by fmi2 and fmi2-export
-#   bash scripts/mutants.sh fmi2-export   # the export layer, tested by fmi2-export and glider
+#   bash scripts/mutants.sh fmi2          # the FMI definitions, tested by the whole workspace
+#   bash scripts/mutants.sh fmi2-export   # the export layer, tested by the whole workspace
 #   bash scripts/mutants.sh glider [FILE_GLOB...]   # e.g. 'fmu/src/physics/*.rs'
 #   SHARD=0/20 bash scripts/mutants.sh glider 'fmu/src/physics/*.rs'   # a fixed sample: every 20th
 #   JOBS=2 ...                            # two mutants at a time
@@ -18,8 +18,8 @@ pkg=${1:?package: fmi2, fmi2-export or glider}
 shift
 command -v cargo-mutants >/dev/null || cargo install cargo-mutants --locked --quiet
 case "$pkg" in
-  fmi2) tests=(--test-package fmi2,fmi2-export) ;;
-  fmi2-export) tests=(--test-package fmi2-export,glider) ;;
+  fmi2) tests=(--test-workspace true) ;;
+  fmi2-export) tests=(--test-workspace true) ;;
   glider) tests=(--test-package glider) ;;
   *) echo "unknown package $pkg" >&2; exit 2 ;;
 esac
