@@ -301,6 +301,11 @@ pub fn kill_grace(limit: Duration) -> Duration {
     Duration::from_secs(1) + limit / 10
 }
 
+/// How long the parent waits, after a worker died of a signal that comes from outside (SIGKILL,
+/// SIGTERM, SIGINT, SIGHUP), before it records the case as failed: long enough for the same
+/// signal to reach the parent when a whole job is being stopped.
+const OUTSIDE_KILL_GRACE: Duration = Duration::from_millis(300);
+
 /// How often a waiting parent looks at Ctrl-C and the deadline.
 const POLL: Duration = Duration::from_millis(20);
 /// The end of a worker's standard error kept for the case log, bytes.
@@ -683,6 +688,16 @@ impl<'p> Workers<'p> {
             Wait::Gone => {
                 let d = w.reap();
                 self.clear(case);
+                // A worker killed from outside (a scheduler cancelling the job signals every
+                // process of it, the runner too): if the runner is stopping, or is killed itself
+                // within a moment, the case did not fail, it was interrupted, and no record says
+                // otherwise. Only a worker killed alone (the kernel's OOM killer, a user) fails.
+                if matches!(d.exit, Exit::Signal(libc::SIGKILL | libc::SIGTERM | libc::SIGINT | libc::SIGHUP)) {
+                    std::thread::sleep(OUTSIDE_KILL_GRACE);
+                }
+                if cancel.load(Ordering::Relaxed) {
+                    return CaseResult::cancelled(plan, case, "cancelled");
+                }
                 let why = death_reason(d.exit, &d.stderr, d.peak_rss_bytes, plan.memory_limit_bytes);
                 self.failed(case, why, &d, wall)
             }
