@@ -6,9 +6,9 @@
 //! worker`). It reads a [`Setup`] line on its standard input: the parent's plan as it is (also
 //! a plan a library user changed after building it), the folder the parent unpacked the FMU
 //! into and the output folder. It parses the model description there, loads the FMU's binary,
-//! takes its own owner lock on the output folder and answers [`Reply::Ready`]. It then runs one case per request line with [`run_case`], the batch path of
-//! an in-process run, so it writes exactly the files an in-process run writes, and answers each
-//! with the case's row. Its standard output carries only this protocol: the FMU's own prints go
+//! takes its own owner lock on the output folder and answers [`Reply::Ready`]. It then runs one
+//! case per request line with [`run_case`], the batch path of an in-process run, so it writes
+//! exactly the files an in-process run writes, and answers each with the case's row. Its standard output carries only this protocol: the FMU's own prints go
 //! to standard error (stdout is moved there), which the parent passes on to its own and keeps
 //! the end of for the case log.
 //!
