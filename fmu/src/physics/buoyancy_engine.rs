@@ -314,9 +314,9 @@ mod tests {
 
     /// Seed 001 eqs 26–29: the tank water `m_bi + ρπr² d_p1` sits at `r_bi + d_p1/2` (eq. 27
     /// expands that product), the piston at `r_pi + d_p1`, and `m0` changes by `ρπr² d_p1`.
-    #[test]
-    fn piston_geometry_follows_seed_001() {
-        let p = Piston {
+    /// A seed-001 piston tank (17.67 kg/m, ±0.1 m) with designer constants around it.
+    fn seed001_piston() -> Piston {
+        Piston {
             mass_per_stroke_kg_m: 17.67,
             stroke_m: 0.1,
             m_bi_kg: 2.0,
@@ -330,7 +330,12 @@ mod tests {
             efficiency: 0.5,
             tau_s: 2.0,
             rho_ref_kg_m3: 1025.0,
-        };
+        }
+    }
+
+    #[test]
+    fn piston_geometry_follows_seed_001() {
+        let p = seed001_piston();
         let e = Engine::Piston(p);
         for d in [-0.1, -0.03, 0.0, 0.05, 0.1] {
             let l = e.load(d);
@@ -350,21 +355,7 @@ mod tests {
     /// the sea pressure pushes the piston and only the motor's share is paid.
     #[test]
     fn piston_pays_the_sea_pressure_only_when_expelling() {
-        let p = Piston {
-            mass_per_stroke_kg_m: 17.67,
-            stroke_m: 0.1,
-            m_bi_kg: 2.0,
-            r_bi1_m: -0.3,
-            r_b3_m: 0.01,
-            m_p_kg: 1.0,
-            r_pi1_m: -0.25,
-            r_pi3_m: 0.0,
-            speed_m_s: 0.002,
-            motor_power_w: 5.0,
-            efficiency: 0.5,
-            tau_s: 2.0,
-            rho_ref_kg_m3: 1025.0,
-        };
+        let p = seed001_piston();
         let e = Engine::Piston(p);
         let p_pa = 1e6;
         let bore_m2 = 17.67 / 1025.0; // 0.01724 m², r ≈ 74 mm

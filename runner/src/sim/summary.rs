@@ -21,14 +21,7 @@ use std::path::Path;
 use super::case::{mcap_path, record_path, temp_name, CaseResult, CaseStatus};
 use crate::scenario::{Case, Plan};
 
-/// The summary table as CSV text (no wall time: see the module docs).
-pub fn summary_csv(plan: &Plan, results: &[CaseResult]) -> Result<Vec<u8>, csv::Error> {
-    let mut bytes = Vec::new();
-    write_summary_to(plan, results, &mut bytes)?;
-    Ok(bytes)
-}
-
-/// Writes the summary table of `results` (taken one at a time: a study's rows need not all be
+/// Writes the summary table of `results` (no wall time: see the module docs; taken one at a time: a study's rows need not all be
 /// in memory at once) to `out`.
 pub fn write_summary_to<R: Borrow<CaseResult>>(
     plan: &Plan,
