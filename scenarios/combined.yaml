@@ -37,4 +37,5 @@ metrics:
   velocity.horizontal: [mean]
   depth: [max]
   movable_mass.position: [min, max]
+  attitude.pitch: [min, max]         # the README quotes the largest |pitch| of a flown case
   stalled: [max]

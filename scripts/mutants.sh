@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Mutation testing with cargo-mutants (configuration in .cargo/mutants.toml):
 #
-#   bash scripts/mutants.sh fmi2          # the FMI definitions, tested by the whole workspace
-#   bash scripts/mutants.sh fmi2-export   # the export layer, tested by the whole workspace
+#   bash scripts/mutants.sh fmi2          # the FMI definitions, with the export layer's and the glider's tests
+#   bash scripts/mutants.sh fmi2-export   # the export layer, with the glider's tests (its C-ABI tests)
 #   bash scripts/mutants.sh glider [FILE_GLOB...]   # e.g. 'fmu/src/physics/*.rs'
 #   SHARD=0/20 bash scripts/mutants.sh glider 'fmu/src/physics/*.rs'   # a fixed sample: every 20th
 #   JOBS=2 ...                            # two mutants at a time
@@ -17,9 +17,12 @@ cd "$(dirname "$0")/.."
 pkg=${1:?package: fmi2, fmi2-export or glider}
 shift
 command -v cargo-mutants >/dev/null || cargo install cargo-mutants --locked --quiet
+# The FMI crates are tested through their callers too: the glider's C-ABI tests exercise the
+# export layer. cargo-mutants times its baseline with the mutated crate's own tests only and sets
+# the test timeout from that, which would time out the callers' tests: the timeout is given here.
 case "$pkg" in
-  fmi2) tests=(--test-workspace true) ;;
-  fmi2-export) tests=(--test-workspace true) ;;
+  fmi2) tests=(--test-package fmi2 --test-package fmi2-export --test-package glider --timeout 300) ;;
+  fmi2-export) tests=(--test-package fmi2-export --test-package glider --timeout 300) ;;
   glider) tests=(--test-package glider) ;;
   *) echo "unknown package $pkg" >&2; exit 2 ;;
 esac

@@ -520,3 +520,39 @@ pub fn guid_of(text: &str) -> String {
         b & 0xffff_ffff_ffff
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn real(causality: Causality, settable: bool) -> Variable<f64> {
+        Variable {
+            name: "v".into(),
+            value_reference: 0,
+            description: String::new(),
+            causality,
+            variability: Variability::Continuous,
+            initial: None,
+            kind: Kind::Real {
+                get: |s| *s,
+                set: if settable { Some(|s, x| *s = x) } else { None },
+                min: None,
+                max: None,
+                unit: None,
+                display_unit: None,
+            },
+            dependencies: Deps::All,
+        }
+    }
+
+    #[test]
+    fn the_host_sets_parameters_and_inputs_that_have_a_setter_only() {
+        use Causality as C;
+        for c in [C::Parameter, C::CalculatedParameter, C::Input, C::Output, C::Local, C::Independent] {
+            for settable in [false, true] {
+                let want = settable && matches!(c, C::Parameter | C::Input);
+                assert_eq!(real(c, settable).is_host_set(), want, "{c} with a setter: {settable}");
+            }
+        }
+    }
+}

@@ -96,6 +96,77 @@ fn steps_beyond_a_defined_stop_time_are_errors() {
 }
 
 #[test]
+fn a_step_ending_within_the_time_tolerance_of_the_stop_time_is_allowed() {
+    // The tolerance bound itself is inside: a step to exactly stop + tolerance is accepted, the
+    // next representable end time after it is refused.
+    let stop = 0.3f64;
+    let end = stop + fmi2_export::instance::TIME_TOLERANCE * stop.abs().max(1.0);
+    for (h_end, want) in [(end, fmi2OK), (f64::from_bits(end.to_bits() + 1), fmi2Error)] {
+        let h = instantiate(None, None, fmi2CoSimulation);
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 1, stop), fmi2OK);
+            assert_eq!(fmi2EnterInitializationMode(h.c), fmi2OK);
+            assert_eq!(fmi2ExitInitializationMode(h.c), fmi2OK);
+            assert_eq!(fmi2DoStep(h.c, 0.0, h_end, 1), want, "a step to {h_end:e} with stopTime {stop}");
+        }
+    }
+}
+
+#[test]
+fn a_defined_tolerance_must_be_finite_and_positive() {
+    for (tol, want) in
+        [(1e-6, fmi2OK), (0.0, fmi2Error), (-1e-6, fmi2Error), (f64::INFINITY, fmi2Error), (f64::NAN, fmi2Error)]
+    {
+        let h = instantiate(None, None, fmi2CoSimulation);
+        assert_eq!(unsafe { fmi2SetupExperiment(h.c, 1, tol, 0.0, 0, 0.0) }, want, "tolerance {tol}");
+        if want == fmi2Error {
+            h.log.assert_has(&["fmi2SetupExperiment", "tolerance", "must be a finite number > 0"]);
+        }
+        // An undefined tolerance is not checked, whatever its value.
+        assert_eq!(unsafe { fmi2Reset(h.c) }, fmi2OK);
+        assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, tol, 0.0, 0, 0.0) }, fmi2OK, "undefined tolerance {tol}");
+    }
+}
+
+#[test]
+fn a_step_with_a_warning_still_advances_time() {
+    // The slave's warning is the step's status and a log line; the step is done, so the next
+    // communication point is t + h.
+    let h = instantiate(None, None, fmi2CoSimulation);
+    let vr_mode = 1u32;
+    unsafe {
+        assert_eq!(fmi2SetInteger(h.c, &vr_mode, 1, &3), fmi2OK);
+        assert_eq!(fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(h.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(h.c), fmi2OK);
+        assert_eq!(fmi2DoStep(h.c, 0.0, 0.25, 1), fmi2Warning);
+        h.log.assert_has(&["fmi2DoStep at t = 0.0", "mode 3 warns at every step"]);
+        assert_eq!(fmi2DoStep(h.c, 0.25, 0.25, 1), fmi2Warning, "the second step starts where the first ended");
+        assert_eq!(fmi2DoStep(h.c, 0.0, 0.25, 1), fmi2Error, "time did not stay at 0");
+    }
+    let (s, x) = get(&h, 4);
+    assert_eq!(s, fmi2OK);
+    assert!((x - 2.0 * (-0.5f64).exp()).abs() < 1e-14, "{x}");
+}
+
+#[test]
+fn a_get_in_initialization_mode_sees_the_values_set_there() {
+    // x is calculated from the parameter x0: set x0 in initialization mode, and the get of x
+    // that follows already reads the new value (the plant catches up before the get).
+    let h = instantiate(None, None, fmi2CoSimulation);
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(h.c), fmi2OK);
+        assert_eq!(get(&h, 4), (fmi2OK, 2.0));
+        let vr = 2u32;
+        assert_eq!(fmi2SetReal(h.c, &vr, 1, &5.0), fmi2OK);
+        assert_eq!(get(&h, 4), (fmi2OK, 5.0), "x after x0 = 5 in initialization mode");
+        assert_eq!(fmi2ExitInitializationMode(h.c), fmi2OK);
+    }
+    assert_eq!(get(&h, 4), (fmi2OK, 5.0));
+}
+
+#[test]
 fn instantiate_checks_type_guid_and_resources() {
     let h = instantiate(Some("{wrong}"), None, fmi2CoSimulation);
     assert!(h.c.is_null());

@@ -2,6 +2,7 @@
 //! `scenarios/` run with `fmu_runner`; this crate derives the glider-specific figures (shifter
 //! travel per wing case, per-cycle energy by subsystem, HGSM vs CGSM, current effects), draws the
 //! plots and writes the findings report with the seed numbers beside the model's.
+pub mod docs;
 pub mod plots;
 pub mod report;
 pub mod seeds;

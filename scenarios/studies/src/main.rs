@@ -2,10 +2,12 @@
 //! the seed comparisons, draws the plots and writes the findings report.
 //!
 //!   glider-studies gen [--check]            write (or check) scenarios/wing-cases.yaml
-//!   glider-studies run [--smoke] [--docs] [-o DIR] [-j N] [--only-combined]
+//!   glider-studies run [--smoke] [--docs | --check-docs] [-o DIR] [-j N] [--only-combined]
 //!
 //! `--smoke` runs a reduced version of every study and checks its key numbers (exit 1 if one
-//! fails); `--docs` writes docs/studies.md and docs/plots/ from the run.
+//! fails); `--docs` writes docs/studies.md, docs/plots/ and the README's trade-study section from
+//! the run; `--check-docs` checks the key numbers of a full run and compares docs/studies.md and
+//! the README's section with it (exit 1 on a difference).
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -18,6 +20,7 @@ struct Args {
     cmd: String,
     smoke: bool,
     docs: bool,
+    check_docs: bool,
     check: bool,
     only_combined: bool,
     out: PathBuf,
@@ -27,12 +30,15 @@ struct Args {
 fn parse() -> Result<Args> {
     let mut it = std::env::args().skip(1);
     let cmd = it.next().ok_or_else(|| {
-        anyhow!("usage: glider-studies gen [--check] | run [--smoke] [--docs] [--only-combined] [-o DIR] [-j N]")
+        anyhow!(
+            "usage: glider-studies gen [--check] | run [--smoke] [--docs | --check-docs] [--only-combined] [-o DIR] [-j N]"
+        )
     })?;
     let mut a = Args {
         cmd,
         smoke: false,
         docs: false,
+        check_docs: false,
         check: false,
         only_combined: false,
         out: repo_root().join("target/studies"),
@@ -42,6 +48,7 @@ fn parse() -> Result<Args> {
         match x.as_str() {
             "--smoke" => a.smoke = true,
             "--docs" => a.docs = true,
+            "--check-docs" => a.check_docs = true,
             "--check" => a.check = true,
             "--only-combined" => a.only_combined = true,
             "-o" | "--out" => a.out = PathBuf::from(it.next().ok_or_else(|| anyhow!("-o needs a folder"))?),
@@ -51,6 +58,9 @@ fn parse() -> Result<Args> {
             }
             other => return Err(anyhow!("unknown argument '{other}'")),
         }
+    }
+    if a.check_docs && (a.smoke || a.docs || a.only_combined) {
+        return Err(anyhow!("--check-docs compares a full run: it goes without --smoke, --docs and --only-combined"));
     }
     Ok(a)
 }
@@ -276,7 +286,12 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
 
     let text = r.markdown();
     std::fs::write(out.join("studies.md"), &text)?;
-    let failures = r.checks();
+    let readme_section = r.readme_section();
+    std::fs::write(out.join("readme-section.md"), &readme_section)?;
+    let mut failures = r.checks();
+    if a.check_docs {
+        failures.extend(committed_docs_differences(&text, &readme_section)?);
+    }
     for f in &failures {
         eprintln!("CHECK FAILED: {f}");
     }
@@ -288,15 +303,35 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
             let e = e?;
             std::fs::copy(e.path(), docs.join("plots").join(e.file_name()))?;
         }
-        eprintln!("wrote docs/studies.md and docs/plots/");
+        let readme = repo_root().join("README.md");
+        let updated = glider_studies::docs::readme_with_section(&std::fs::read_to_string(&readme)?, &readme_section)
+            .map_err(|e| anyhow!(e))?;
+        std::fs::write(&readme, updated)?;
+        eprintln!("wrote docs/studies.md, docs/plots/ and the README's trade-study section");
     }
     eprintln!("{}", r.combined.as_ref().map(|c| c.line.clone()).unwrap_or_default());
     eprintln!("studies written to {} (report studies.md, plots in {})", out.display(), plots.display());
-    if a.smoke {
+    if a.smoke || a.check_docs {
         eprintln!("{} check(s) failed", failures.len());
         return Ok(failures.is_empty());
     }
     Ok(true)
+}
+
+/// Where docs/studies.md (but its speed section) and the README's trade-study section differ
+/// from what this run generates.
+fn committed_docs_differences(report: &str, readme_section: &str) -> Result<Vec<String>> {
+    use glider_studies::docs::{differences, readme_with_section, without_speed};
+    let root = repo_root();
+    let read = |p: &str| std::fs::read_to_string(root.join(p)).with_context(|| format!("reading {p}"));
+    let (studies_md, readme) = (read("docs/studies.md")?, read("README.md")?);
+    let mut out = differences("docs/studies.md", without_speed(&studies_md), without_speed(report));
+    let regenerated = readme_with_section(&readme, readme_section).map_err(|e| anyhow!(e))?;
+    out.extend(differences("README.md", &readme, &regenerated));
+    if !out.is_empty() {
+        out.push("the committed documents are not what the model gives now: `cargo run --release -p glider-studies -- run --docs`".into());
+    }
+    Ok(out)
 }
 
 #[allow(dead_code)]

@@ -17,6 +17,8 @@ pub struct CombinedSummary {
     pub by_wing: Vec<(i32, f64, usize)>,
     /// Horizontal speed change by the ±0.1 currents vs none, mean over passed cases, m/s.
     pub current_dv: Vec<(String, f64)>,
+    /// The largest |pitch| of a passed case, deg.
+    pub max_abs_pitch_deg: f64,
 }
 
 pub fn combined_summary(run: &Run) -> CombinedSummary {
@@ -63,6 +65,12 @@ pub fn combined_summary(run: &Run) -> CombinedSummary {
             current_dv.push((prof.to_string(), d.iter().sum::<f64>() / d.len() as f64));
         }
     }
+    let max_abs_pitch_deg = run
+        .results
+        .iter()
+        .flat_map(|r| [run.metric(r, "attitude.pitch.min"), run.metric(r, "attitude.pitch.max")])
+        .filter(|v| v.is_finite())
+        .fold(f64::NAN, |a, v| a.max(v.abs().to_degrees()));
     let line = format!(
         "combined matrix: {} case(s), {passed} passed, {} failed, wall {:.2} s, {:.1} cases/s; MCAP files and summary.csv in {}",
         run.results.len(),
@@ -80,6 +88,7 @@ pub fn combined_summary(run: &Run) -> CombinedSummary {
         line,
         by_wing,
         current_dv,
+        max_abs_pitch_deg,
     }
 }
 
@@ -827,6 +836,167 @@ impl Report {
                     x.iter().map(|w| format!("{w:.2}")).collect::<Vec<_>>().join(", ")
                 ));
             }
+        }
+        s
+    }
+
+    /// The README's trade-study table and the combined matrix's paragraph, from this run: every
+    /// number the README quotes about the studies is printed here, at the precision it is quoted
+    /// (`glider-studies run --docs` writes it into the README, `--check-docs` compares).
+    pub fn readme_section(&self) -> String {
+        let mut s = String::from("| trend | seed | this model |\n|---|---|---|\n");
+        let (t4, t6) = (self.travel(4), self.travel(6));
+        let order = self.travel_order();
+        let least = order.first().copied().unwrap_or(0);
+        let _ = writeln!(
+            s,
+            "| aft wing (case 06) needs the least shifter travel | ≈{} % less than case 04 (seed 001 eq. 35) | least of 01–06: {}; {} % less \
+             (designer mass geometry: seed 001 does not publish it) |",
+            f(100.0 * SHIFTER_SAVING_06_VS_04, 0),
+            if least == 6 { "yes".to_string() } else { format!("no, case {least:02}") },
+            f(100.0 * (1.0 - t6 / t4), 0)
+        );
+        let _ = writeln!(
+            s,
+            "| shifter travel ordering of the wing cases | {} (seed 001 Table 4) | {}: {} mm |",
+            SEED001_TRAVEL_ORDER.map(|c| format!("{c:02}")).join(" < "),
+            if order == SEED001_TRAVEL_ORDER { "the same" } else { "different" },
+            order.iter().map(|&c| f(1e3 * self.travel(c), 1)).collect::<Vec<_>>().join(" < ")
+        );
+        if let Some(c) = &self.combined {
+            let names = |v: &[i32]| v.iter().map(|w| format!("{w:02}")).collect::<Vec<_>>().join("/");
+            let (refused, flown): (Vec<i32>, Vec<i32>) = (2..=4).partition(|w| c.failed_wing_cases.contains(w));
+            let flies = match flown.len() {
+                0 => String::new(),
+                1 => format!("{} flies under its designed pitch loop", names(&flown)),
+                _ => format!("{} fly under their designed pitch loops", names(&flown)),
+            };
+            let refusal = if refused.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    "{} refused: no controller within the shifter's travel and speed stabilises them (docs/physics.md)",
+                    names(&refused)
+                )
+            };
+            let both = [flies, refusal].into_iter().filter(|t| !t.is_empty()).collect::<Vec<_>>().join("; ");
+            let _ =
+                writeln!(s, "| wing cases 02–04 (K_M > 0) fly a mission | all settle (seed 001 Figs 13–15) | {both} |");
+        }
+        let (ec, eh) = (self.envelope_curve(1), self.envelope_curve(2));
+        let ends = |c: &[(f64, f64)]| match (c.first(), c.last()) {
+            (Some(a), Some(b)) => format!("{} → {}", f(a.1, 4), f(b.1, 4)),
+            _ => "—".into(),
+        };
+        let _ = writeln!(
+            s,
+            "| optimal range per energy falls with sensor power ({} → {} W) | yes (seed 000 Fig 17) | CGSM {} m/J, HGSM (on its yo-yo) {} m/J |",
+            ec.first().map_or(f64::NAN, |p| p.0),
+            ec.last().map_or(f64::NAN, |p| p.0),
+            ends(&ec),
+            ends(&eh)
+        );
+        let by_power = |m: i32| {
+            let mut v: Vec<&OptRow> = self.optima.iter().filter(|o| o.mode == m).collect();
+            v.sort_by(|a, b| a.power_w.total_cmp(&b.power_w));
+            v
+        };
+        let grams = |m: i32, k: usize| {
+            let v = by_power(m);
+            let g: Vec<f64> = v.iter().map(|o| o.x[k] * 1e6).collect();
+            let (lo, hi) = g.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, &x| (a.0.min(x), a.1.max(x)));
+            (g.first().copied().unwrap_or(f64::NAN), g.last().copied().unwrap_or(f64::NAN), lo, hi)
+        };
+        let range =
+            |lo: f64, hi: f64| if f(lo, 0) == f(hi, 0) { f(lo, 0) } else { format!("{}–{}", f(lo, 0), f(hi, 0)) };
+        let (cd, hd, cc, hc) = (grams(1, 0), grams(2, 0), grams(1, 1), grams(2, 1));
+        let _ = writeln!(
+            s,
+            "| optimal dive ballast grows with sensor power | yes | CGSM {} → {} g, HGSM {} → {} g (the climb ballasts stay at or near their \
+             lower bounds: CGSM {} g, HGSM {} g) |",
+            f(cd.0, 0),
+            f(cd.1, 0),
+            f(hd.0, 0),
+            f(hd.1, 0),
+            range(cc.2, cc.3),
+            range(hc.2, hc.3)
+        );
+        let crossing = crossings(&ec, &eh);
+        let gain = ec.first().zip(eh.first()).map_or(f64::NAN, |(c, h)| pct(h.1, c.1));
+        let diff_gain = |variant: &str, band: bool| {
+            let get =
+                |m: i32| self.seed_diff.iter().find(|d| d.settings == "best" && d.mode == m && d.variant == variant);
+            match (get(1), get(2)) {
+                (Some(c), Some(h)) if c.completed && h.completed => {
+                    let (fc, fh) =
+                        if band { (c.f_50_950_m_per_j, h.f_50_950_m_per_j) } else { (c.f_m_per_j, h.f_m_per_j) };
+                    format!("{:+.1} %", pct(fh, fc))
+                }
+                _ => "—".into(),
+            }
+        };
+        let _ = writeln!(
+            s,
+            "| HGSM beats CGSM at low power, loses at high | +{} % at 0.2 W, crossover {CROSSOVER_W_SECTION5} or {CROSSOVER_W_CONCLUSIONS} W | \
+             {:+.1} % at {} W (CGSM on a surface-to-surface cycle, HGSM on a yo-yo), crossover at {}; seed 000's booking gives {}, its range \
+             over 50–950 m {} (docs/studies.md §4) |",
+            f(HGSM_GAIN_AT_0_2_W_PCT, 0),
+            gain,
+            ec.first().map_or(f64::NAN, |p| p.0),
+            if crossing.is_empty() {
+                "none in the sweep".to_string()
+            } else {
+                crossing.iter().map(|x| format!("{} W", f(*x, 2))).collect::<Vec<_>>().join(", ")
+            },
+            diff_gain("paper", false),
+            diff_gain("physical", true)
+        );
+        let (along, against) = self.current_change();
+        let pk = peak_angle(&self.currents, "none");
+        let exact = (along - 0.1).abs() < 5e-4 && (against + 0.1).abs() < 5e-4;
+        let sink = self.sink_change();
+        let _ = writeln!(
+            s,
+            "| ±0.1 m/s current along/against track | horizontal speed ±{}–{} % (seed 004) | {} {along:+.3} / {against:+.3} m/s over ground (±{} % at the {}° peak); \
+             sink rate {} |",
+            UTP_CURRENT_CHANGE_PCT.0,
+            UTP_CURRENT_CHANGE_PCT.1,
+            if exact { "exactly" } else { "by" },
+            pk.map_or("—".into(), |p| f(100.0 * 0.1 / p.1, 0)),
+            pk.map_or("—".into(), |p| f(p.0, 1)),
+            if sink < 5e-5 { "unchanged".to_string() } else { format!("changes by up to {} m/s", f(sink, 4)) }
+        );
+        for (seed, model) in TABLE3_SIM.iter().zip(&self.table3).take(1) {
+            let _ = writeln!(
+                s,
+                "| Petrel-L Table 3, group {} | {} min, {} m, {} m/J | {} min, {} m, {} m/J (physical sign of the buoyancy gain) |",
+                seed.group,
+                seed.time_min,
+                seed.range_m,
+                seed.f_m_per_j,
+                f(model.cycle_time_s / 60.0, 1),
+                f(model.range_m, 0),
+                f(model.f_m_per_j, 4)
+            );
+        }
+        if let Some(c) = &self.combined {
+            let flown: Vec<String> = c.by_wing.iter().map(|w| format!("{:02}", w.0)).collect();
+            let refused = c.cases - c.passed;
+            let _ = write!(
+                s,
+                "\nThe combined matrix (`scenarios/combined.yaml`: KMOU wing cases 01–06 × 6 sensor powers × 5 current profiles, CGSM, \
+                 {} cases) flies wing cases {} ({} cases). The {refused} cases of wing case(s) {} are `failed` rows whose reason is the \
+                 FMU's refusal at initialisation: with a destabilising wing moment (K_M > 0, seed 001 Table 2) and the wing's lift \
+                 centre on or ahead of the centre of buoyancy, the derived pitch damping is nearly nil and no pitch controller within \
+                 the shifter's ±0.08 m travel at 5 mm/s stabilises them (the numbers are in `docs/physics.md`). No case tumbles into \
+                 the table: the largest |pitch| of a flown case is {}° (the flight envelope fails a case beyond {}°).\n",
+                c.cases,
+                flown.join(", "),
+                c.passed,
+                c.failed_wing_cases.iter().map(|w| format!("{w:02}")).collect::<Vec<_>>().join(", "),
+                f(c.max_abs_pitch_deg, 1),
+                f(glider::envelope::DEFAULT_MAX_PITCH_RAD.to_degrees(), 0)
+            );
         }
         s
     }

@@ -95,7 +95,7 @@ impl Fmi2Slave for Toy {
                     Causality::Parameter,
                     Variability::Fixed,
                     Some(Initial::Exact),
-                    Kind::Integer { get: |s| s.mode, set: Some(|s, b| s.mode = b), min: Some(0), max: Some(2) },
+                    Kind::Integer { get: |s| s.mode, set: Some(|s, b| s.mode = b), min: Some(0), max: Some(3) },
                     Deps::All,
                 ),
             ];
@@ -146,6 +146,9 @@ impl Fmi2Slave for Toy {
             return Err(StepError::Discard("mode 2 always fails".into()));
         }
         self.x = self.u + (self.x - self.u) * (-self.k * h).exp();
+        if self.mode == 3 {
+            return Ok(StepOutcome::Warning("mode 3 warns at every step".into()));
+        }
         Ok(StepOutcome::Continue)
     }
     fn save_state(&self) -> Vec<u8> {
