@@ -383,4 +383,27 @@ fn deserialisation_checks_values_like_the_setters() {
     refused(&patched(k_at, &f64::NAN.to_le_bytes()), &["fmi2DeSerializeFMUstate", "`k`", "not a finite number"]);
     refused(&patched(state_at, &[MachineState::Fatal.code()]), &["fmi2DeSerializeFMUstate", "fatal"]);
     refused(&patched(time_at, &f64::INFINITY.to_le_bytes()), &["fmi2DeSerializeFMUstate", "time", "not a finite"]);
+    // Cut short inside the value of `k`, its checksum made to match: the reader's bounds refuse
+    // it (a checksum only proves the bytes are the ones written, not that they are whole).
+    let mut cut = good[..k_at + 3].to_vec();
+    let sum = fmi2_export::model::fnv1a64(0xcbf2_9ce4_8422_2325, &cut);
+    cut.extend_from_slice(&sum.to_le_bytes());
+    refused(&cut, &["fmi2DeSerializeFMUstate", &format!("ends at byte {}", k_at + 3), "inside"]);
+}
+
+#[test]
+fn the_time_tolerance_of_a_communication_point_grows_with_the_time() {
+    // 1e-9 relative above 1 s: at t = 1e6 s a point 1e-4 s off continues the last one, a point
+    // 1e-2 s off does not; at t = 0 the bound is 1e-9 s absolute.
+    for (start, off, want) in
+        [(1e6, 1e-4, fmi2OK), (1e6, 1e-2, fmi2Error), (0.0, 5e-10, fmi2OK), (0.0, 5e-9, fmi2Error)]
+    {
+        let h = instantiate(None, None, fmi2CoSimulation);
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(h.c, 0, 0.0, start, 0, 0.0), fmi2OK);
+            assert_eq!(fmi2EnterInitializationMode(h.c), fmi2OK);
+            assert_eq!(fmi2ExitInitializationMode(h.c), fmi2OK);
+            assert_eq!(fmi2DoStep(h.c, start + off, 0.5, 1), want, "start {start}, point {off} s off");
+        }
+    }
 }
