@@ -8,11 +8,27 @@ export CARGO_TERM_COLOR=never
 export GLIDER_ROOT=$PWD
 export GLIDER_PYTHON="$PWD/target/venv/bin/python"
 
+# A stage that cannot run here exits 77 (the automake convention): it is reported as not run,
+# never as passed.
 start=$(date +%s)
+not_run=()
 for s in scripts/test.d/*.sh; do
   printf '\n=== %s ===\n' "$s"
   t0=$(date +%s)
-  bash "$s"
-  printf '=== %s passed in %ss ===\n' "$s" "$(( $(date +%s) - t0 ))"
+  rc=0
+  bash "$s" || rc=$?
+  if [ "$rc" -eq 77 ]; then
+    not_run+=("$s")
+    printf '=== %s NOT RUN (see above) ===\n' "$s"
+  elif [ "$rc" -ne 0 ]; then
+    printf '=== %s FAILED (exit %s) after %ss ===\n' "$s" "$rc" "$(( $(date +%s) - t0 ))"
+    exit "$rc"
+  else
+    printf '=== %s passed in %ss ===\n' "$s" "$(( $(date +%s) - t0 ))"
+  fi
 done
-printf '\nall test stages passed in %ss\n' "$(( $(date +%s) - start ))"
+if [ "${#not_run[@]}" -gt 0 ]; then
+  printf '\nall other test stages passed in %ss; not run: %s\n' "$(( $(date +%s) - start ))" "${not_run[*]}"
+else
+  printf '\nall test stages passed in %ss\n' "$(( $(date +%s) - start ))"
+fi
