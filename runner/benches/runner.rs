@@ -10,7 +10,9 @@
 //! 2. the whole batch on 1 thread and on 2 threads: target >= 1.8x;
 //! 3. the same cases through fmpy simulate_fmu one by one (Python, $GLIDER_PYTHON): the ratio;
 //! 4. process isolation (each case in a case worker) against in-process: the long case (cost a
-//!    step), the batch on 2 threads, and short cases (cost a run and cost a case).
+//!    step), the batch on 2 threads, and short cases (cost a run and cost a case);
+//! 5. two models side by side (the glider's first case and the VanDerPol fixture, 100,000 steps
+//!    each): a bare loop, the runner logged and metrics-only, and fmpy simulate_fmu.
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -118,6 +120,53 @@ fn batch(plan: &Plan, dir: &Path, threads: usize, isolation: Isolation) -> (f64,
     let dt = t0.elapsed().as_secs_f64();
     assert!(rep.all_passed());
     (dt, cpu_s() - c0)
+}
+
+/// One case of `plan` stepped `plan`'s whole time: a bare loop (instantiate to free, every
+/// output read every step), the runner with the scenario's logging, the runner with `log_samples: false`, and fmpy `simulate_fmu` (with `py`, all outputs
+/// recorded every step): µs a step and the ratios, best of `repeat`.
+fn side_by_side(label: &str, make: &dyn Fn() -> Plan, dir: &Path, repeat: usize, py: Option<&PathBuf>, root: &Path) {
+    let (plan, quiet) = (&make(), Plan { log_samples: false, ..make() });
+    let inf = f64::INFINITY;
+    let (mut bare, mut logged, mut metrics) = (inf, inf, inf);
+    let mut steps = 0;
+    for i in 0..repeat {
+        let (whole_s, n, _, _) = direct_loop(plan);
+        steps = n;
+        bare = bare.min(whole_s);
+        logged = logged.min(runner_single(plan, &dir.join(format!("logged{i}")), Isolation::InProcess).0);
+        metrics = metrics.min(runner_single(&quiet, &dir.join(format!("metrics{i}")), Isolation::InProcess).0);
+    }
+    let us = |t: f64| t / steps as f64 * 1e6;
+    print!(
+        "{label}, {steps} steps, {} outputs, instantiation to free: bare loop {:.3} us/step; runner logged ({:?}, {:?}) {:.3} us/step ({:+.0} %), metrics only {:.3} us/step ({:+.0} %)",
+        plan.recorded.len(),
+        us(bare),
+        plan.format,
+        plan.compression,
+        us(logged),
+        (logged / bare - 1.0) * 100.0,
+        us(metrics),
+        (metrics / bare - 1.0) * 100.0
+    );
+    let Some(py) = py else {
+        println!();
+        return;
+    };
+    let mut fmpy_s = inf;
+    for _ in 0..repeat.min(3) {
+        let out = std::process::Command::new(py)
+            .arg(root.join("tests/fixtures/bench_fmpy.py"))
+            .arg(&plan.fmu.path)
+            .arg(dir.join("logged0"))
+            .arg("1")
+            .output()
+            .expect("runs the fmpy side ($GLIDER_PYTHON)");
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        fmpy_s = fmpy_s.min(v["seconds"].as_f64().unwrap());
+    }
+    println!("; fmpy simulate_fmu {:.3} us/step: {:.1}x the runner logged", us(fmpy_s), fmpy_s / logged);
 }
 
 fn main() {
@@ -324,11 +373,31 @@ fn main() {
         p4 / s4.cases.len() as f64 * 2.0 * 1e6
     );
 
+    let no_fmpy = args.iter().any(|a| a == "--no-fmpy");
+    let py = std::env::var("GLIDER_PYTHON").map(PathBuf::from).unwrap_or_else(|_| root.join("target/venv/bin/python"));
+
+    // 5. Two models side by side, 100,000 steps each: the glider's first case and the VanDerPol
+    //    fixture (a cheap step, so what a master costs per step shows).
+    let fixtures = tmp.path().join("fixtures");
+    let built = std::process::Command::new("python3")
+        .arg(root.join("tests/fixtures/build.py"))
+        .arg(&fixtures)
+        .output()
+        .expect("python3 builds the C fixtures (tests/fixtures/build.py)");
+    assert!(built.status.success(), "{}", String::from_utf8_lossy(&built.stderr));
+    let vdp_yaml = fixtures.join("vanderpol-bench.yaml");
+    std::fs::write(&vdp_yaml, "fmu: vanderpol.fmu\nstop_time: 1000.0\nstep: 0.01\nparameters: {mu: 1.0}\n").unwrap();
+    let vdp = || Plan { timeout: None, ..Plan::from_yaml_file(&vdp_yaml).unwrap_or_else(|e| panic!("{e}")) };
+    let glider = || Plan { stop_time: plan.start_time + iso_steps as f64 * plan.step, ..fresh() };
+    let models: [(&str, &dyn Fn() -> Plan); 2] = [("glider (first case)", &glider), ("VanDerPol (mu = 1)", &vdp)];
+    for (k, (label, make)) in models.iter().enumerate() {
+        side_by_side(label, make, &tmp.path().join(format!("models-{k}")), repeat, (!no_fmpy).then_some(&py), &root);
+    }
+
     // 3. fmpy, case by case, on the same cases.
-    if args.iter().any(|a| a == "--no-fmpy") {
+    if no_fmpy {
         return;
     }
-    let py = std::env::var("GLIDER_PYTHON").map(PathBuf::from).unwrap_or_else(|_| root.join("target/venv/bin/python"));
     let max = opt("--fmpy-cases").unwrap_or_else(|| plan.cases.len().to_string());
     let out = std::process::Command::new(&py)
         .arg(root.join("tests/fixtures/bench_fmpy.py"))

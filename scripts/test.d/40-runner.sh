@@ -2,7 +2,8 @@
 # The generic FMU runner end to end (release binary), checked from Python:
 #  - C fixture FMUs (built here): the PyPI mcap reader reads every case file and finds every
 #    message, the metadata and both attachments; runner vs fmpy simulate_fmu agree to 1e-12;
-#    JSON output reads too.
+#    JSON output reads too; the VanDerPol fixture validates in fmpy and follows explicit Euler's
+#    closed form at mu = 0.
 #  - the glider (target/fmu/Glider.fmu): the smoke scenario, same checks, and 1 vs 2 threads
 #    give byte-identical MCAP files and summary.csv.
 set -euo pipefail
@@ -36,6 +37,21 @@ sed 's/^stop_time/format: json\nstop_time/' "$OUT/fixtures/parity.yaml" > "$OUT/
 "$R" run "$OUT/fixtures/parity-json.yaml" -o "$OUT/fixture-json" -j 2
 "$PY" tests/fixtures/check_mcap.py "$OUT/fixture-json"
 "$PY" tests/fixtures/fmpy_parity.py "$OUT/fixtures/mixed.fmu" "$OUT/fixture-json" 1e-12
+
+# VanDerPol (the benchmark's cheap-step model): fmpy validates it, the runner and fmpy agree, and
+# at mu = 0 fmpy's results follow explicit Euler's closed form.
+"$PY" -c "import fmpy.validation, sys; p = fmpy.validation.validate_fmu(sys.argv[1]); print('VanDerPol: fmpy validation problems:', len(p)); sys.exit(1 if p else 0)" "$OUT/fixtures/vanderpol.fmu"
+cat > "$OUT/fixtures/vanderpol.yaml" <<'YAML'
+fmu: vanderpol.fmu
+stop_time: 20.0
+step: 0.01
+matrix:
+  product:
+    mu: [0.0, 1.0]
+YAML
+"$R" run "$OUT/fixtures/vanderpol.yaml" -o "$OUT/vanderpol" -j 2
+"$PY" tests/fixtures/check_mcap.py "$OUT/vanderpol"
+"$PY" tests/fixtures/fmpy_parity.py "$OUT/fixtures/vanderpol.fmu" "$OUT/vanderpol" 1e-12
 
 # Glider.
 cargo run --release -p glider --bin pack-fmu -- target/fmu/Glider.fmu   # always the current FMU

@@ -86,9 +86,12 @@ pub enum Format {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Deserialize, serde::Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Compression {
-    /// zstd, level 1, no worker threads (rayon owns the cores).
-    #[default]
+    /// zstd, level 1, no worker threads (rayon owns the cores): the smallest files.
     Zstd,
+    /// LZ4 frames (the default): about three quarters of zstd's cost per message for files
+    /// about 3 % larger (the README's performance table).
+    #[default]
+    Lz4,
     /// Uncompressed chunks: larger files, less CPU per step.
     None,
 }
@@ -176,7 +179,7 @@ pub struct ScenarioFile {
     /// Message encoding: ros2msg (default) or json.
     #[serde(default)]
     pub format: Format,
-    /// MCAP chunk compression: zstd (default) or none.
+    /// MCAP chunk compression: lz4 (default), zstd or none.
     #[serde(default)]
     pub compression: Compression,
     /// Write the per-step messages (default true). False is the metrics-only mode: every case

@@ -205,6 +205,45 @@ pub struct CaseWriter<W: Write + Seek> {
 
 pub const TOPIC: &str = "/outputs";
 
+/// How the messages are framed in the file: the chunk size and which CRCs are computed. The
+/// defaults are the measured choice (`cargo bench -p fmu-runner --bench logging`, README
+/// "Performance"); the other settings are there to measure against.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Framing {
+    /// Uncompressed bytes of messages per chunk.
+    pub chunk_size: u64,
+    /// A CRC of each chunk's uncompressed records. The data section's CRC (over the bytes as
+    /// written) is always computed, so a file's integrity stays checkable without it.
+    pub chunk_crcs: bool,
+    /// A message index after each chunk (each message's time and offset in it), for readers
+    /// that seek to a time inside a chunk; the chunk index (a chunk's time range) is always
+    /// written.
+    pub message_indexes: bool,
+}
+
+impl Default for Framing {
+    fn default() -> Self {
+        Framing {
+            chunk_size: DEFAULT_CHUNK_SIZE,
+            chunk_crcs: DEFAULT_CHUNK_CRCS,
+            message_indexes: DEFAULT_MESSAGE_INDEXES,
+        }
+    }
+}
+
+/// Whether each chunk is followed by its message index: no. It costs 16 bytes a message (a tenth
+/// of a compressed 50-output file, a third of a 2-output one) and the runner's readers stream
+/// whole chunks; the chunk index still gives every chunk's time range.
+pub const DEFAULT_MESSAGE_INDEXES: bool = false;
+
+/// The chunk size of the runner's files, bytes (the mcap library's own default: 64 KiB chunks
+/// cost more a message, 4 MiB ones no less).
+pub const DEFAULT_CHUNK_SIZE: u64 = 768 * 1024;
+/// Whether chunks carry their own CRC: yes. A reader that seeks to a chunk checks it (the data
+/// section's CRC is checked only by one that streams the whole file); it costs 5–15 % of a
+/// message's logging.
+pub const DEFAULT_CHUNK_CRCS: bool = true;
+
 impl<W: Write + Seek> CaseWriter<W> {
     pub fn new(
         out: W,
@@ -213,13 +252,30 @@ impl<W: Write + Seek> CaseWriter<W> {
         recorded: &[VarRef],
         model_identifier: &str,
     ) -> Result<Self, mcap::McapError> {
+        Self::with_framing(out, format, compression, Framing::default(), recorded, model_identifier)
+    }
+
+    /// [`CaseWriter::new`] with another framing than the default.
+    pub fn with_framing(
+        out: W,
+        format: Format,
+        compression: Compression,
+        framing: Framing,
+        recorded: &[VarRef],
+        model_identifier: &str,
+    ) -> Result<Self, mcap::McapError> {
         let opts = mcap::WriteOptions::new()
             .compression(match compression {
                 Compression::Zstd => Some(mcap::Compression::Zstd),
+                Compression::Lz4 => Some(mcap::Compression::Lz4),
                 Compression::None => None,
             })
             .compression_level(1)
             .compression_threads(0)
+            .chunk_size(Some(framing.chunk_size))
+            .calculate_chunk_crcs(framing.chunk_crcs)
+            .emit_message_indexes(framing.message_indexes)
+            .calculate_data_section_crc(true)
             .profile(match format {
                 Format::Ros2msg => "ros2",
                 Format::Json => "",
@@ -490,6 +546,56 @@ mod tests {
         ];
         assert_eq!(field_names(&rec), vec!["body_speed", "body_speed_2", "v_2x", "time_2"]);
     }
+    /// Every codec and framing writes a file the mcap crate reads back whole, its CRCs checked:
+    /// the same messages, the chunks compressed as asked, a chunk CRC only when asked for and
+    /// always the data section's.
+    #[test]
+    fn every_codec_and_framing_reads_back_with_its_crcs() {
+        let rec = [v("x", VarType::Real), v("n", VarType::Integer)];
+        let samples: Vec<Sample> = (0..5000)
+            .map(|k| Sample { reals: vec![(k as f64 * 0.01).sin()], ints: vec![k], bools: vec![], strings: vec![] })
+            .collect();
+        for (compression, name) in [(Compression::Zstd, "zstd"), (Compression::Lz4, "lz4"), (Compression::None, "")] {
+            for chunk_crcs in [true, false] {
+                let framing = Framing { chunk_size: 16 * 1024, chunk_crcs, message_indexes: chunk_crcs };
+                let mut w = CaseWriter::with_framing(
+                    std::io::Cursor::new(Vec::new()),
+                    Format::Ros2msg,
+                    compression,
+                    framing,
+                    &rec,
+                    "T",
+                )
+                .unwrap();
+                for (k, s) in samples.iter().enumerate() {
+                    w.write_sample(k as f64, s).unwrap();
+                }
+                let bytes = w.finish().unwrap().into_inner();
+                let summary = mcap::Summary::read(&bytes).unwrap().unwrap();
+                assert!(summary.chunk_indexes.len() > 1, "{name}: several chunks");
+                assert!(summary.chunk_indexes.iter().all(|c| c.compression == name), "{name}");
+                let messages: Vec<_> = mcap::MessageStream::new(&bytes).unwrap().map(|m| m.unwrap()).collect();
+                assert_eq!(messages.len(), samples.len(), "{name}");
+                let mut want = Vec::new();
+                encode_cdr(4999.0, &samples[4999], &slots(&rec).0, &mut want);
+                assert_eq!(&messages[4999].data[..], &want[..], "{name}: the last message");
+                for c in &summary.chunk_indexes {
+                    let start = c.chunk_start_offset as usize;
+                    let chunk =
+                        mcap::parse_record(bytes[start], &bytes[start + 9..start + 9 + c.chunk_length as usize - 9]);
+                    let mcap::records::Record::Chunk { header, .. } = chunk.unwrap() else { panic!("not a chunk") };
+                    assert_eq!(header.uncompressed_crc != 0, chunk_crcs, "{name}, chunk CRCs {chunk_crcs}");
+                }
+                let data_end = mcap::read::LinearReader::new(&bytes)
+                    .unwrap()
+                    .map(|r| r.unwrap())
+                    .find_map(|r| if let mcap::records::Record::DataEnd(d) = r { Some(d) } else { None })
+                    .unwrap();
+                assert_ne!(data_end.data_section_crc, 0, "{name}: the data section's CRC");
+            }
+        }
+    }
+
     #[test]
     fn log_time_rounds() {
         assert_eq!(log_time_ns(0.1 + 0.2), 300_000_000);
