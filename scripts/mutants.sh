@@ -37,6 +37,6 @@ rc=0
 cargo mutants -p "$pkg" --profile mutants --jobs "${JOBS:-1}" "${tests[@]}" "${files[@]}" "${sample[@]}" -o "$out" || rc=$?
 # cargo-mutants exits 2 when mutants were missed, 3 on timeouts: the report is the result.
 for k in caught missed timeout unviable; do
-  printf '%-9s %s\n' "$k" "$(wc -l <"$out/mutants.out/$k.txt" 2>/dev/null || echo 0)"
+  printf '%-9s %s\n' "$k" "$(cat "$out/mutants.out/$k.txt" 2>/dev/null | wc -l)"
 done
 exit $(( rc == 0 || rc == 2 || rc == 3 ? 0 : rc ))

@@ -29,7 +29,7 @@ rc=0
 cargo mutants --workspace --in-diff "$out/change.diff" --profile mutants \
   --test-package fmi2 --test-package fmi2-export --test-package glider --timeout 300 -o "$out" || rc=$?
 for k in caught missed timeout unviable; do
-  printf '%-9s %s\n' "$k" "$(wc -l <"$out/mutants.out/$k.txt" 2>/dev/null || echo 0)"
+  printf '%-9s %s\n' "$k" "$(cat "$out/mutants.out/$k.txt" 2>/dev/null | wc -l)"
 done
 # cargo-mutants exits 2 when mutants were missed, 3 on timeouts (a timed-out mutant kept the
 # tests from finishing: counted as caught, as in docs/mutants.md).
