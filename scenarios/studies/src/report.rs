@@ -845,6 +845,15 @@ impl Report {
     /// (`glider-studies run --docs` writes it into the README, `--check-docs` compares).
     pub fn readme_section(&self) -> String {
         let mut s = String::from("| trend | seed | this model |\n|---|---|---|\n");
+        self.readme_wing_rows(&mut s);
+        self.readme_optimiser_rows(&mut s);
+        self.readme_currents_and_table3_rows(&mut s);
+        self.readme_combined_paragraph(&mut s);
+        s
+    }
+
+    /// The README's rows on the wing cases: shifter travel and which cases fly.
+    fn readme_wing_rows(&self, s: &mut String) {
         let (t4, t6) = (self.travel(4), self.travel(6));
         let order = self.travel_order();
         let least = order.first().copied().unwrap_or(0);
@@ -883,6 +892,10 @@ impl Report {
             let _ =
                 writeln!(s, "| wing cases 02–04 (K_M > 0) fly a mission | all settle (seed 001 Figs 13–15) | {both} |");
         }
+    }
+
+    /// The README's rows on the optimiser: range per energy, ballasts, the HGSM's gain.
+    fn readme_optimiser_rows(&self, s: &mut String) {
         let (ec, eh) = (self.envelope_curve(1), self.envelope_curve(2));
         let ends = |c: &[(f64, f64)]| match (c.first(), c.last()) {
             (Some(a), Some(b)) => format!("{} → {}", f(a.1, 4), f(b.1, 4)),
@@ -951,6 +964,10 @@ impl Report {
             diff_gain("paper", false),
             diff_gain("physical", true)
         );
+    }
+
+    /// The README's rows on the currents and on Table 3.
+    fn readme_currents_and_table3_rows(&self, s: &mut String) {
         let (along, against) = self.current_change();
         let pk = peak_angle(&self.currents, "none");
         let exact = (along - 0.1).abs() < 5e-4 && (against + 0.1).abs() < 5e-4;
@@ -979,6 +996,10 @@ impl Report {
                 f(model.f_m_per_j, 4)
             );
         }
+    }
+
+    /// The README's paragraph on the combined matrix.
+    fn readme_combined_paragraph(&self, s: &mut String) {
         if let Some(c) = &self.combined {
             let flown: Vec<String> = c.by_wing.iter().map(|w| format!("{:02}", w.0)).collect();
             let refused = c.cases - c.passed;
@@ -998,7 +1019,6 @@ impl Report {
                 f(glider::envelope::DEFAULT_MAX_PITCH_RAD.to_degrees(), 0)
             );
         }
-        s
     }
 
     /// Mean change of horizontal speed by the along / against currents over the angles, m/s.
