@@ -213,7 +213,8 @@ pub struct Framing {
     /// Uncompressed bytes of messages per chunk.
     pub chunk_size: u64,
     /// A CRC of each chunk's uncompressed records. The data section's CRC (over the bytes as
-    /// written) is always computed, so a file's integrity stays checkable without it.
+    /// written) is always computed, so a reader that streams the whole file can check it even
+    /// without these.
     pub chunk_crcs: bool,
     /// A message index after each chunk (each message's time and offset in it), for readers
     /// that seek to a time inside a chunk; the chunk index (a chunk's time range) is always
