@@ -11,7 +11,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use fmu_runner::fmu::{Instance, VarType};
-use fmu_runner::scenario::{Compression, Format, Plan, Typed};
+use fmu_runner::scenario::{Compression, Format, Plan};
 use fmu_runner::sim::mcap_out::{CaseWriter, Framing};
 use fmu_runner::sim::record::Sample;
 
@@ -21,15 +21,7 @@ fn glider_samples(plan: &Plan, steps: u64) -> Vec<(f64, Sample)> {
     let case = &plan.cases[0];
     let mut inst = Instance::new(lib, "samples", false).unwrap();
     inst.setup_experiment(None, plan.start_time, None).unwrap();
-    for a in &case.assignments {
-        let vr = [plan.description().variables[a.var].value_reference];
-        match &a.value {
-            Typed::Real(v) => inst.set_real(&vr, &[*v]).unwrap(),
-            Typed::Integer(v) => inst.set_integer(&vr, &[*v]).unwrap(),
-            Typed::Boolean(v) => inst.set_boolean(&vr, &[*v]).unwrap(),
-            Typed::String(v) => inst.set_string(&vr, std::slice::from_ref(v)).unwrap(),
-        }
-    }
+    fmu_runner::sim::case::set_values(&mut inst, plan, &case.assignments).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     let by = |t: &[VarType]| -> Vec<u32> {

@@ -26,7 +26,7 @@ fn cpu_s() -> f64 {
 }
 
 use fmu_runner::fmu::{Instance, VarType};
-use fmu_runner::scenario::{Plan, Typed};
+use fmu_runner::scenario::Plan;
 use fmu_runner::sim::{execute, run_plan, Isolation, NoRecorder, Quiet, RunOptions, WorkerCommand};
 
 /// The runner's own executable as the case worker.
@@ -43,15 +43,7 @@ fn direct_loop(plan: &Plan) -> (f64, u64, f64, f64) {
     let c_all = cpu_s();
     let mut inst = Instance::new(lib, "direct", false).unwrap();
     inst.setup_experiment(None, plan.start_time, Some(plan.stop_time)).unwrap();
-    for a in &case.assignments {
-        let vr = [plan.description().variables[a.var].value_reference];
-        match &a.value {
-            Typed::Real(v) => inst.set_real(&vr, &[*v]).unwrap(),
-            Typed::Integer(v) => inst.set_integer(&vr, &[*v]).unwrap(),
-            Typed::Boolean(v) => inst.set_boolean(&vr, &[*v]).unwrap(),
-            Typed::String(v) => inst.set_string(&vr, std::slice::from_ref(v)).unwrap(),
-        }
-    }
+    fmu_runner::sim::case::set_values(&mut inst, plan, &case.assignments).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     let by = |t: VarType| -> Vec<u32> {

@@ -143,7 +143,8 @@ pub fn record_path(out: &Path, id: &str) -> PathBuf {
     out.join("cases").join(format!("{id}.json"))
 }
 
-fn set_values(inst: &mut Instance, plan: &Plan, set: &[Assignment]) -> Result<(), FmiError> {
+/// Sets each assignment of `set` (a case's values or an event's) on `inst`, by its type.
+pub fn set_values(inst: &mut Instance, plan: &Plan, set: &[Assignment]) -> Result<(), FmiError> {
     let md = plan.description();
     for a in set {
         let vr = [md.variables[a.var].value_reference];
