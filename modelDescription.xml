@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{1c307eb1-c1e7-9dff-6cf6-18d519fb3c64}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{e9d020db-6cfa-49aa-1a52-0fd8a0965542}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -990,75 +990,87 @@
       <Real unit="rad" displayUnit="deg" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- 221 -->
-    <ScalarVariable name="solver.kind" valueReference="1165" description="Integrator: 0 classical RK4 with fixed substeps" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="0" start="0"/>
+    <ScalarVariable name="solver.kind" valueReference="1165" description="Integrator: 0 classical RK4 with fixed substeps (solver.step); 1 ROS34PW2, a Rosenbrock W-method with error-controlled steps (solver.tolerance, solver.min_step, solver.max_step) and the autopilot's switches located as events" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 222 -->
-    <ScalarVariable name="solver.step" valueReference="1166" description="Largest internal substep (each communication step is split into equal substeps no longer than this)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="1166" description="RK4: largest internal substep (each communication step is split into equal substeps no longer than this)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0001" max="60" start="0.5"/>
     </ScalarVariable>
     <!-- 223 -->
-    <ScalarVariable name="envelope.max_pitch" valueReference="1167" description="Flight envelope: |pitch| limit (wrapped pitch), 0 &lt; limit &lt;= pi; leaving the envelope ends the run with fmi2Error" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="0" max="3.141592653589793" start="1.3089969389957472"/>
+    <ScalarVariable name="solver.tolerance" valueReference="1167" description="Error-controlled integrator: local error tolerance, relative for large state components and absolute in units of each component's scale (1 m, 0.1 rad, 0.1 m/s, 1 cm, the engine's range, 1 J) for small ones; events are located to 1000 s times this" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.000000000001" max="0.01" start="0.00001"/>
     </ScalarVariable>
     <!-- 224 -->
-    <ScalarVariable name="envelope.max_depth" valueReference="1168" description="Flight envelope: deepest allowed depth (0 = 1.25 x the dive depth in CGSM/HGSM, 11000 m in the external and steady-glide modes)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0" start="0"/>
+    <ScalarVariable name="solver.min_step" valueReference="1168" description="Error-controlled integrator: smallest step the error control may take (at most solver.max_step; a step to a communication point or an event may be shorter); needing a shorter one ends the run with fmi2Error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.000000000001" max="10000" start="0.000001"/>
     </ScalarVariable>
     <!-- 225 -->
-    <ScalarVariable name="envelope.max_speed" valueReference="1169" description="Flight envelope: speed limit through the water" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" min="0" start="3"/>
+    <ScalarVariable name="solver.max_step" valueReference="1169" description="Error-controlled integrator: largest step" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.001" max="10000" start="100"/>
     </ScalarVariable>
     <!-- 226 -->
-    <ScalarVariable name="envelope.min_depth" valueReference="1170" description="Flight envelope: shallowest allowed depth, &lt; 0 (above the surface; shallower is out of the water)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" max="0" start="-1"/>
+    <ScalarVariable name="envelope.max_pitch" valueReference="1170" description="Flight envelope: |pitch| limit (wrapped pitch), 0 &lt; limit &lt;= pi; leaving the envelope ends the run with fmi2Error" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="0" max="3.141592653589793" start="1.3089969389957472"/>
     </ScalarVariable>
     <!-- 227 -->
+    <ScalarVariable name="envelope.max_depth" valueReference="1171" description="Flight envelope: deepest allowed depth (0 = 1.25 x the dive depth in CGSM/HGSM, 11000 m in the external and steady-glide modes)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- 228 -->
+    <ScalarVariable name="envelope.max_speed" valueReference="1172" description="Flight envelope: speed limit through the water" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0" start="3"/>
+    </ScalarVariable>
+    <!-- 229 -->
+    <ScalarVariable name="envelope.min_depth" valueReference="1173" description="Flight envelope: shallowest allowed depth, &lt; 0 (above the surface; shallower is out of the water)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" max="0" start="-1"/>
+    </ScalarVariable>
+    <!-- 230 -->
     <ScalarVariable name="trim.movable_mass" valueReference="3000" description="Trim of the first glide: movable-mass position r_p1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 228 -->
+    <!-- 231 -->
     <ScalarVariable name="trim.ballast" valueReference="3001" description="Trim of the first glide: engine state, engine unit" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 229 -->
+    <!-- 232 -->
     <ScalarVariable name="trim.pitch" valueReference="3002" description="Trim of the first glide: pitch theta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 230 -->
+    <!-- 233 -->
     <ScalarVariable name="trim.angle_of_attack" valueReference="3003" description="Trim of the first glide: angle of attack alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 231 -->
+    <!-- 234 -->
     <ScalarVariable name="trim.speed" valueReference="3004" description="Trim of the first glide: speed through the water" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 232 -->
+    <!-- 235 -->
     <ScalarVariable name="trim.max_real_eigenvalue" valueReference="3005" description="Trim of the first glide: largest real part of the linearisation's eigenvalues (&gt; 0: unstable)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 233 -->
+    <!-- 236 -->
     <ScalarVariable name="trim.stable" valueReference="3006" description="Trim of the first glide is stable (all eigenvalues in the left half-plane)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 234 -->
+    <!-- 237 -->
     <ScalarVariable name="pitch.kp" valueReference="3007" description="Pitch PID flown: proportional gain (designed, or autopilot.kp)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/rad"/>
     </ScalarVariable>
-    <!-- 235 -->
+    <!-- 238 -->
     <ScalarVariable name="pitch.ki" valueReference="3008" description="Pitch PID flown: integral gain" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/(rad.s)"/>
     </ScalarVariable>
-    <!-- 236 -->
+    <!-- 239 -->
     <ScalarVariable name="pitch.kd" valueReference="3009" description="Pitch PID flown: derivative gain" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m.s/rad"/>
     </ScalarVariable>
-    <!-- 237 -->
+    <!-- 240 -->
     <ScalarVariable name="pitch.loop_max_real_eigenvalue" valueReference="3010" description="Pitch loop flown: largest real part of its closed-loop eigenvalues at the dive and climb trims (&lt; 0: stable), 1/s" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 238 -->
-    <ScalarVariable name="solver.step_used" valueReference="3011" description="Largest solver substep used: solver.step, or less where the fastest mode of the trims and the pitch loop needs it (RK4 stability)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <!-- 241 -->
+    <ScalarVariable name="solver.step_used" valueReference="3011" description="Solver step: RK4's substep (solver.step, or less where the fastest mode of the trims and the pitch loop needs it for RK4's stability); the error-controlled integrator's last step" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1166,9 +1178,6 @@
       <Unknown index="49"/>
       <Unknown index="50"/>
       <Unknown index="51"/>
-      <Unknown index="227"/>
-      <Unknown index="228"/>
-      <Unknown index="229"/>
       <Unknown index="230"/>
       <Unknown index="231"/>
       <Unknown index="232"/>
@@ -1178,6 +1187,9 @@
       <Unknown index="236"/>
       <Unknown index="237"/>
       <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

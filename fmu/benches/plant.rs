@@ -2,10 +2,13 @@
 //! Petrel-L 1000 m CGSM cycle at the default accuracy (`cargo bench -p glider --bench plant`).
 //! The cycle checks the envelope after every one of its ~29 000 substeps; the envelope check
 //! against the RK4 step is its share of the cycle. The cycle includes the initialisation (trims,
-//! the pitch-loop design and its flight tests), also benched alone.
+//! the pitch-loop design and its flight tests), also benched alone. The same cycle's stepping
+//! with the error-controlled integrator (`solver.kind` 1, its default tolerance) follows, at
+//! communication steps of 10 s (the RK4 benches' step) and 100 s: its steps are as long as the
+//! tolerance allows up to the communication step, so the communication step bounds them.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use glider::model::{Config, Glider, Inputs};
+use glider::model::{Config, Glider, Inputs, SolverKind};
 use glider::physics::dynamics::{Commands, ShifterCommand};
 use glider::solver::rk4_step;
 
@@ -75,6 +78,22 @@ fn bench(c: &mut Criterion) {
             black_box(g.outputs().cycle_range_m)
         })
     });
+    let mut adaptive = cfg.clone();
+    adaptive.solver.kind = SolverKind::Rosenbrock;
+    let initialised = Glider::new(&adaptive).unwrap();
+    for dt_s in [10.0, 100.0] {
+        group.bench_function(format!("petrel_cgsm_1000m_cycle_stepping_rosenbrock_dt{dt_s}"), |b| {
+            b.iter(|| {
+                let mut g = initialised.clone();
+                loop {
+                    if g.step(dt_s, &Inputs::default()).unwrap().finished {
+                        break;
+                    }
+                }
+                black_box(g.outputs().cycle_range_m)
+            })
+        });
+    }
     group.finish();
 }
 

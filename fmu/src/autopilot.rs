@@ -180,6 +180,18 @@ impl AutopilotState {
     }
 }
 
+/// The discrete part of the autopilot at one state ([`Autopilot::mode`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mode {
+    pub phase: Phase,
+    pub cycle_count: u32,
+    pub yoyo_count: u32,
+    pub finished: bool,
+    pub surfacing_pending: bool,
+    pub shifter_clamped: bool,
+    pub commands: Commands,
+}
+
 /// Energy booked so far under the autopilot's options.
 pub fn booked_movable_mass_j(ap: &Autopilot, aps: &AutopilotState, s: &State) -> f64 {
     match ap.attitude {
@@ -286,6 +298,30 @@ impl Autopilot {
             c.book_pump = if aps.pumped < self.climb(aps).2 { 1.0 } else { 0.0 };
         }
         c
+    }
+
+    /// The discrete part of the autopilot at state `s`: its phase and counters, the commands it
+    /// holds (which climb, which pitch, which booking) and whether the movable-mass command is
+    /// clamped at the travel. Between two states inside one solver step it is constant unless an
+    /// event happened there: a phase switch, the PID's pitch changing with the sign of the net
+    /// buoyancy, a booking amount reached, the command reaching the travel. The error-controlled
+    /// integrator locates where it changes (docs/physics.md §13).
+    pub fn mode(&self, aps: &AutopilotState, plant: &Plant, s: &State, inputs: &Inputs) -> Mode {
+        let commands = self.commands(aps, plant, s, inputs);
+        Mode {
+            phase: aps.phase,
+            cycle_count: aps.cycle_count,
+            yoyo_count: aps.yoyo_count,
+            finished: aps.finished,
+            surfacing_pending: aps.surfacing_pending,
+            shifter_clamped: commands.shifter.position_m(s).abs() > plant.shifter.travel_m,
+            commands,
+        }
+    }
+
+    /// Time left until a switch the phase's clock decides (the end of the communication), s.
+    pub fn time_to_switch_s(&self, aps: &AutopilotState) -> Option<f64> {
+        (aps.phase == Phase::Communication).then(|| (self.communication_time_s - aps.phase_time_s).max(0.0))
     }
 
     fn enter(&self, aps: &mut AutopilotState, phase: Phase) {

@@ -213,6 +213,9 @@ fn on_fmi_clock(e: SimError, start_time_s: f64) -> SimError {
         SimError::NonFinite { time_s, phase, what } => {
             SimError::NonFinite { time_s: start_time_s + time_s, phase, what }
         }
+        SimError::StepTooSmall { time_s, phase, h_s, min_step_s, tolerance } => {
+            SimError::StepTooSmall { time_s: start_time_s + time_s, phase, h_s, min_step_s, tolerance }
+        }
         other => other,
     }
 }

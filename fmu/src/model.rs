@@ -15,14 +15,16 @@
 
 use thiserror::Error;
 
+mod stepping;
+
 pub use crate::autopilot::CycleKind;
 use crate::autopilot::{Autopilot, AutopilotState, Leg, Phase, CYCLE_KINDS};
 use crate::config;
 pub use crate::config::{
     AttitudeEnergy, AutopilotConfig, AutopilotMode, CompressionKind, Config, ConfigError, CurrentConfig, CurrentKind,
     EnergyConfig, EngineConfig, EngineKind, EnvelopeConfig, GainSource, HullConfig, InitConfig, SolverConfig,
-    VehicleConfig, VehicleOverrides, WaterConfig, WaterKind, DEFAULT_PUMP_EFFICIENCY, DEFAULT_STEP_S,
-    DESIGN_CANDIDATES, RK4_STABLE_STEP_TIMES_RATE,
+    VehicleConfig, VehicleOverrides, WaterConfig, WaterKind, DEFAULT_MAX_STEP_S, DEFAULT_MIN_STEP_S,
+    DEFAULT_PUMP_EFFICIENCY, DEFAULT_STEP_S, DEFAULT_TOLERANCE, DESIGN_CANDIDATES, RK4_STABLE_STEP_TIMES_RATE,
 };
 pub use crate::envelope::EnvelopeQuantity;
 use crate::envelope::{self, Envelope};
@@ -32,6 +34,8 @@ pub use crate::physics::energy::EnergyBooking;
 use crate::physics::energy::{range_per_energy_m_j, EnergyBreakdown};
 use crate::physics::trim::Trim;
 use crate::pitch_control::Design;
+use crate::solver::adaptive::{Adaptive, Limits};
+use crate::solver::rosenbrock::Matrix;
 pub use crate::solver::SolverKind;
 pub use crate::vehicles::Preset;
 
@@ -154,6 +158,12 @@ pub enum SimError {
     BadStep { dt_s: f64 },
     #[error("state became non-finite at t = {time_s} s (phase {phase}): {what}")]
     NonFinite { time_s: f64, phase: i32, what: String },
+    /// The error control needs a step below `solver.min_step` at `time_s`.
+    #[error(
+        "the error control needs a step of {h_s:.3e} s at t = {time_s} s (phase {phase}), below solver.min_step = \
+         {min_step_s:e} s: lower solver.min_step, raise solver.tolerance (now {tolerance:e}) or use solver.kind = 0 (RK4)"
+    )]
+    StepTooSmall { time_s: f64, phase: i32, h_s: f64, min_step_s: f64, tolerance: f64 },
     /// The state left the flight envelope at the end of the substep ending at `time_s`, in the
     /// autopilot phase (code) of that substep; `value` and `limit` in SI (rad, m, m/s).
     #[error("{}", envelope::message(*quantity, *value, *limit, *time_s, *phase))]
@@ -190,6 +200,9 @@ pub struct Glider {
     /// The pitch loop flown (gains and poles) and the largest solver substep, s.
     pitch_loop: Design,
     step_s: f64,
+    /// The error-controlled integrator's step proposal and Jacobian, and its tolerance.
+    adaptive: Adaptive,
+    limits: Limits,
     inputs: Inputs,
     envelope: Envelope,
     config_tag: u64,
@@ -198,9 +211,11 @@ pub struct Glider {
 /// Magic of the saved-state layout.
 pub const STATE_MAGIC: [u8; 8] = *b"GLIDERST";
 /// Version of the saved-state layout.
-pub const STATE_VERSION: u32 = 2;
-const N_F64: usize = 1 + STATE_LEN + 11 + 4 + 3 * CYCLE_KINDS;
-const N_I32: usize = 5 + 2 + CYCLE_KINDS;
+pub const STATE_VERSION: u32 = 3;
+/// The error-controlled integrator's part: next and last step, the Jacobian.
+const N_SOLVER_F64: usize = 2 + STATE_LEN * crate::solver::rosenbrock::CORE;
+const N_F64: usize = 1 + STATE_LEN + 11 + 4 + 3 * CYCLE_KINDS + N_SOLVER_F64;
+const N_I32: usize = 5 + 2 + CYCLE_KINDS + 2;
 /// Length of a saved state, bytes.
 pub const STATE_BYTES: usize = 8 + 4 + 8 + 8 * N_F64 + 4 * N_I32;
 
@@ -257,9 +272,21 @@ impl Glider {
         // state), not of the configuration's wording: an override equal to the preset's value
         // is the same model.
         let config_tag = fnv1a(
-            format!("{plant:?}{ap:?}{flight_envelope:?}{pitch_loop:?}{step_s:?}{s:?}{first:?}{:?}", cfg.dynamics)
-                .as_bytes(),
+            format!(
+                "{plant:?}{ap:?}{flight_envelope:?}{pitch_loop:?}{step_s:?}{s:?}{first:?}{:?}{:?}",
+                cfg.dynamics, cfg.solver
+            )
+            .as_bytes(),
         );
+        let (lo, hi) = plant.engine.limits();
+        let limits = Limits {
+            tolerance: cfg.solver.tolerance,
+            min_step_s: cfg.solver.min_step_s,
+            max_step_s: cfg.solver.max_step_s,
+            scale: crate::solver::control::component_scales(hi - lo),
+        };
+        // the first step: RK4's stable substep, which the error control then lengthens
+        let adaptive = Adaptive::new(step_s.min(cfg.solver.max_step_s));
         let (time_s, inputs, envelope, cfg) = (0.0, Inputs::default(), flight_envelope, cfg.clone());
         Ok(Glider {
             cfg,
@@ -271,6 +298,8 @@ impl Glider {
             trim: first,
             pitch_loop,
             step_s,
+            adaptive,
+            limits,
             inputs,
             envelope,
             config_tag,
@@ -317,53 +346,22 @@ impl Glider {
         &self.envelope
     }
 
-    /// Advance time by exactly `dt_s` in `n = ceil(dt / step_s)` equal RK4 substeps.
+    /// Advance time by exactly `dt_s`: in `n = ceil(dt / step_s)` equal RK4 substeps, or in the
+    /// error-controlled integrator's steps with the events located ([`SolverKind`]).
     ///
-    /// Every substep's result is checked against the flight envelope (after the non-finite
-    /// check, before the autopilot acts on it). Leaving it returns [`SimError::Envelope`] and
-    /// keeps the breaching substep's state and time (so [`Glider::outputs`] shows the breach);
-    /// the run cannot go on from there in any meaningful way.
+    /// Every step's result is checked against the flight envelope (after the non-finite check,
+    /// before the autopilot acts on it). Leaving it returns [`SimError::Envelope`] and keeps the
+    /// breaching step's state and time (so [`Glider::outputs`] shows the breach); the run cannot
+    /// go on from there in any meaningful way.
     pub fn step(&mut self, dt_s: f64, inputs: &Inputs) -> Result<StepReport, SimError> {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(SimError::BadStep { dt_s });
         }
         self.inputs = *inputs;
-        let n = crate::solver::substeps(dt_s, self.step_s);
-        let h = dt_s / n as f64;
-        let t0 = self.time_s;
-        let mut report = StepReport::default();
-        for i in 0..n {
-            let cmd = self.ap.commands(&self.aps, &self.plant, &self.state, inputs);
-            let old = self.state;
-            let mut s = crate::solver::rk4_step(&self.plant, &old, &cmd, h);
-            if !s.is_finite() {
-                return Err(SimError::NonFinite {
-                    time_s: self.time_s,
-                    phase: self.aps.phase.code(),
-                    what: format!("{s:?}"),
-                });
-            }
-            let time = t0 + (i + 1) as f64 * h;
-            if let Some(b) = self.envelope.check(&s) {
-                let phase = self.aps.phase.code();
-                self.state = s;
-                self.time_s = time;
-                return Err(SimError::Envelope {
-                    quantity: b.quantity,
-                    value: b.value,
-                    limit: b.limit,
-                    time_s: time,
-                    phase,
-                });
-            }
-            let c = self.plant.current.at(s.z_m, inputs.current_add_x_m_s, inputs.current_add_z_m_s);
-            let (st, ct) = s.theta_rad.sin_cos();
-            let z_dot = if cmd.hold { 0.0 } else { -s.v1_m_s * st + s.v3_m_s * ct + c.cz_m_s };
-            report.cycles_completed += self.ap.update(&mut self.aps, &old, &mut s, z_dot, h, time);
-            self.state = s;
-            self.time_s = time;
-        }
-        self.time_s = t0 + dt_s;
+        let mut report = match self.cfg.solver.kind {
+            SolverKind::Rk4 => self.step_rk4(dt_s, inputs)?,
+            SolverKind::Rosenbrock => self.step_adaptive(dt_s, inputs)?,
+        };
         report.finished = self.aps.finished;
         report.stalled = self.aps.stalled;
         Ok(report)
@@ -449,7 +447,11 @@ impl Glider {
             pitch_ki_m_rad_s: self.pitch_loop.gains.ki_m_rad_s,
             pitch_kd_m_s_rad: self.pitch_loop.gains.kd_m_s_rad,
             pitch_loop_max_real_eigenvalue: self.pitch_loop.poles.max_real_1_s,
-            solver_step_s: self.step_s,
+            solver_step_s: match self.cfg.solver.kind {
+                SolverKind::Rk4 => self.step_s,
+                SolverKind::Rosenbrock if self.adaptive.last_step_s > 0.0 => self.adaptive.last_step_s,
+                SolverKind::Rosenbrock => self.adaptive.h_next_s,
+            },
             stalled: aps.stalled,
         }
     }
@@ -482,6 +484,9 @@ impl Glider {
         for l in &a.legs {
             f.extend_from_slice(&[l.range_m, l.energy_j, l.time_s]);
         }
+        let ad = &self.adaptive;
+        f.extend_from_slice(&[ad.h_next_s, ad.last_step_s]);
+        f.extend_from_slice(ad.jacobian.unwrap_or_else(Matrix::zeros).as_slice());
         debug_assert_eq!(f.len(), N_F64);
         for v in f {
             out.extend_from_slice(&v.to_le_bytes());
@@ -497,6 +502,7 @@ impl Glider {
         ]
         .into_iter()
         .chain(a.kind_counts.iter().map(|c| *c as i32))
+        .chain([self.adaptive.jacobian.is_some() as i32, self.adaptive.jacobian_age as i32])
         {
             out.extend_from_slice(&v.to_le_bytes());
         }
@@ -534,7 +540,7 @@ impl Glider {
         let phase = Phase::from_code(iv[0]).ok_or(StateError::BadMagic)?;
         let last_kind = CycleKind::from_code(iv[5]).ok_or(StateError::BadMagic)?;
         let mut kind_counts = [0u32; CYCLE_KINDS];
-        for (k, c) in kind_counts.iter_mut().zip(&iv[7..]) {
+        for (k, c) in kind_counts.iter_mut().zip(&iv[7..7 + CYCLE_KINDS]) {
             *k = *c as u32;
         }
         let mut legs = [Leg::default(); CYCLE_KINDS];
@@ -542,10 +548,16 @@ impl Glider {
             let o = 1 + STATE_LEN + 15 + 3 * k;
             *l = Leg { range_m: f[o], energy_j: f[o + 1], time_s: f[o + 2] };
         }
+        let o = 1 + STATE_LEN + 15 + 3 * CYCLE_KINDS;
+        let mut adaptive = Adaptive::new(f[o]);
+        adaptive.last_step_s = f[o + 1];
+        adaptive.jacobian = (iv[7 + CYCLE_KINDS] != 0).then(|| Matrix::from_column_slice(&f[o + 2..o + N_SOLVER_F64]));
+        adaptive.jacobian_age = iv[8 + CYCLE_KINDS] as u32;
         let mut sa = [0.0; STATE_LEN];
         sa.copy_from_slice(&f[1..1 + STATE_LEN]);
         let r = &f[1 + STATE_LEN..];
         self.time_s = f[0];
+        self.adaptive = adaptive;
         self.state = State::from_array(&sa);
         self.aps = AutopilotState {
             phase,

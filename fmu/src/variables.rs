@@ -1026,18 +1026,39 @@ pub fn variables() -> Vec<Variable<S>> {
     );
     t.ipar(
         "solver.kind",
-        "Integrator: 0 classical RK4 with fixed substeps",
+        "Integrator: 0 classical RK4 with fixed substeps (solver.step); 1 ROS34PW2, a Rosenbrock W-method with error-controlled steps (solver.tolerance, solver.min_step, solver.max_step) and the autopilot's switches located as events",
         0,
-        0,
-        |_| 0,
-        |s, _| s.config.solver.kind = SolverKind::Rk4,
+        1,
+        |s| s.config.solver.kind.code(),
+        |s, v| s.config.solver.kind = SolverKind::from_code(v).unwrap_or_default(),
     );
     t.par(
         "solver.step",
-        "Largest internal substep (each communication step is split into equal substeps no longer than this)",
+        "RK4: largest internal substep (each communication step is split into equal substeps no longer than this)",
         u("s").range(1e-4, 60.0),
         |s| s.config.solver.step_s,
         |s, v| s.config.solver.step_s = v,
+    );
+    t.par(
+        "solver.tolerance",
+        "Error-controlled integrator: local error tolerance, relative for large state components and absolute in units of each component's scale (1 m, 0.1 rad, 0.1 m/s, 1 cm, the engine's range, 1 J) for small ones; events are located to 1000 s times this",
+        NOUNIT.range(1e-12, 1e-2),
+        |s| s.config.solver.tolerance,
+        |s, v| s.config.solver.tolerance = v,
+    );
+    t.par(
+        "solver.min_step",
+        "Error-controlled integrator: smallest step the error control may take (at most solver.max_step; a step to a communication point or an event may be shorter); needing a shorter one ends the run with fmi2Error",
+        u("s").range(1e-12, 1e4),
+        |s| s.config.solver.min_step_s,
+        |s, v| s.config.solver.min_step_s = v,
+    );
+    t.par(
+        "solver.max_step",
+        "Error-controlled integrator: largest step",
+        u("s").range(1e-3, 1e4),
+        |s| s.config.solver.max_step_s,
+        |s, v| s.config.solver.max_step_s = v,
     );
 
     // ---- parameters: flight envelope (leaving it ends the run with fmi2Error)
@@ -1100,7 +1121,7 @@ pub fn variables() -> Vec<Variable<S>> {
     );
     t.calc(
         "solver.step_used",
-        "Largest solver substep used: solver.step, or less where the fastest mode of the trims and the pitch loop needs it (RK4 stability)",
+        "Solver step: RK4's substep (solver.step, or less where the fastest mode of the trims and the pitch loop needs it for RK4's stability); the error-controlled integrator's last step",
         u("s"),
         |s| s.out.solver_step_s,
     );

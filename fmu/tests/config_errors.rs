@@ -218,3 +218,56 @@ fn a_hull_too_small_for_the_piston_tank_is_refused() {
     assert_names(&e, "vehicle.hull_volume", "0.06");
     assert!(e.to_string().contains("the piston tank needs"), "{e}");
 }
+
+/// The error-controlled integrator's tolerance (zero, negative, not finite, too loose) and a
+/// smallest step above the largest are refused at initialisation, naming the parameter, its
+/// value and the allowed range; with either integrator chosen (the values are checked where they
+/// are set, whichever kind flies).
+#[test]
+fn bad_tolerance_and_step_bounds_are_refused_at_initialisation() {
+    use glider::model::SolverKind;
+    for kind in [SolverKind::Rk4, SolverKind::Rosenbrock] {
+        for (tol, shown) in [(0.0, "0"), (-1e-6, "-0.000001"), (f64::NAN, "NaN"), (f64::INFINITY, "inf"), (0.5, "0.5")]
+        {
+            let mut c = Config::default();
+            c.solver.kind = kind;
+            c.solver.tolerance = tol;
+            let e = err(&c);
+            assert_names(&e, "solver.tolerance", shown);
+            assert!(e.to_string().contains("1e-12..=1e-2"), "{e}");
+        }
+        let mut c = Config::default();
+        c.solver.kind = kind;
+        c.solver.max_step_s = 5.0;
+        c.solver.min_step_s = 10.0;
+        let e = err(&c);
+        assert_names(&e, "solver.min_step", "10");
+        assert!(e.to_string().contains("solver.max_step = 5 s"), "{e}");
+        let mut c = Config::default();
+        c.solver.max_step_s = 0.0;
+        assert_names(&err(&c), "solver.max_step", "0");
+    }
+    // the bounds themselves are accepted
+    let mut c = Config::default();
+    c.solver.kind = SolverKind::Rosenbrock;
+    c.solver.tolerance = 1e-2;
+    c.solver.min_step_s = c.solver.max_step_s;
+    assert!(Glider::new(&c).is_ok());
+}
+
+/// A smallest step the error control cannot keep to ends the run with an error naming
+/// `solver.min_step` and the tolerance, not a panic or a silent inaccuracy.
+#[test]
+fn a_step_below_the_smallest_allowed_is_an_error() {
+    use glider::model::SolverKind;
+    let mut c = Config::default();
+    c.solver.kind = SolverKind::Rosenbrock;
+    c.solver.tolerance = 1e-12;
+    c.solver.min_step_s = 5.0;
+    c.autopilot.max_cycles = 1;
+    let mut g = Glider::new(&c).unwrap();
+    let e = (0..2000).find_map(|_| g.step(10.0, &Inputs::default()).err()).expect("the run went on");
+    let msg = e.to_string();
+    assert!(matches!(e, SimError::StepTooSmall { .. }), "{e:?}");
+    assert!(msg.contains("solver.min_step = 5e0 s") && msg.contains("1e-12"), "{msg}");
+}

@@ -1,5 +1,7 @@
 //! FMU state: get/set rolls a step back exactly; a state serialised in this process and
-//! restored in a fresh process (this test binary, re-executed) continues bit-identically.
+//! restored in a fresh process (this test binary, re-executed) continues bit-identically. Both
+//! with each integrator (`solver.kind` 0 RK4, 1 the error-controlled one, whose step proposal
+//! and Jacobian are part of the state).
 
 mod fmi_common;
 use fmi2_export::types::*;
@@ -10,8 +12,9 @@ const WARMUP: usize = 700;
 const AFTER: usize = 300;
 const CHILD_ENV: &str = "GLIDER_FMI_STATE_CHILD";
 
-fn configured() -> Host {
+fn configured(solver_kind: i32) -> Host {
     let mut h = Host::new("state");
+    assert_eq!(h.set_int("solver.kind", solver_kind), fmi2OK);
     assert_eq!(h.set_real("energy.sensor_power", 1.5), fmi2OK);
     assert_eq!(h.set_real("current.added_x", 0.05), fmi2OK);
     h.init();
@@ -45,7 +48,13 @@ fn flat(rows: &[Vec<u64>]) -> Vec<u8> {
 
 #[test]
 fn get_set_state_rolls_a_step_back_exactly() {
-    let mut h = configured();
+    for kind in [0, 1] {
+        get_set_rolls_back(kind);
+    }
+}
+
+fn get_set_rolls_back(solver_kind: i32) {
+    let mut h = configured(solver_kind);
     h.run(WARMUP, 1.0);
     let mut st: fmi2FMUstate = std::ptr::null_mut();
     h.ok(unsafe { fmi2GetFMUstate(h.c, &mut st) }, "fmi2GetFMUstate");
@@ -75,9 +84,15 @@ fn serialised_state_continues_bit_identically_in_a_fresh_process() {
     if std::env::var_os(CHILD_ENV).is_some() {
         return; // the child runs child_continue_from_state only
     }
-    let dir = std::env::temp_dir().join(format!("glider-fmi-state-{}", std::process::id()));
+    for kind in [0, 1] {
+        continues_in_a_fresh_process(kind);
+    }
+}
+
+fn continues_in_a_fresh_process(solver_kind: i32) {
+    let dir = std::env::temp_dir().join(format!("glider-fmi-state-{}-{solver_kind}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let mut h = configured();
+    let mut h = configured(solver_kind);
     h.run(WARMUP, 1.0);
     let mut st: fmi2FMUstate = std::ptr::null_mut();
     h.ok(unsafe { fmi2GetFMUstate(h.c, &mut st) }, "fmi2GetFMUstate");
@@ -101,7 +116,7 @@ fn serialised_state_continues_bit_identically_in_a_fresh_process() {
     );
     let child = std::fs::read(dir.join("child.bin")).expect("the child wrote its run");
     assert_eq!(child.len(), flat(&expected).len());
-    assert!(child == flat(&expected), "the fresh process continued differently");
+    assert!(child == flat(&expected), "solver.kind {solver_kind}: the fresh process continued differently");
     // A corrupted or foreign state is refused with a reason, not restored.
     let mut bad = bytes.clone();
     bad[30] ^= 0x55;

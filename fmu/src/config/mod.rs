@@ -48,7 +48,10 @@ pub use engine::{EngineConfig, EngineKind, DEFAULT_PUMP_EFFICIENCY};
 pub use envelope::EnvelopeConfig;
 pub use hull::{CompressionKind, HullConfig};
 pub use init::InitConfig;
-pub use solver::{SolverConfig, SolverKind, DEFAULT_STEP_S, RK4_STABLE_STEP_TIMES_RATE};
+pub use solver::{
+    SolverConfig, SolverKind, DEFAULT_MAX_STEP_S, DEFAULT_MIN_STEP_S, DEFAULT_STEP_S, DEFAULT_TOLERANCE,
+    RK4_STABLE_STEP_TIMES_RATE,
+};
 pub use vehicle::{VehicleConfig, VehicleOverrides};
 pub use water::{WaterConfig, WaterKind};
 

@@ -61,6 +61,12 @@ pub struct State {
 /// Number of f64 values in a [`State`].
 pub const STATE_LEN: usize = 14;
 
+/// The components of [`State::to_array`] that [`Plant::derivative`] reads: everything but the
+/// horizontal position and the energy accumulators, which nothing depends on. (The
+/// error-controlled integrator differentiates only these; a W-method keeps its order with any
+/// Jacobian, so a component added here late costs stability at worst, never accuracy.)
+pub const RHS_READS: [usize; 8] = [1, 2, 3, 4, 5, 6, 7, 8];
+
 impl State {
     pub fn to_array(&self) -> [f64; STATE_LEN] {
         [
@@ -125,6 +131,20 @@ pub enum ShifterCommand {
     /// Pitch PID on the movable mass (seed 001): `cmd = ff - kp e - ki ∫e + kd q`,
     /// `e = wrap(set - theta)` (moving the mass forward pitches the nose down).
     Pid { setpoint_rad: f64, feedforward_m: f64, kp_m_rad: f64, ki_m_rad_s: f64, kd_m_s_rad: f64 },
+}
+
+impl ShifterCommand {
+    /// The raw position command at state `s` (before the shifter clamps it to its travel), m.
+    #[inline]
+    pub fn position_m(&self, s: &State) -> f64 {
+        match *self {
+            ShifterCommand::Fixed(r) => r,
+            ShifterCommand::Pid { setpoint_rad, feedforward_m, kp_m_rad, ki_m_rad_s, kd_m_s_rad } => {
+                let e = wrap_angle_rad(setpoint_rad - s.theta_rad);
+                feedforward_m - kp_m_rad * e - ki_m_rad_s * s.pid_integral_rad_s + kd_m_s_rad * s.q_rad_s
+            }
+        }
+    }
 }
 
 /// Everything the autopilot (or the FMU inputs) hold constant over one solver step.
@@ -292,14 +312,11 @@ impl Plant {
         let hf = self.hydro.forces(speed, alpha, q_rel);
 
         // Shifter command and kinematics
-        let (cmd_m, pid) = match cmd.shifter {
-            ShifterCommand::Fixed(r) => (r, None),
-            ShifterCommand::Pid { setpoint_rad, feedforward_m, kp_m_rad, ki_m_rad_s, kd_m_s_rad } => {
-                let e = wrap_angle_rad(setpoint_rad - s.theta_rad);
-                (
-                    feedforward_m - kp_m_rad * e - ki_m_rad_s * s.pid_integral_rad_s + kd_m_s_rad * q,
-                    Some((e, kp_m_rad, ki_m_rad_s, kd_m_s_rad)),
-                )
+        let cmd_m = cmd.shifter.position_m(s);
+        let pid = match cmd.shifter {
+            ShifterCommand::Fixed(_) => None,
+            ShifterCommand::Pid { setpoint_rad, kp_m_rad, ki_m_rad_s, kd_m_s_rad, .. } => {
+                Some((wrap_angle_rad(setpoint_rad - s.theta_rad), kp_m_rad, ki_m_rad_s, kd_m_s_rad))
             }
         };
         let sh = self.shifter.rate(r_p1, cmd_m);
