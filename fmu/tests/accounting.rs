@@ -27,12 +27,15 @@ fn uniform_current(cfg: &mut Config, cx_m_s: f64) {
 
 /// At the surface (communication, then venting for the dive) the depth is held and the glider
 /// drifts with the surface current, the host's added current included: 0.1 m/s × the surface
-/// time, to rounding.
+/// time, to rounding. Flown with RK4, one substep per call, so that the release falls at the end
+/// of a call and the surface time is the time of the last held call (the error-controlled
+/// integrator releases inside a call, where the switch is crossed).
 #[test]
 fn at_the_surface_the_glider_drifts_with_the_surface_current() {
     // (configured current at the surface, added current input): 0.1 m/s in all three
     for (configured, added) in [(0.1, 0.0), (0.0, 0.1), (0.04, 0.06)] {
         let mut cfg = Config::default(); // starts at the surface
+        cfg.solver.kind = glider::model::SolverKind::Rk4;
         if configured != 0.0 {
             // a depth profile: only its surface value may move a glider at the surface
             cfg.current.kind = CurrentKind::Profile;
@@ -64,7 +67,9 @@ fn at_the_surface_the_glider_drifts_with_the_surface_current() {
 /// A glider flying against a current faster than its own horizontal speed is set back: its
 /// cycle range and range per energy are negative. A uniform current leaves the flight through
 /// the water unchanged, so the range is the still-water range plus `c_x T` (to rounding), and
-/// the mean ground speed of the trace times the cycle time says the same.
+/// the mean ground speed of the trace times the cycle time says the same. (Time and energy agree
+/// to 1e-9, not bit for bit: the error control weighs the position, which the current changes,
+/// so its steps differ in the last digits.)
 #[test]
 fn a_glider_against_a_faster_current_has_negative_range() {
     let c_x = -0.5;
@@ -82,7 +87,8 @@ fn a_glider_against_a_faster_current_has_negative_range() {
     );
     assert!(own_speed > 0.0 && own_speed < -c_x, "the current must be the faster");
     assert!(a.cycle_range_m < 0.0 && a.range_per_energy_m_j < 0.0);
-    assert_eq!((a.cycle_time_s, a.cycle_energy_j), (s.cycle_time_s, s.cycle_energy_j));
+    let close = |x: f64, y: f64| ((x - y) / y).abs() < 1e-9;
+    assert!(close(a.cycle_time_s, s.cycle_time_s) && close(a.cycle_energy_j, s.cycle_energy_j), "{a:?}\n{s:?}");
     assert_eq!(a.range_per_energy_m_j, a.cycle_range_m / a.cycle_energy_j);
     let want = s.cycle_range_m + c_x * a.cycle_time_s;
     assert!(((a.cycle_range_m - want) / want).abs() < 1e-9, "{} vs {want}", a.cycle_range_m);

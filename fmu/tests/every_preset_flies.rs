@@ -139,3 +139,57 @@ fn petrel_hgsm_never_loops_over_seed_000_ballast_bounds() {
         }
     }
 }
+
+/// The error-controlled integrator flies every mission RK4 flies (no current), with the same
+/// number of cycles, and at its default tolerance its last cycle's range, duration and energy
+/// are within 1e-4 of a fine-step reference (RK4 at 0.005 s, whose own switches are rounded to 0.005 s). RK4 at its default substep is
+/// reported beside it: its switches are rounded to the substep, which on short cycles costs
+/// more than 1e-4 (UTP: 3.7e-3 of the range).
+#[test]
+fn the_error_controlled_integrator_flies_what_rk4_flies() {
+    use glider::model::{Outputs, SolverKind};
+    let rel = |a: &Outputs, r: &Outputs| {
+        [(a.cycle_range_m, r.cycle_range_m), (a.cycle_time_s, r.cycle_time_s), (a.cycle_energy_j, r.cycle_energy_j)]
+            .into_iter()
+            .map(|(x, y)| ((x - y) / y).abs())
+            .fold(0.0, f64::max)
+    };
+    let mut compared = 0;
+    let mut report = String::new();
+    for (p, wing) in vehicles() {
+        for mode in [AutopilotMode::Cgsm, AutopilotMode::Hgsm] {
+            let rk4 = config(p, wing, mode, 0.0);
+            let mut fine = rk4.clone();
+            fine.solver.step_s = 0.005;
+            let mut ros = rk4.clone();
+            ros.solver.kind = SolverKind::Rosenbrock;
+            let what = format!("{p:?} wing {wing} {mode:?}");
+            match (fly_outputs(&rk4), fly_outputs(&ros)) {
+                (Err(ea), Err(eb)) if ea.starts_with("refused: ") => assert_eq!(ea, eb, "{what}"),
+                (Ok(a), Ok(b)) => {
+                    let r = fly_outputs(&fine).unwrap();
+                    assert_eq!(a.cycle_count, b.cycle_count, "{what}");
+                    let (ea, eb) = (rel(&a, &r), rel(&b, &r));
+                    report += &format!("{what}: error-controlled {eb:.1e}, RK4 at {} s {ea:.1e}\n", a.solver_step_s);
+                    assert!(eb < 1e-4, "{what}: {eb:.2e} from the reference");
+                    compared += 1;
+                }
+                (a, b) => panic!("{what}: RK4 {:?}, error-controlled {:?}", a.map(|o| o.cycle_count), b.map(|o| o.cycle_count)),
+            }
+        }
+    }
+    eprintln!("{report}{compared} missions compared");
+    assert!(compared >= 16, "only {compared} compared");
+}
+
+/// [`fly`], returning the outputs at the end.
+fn fly_outputs(cfg: &Config) -> Result<glider::model::Outputs, String> {
+    let mut g = Glider::new(cfg).map_err(|e| format!("refused: {e}"))?;
+    while g.time_s() < 200_000.0 {
+        let r = g.step(2.0, &Inputs::default()).map_err(|e| format!("step failed: {e}"))?;
+        if r.finished {
+            return Ok(g.outputs());
+        }
+    }
+    Err("did not finish within 200,000 s".into())
+}
