@@ -68,3 +68,21 @@ echo "1 and 2 threads: $(ls "$OUT"/smoke-j1/*.mcap | wc -l) byte-identical MCAP 
 "$PY" tests/fixtures/fmpy_parity.py target/fmu/Glider.fmu "$OUT/smoke-j1" 1e-12
 "$R" run scenarios/smoke-events.yaml -o "$OUT/smoke-events" -j 2
 "$PY" tests/fixtures/check_mcap.py "$OUT/smoke-events"
+# Both integrators through the runner and through fmpy (bit for bit), and the error-controlled
+# one within 1e-4 of the fine RK4 reference on every wing case, closer than RK4 at its default.
+"$R" run scenarios/integrators.yaml -o "$OUT/integrators" -j 2
+"$PY" tests/fixtures/check_mcap.py "$OUT/integrators"
+"$PY" tests/fixtures/fmpy_parity.py target/fmu/Glider.fmu "$OUT/integrators" 1e-12
+"$PY" - "$OUT/integrators/summary.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) == 9 and all(r["status"] == "passed" for r in rows), rows
+by = {(r["name"], r["vehicle.wing_case"]): r for r in rows}
+keys = ["cycle.range.final", "cycle.time.final", "cycle.energy.final"]
+for w in ["1", "5", "6"]:
+    ref = by[("rk4-fine", w)]
+    err = {k: max(abs(float(by[(k, w)][m]) / float(ref[m]) - 1) for m in keys) for k in ["rk4-default", "rosenbrock"]}
+    assert max(abs(float(by[(k, w)]["attitude.pitch.max"])) for k in ["rk4-default", "rosenbrock"]) < 1.0
+    assert err["rosenbrock"] < 1e-4 and err["rosenbrock"] < err["rk4-default"], (w, err)
+    print(f"integrators, KMOU case {w}: error-controlled {err['rosenbrock']:.1e}, RK4 default {err['rk4-default']:.1e} from RK4 at 0.02 s")
+PY
