@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{e9d020db-6cfa-49aa-1a52-0fd8a0965542}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{423fc44b-7500-0d07-fdbc-28c0e3430b04}" description="Underwater glider, vertical plane (Leonard-Graver equations with a servo-positioned movable mass), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -991,7 +991,7 @@
     </ScalarVariable>
     <!-- 221 -->
     <ScalarVariable name="solver.kind" valueReference="1165" description="Integrator: 0 classical RK4 with fixed substeps (solver.step); 1 ROS34PW2, a Rosenbrock W-method with error-controlled steps (solver.tolerance, solver.min_step, solver.max_step) and the autopilot's switches located as events" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+      <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
     <!-- 222 -->
     <ScalarVariable name="solver.step" valueReference="1166" description="RK4: largest internal substep (each communication step is split into equal substeps no longer than this)" causality="parameter" variability="fixed" initial="exact">

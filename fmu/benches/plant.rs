@@ -1,11 +1,10 @@
 //! Plant speed: one derivative evaluation, one RK4 step, one flight-envelope check, one full
-//! Petrel-L 1000 m CGSM cycle at the default accuracy (`cargo bench -p glider --bench plant`).
-//! The cycle checks the envelope after every one of its ~29 000 substeps; the envelope check
-//! against the RK4 step is its share of the cycle. The cycle includes the initialisation (trims,
-//! the pitch-loop design and its flight tests), also benched alone. The same cycle's stepping
-//! with the error-controlled integrator (`solver.kind` 1, its default tolerance) follows, at
-//! communication steps of 10 s (the RK4 benches' step) and 100 s: its steps are as long as the
-//! tolerance allows up to the communication step, so the communication step bounds them.
+//! Petrel-L 1000 m CGSM cycle at the default accuracy (`cargo bench -p glider --bench plant`),
+//! initialisation (trims, the pitch-loop design and its flight tests) included and benched
+//! alone. Then the same cycle's stepping alone, side by side: RK4 at its 0.5 s substep (about
+//! 29 000 substeps, the envelope checked after each) and the default error-controlled integrator
+//! at communication steps of 10 s and 100 s (its steps are as long as the tolerance allows, up
+//! to the communication step).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use glider::model::{Config, Glider, Inputs, SolverKind};
@@ -65,24 +64,13 @@ fn bench(c: &mut Criterion) {
             black_box(g.outputs().cycle_range_m)
         })
     });
-    // the same cycle from an initialised glider: the stepping alone
-    let initialised = Glider::new(&cfg).unwrap();
-    group.bench_function("petrel_cgsm_1000m_cycle_stepping", |b| {
-        b.iter(|| {
-            let mut g = initialised.clone();
-            loop {
-                if g.step(10.0, &Inputs::default()).unwrap().finished {
-                    break;
-                }
-            }
-            black_box(g.outputs().cycle_range_m)
-        })
-    });
-    let mut adaptive = cfg.clone();
-    adaptive.solver.kind = SolverKind::Rosenbrock;
-    let initialised = Glider::new(&adaptive).unwrap();
-    for dt_s in [10.0, 100.0] {
-        group.bench_function(format!("petrel_cgsm_1000m_cycle_stepping_rosenbrock_dt{dt_s}"), |b| {
+    // the same cycle from an initialised glider: the stepping alone, with each integrator and
+    // at two communication steps (the error-controlled one's steps end at each)
+    let mut rk4 = cfg.clone();
+    rk4.solver.kind = SolverKind::Rk4;
+    for (name, c, dt_s) in [("rk4", &rk4, 10.0), ("rosenbrock", &cfg, 10.0), ("rosenbrock", &cfg, 100.0)] {
+        let initialised = Glider::new(c).unwrap();
+        group.bench_function(format!("petrel_cgsm_1000m_cycle_stepping_{name}_dt{dt_s}"), |b| {
             b.iter(|| {
                 let mut g = initialised.clone();
                 loop {

@@ -27,6 +27,7 @@ fn cycle(cfg: &Config, dt_s: f64) -> Cycle {
 
 fn rk4(step_s: f64) -> Cycle {
     let mut cfg = Config::default();
+    cfg.solver.kind = SolverKind::Rk4;
     cfg.solver.step_s = step_s;
     cycle(&cfg, 10.0)
 }
@@ -88,10 +89,10 @@ fn error_controlled_cycle_is_accurate_at_every_communication_step() {
 #[test]
 fn error_controlled_cycle_error_follows_the_tolerance() {
     let reference = reference();
-    let loose = rel(rosenbrock(1e-3, 100.0), reference);
+    let loose = rel(rosenbrock(1e-2, 100.0), reference);
     let tight = rel(rosenbrock(1e-7, 100.0), reference);
-    eprintln!("tolerance 1e-3: {loose:.2e}; 1e-7: {tight:.2e}");
+    eprintln!("tolerance 1e-2: {loose:.2e}; 1e-7: {tight:.2e}");
     // a loose tolerance is visibly worse, a tight one near the reference's own error
-    assert!(loose > 10.0 * tight, "1e-3: {loose:.2e}, 1e-7: {tight:.2e}");
+    assert!(loose > 10.0 * tight, "1e-2: {loose:.2e}, 1e-7: {tight:.2e}");
     assert!(tight < 5e-6, "1e-7: {tight:.2e}");
 }

@@ -7,7 +7,7 @@ use glider::model::{
 };
 use glider::physics::dynamics::{solve_arrow3, Commands, Plant, ShifterCommand, State};
 use glider::physics::hydrodynamics::HydroCoeffs;
-use glider::solver::rk4_step;
+use glider::solver::{rk4_step, SolverKind};
 use glider::vehicles::Preset;
 
 /// SteadyGlide from `start_depth_m`, released `offset_deg` off the trim pitch, in depth-independent
@@ -246,7 +246,16 @@ fn full_dynamics_conserve_impulse_without_external_forces() {
 
 #[test]
 fn uniform_current_changes_ground_velocity_only() {
-    let base = steady(Preset::LeonardGraver, 1, 4.0);
+    // exactly with RK4; to 1e-9 with the error-controlled integrator, whose error norm weighs
+    // the position the current changes, so that its steps differ in the last digits
+    for (kind, tol) in [(SolverKind::Rk4, 0.0), (SolverKind::Rosenbrock, 1e-9)] {
+        uniform_current_leaves_the_flow_through_the_water(kind, tol);
+    }
+}
+
+fn uniform_current_leaves_the_flow_through_the_water(kind: SolverKind, tol: f64) {
+    let mut base = steady(Preset::LeonardGraver, 1, 4.0);
+    base.solver.kind = kind;
     let mut cur = base.clone();
     cur.current.kind = CurrentKind::Uniform;
     cur.current.uniform_x_m_s = 0.2;
@@ -262,11 +271,11 @@ fn uniform_current_changes_ground_velocity_only() {
         g2.step(10.0, &inp).unwrap();
     }
     let (s0, s1, s2) = (g0.state(), g1.state(), g2.state());
+    let same = |a: f64, b: f64| (a - b).abs() <= tol * b.abs().max(1e-3);
     for s in [s1, s2] {
-        assert_eq!(s.theta_rad, s0.theta_rad);
-        assert_eq!(s.v1_m_s, s0.v1_m_s);
-        assert_eq!(s.v3_m_s, s0.v3_m_s);
-        assert_eq!(s.q_rad_s, s0.q_rad_s);
+        assert!(same(s.theta_rad, s0.theta_rad), "{kind:?}: {} vs {}", s.theta_rad, s0.theta_rad);
+        assert!(same(s.v1_m_s, s0.v1_m_s) && same(s.v3_m_s, s0.v3_m_s), "{kind:?}");
+        assert!(same(s.q_rad_s, s0.q_rad_s), "{kind:?}: {} vs {}", s.q_rad_s, s0.q_rad_s);
         assert!((s.x_m - s0.x_m - 0.2 * t).abs() < 1e-6, "x {} vs {}", s.x_m, s0.x_m);
         assert!((s.z_m - s0.z_m - 0.05 * t).abs() < 1e-6);
     }
@@ -468,8 +477,10 @@ fn step_advances_exactly_dt_in_equal_substeps() {
     g.step(0.3, &Inputs::default()).unwrap();
     g.step(1.7, &Inputs::default()).unwrap();
     assert!((g.time_s() - 2.0).abs() < 1e-15);
-    // the same interval in one call or many calls of the same substep length agree
+    // with RK4, the same interval in one call or many calls of the same substep length agree
+    // (the error-controlled integrator's steps end at the communication points)
     let mut cfg = steady(Preset::LeonardGraver, 1, 2.0);
+    cfg.solver.kind = SolverKind::Rk4;
     cfg.solver.step_s = 0.25; // below LG's RK4 limit (1.5 over its fastest mode): used as is
     let (mut a, mut b) = (Glider::new(&cfg).unwrap(), Glider::new(&cfg).unwrap());
     assert_eq!(a.step_s(), 0.25);

@@ -2,7 +2,7 @@
 //! naming the quantity, its value, the limit and the time; an unflyable vehicle is a failed run.
 
 use glider::envelope::wrapped_pitch_rad;
-use glider::model::{Config, EnvelopeQuantity, Glider, Inputs, SimError};
+use glider::model::{Config, EnvelopeQuantity, Glider, Inputs, SimError, SolverKind};
 use glider::physics::dynamics::State;
 use glider::vehicles::Preset;
 
@@ -51,8 +51,11 @@ fn first_substep(cfg: &Config, value_of: impl Fn(&State) -> Option<f64>) -> (f64
     }
 }
 
+/// One Petrel-L CGSM cycle flown with RK4: the breach the envelope reports is compared with an
+/// independent search substep by substep ([`first_substep`]), which needs RK4's fixed substeps.
 fn petrel_mission() -> Config {
     let mut cfg = Config::default();
+    cfg.solver.kind = SolverKind::Rk4;
     cfg.autopilot.max_cycles = 1;
     cfg
 }
@@ -195,4 +198,58 @@ fn sjtu_and_utp_fly_their_default_mission_inside_the_default_envelope() {
         let g = fly(&cfg, 10.0, 100_000.0).unwrap_or_else(|b| panic!("{p:?}: {}", b.0));
         assert_eq!(g.outputs().cycle_count, 1, "{p:?}");
     }
+}
+
+/// The error-controlled integrator locates a breach as it locates the autopilot's switches: the
+/// run ends where the limit is crossed, its value beyond the limit by no more than the quantity
+/// changes in the event resolution (10 ms), and near the time RK4's substep search finds.
+#[test]
+fn the_error_controlled_integrator_locates_the_breach() {
+    let pitch_limit = 18f64.to_radians();
+    type Value = fn(&State) -> f64;
+    let cases: [(EnvelopeQuantity, f64, f64, Value); 3] = [
+        (EnvelopeQuantity::Depth, 500.0, 0.01, |s| s.z_m),
+        (EnvelopeQuantity::Speed, 0.6, 1e-4, |s| s.v1_m_s.hypot(s.v3_m_s)),
+        (EnvelopeQuantity::Pitch, pitch_limit, 0.05f64.to_radians(), |s| wrapped_pitch_rad(s.theta_rad).abs()),
+    ];
+    for (quantity, limit, margin, value_of) in cases {
+        let mut rk4 = petrel_mission();
+        let mut ros = petrel_mission();
+        ros.solver.kind = SolverKind::Rosenbrock;
+        for c in [&mut rk4, &mut ros] {
+            match quantity {
+                EnvelopeQuantity::Depth => c.envelope.max_depth_m = Some(limit),
+                EnvelopeQuantity::Speed => c.envelope.max_speed_m_s = limit,
+                _ => c.envelope.max_pitch_rad = limit,
+            }
+        }
+        let (t_rk4, _, _) = first_substep(&rk4, |s| (value_of(s) > limit).then_some(value_of(s)));
+        let (e, g) = *fly(&ros, 10.0, 40_000.0).expect_err("the tight limit must trip");
+        let msg = e.to_string();
+        let (q, value, lim, time_s, _) = breach(e);
+        assert_eq!((q, lim), (quantity, limit), "{msg}");
+        assert!(value > limit && value < limit + margin, "{msg}: {value} beyond {limit} by more than {margin}");
+        assert_eq!((g.time_s(), value_of(g.state())), (time_s, value), "{msg}");
+        assert!((time_s - t_rk4).abs() < 1.0, "{msg}: RK4's search finds {t_rk4} s");
+        eprintln!("{msg} (RK4's substep search: {t_rk4} s)");
+    }
+}
+
+/// RK4 overshoots the surface by up to one substep of climb, up to 10 cm
+/// ([`leaving_the_water_trips_at_the_surfacing`]); the error-controlled integrator ends the climb
+/// where the surface is crossed, to within its event resolution (10 ms, 2 mm of climb), so the
+/// same mission with the envelope 1 cm above the surface surfaces without leaving the water.
+#[test]
+fn the_error_controlled_integrator_surfaces_without_leaving_the_water() {
+    let mut cfg = petrel_mission();
+    cfg.solver.kind = SolverKind::Rosenbrock;
+    cfg.autopilot.surface_depth_m = Some(0.0);
+    cfg.envelope.min_depth_m = -0.01;
+    let g = fly(&cfg, 10.0, 40_000.0).unwrap_or_else(|b| panic!("{}", b.0));
+    assert_eq!(g.outputs().cycle_count, 1);
+    assert!(g.state().z_m <= 0.0 && g.state().z_m > -0.005, "surfaced at {} m", g.state().z_m);
+    // RK4 on the same mission leaves the water
+    cfg.solver.kind = SolverKind::Rk4;
+    let (e, _) = *fly(&cfg, 10.0, 40_000.0).expect_err("RK4 overshoots the surface");
+    assert_eq!(breach(e).0, EnvelopeQuantity::LeftWater);
 }

@@ -158,7 +158,8 @@ fn the_error_controlled_integrator_flies_what_rk4_flies() {
     let mut report = String::new();
     for (p, wing) in vehicles() {
         for mode in [AutopilotMode::Cgsm, AutopilotMode::Hgsm] {
-            let rk4 = config(p, wing, mode, 0.0);
+            let mut rk4 = config(p, wing, mode, 0.0);
+            rk4.solver.kind = SolverKind::Rk4;
             let mut fine = rk4.clone();
             fine.solver.step_s = 0.005;
             let mut ros = rk4.clone();
@@ -174,7 +175,11 @@ fn the_error_controlled_integrator_flies_what_rk4_flies() {
                     assert!(eb < 1e-4, "{what}: {eb:.2e} from the reference");
                     compared += 1;
                 }
-                (a, b) => panic!("{what}: RK4 {:?}, error-controlled {:?}", a.map(|o| o.cycle_count), b.map(|o| o.cycle_count)),
+                (a, b) => panic!(
+                    "{what}: RK4 {:?}, error-controlled {:?}",
+                    a.map(|o| o.cycle_count),
+                    b.map(|o| o.cycle_count)
+                ),
             }
         }
     }

@@ -68,7 +68,15 @@ fn sample(h: &Host) -> Sample {
 
 #[test]
 fn a_whole_cycle_obeys_what_a_host_can_check() {
+    for solver_kind in [0, 1] {
+        a_whole_cycle_with(solver_kind);
+    }
+}
+
+/// One cycle with integrator `solver_kind` (0 RK4, 1 error-controlled).
+fn a_whole_cycle_with(solver_kind: i32) {
     let mut h = Host::new("identities");
+    assert_eq!(h.set_int("solver.kind", solver_kind), fmi2_export::types::fmi2OK);
     unsafe {
         h.ok(fmi2SetupExperiment(h.c, 0, 0.0, T0, 0, 0.0), "fmi2SetupExperiment");
         h.ok(fmi2EnterInitializationMode(h.c), "fmi2EnterInitializationMode");
@@ -89,25 +97,34 @@ fn a_whole_cycle_obeys_what_a_host_can_check() {
         let now = sample(&h);
         // Time.
         assert!((now.time - (T0 + steps as f64 * H)).abs() < 1e-9, "time {} after {steps} steps from {T0}", now.time);
-        // Kinematics: the trapezoid of the velocities over a 1 s step (the plant takes RK4
-        // substeps inside it; 2 cm covers the trapezoid's own error at phase switches).
+        // Kinematics: the trapezoid of the velocities over a 1 s step (the plant takes its own
+        // steps inside it; 2 cm covers the trapezoid's own error). Not over a step in which the
+        // phase changes: the velocities jump there (held at rest on surfacing, released at rest).
         let dz = now.depth - prev.depth;
         let dx = now.x - prev.x;
+        let smooth = now.phase == prev.phase;
         assert!(
-            (dz - H * (now.w + prev.w) / 2.0).abs() < 0.02,
+            !smooth || (dz - H * (now.w + prev.w) / 2.0).abs() < 0.02,
             "t={}: depth moved {dz} m, velocities say {}",
             now.time,
             H * (now.w + prev.w) / 2.0
         );
         assert!(
-            (dx - H * (now.u + prev.u) / 2.0).abs() < 0.02,
+            !smooth || (dx - H * (now.u + prev.u) / 2.0).abs() < 0.02,
             "t={}: x moved {dx} m, velocities say {}",
             now.time,
             H * (now.u + prev.u) / 2.0
         );
         // Energies: never decreasing; which device spends in which phase.
         for k in 0..5 {
-            assert!(now.energy[k].0 >= prev.energy[k].0, "t={}: energy counter {k} decreased", now.time);
+            assert!(
+                now.energy[k].0 >= prev.energy[k].0,
+                "t={}: energy counter {k} decreased: {} -> {} (phase {})",
+                now.time,
+                prev.energy[k].0,
+                now.energy[k].0,
+                now.phase
+            );
         }
         assert!(now.total >= prev.total);
         let spent = |k: usize| now.energy[k].0 - prev.energy[k].0;

@@ -272,8 +272,14 @@ fn paper_booking_charges_less_pump_energy_than_physical() {
         "cycle 2 physical: pump {:.0} J valve {:.0} J total {:.0} J F {:.4} m/J | paper: pump {:.0} J valve {:.0} J total {:.0} J F {:.4} m/J",
         a.energy_pump_j, a.energy_valve_j, a.cycle_energy_j, a.range_per_energy_m_j, b.energy_pump_j, b.energy_valve_j, b.cycle_energy_j, b.range_per_energy_m_j
     );
-    // same trajectory, different booking
-    assert_eq!(a.cycle_range_m, b.cycle_range_m);
+    // same trajectory, different booking (to 1e-6: the error control measures the booked
+    // energies too, so its steps differ slightly)
+    assert!(
+        ((a.cycle_range_m - b.cycle_range_m) / a.cycle_range_m).abs() < 1e-6,
+        "{} vs {}",
+        a.cycle_range_m,
+        b.cycle_range_m
+    );
     assert!(b.energy_pump_j < 0.75 * a.energy_pump_j);
     assert!(b.energy_valve_j < a.energy_valve_j);
     assert!(b.range_per_energy_m_j > a.range_per_energy_m_j);
@@ -310,12 +316,15 @@ fn teos10_water_and_generic_hull_run() {
 /// two-sided at the precision they are quoted (0.1 min, 1 m, 0.0001 m/J), so any change to the
 /// model that moves them shows here; the seed's beside them. F here books the model's default
 /// energy (every device, 0.75 W sensors); the Table 3 study (docs/studies.md §2) books the paper's
-/// and gives 0.1192 and 0.1234 m/J against the seed's 0.1204 and 0.1316.
+/// and gives 0.1192 and 0.1234 m/J against the seed's 0.1204 and 0.1316. Flown with the default
+/// error-controlled integrator; RK4 at its 0.5 s substep gave group 1 5280 m and 0.0858 m/J,
+/// where RK4 at 0.02 s gives 5279.26 m and 0.08575 m/J.
 #[test]
 fn seed000_table3_cycles_are_longer_with_the_physical_sign() {
+    let mut changed = Vec::new();
     // (m_b1, m_b2, pitch, seed time, seed range, model time, model range, model F)
     for (b1, b2, pitch_deg, t_table_min, x_table_m, t_model_min, x_model_m, f_model) in [
-        (780e-6, 1060e-6, 17f64, 234.0, 5146.0, "245.0", "5280", "0.0858"),
+        (780e-6, 1060e-6, 17f64, 234.0, 5146.0, "245.0", "5279", "0.0857"),
         (690e-6, 980e-6, 15f64, 287.0, 5635.0, "348.7", "5762", "0.0931"),
     ] {
         let mut cfg = Config::default();
@@ -334,8 +343,11 @@ fn seed000_table3_cycles_are_longer_with_the_physical_sign() {
         assert!(!o.stalled && o.cycle_count == 2);
         assert!(t_min > t_table_min, "cycle {t_min} min should exceed Table 3's {t_table_min}");
         // Pinned as quoted: the printed digits must not change.
-        assert_eq!(format!("{t_min:.1}"), t_model_min, "cycle time, min");
-        assert_eq!(format!("{:.0}", o.cycle_range_m), x_model_m, "range, m");
-        assert_eq!(format!("{:.4}", o.range_per_energy_m_j), f_model, "F, m/J");
+        let got = (format!("{t_min:.1}"), format!("{:.0}", o.cycle_range_m), format!("{:.4}", o.range_per_energy_m_j));
+        if got != (t_model_min.into(), x_model_m.into(), f_model.into()) {
+            changed
+                .push(format!("m_b1 {b1:e}: pinned ({t_model_min}, {x_model_m}, {f_model}), the model gives {got:?}"));
+        }
     }
+    assert!(changed.is_empty(), "cycle time (min), range (m), F (m/J):\n{}", changed.join("\n"));
 }

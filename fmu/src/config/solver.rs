@@ -40,7 +40,7 @@ pub const RK4_STABLE_STEP_TIMES_RATE: f64 = 1.5;
 impl Default for SolverConfig {
     fn default() -> Self {
         SolverConfig {
-            kind: SolverKind::Rk4,
+            kind: SolverKind::Rosenbrock,
             step_s: DEFAULT_STEP_S,
             tolerance: DEFAULT_TOLERANCE,
             min_step_s: DEFAULT_MIN_STEP_S,

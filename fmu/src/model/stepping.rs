@@ -49,6 +49,7 @@ impl Glider {
             if !timed && self.changes_mode(&old, &s, &cmd, h, &mode, inputs) {
                 (s, h) = self.locate(&old, s, &cmd, h, &mode, inputs);
             }
+            s.keep_energies_from_decreasing(&old);
             let last = h >= remaining;
             let time = if last { t_end } else { self.time_s + h };
             self.commit(&old, s, &cmd, h, time, &mut report)?;

@@ -66,6 +66,9 @@ pub const STATE_LEN: usize = 14;
 /// error-controlled integrator differentiates only these; a W-method keeps its order with any
 /// Jacobian, so a component added here late costs stability at worst, never accuracy.)
 pub const RHS_READS: [usize; 8] = [1, 2, 3, 4, 5, 6, 7, 8];
+/// The other components: pure integrals of the motion (the horizontal position and the energy
+/// accumulators), which grow along a mission while their rates stay bounded.
+pub const ACCUMULATORS: [usize; STATE_LEN - RHS_READS.len()] = [0, 9, 10, 11, 12, 13];
 
 impl State {
     pub fn to_array(&self) -> [f64; STATE_LEN] {
@@ -116,6 +119,21 @@ impl State {
     }
     pub fn is_finite(&self) -> bool {
         self.to_array().iter().all(|v| v.is_finite())
+    }
+    /// The energy accumulators integrate non-negative powers, so none may be below its value at
+    /// `before`: each is raised to it if it is. (A method with a negative weight, as the
+    /// error-controlled integrator has, can give a step's increment a negative sign at rounding
+    /// level while a power is nearly zero.)
+    pub fn keep_energies_from_decreasing(&mut self, before: &State) {
+        for (e, b) in [
+            (&mut self.pump_j, before.pump_j),
+            (&mut self.valve_j, before.valve_j),
+            (&mut self.movable_mass_j, before.movable_mass_j),
+            (&mut self.hotel_j, before.hotel_j),
+            (&mut self.communication_j, before.communication_j),
+        ] {
+            *e = e.max(b);
+        }
     }
     /// Angle of attack `alpha = atan2(v3, v1)` (docs/physics.md §1), rad.
     pub fn alpha_rad(&self) -> f64 {

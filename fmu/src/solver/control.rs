@@ -2,7 +2,7 @@
 //! norm of the local error estimate and the step-size update of an embedded pair
 //! (Hairer, Nørsett & Wanner, Solving ODEs I, §II.4).
 
-use crate::physics::dynamics::{State, STATE_LEN};
+use crate::physics::dynamics::{State, ACCUMULATORS, STATE_LEN};
 
 /// Safety factor on the step the error estimate predicts.
 pub const SAFETY: f64 = 0.9;
@@ -35,16 +35,18 @@ pub fn component_scales(engine_range: f64) -> [f64; STATE_LEN] {
 }
 
 /// Weighted RMS norm of the error estimate `err`: component `i` measured against
-/// `tol · (scale_i + max(|y0_i|, |y1_i|))`, so the tolerance is relative for large components
-/// and absolute (in units of the scale) for small ones. A step is accepted when this is ≤ 1.
+/// `tol · (scale_i + size_i)`, so the tolerance is relative for large components and absolute
+/// (in units of the scale) for small ones. `size_i` is `max(|y0_i|, |y1_i|)`, except for the
+/// accumulators ([`ACCUMULATORS`]: position and energies), where it is what the step adds,
+/// `|y1_i − y0_i|`: measured against their running totals, a mission's later steps could each
+/// err by `tol` of everything spent so far. A step is accepted when the norm is ≤ 1.
 pub fn error_norm(err: &[f64], y0: &State, y1: &State, tol: f64, scale: &[f64; STATE_LEN]) -> f64 {
     let (a, b) = (y0.to_array(), y1.to_array());
-    let sum: f64 = (0..STATE_LEN)
-        .map(|i| {
-            let w = tol * (scale[i] + a[i].abs().max(b[i].abs()));
-            (err[i] / w).powi(2)
-        })
-        .sum();
+    let mut size: [f64; STATE_LEN] = std::array::from_fn(|i| a[i].abs().max(b[i].abs()));
+    for i in ACCUMULATORS {
+        size[i] = (b[i] - a[i]).abs();
+    }
+    let sum: f64 = (0..STATE_LEN).map(|i| (err[i] / (tol * (scale[i] + size[i]))).powi(2)).sum();
     (sum / STATE_LEN as f64).sqrt()
 }
 
@@ -62,17 +64,34 @@ mod tests {
     #[test]
     fn norm_is_relative_for_large_and_absolute_for_small_components() {
         let scale = component_scales(1e-3);
-        let y = State { x_m: 1000.0, ..State::default() };
+        let y = State { z_m: 1000.0, ..State::default() };
+        let one = 1.0 / (STATE_LEN as f64).sqrt();
+        // an error of tol × (1 + 1000) m in the depth alone: norm 1/√N
         let mut err = [0.0; STATE_LEN];
-        // an error of tol × (1 + 1000) m in x alone: norm 1/√N
-        err[0] = 1e-6 * 1001.0;
+        err[1] = 1e-6 * 1001.0;
         let n = error_norm(&err, &y, &y, 1e-6, &scale);
-        assert!((n - 1.0 / (STATE_LEN as f64).sqrt()).abs() < 1e-12, "{n}");
+        assert!((n - one).abs() < 1e-12, "{n}");
         // the same error in the movable mass (scale 1 cm, value 0) is 1e5 times larger
         let mut err2 = [0.0; STATE_LEN];
         err2[6] = 1e-6 * 1001.0;
         let n2 = error_norm(&err2, &y, &y, 1e-6, &scale);
         assert!((n2 / n - 1001.0 / 0.01).abs() < 1e-6, "{n2} / {n}");
+    }
+
+    #[test]
+    fn accumulators_are_measured_against_what_the_step_adds() {
+        let scale = component_scales(1e-3);
+        let y0 = State { x_m: 1000.0, pump_j: 5e4, ..State::default() };
+        let y1 = State { x_m: 1003.0, pump_j: 5e4 + 90.0, ..State::default() };
+        let one = 1.0 / (STATE_LEN as f64).sqrt();
+        // x: tol × (1 m + the 3 m added), not tol × 1003 m
+        let mut err = [0.0; STATE_LEN];
+        err[0] = 1e-6 * 4.0;
+        assert!((error_norm(&err, &y0, &y1, 1e-6, &scale) - one).abs() < 1e-12);
+        // pump energy: tol × (10 J + the 90 J added)
+        let mut err = [0.0; STATE_LEN];
+        err[9] = 1e-6 * 100.0;
+        assert!((error_norm(&err, &y0, &y1, 1e-6, &scale) - one).abs() < 1e-12);
     }
 
     #[test]

@@ -19,9 +19,9 @@ use crate::physics::dynamics::{Commands, Plant, State};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum SolverKind {
     /// Classical 4th-order Runge–Kutta, fixed step.
-    #[default]
     Rk4 = 0,
     /// ROS34PW2, error-controlled steps, events located.
+    #[default]
     Rosenbrock = 1,
 }
 

@@ -12,7 +12,7 @@
 // The coefficients as the paper prints them (17 significant digits).
 #![allow(clippy::excessive_precision)]
 
-use crate::physics::dynamics::{Commands, Plant, State, RHS_READS, STATE_LEN};
+use crate::physics::dynamics::{Commands, Plant, State, ACCUMULATORS, RHS_READS, STATE_LEN};
 use nalgebra::{SMatrix, SVector};
 
 /// A state as a column vector.
@@ -24,28 +24,6 @@ pub const CORE: usize = RHS_READS.len();
 pub type Matrix = SMatrix<f64, STATE_LEN, CORE>;
 type CoreVector = SVector<f64, CORE>;
 type CoreMatrix = SMatrix<f64, CORE, CORE>;
-
-/// The components the right-hand side does not read: their columns of `J` are zero.
-const PASSIVE: [usize; STATE_LEN - CORE] = passive();
-
-const fn passive() -> [usize; STATE_LEN - CORE] {
-    let mut out = [0; STATE_LEN - CORE];
-    let (mut i, mut n) = (0, 0);
-    while i < STATE_LEN {
-        let mut read = false;
-        let mut c = 0;
-        while c < CORE {
-            read |= RHS_READS[c] == i;
-            c += 1;
-        }
-        if !read {
-            out[n] = i;
-            n += 1;
-        }
-        i += 1;
-    }
-    out
-}
 
 /// The diagonal `γ_ii` of the stage table.
 pub const GAMMA: f64 = 4.358_665_215_084_590_0e-1;
@@ -118,7 +96,7 @@ pub fn factor(j: &Matrix, h_s: f64) -> Option<Factored> {
 }
 
 impl Factored {
-    /// Solve `(I − h γ J) k = r`: the block of the components read, then the others
+    /// Solve `(I − h γ J) k = r`: the block of the components read, then the accumulators
     /// `k_p = r_p + h γ J_p k_c`.
     fn solve(&self, j: &Matrix, r: &Vector) -> Vector {
         let kc = self.inverse * core_of(r);
@@ -127,7 +105,7 @@ impl Factored {
         for (i, &c) in RHS_READS.iter().enumerate() {
             k[c] = kc[i];
         }
-        for p in PASSIVE {
+        for p in ACCUMULATORS {
             k[p] += jk[p];
         }
         k
@@ -226,5 +204,20 @@ mod tests {
         // and it is the exponential to order 3 near 0
         let z = 1e-2;
         assert!((r(z) - z.exp()).abs() < 1e-8, "R({z}) - e^z = {}", r(z) - z.exp());
+    }
+}
+
+#[cfg(test)]
+mod partition {
+    use super::*;
+
+    /// The components read and the accumulators are disjoint and cover the state.
+    #[test]
+    fn read_and_accumulated_components_partition_the_state() {
+        let mut seen = [0; STATE_LEN];
+        for i in RHS_READS.iter().chain(ACCUMULATORS.iter()) {
+            seen[*i] += 1;
+        }
+        assert_eq!(seen, [1; STATE_LEN]);
     }
 }

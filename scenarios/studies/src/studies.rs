@@ -41,7 +41,6 @@ pub fn wing_inputs(case: u8) -> Result<WingInputs> {
     let mut cfg = Config::default();
     cfg.vehicle.preset = Preset::Kmou;
     cfg.vehicle.wing_case = case;
-    cfg.solver.step_s = 0.05;
     cfg.water.kind = WaterKind::Constant; // as env.water_model: 0 in the scenario
     cfg.autopilot.refuse_unstable = false; // the trims only: also of the cases it cannot fly
     let g = Glider::new(&cfg).map_err(|e| anyhow!("KMOU wing case {case}: {e}"))?;
@@ -82,7 +81,7 @@ pub fn wing_yaml() -> Result<String> {
          #  - caseNN-equal: the same inputs for every case (case 01's max-speed inputs).\n\
          fmu: ../target/fmu/Glider.fmu\nstop_time: 600.0\nstep: 0.2\noutput_interval: 2.0\nformat: json\ntimeout_s: 120\n\
          outputs: [depth, position.x, flow.speed, flow.glide_angle, attitude.pitch, movable_mass.position, engine.offset]\n\
-         parameters:\n  vehicle.preset: 1\n  solver.step: 0.05\n  env.water_model: 0               # constant water: fixed net buoyancy along the glide\nmatrix:\n  cases:\n",
+         parameters:\n  vehicle.preset: 1\n  env.water_model: 0               # constant water: fixed net buoyancy along the glide\nmatrix:\n  cases:\n",
     );
     let eq = inputs[0];
     let clamp = |v: f64, l: f64| v.clamp(-l, l);
