@@ -356,3 +356,24 @@ fn every_integer_parameter_reads_back_every_allowed_value() {
     set_real(&mut s, "envelope.max_depth", 500.0);
     assert_eq!(get_real(&s, "envelope.max_depth"), 500.0);
 }
+
+/// The integrator's settings through the FMI: a tolerance of 0, a negative one or NaN is refused
+/// by fmi2SetReal, naming it; a smallest step above the largest passes fmi2SetReal (each is inside
+/// its own range) and fails fmi2ExitInitializationMode, naming both and the value.
+#[test]
+fn bad_integrator_settings_are_refused_through_the_fmi() {
+    for v in [0.0, -1e-6, f64::NAN] {
+        let h = Host::new("tolerance");
+        assert_eq!(h.set_real("solver.tolerance", v), fmi2Error, "{v}");
+        h.log.assert_has(&["solver.tolerance"]);
+    }
+    let h = Host::new("steps");
+    assert_eq!(h.set_real("solver.max_step", 5.0), fmi2OK);
+    assert_eq!(h.set_real("solver.min_step", 10.0), fmi2OK);
+    unsafe {
+        assert_eq!(glider::fmi::fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(glider::fmi::fmi2EnterInitializationMode(h.c), fmi2OK);
+        assert_eq!(glider::fmi::fmi2ExitInitializationMode(h.c), fmi2Error);
+    }
+    h.log.assert_has(&["solver.min_step", "10", "solver.max_step = 5 s"]);
+}
