@@ -337,6 +337,11 @@ impl Glider {
     pub fn step_s(&self) -> f64 {
         self.step_s
     }
+    /// The error-controlled integrator's steps accepted and rejected and Jacobians evaluated,
+    /// since this instance was made or its state restored (zero with RK4).
+    pub fn solver_counts(&self) -> crate::solver::adaptive::Counts {
+        self.adaptive.counts
+    }
     /// The current phase.
     pub fn phase(&self) -> Phase {
         self.aps.phase

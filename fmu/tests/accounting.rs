@@ -193,3 +193,21 @@ fn every_engine_books_at_least_the_hydraulic_work() {
         }
     }
 }
+
+/// The end of the surface communication is a switch the phase clock decides: the
+/// error-controlled integrator ends a step on it exactly, so the communication phase books
+/// exactly `energy.communication_energy` (1244 J over 300 s), whatever the communication step.
+#[test]
+fn the_communication_phase_books_exactly_its_energy() {
+    for dt in [7.0, 10.0, 60.0] {
+        let cfg = Config::default();
+        assert_eq!(cfg.solver.kind, glider::model::SolverKind::Rosenbrock);
+        let mut g = Glider::new(&cfg).unwrap();
+        while g.phase() == Phase::Communication {
+            g.step(dt, &Inputs::default()).unwrap();
+            assert!(g.time_s() < 1000.0);
+        }
+        let e = g.outputs().energy_communication_j;
+        assert!((e - cfg.energy.communication_energy_j).abs() < 1e-9, "dt {dt}: {e} J");
+    }
+}

@@ -96,3 +96,21 @@ fn error_controlled_cycle_error_follows_the_tolerance() {
     assert!(loose > 10.0 * tight, "1e-2: {loose:.2e}, 1e-7: {tight:.2e}");
     assert!(tight < 5e-6, "1e-7: {tight:.2e}");
 }
+
+/// The error-controlled integrator renews its Jacobian after events, rejected steps and every
+/// 32 steps, not every step: over a cycle at a 10 s communication step, about one Jacobian per
+/// ten accepted steps, and rejections a small share.
+#[test]
+fn error_controlled_cycle_reuses_its_jacobian() {
+    let mut cfg = Config::default();
+    cfg.autopilot.max_cycles = 1;
+    let mut g = Glider::new(&cfg).unwrap();
+    while !g.step(10.0, &Inputs::default()).unwrap().finished {
+        assert!(g.time_s() < 40_000.0);
+    }
+    let n = g.solver_counts();
+    eprintln!("{n:?}");
+    assert!(n.accepted >= 1466, "{n:?}: at least one step per communication step");
+    assert!(n.jacobians * 5 < n.accepted && n.jacobians >= n.accepted / 32, "{n:?}");
+    assert!(n.rejected * 10 < n.accepted, "{n:?}");
+}

@@ -25,6 +25,16 @@ pub struct Adaptive {
     /// The factors of `I − h γ J` for the last step length (recomputed from the Jacobian and
     /// the step, so not saved).
     factored: Option<Factored>,
+    /// What the integrator has done since it was made or restored (diagnostics, not saved).
+    pub counts: Counts,
+}
+
+/// Steps accepted and rejected and Jacobians evaluated.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Counts {
+    pub accepted: u64,
+    pub rejected: u64,
+    pub jacobians: u64,
 }
 
 /// The bounds and tolerance of the error control.
@@ -61,6 +71,7 @@ impl Adaptive {
         if self.jacobian.is_none() || self.jacobian_age >= JACOBIAN_MAX_AGE {
             self.jacobian = Some(rosenbrock::jacobian(p, s, cmd, scale));
             self.jacobian_age = 0;
+            self.counts.jacobians += 1;
             self.factored = None;
         }
         self.jacobian.unwrap_or_else(Matrix::zeros)
@@ -106,6 +117,7 @@ impl Adaptive {
                     self.h_next_s =
                         if shortened && !rejected { proposal.max(self.h_next_s) } else { proposal }.min(lim.max_step_s);
                     self.jacobian_age += 1;
+                    self.counts.accepted += 1;
                     self.last_step_s = h;
                     return Ok((y1, h));
                 }
@@ -127,6 +139,7 @@ impl Adaptive {
                     }
                     h = shrunk;
                     rejected = true;
+                    self.counts.rejected += 1;
                 }
             }
         }
