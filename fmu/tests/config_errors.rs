@@ -271,3 +271,20 @@ fn a_step_below_the_smallest_allowed_is_an_error() {
     assert!(matches!(e, SimError::StepTooSmall { .. }), "{e:?}");
     assert!(msg.contains("solver.min_step = 5e0 s") && msg.contains("1e-12"), "{msg}");
 }
+
+/// A non-finite input (a host's NaN current) ends the step with an error, not a hang or a panic:
+/// with RK4 at the first substep's check, with the error-controlled integrator once its steps,
+/// shrunk by the factor the error control allows, fall below `solver.min_step`.
+#[test]
+fn a_non_finite_input_ends_the_step_with_an_error() {
+    use glider::model::SolverKind;
+    for kind in [SolverKind::Rk4, SolverKind::Rosenbrock] {
+        let mut c = Config::default();
+        c.solver.kind = kind;
+        c.init.start_depth_m = 100.0; // gliding, not held at the surface
+        let mut g = Glider::new(&c).unwrap();
+        let bad = Inputs { current_add_x_m_s: f64::NAN, ..Default::default() };
+        let r = g.step(10.0, &bad);
+        assert!(matches!(r, Err(SimError::NonFinite { .. })), "{kind:?}: {r:?}");
+    }
+}

@@ -99,7 +99,9 @@ fn error_controlled_cycle_error_follows_the_tolerance() {
 
 /// The error-controlled integrator renews its Jacobian after events, rejected steps and every
 /// 32 steps, not every step: over a cycle at a 10 s communication step, about one Jacobian per
-/// ten accepted steps, and rejections a small share.
+/// ten accepted steps, and rejections a small share. And it keeps its step proposal across
+/// communication points: 1,939 steps for the 1,466 communication steps and the transients (the
+/// bound leaves 3 %; proposals lowered at every communication point take 2,082).
 #[test]
 fn error_controlled_cycle_reuses_its_jacobian() {
     let mut cfg = Config::default();
@@ -110,7 +112,7 @@ fn error_controlled_cycle_reuses_its_jacobian() {
     }
     let n = g.solver_counts();
     eprintln!("{n:?}");
-    assert!(n.accepted >= 1466, "{n:?}: at least one step per communication step");
+    assert!(n.accepted >= 1466 && n.accepted <= 2000, "{n:?}: at least one step per communication step");
     assert!(n.jacobians * 5 < n.accepted && n.jacobians >= n.accepted / 32, "{n:?}");
     assert!(n.rejected * 10 < n.accepted, "{n:?}");
 }

@@ -351,3 +351,46 @@ fn seed000_table3_cycles_are_longer_with_the_physical_sign() {
     }
     assert!(changed.is_empty(), "cycle time (min), range (m), F (m/J):\n{}", changed.join("\n"));
 }
+
+/// The error-controlled integrator switches from pumping to the climb where the ground vertical
+/// speed changes sign (the bottom of the dive), located inside the communication step: at every
+/// 1 s communication point the glider still pumping is descending, and the climbing one is
+/// ascending (to 0.1 mm/s; the slowest are 1.1 and 0.27 mm/s, where the vertical speed changes by
+/// about 2 mm/s a second).
+#[test]
+fn the_climb_begins_at_the_bottom_of_the_dive() {
+    let mut cfg = Config::default();
+    cfg.autopilot.max_cycles = 1;
+    let mut g = Glider::new(&cfg).unwrap();
+    let (mut pumping, mut climbing) = (0, 0);
+    let (mut worst_pump, mut worst_climb) = (f64::INFINITY, f64::NEG_INFINITY);
+    while !g.step(1.0, &Inputs::default()).unwrap().finished {
+        let o = g.outputs();
+        match g.phase() {
+            glider::autopilot::Phase::Pump => {
+                pumping += 1;
+                worst_pump = worst_pump.min(o.vertical_speed_m_s);
+                assert!(
+                    o.vertical_speed_m_s > -1e-4,
+                    "t {}: pumping while ascending at {} m/s",
+                    o.time_s,
+                    o.vertical_speed_m_s
+                );
+            }
+            glider::autopilot::Phase::Climb => {
+                climbing += 1;
+                worst_climb = worst_climb.max(o.vertical_speed_m_s);
+                assert!(
+                    o.vertical_speed_m_s < 1e-4,
+                    "t {}: climbing while descending at {} m/s",
+                    o.time_s,
+                    o.vertical_speed_m_s
+                );
+            }
+            _ => {}
+        }
+        assert!(g.time_s() < 40_000.0);
+    }
+    eprintln!("slowest descent pumping {worst_pump} m/s, slowest ascent climbing {worst_climb} m/s");
+    assert!(pumping > 10 && climbing > 1000, "{pumping} s pumping, {climbing} s climbing");
+}
