@@ -1,6 +1,7 @@
 //! The flight envelope (docs/physics §8): limits on |pitch|, depth, speed through the water and
 //! height above the surface, checked by [`crate::model::Glider::step`] after every internal
-//! solver substep. A run that leaves the envelope ends with
+//! solver step (the error-controlled integrator locates the crossing). A run that leaves the
+//! envelope ends with
 //! [`SimError::Envelope`](crate::model::SimError::Envelope), naming the quantity, its value, the
 //! limit and the time: a tumbling or runaway glider is a failed run, not data. (A non-finite
 //! state is caught before this check, as `SimError::NonFinite`.)

@@ -8,7 +8,7 @@
 //!   currents, dynamics, trim, energy, shifter);
 //! - [`vehicles`]: presets; [`autopilot`]: CGSM/HGSM/external; [`pitch_control`]: the pitch
 //!   PID designed per vehicle from the linearised plant; [`solver`]: RK4;
-//! - [`envelope`]: the flight envelope every solver substep is checked against.
+//! - [`envelope`]: the flight envelope every solver step is checked against.
 
 pub mod autopilot;
 pub mod config;

@@ -3,7 +3,7 @@
 //! This is the API the FMI layer binds to. [`Config`] ([`crate::config`]) holds every parameter
 //! a trade study may vary (SI units, small enums, fixed-size arrays so it stays cheap to clone);
 //! [`Glider::new`] validates it subsystem by subsystem and resolves the preset into a
-//! [`Plant`]; [`Glider::step`] advances time by exactly `dt_s`, checking every solver substep
+//! [`Plant`]; [`Glider::step`] advances time by exactly `dt_s`, checking every solver step
 //! against the flight envelope ([`crate::envelope`]; leaving it ends the run with
 //! [`SimError::Envelope`]); [`Glider::outputs`] reports everything; [`Glider::save_state`] /
 //! [`Glider::restore_state`] give a versioned, pointer-free little-endian byte layout.
@@ -135,7 +135,7 @@ pub struct Outputs {
     pub pitch_ki_m_rad_s: f64,
     pub pitch_kd_m_s_rad: f64,
     pub pitch_loop_max_real_eigenvalue: f64,
-    /// The largest solver substep used, s.
+    /// The solver step: RK4's substep, or the error-controlled integrator's last accepted step, s.
     pub solver_step_s: f64,
     pub stalled: bool,
 }
@@ -164,8 +164,9 @@ pub enum SimError {
          {min_step_s:e} s: lower solver.min_step, raise solver.tolerance (now {tolerance:e}) or use solver.kind = 0 (RK4)"
     )]
     StepTooSmall { time_s: f64, phase: i32, h_s: f64, min_step_s: f64, tolerance: f64 },
-    /// The state left the flight envelope at the end of the substep ending at `time_s`, in the
-    /// autopilot phase (code) of that substep; `value` and `limit` in SI (rad, m, m/s).
+    /// The state left the flight envelope at the end of the solver step ending at `time_s` (with
+    /// the error-controlled integrator, where the limit is crossed), in the autopilot phase (code)
+    /// of that step; `value` and `limit` in SI (rad, m, m/s).
     #[error("{}", envelope::message(*quantity, *value, *limit, *time_s, *phase))]
     Envelope { quantity: EnvelopeQuantity, value: f64, limit: f64, time_s: f64, phase: i32 },
 }
@@ -197,7 +198,8 @@ pub struct Glider {
     state: State,
     time_s: f64,
     trim: Trim,
-    /// The pitch loop flown (gains and poles) and the largest solver substep, s.
+    /// The pitch loop flown (gains and poles) and RK4's substep, s (also the error-controlled
+    /// integrator's first step).
     pitch_loop: Design,
     step_s: f64,
     /// The error-controlled integrator's step proposal and Jacobian, and its tolerance.
@@ -332,8 +334,7 @@ impl Glider {
     pub fn pitch_loop(&self) -> &Design {
         &self.pitch_loop
     }
-    /// The largest solver substep used, s (`solver.step_s`, or less where the fastest mode
-    /// needs it).
+    /// RK4's substep, s (`solver.step_s`, or less where the fastest mode needs it).
     pub fn step_s(&self) -> f64 {
         self.step_s
     }

@@ -1,7 +1,7 @@
 //! The FMU's variable table: ONE source of truth for modelDescription.xml (generated from it by
 //! `gen-model-description`; `fmu/tests/fmi_description.rs` fails on any drift), the value
-//! references, the set/get bindings to [`Config`](crate::model::Config) /
-//! [`Inputs`](crate::model::Inputs) / [`Outputs`](crate::model::Outputs), the bounds and the
+//! references, the set/get bindings to [`Config`] /
+//! [`Inputs`] / [`Outputs`], the bounds and the
 //! units. The GUID is a hash of the generated description, so it changes with the interface.
 //!
 //! Value references: outputs from 1, inputs from 200, parameters from 1000, calculated

@@ -18,7 +18,7 @@ use crate::vehicles::{Preset, Vehicle};
 /// Autopilot mode.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum AutopilotMode {
-    /// Actuators follow [`Inputs`].
+    /// Actuators follow [`Inputs`](crate::model::Inputs).
     External,
     /// Conventional gliding strategy (seed 000): surface, vent, dive, pump, climb.
     #[default]

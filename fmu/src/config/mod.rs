@@ -13,7 +13,7 @@
 //! | [`energy`] | hotel load, communication, attitude charge |
 //! | [`init`] | start position, release offset; the initial state |
 //! | [`envelope`] | flight-envelope limits → [`Envelope`] |
-//! | [`solver`] | largest substep; the substep the fastest mode allows |
+//! | [`solver`] | the integrator, its tolerance and step bounds; RK4's substep the fastest mode allows |
 //! | [`cross`] | everything across subsystems: piston tank, start depth, attainable pitches, ballast within the engine, trims, shifter travel |
 //!
 //! Every error names the configuration path of the value (`vehicle.overrides.hull_mass_kg`,

@@ -80,7 +80,7 @@ pub fn jacobian(p: &Plant, s: &State, cmd: &Commands, scale: &[f64; STATE_LEN]) 
 
 /// `I − h γ J` inverted for one step length. The components the right-hand side does not read
 /// have zero columns in `J`, so only the block of those it reads is inverted (8 × 8 instead of
-/// 14 × 14); the others follow from it ([`Factored::solve`]). The inverse, not LU factors: a
+/// 14 × 14); the others follow from it (`Factored::solve`). The inverse, not LU factors: a
 /// factorisation serves many stages and steps, and each is then one small matrix-vector product.
 #[derive(Clone, Debug)]
 pub struct Factored {
