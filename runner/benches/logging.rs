@@ -17,9 +17,9 @@ use fmu_runner::sim::record::Sample;
 
 /// The samples of the first case at every step (outputs in the plan's recorded order, by type).
 fn glider_samples(plan: &Plan, steps: u64) -> Vec<(f64, Sample)> {
-    let lib = plan.fmu.load().unwrap();
+    let lib = plan.model.load().unwrap();
     let case = &plan.cases[0];
-    let mut inst = Instance::new(lib, "samples", false).unwrap();
+    let mut inst = Instance::new(lib.libraries[0].clone(), "samples", false).unwrap();
     inst.setup_experiment(None, plan.start_time, None).unwrap();
     fmu_runner::sim::case::set_values(&mut inst, plan, &case.assignments).unwrap();
     inst.enter_initialization_mode().unwrap();

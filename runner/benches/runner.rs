@@ -37,11 +37,11 @@ fn isolated() -> Isolation {
 /// Instantiate, set the case's values, initialise, step with every output read, terminate,
 /// free: the FMU's own work for one case, with no recording.
 fn direct_loop(plan: &Plan) -> (f64, u64, f64, f64) {
-    let lib = plan.fmu.load().unwrap();
+    let lib = plan.model.load().unwrap();
     let case = &plan.cases[0];
     let t_all = Instant::now();
     let c_all = cpu_s();
-    let mut inst = Instance::new(lib, "direct", false).unwrap();
+    let mut inst = Instance::new(lib.libraries[0].clone(), "direct", false).unwrap();
     inst.setup_experiment(None, plan.start_time, Some(plan.stop_time)).unwrap();
     fmu_runner::sim::case::set_values(&mut inst, plan, &case.assignments).unwrap();
     inst.enter_initialization_mode().unwrap();
@@ -88,7 +88,7 @@ fn runner_single(plan: &Plan, dir: &Path, isolation: Isolation) -> (f64, f64) {
 /// (wall s, CPU s) of the first case run through the execution with no recorder (as the
 /// optimiser evaluates), the FMU loaded beforehand as `run_plan` does.
 fn unrecorded(plan: &Plan) -> (f64, f64) {
-    let lib = plan.fmu.load().unwrap();
+    let lib = plan.model.load().unwrap();
     let never = std::sync::atomic::AtomicBool::new(false);
     let t0 = Instant::now();
     let c0 = cpu_s();
@@ -149,7 +149,7 @@ fn side_by_side(label: &str, make: &dyn Fn() -> Plan, dir: &Path, repeat: usize,
     for _ in 0..repeat.min(3) {
         let out = std::process::Command::new(py)
             .arg(root.join("tests/fixtures/bench_fmpy.py"))
-            .arg(&plan.fmu.path)
+            .arg(&plan.model.members[0].fmu.path)
             .arg(dir.join("logged0"))
             .arg("1")
             .output()
@@ -393,7 +393,7 @@ fn main() {
     let max = opt("--fmpy-cases").unwrap_or_else(|| plan.cases.len().to_string());
     let out = std::process::Command::new(&py)
         .arg(root.join("tests/fixtures/bench_fmpy.py"))
-        .arg(&plan.fmu.path)
+        .arg(&plan.model.members[0].fmu.path)
         .arg(tmp.path().join("j1-0"))
         .arg(&max)
         .output()

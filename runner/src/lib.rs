@@ -11,3 +11,4 @@ pub mod optimize;
 pub mod scenario;
 pub mod shard;
 pub mod sim;
+pub mod system;

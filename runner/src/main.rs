@@ -225,7 +225,10 @@ fn print_plan(plan: &Plan, json: bool) {
     println!(
         "# {} ({}; model {} guid {}), t = {} .. {} s, step {} s, {} case(s), {} recorded variable(s)",
         plan.scenario_path.display(),
-        plan.fmu.path.display(),
+        match plan.model.single_fmu() {
+            Some(f) => f.path.display().to_string(),
+            None => format!("system of {} instances", plan.model.members.len()),
+        },
         md.co_simulation.model_identifier,
         md.guid,
         plan.start_time,

@@ -55,7 +55,7 @@ const THINNED: &str = "fmu: {fmu}\nstop_time: 1.0\nstep: 0.1\noutput_interval: 0
 fn a_recorder_sees_every_point_and_the_mcap_keeps_its_grid() {
     let d = tempfile::tempdir().unwrap();
     let plan = Plan::from_yaml_file(&scenario(d.path(), "mixed", THINNED)).unwrap();
-    let lib = plan.fmu.load().unwrap();
+    let lib = plan.model.load().unwrap();
     let never = AtomicBool::new(false);
     let case = &plan.cases[0];
     let mut keep = Keep::default();

@@ -142,6 +142,10 @@ pub struct ModelDescription {
     pub variables: Vec<ScalarVariable>,
     /// Indices (0-based) into `variables` of the ModelStructure outputs.
     pub outputs: Vec<usize>,
+    /// For each of `outputs`, the indices (0-based) of the variables it depends on directly
+    /// (its `dependencies` attribute), or `None` when the attribute is absent: then, by the
+    /// standard, it may depend on every input.
+    pub output_dependencies: Vec<Option<Vec<usize>>>,
 }
 
 fn attrs(e: &BytesStart) -> Result<BTreeMap<String, String>, String> {
@@ -178,6 +182,7 @@ impl ModelDescription {
         let mut variables: Vec<ScalarVariable> = Vec::new();
         let mut pending_var: Option<BTreeMap<String, String>> = None;
         let mut output_indices: Vec<usize> = Vec::new();
+        let mut output_deps: Vec<Option<Vec<usize>>> = Vec::new();
         loop {
             let pos = reader.buffer_position();
             let ev = reader.read_event().map_err(|e| DescriptionError::Xml {
@@ -314,6 +319,21 @@ impl ModelDescription {
                         .filter(|&i| i >= 1)
                         .ok_or_else(|| invalid("ModelStructure/Outputs/Unknown without a valid index".into()))?;
                     output_indices.push(i - 1);
+                    let deps = match a.get("dependencies") {
+                        None => None,
+                        Some(list) => Some(
+                            list.split_whitespace()
+                                .map(|d| d.parse::<usize>().ok().filter(|&d| d >= 1).map(|d| d - 1))
+                                .collect::<Option<Vec<usize>>>()
+                                .ok_or_else(|| {
+                                    invalid(format!(
+                                        "ModelStructure/Outputs/Unknown index=\"{i}\": dependencies=\"{list}\" is not a \
+                                         list of variable indices from 1"
+                                    ))
+                                })?,
+                        ),
+                    };
+                    output_deps.push(deps);
                 }
                 _ => {}
             }
@@ -335,10 +355,10 @@ impl ModelDescription {
         }
         let co_simulation =
             cs.ok_or_else(|| invalid("the FMU does not support Co-Simulation (no CoSimulation element)".into()))?;
-        for &i in &output_indices {
+        for &i in output_indices.iter().chain(output_deps.iter().flatten().flatten()) {
             if i >= variables.len() {
                 return Err(invalid(format!(
-                    "ModelStructure output index {} is past the {} variables",
+                    "ModelStructure output index or dependency {} is past the {} variables",
                     i + 1,
                     variables.len()
                 )));
@@ -356,6 +376,7 @@ impl ModelDescription {
             default_experiment,
             variables,
             outputs: output_indices,
+            output_dependencies: output_deps,
         })
     }
 

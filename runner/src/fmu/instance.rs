@@ -32,6 +32,9 @@ pub enum FmiError {
     Instantiate { instance: String, log: Vec<String> },
     #[error("{function}: {message}")]
     Usage { function: &'static str, message: String },
+    /// A call on one instance of a system failed.
+    #[error("instance '{instance}': {source}")]
+    Member { instance: String, source: Box<FmiError> },
 }
 
 /// The FMU reads (or writes) as many values as there are value references: a shorter buffer
@@ -49,6 +52,7 @@ impl FmiError {
     pub fn status(&self) -> Option<Status> {
         match self {
             FmiError::Status { status, .. } => Status::from_c(*status).ok(),
+            FmiError::Member { source, .. } => source.status(),
             _ => None,
         }
     }

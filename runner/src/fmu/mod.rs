@@ -2,10 +2,12 @@
 pub mod archive;
 pub mod description;
 pub mod instance;
+pub mod simulator;
 
 pub use archive::{extract, ArchiveError, ArchiveLimits};
 pub use description::{Causality, ModelDescription, ScalarVariable, VarType, Variability};
 pub use instance::{FmiError, FmuLibrary, Instance, LoadError};
+pub use simulator::Simulator;
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

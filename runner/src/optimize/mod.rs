@@ -28,17 +28,17 @@ pub mod nelder_mead;
 
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::Arc;
 
 use rayon::prelude::*;
 use serde::Deserialize;
 use serde_saphyr::Spanned;
 
-use crate::fmu::{FmuLibrary, VarType};
+use crate::fmu::VarType;
 use crate::scenario::{Assignment, Case, Issue, Plan, PlanError, Typed};
 use crate::sim::case::{execute, run_case, write_atomic, CaseResult, CaseStatus};
 use crate::sim::record::NoRecorder;
 use crate::sim::summary::write_summary;
+use crate::system::Loaded;
 
 /// Maximise or minimise the objective.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
@@ -485,7 +485,7 @@ impl Optimization {
 
     /// Runs one evaluation: the case at `x`, recorded nowhere (its summary row and metrics only;
     /// no file is written).
-    fn evaluate(&self, lib: &Arc<FmuLibrary>, base: &Case, x: &[f64], k: usize, cancel: &AtomicBool) -> CaseResult {
+    fn evaluate(&self, lib: &Loaded, base: &Case, x: &[f64], k: usize, cancel: &AtomicBool) -> CaseResult {
         let case = case_at(self, base, x, format!("{}-e{k:04}", base.id));
         execute(&self.plan, lib, &case, &mut NoRecorder, cancel).result
     }
@@ -510,7 +510,7 @@ impl Optimization {
     ) -> Result<Vec<CaseOptimum>, OptimizeError> {
         let out_err = |source| OptimizeError::Output { path: out.to_path_buf(), source };
         std::fs::create_dir_all(out.join("cases")).map_err(out_err)?;
-        let lib = self.plan.fmu.load().map_err(|e| OptimizeError::Run(e.into()))?;
+        let lib = self.plan.model.load().map_err(|e| OptimizeError::Run(e.into()))?;
         let cases: Vec<&Case> = self.plan.cases.iter().filter(|c| only.is_none_or(|o| o.contains(&c.index))).collect();
         observer.started(cases.len());
         let pool = rayon::ThreadPoolBuilder::new()
@@ -536,7 +536,7 @@ impl Optimization {
     /// `out` (its MCAP file under the case's own id, as `fmu-runner run` writes it).
     fn optimize_case(
         &self,
-        lib: &Arc<FmuLibrary>,
+        lib: &Loaded,
         base: &Case,
         out: &Path,
         observer: &dyn OptimizeObserver,
@@ -563,13 +563,7 @@ impl Optimization {
     }
 
     /// The search on one matrix case: every evaluation in search order.
-    fn search(
-        &self,
-        lib: &Arc<FmuLibrary>,
-        base: &Case,
-        observer: &dyn OptimizeObserver,
-        cancel: &AtomicBool,
-    ) -> Search {
+    fn search(&self, lib: &Loaded, base: &Case, observer: &dyn OptimizeObserver, cancel: &AtomicBool) -> Search {
         let (x0, bounds) = self.start_and_bounds();
         // Penalty weight: given, or 1e3 |J(x0)| from a first run at the start.
         let first = self.evaluate(lib, base, &x0, 0, cancel);

@@ -15,6 +15,7 @@ pub use model::{Compression, Format, MetricKind, ScenarioFile, Value};
 pub use validate::{Issue, Typed};
 
 use crate::fmu::{Fmu, ModelDescription, OpenError, VarType};
+use crate::system::{Member, Model};
 use validate::{issue_at, lookup};
 
 #[derive(Debug, thiserror::Error)]
@@ -110,7 +111,8 @@ pub struct Case {
 pub struct Plan {
     pub scenario_path: PathBuf,
     pub scenario_text: String,
-    pub fmu: Fmu,
+    /// The FMU, or the system of FMUs, every case runs.
+    pub model: Model,
     pub start_time: f64,
     pub stop_time: f64,
     pub step: f64,
@@ -136,8 +138,9 @@ pub struct Plan {
 }
 
 impl Plan {
+    /// The model description of the plan's FMU, or the composite one of its system.
     pub fn description(&self) -> &ModelDescription {
-        &self.fmu.description
+        self.model.description()
     }
 
     /// Reads, parses, opens the FMU it names, checks and expands a scenario file.
@@ -152,14 +155,93 @@ impl Plan {
         let file: ScenarioFile = serde_saphyr::from_str(text)
             .map_err(|e| PlanError::Yaml { path: path.to_path_buf(), message: e.to_string() })?;
         let base = path.parent().unwrap_or(Path::new("."));
-        let fmu_path = base.join(&file.fmu.value);
-        let fmu = Fmu::open(&fmu_path).map_err(|source| PlanError::Fmu {
-            scenario: path.to_path_buf(),
-            fmu: fmu_path.clone(),
-            line: file.fmu.referenced.line(),
-            source,
-        })?;
-        build(file, text, path, fmu)
+        let open = |f: &serde_saphyr::Spanned<String>| {
+            let fmu_path = base.join(&f.value);
+            Fmu::open(&fmu_path).map_err(|source| PlanError::Fmu {
+                scenario: path.to_path_buf(),
+                fmu: fmu_path.clone(),
+                line: f.referenced.line(),
+                source,
+            })
+        };
+        let invalid = |issues| PlanError::Invalid { path: path.to_path_buf(), issues };
+        let model = match (&file.fmu, &file.system) {
+            (Some(f), None) => Model::single(open(f)?),
+            (None, Some(sys)) => {
+                let mut members = Vec::new();
+                for (name, inst) in &sys.instances.0 {
+                    members.push(Member { name: name.value.clone(), fmu: open(&inst.fmu)? });
+                }
+                system_model(sys, members).map_err(invalid)?
+            }
+            (Some(f), Some(_)) => {
+                return Err(invalid(vec![issue_at(
+                    f,
+                    "a scenario runs either one `fmu` or a `system` of instances, not both".into(),
+                )]))
+            }
+            (None, None) => {
+                return Err(invalid(vec![Issue {
+                    line: 0,
+                    column: 0,
+                    message: "the scenario names no `fmu` (or `system` of instances) to run".into(),
+                }]))
+            }
+        };
+        build(file, text, path, model)
+    }
+}
+
+/// Checks a system's instances and connections and wires them ([`crate::system::assemble`]).
+fn system_model(sys: &model::SystemFile, members: Vec<Member>) -> Result<Model, Vec<Issue>> {
+    let mut issues = Vec::new();
+    if sys.instances.0.is_empty() {
+        issues.push(Issue { line: 0, column: 0, message: "system.instances names no instance".into() });
+    }
+    let mut multiples = Vec::new();
+    for (name, inst) in &sys.instances.0 {
+        let ok = !name.value.is_empty() && name.value.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+        if !ok {
+            issues.push(issue_at(
+                name,
+                format!("instance name '{}' must be letters, digits and '_' (it prefixes the variables)", name.value),
+            ));
+        }
+        multiples.push(match &inst.step_multiple {
+            None => 1,
+            Some(d) if d.value >= 1 && d.value <= 1_000_000 => d.value as u64,
+            Some(d) => {
+                issues.push(issue_at(
+                    d,
+                    format!(
+                        "step_multiple of '{}' must be a whole number from 1 to 1000000, got {}",
+                        name.value, d.value
+                    ),
+                ));
+                1
+            }
+        });
+    }
+    if !issues.is_empty() {
+        return Err(issues);
+    }
+    let written: Vec<crate::system::ConnectionText> = sys
+        .connections
+        .iter()
+        .map(|c| crate::system::ConnectionText { from: &c.from.value, to: &c.to.value })
+        .collect();
+    match crate::system::assemble(&members, &multiples, &written, sys.algorithm, sys.parallel, sys.loops) {
+        Ok(wiring) => Ok(Model::system(members, wiring)),
+        Err(found) => Err(found
+            .into_iter()
+            .map(|w| match w.connection {
+                Some(k) => {
+                    let c = &sys.connections[k];
+                    issue_at(if w.end == 0 { &c.from } else { &c.to }, format!("in system.connections: {}", w.message))
+                }
+                None => Issue { line: 0, column: 0, message: w.message },
+            })
+            .collect()),
     }
 }
 
@@ -169,9 +251,15 @@ pub const MAX_TIMEOUT_S: f64 = 1e9;
 /// runner's own process cannot start; above 2^40 MiB (1 EiB) is no limit at all.
 pub const MEMORY_LIMIT_MB: (f64, f64) = (16.0, 1_099_511_627_776.0);
 
-fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, PlanError> {
-    let md = &fmu.description;
+fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Plan, PlanError> {
+    let md = model.description();
     let mut issues: Vec<Issue> = Vec::new();
+    // A connected input takes its value from its source only.
+    let driven = |i: usize, role: &str| {
+        model.driven_by(i).map(|c| {
+            format!("in {role}: '{}' is driven by the connection {}; an input takes one source", c.to.name, c.label())
+        })
+    };
     let no_loc = |m: String| Issue { line: 0, column: 0, message: m };
     let de = &md.default_experiment;
 
@@ -309,8 +397,10 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
         let mut out = Vec::new();
         for (n, v) in &map.0 {
             match lookup(md, n, role) {
-                Ok((_, var)) => {
-                    if let Err(m) = validate::check_settable_at_start(var) {
+                Ok((i, var)) => {
+                    if let Some(m) = driven(i, role) {
+                        issues.push(issue_at(n, m));
+                    } else if let Err(m) = validate::check_settable_at_start(var) {
                         issues.push(issue_at(n, format!("in {role}: {m}")));
                     } else if let Err(m) = validate::typed(var, v) {
                         issues.push(issue_at(n, format!("in {role}: {m}")));
@@ -329,7 +419,11 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
             let mut out = Vec::new();
             for (n, values) in &map.0 {
                 match lookup(md, n, role) {
-                    Ok((_, var)) => {
+                    Ok((i, var)) => {
+                        if let Some(m) = driven(i, role) {
+                            issues.push(issue_at(n, m));
+                            continue;
+                        }
                         if let Err(m) = validate::check_settable_at_start(var) {
                             issues.push(issue_at(n, format!("in {role}: {m}")));
                             continue;
@@ -394,6 +488,9 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
         let mut set = Vec::new();
         for (n, v) in &ev.set.0 {
             match lookup(md, n, "events") {
+                Ok((i, _)) if driven(i, "events").is_some() => {
+                    issues.push(issue_at(n, driven(i, "events").unwrap_or_default()))
+                }
                 Ok((i, var)) => match validate::check_settable_in_run(var).and_then(|_| validate::typed(var, v)) {
                     Ok(value) => set.push(Assignment { var: i, name: var.name.clone(), value }),
                     Err(m) => issues.push(issue_at(n, format!("in events: {m}"))),
@@ -407,6 +504,9 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
     let mut inputs = Vec::new();
     for (n, points) in &file.inputs.0 {
         match lookup(md, n, "inputs") {
+            Ok((i, _)) if driven(i, "inputs").is_some() => {
+                issues.push(issue_at(n, driven(i, "inputs").unwrap_or_default()))
+            }
             Ok((i, var)) => {
                 if var.causality != crate::fmu::Causality::Input || var.var_type != VarType::Real {
                     issues.push(issue_at(n, format!(
@@ -434,6 +534,24 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
                 }
             }
             Err(i) => issues.push(i),
+        }
+    }
+
+    if let Some(w) = &model.wiring {
+        // An instance that steps every d-th point ends its last macro step at the stop time.
+        for (spec, m) in w.instances.iter().zip(&model.members) {
+            let d = spec.step_multiple as f64;
+            let fixed = !m.fmu.description.co_simulation.can_handle_variable_communication_step_size;
+            if fixed
+                && spec.step_multiple > 1
+                && ((n_steps / d) - (n_steps / d).round()).abs() > 1e-9 * n_steps.max(1.0)
+            {
+                issues.push(no_loc(format!(
+                    "instance '{}' cannot handle variable communication step sizes, so the {n_steps} communication \
+                     steps must be a whole multiple of its step_multiple {}",
+                    spec.name, spec.step_multiple
+                )));
+            }
         }
     }
 
@@ -487,7 +605,7 @@ fn build(file: ScenarioFile, text: &str, path: &Path, fmu: Fmu) -> Result<Plan, 
     Ok(Plan {
         scenario_path: path.to_path_buf(),
         scenario_text: text.to_string(),
-        fmu,
+        model,
         start_time,
         stop_time,
         step,

@@ -155,12 +155,53 @@ fn yes() -> bool {
     true
 }
 
+/// One instance of a system.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct InstanceFile {
+    /// Path of its .fmu, relative to the scenario file (the same FMU may serve several).
+    pub fmu: Spanned<String>,
+    /// It steps at every `step_multiple`-th communication point, over that many steps.
+    #[serde(default)]
+    pub step_multiple: Option<Spanned<i64>>,
+}
+
+/// A connection: `from` an output `<instance>.<variable>` `to` an input.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConnectionFile {
+    pub from: Spanned<String>,
+    pub to: Spanned<String>,
+}
+
+/// Several connected FMU instances as the model of every case.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SystemFile {
+    /// Instance name -> its FMU; names are letters, digits and `_`, and prefix the variables
+    /// (`plant.depth`).
+    pub instances: SpannedMap<InstanceFile>,
+    #[serde(default)]
+    pub connections: Vec<ConnectionFile>,
+    /// jacobi (default) or gauss-seidel.
+    #[serde(default)]
+    pub algorithm: crate::system::Algorithm,
+    /// Jacobi: step the instances of a communication point on parallel threads.
+    #[serde(default)]
+    pub parallel: bool,
+    /// What to do with an algebraic loop: error (default) or break.
+    #[serde(default)]
+    pub loops: crate::system::Loops,
+}
+
 /// The scenario file.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioFile {
-    /// Path of the .fmu, relative to the scenario file.
-    pub fmu: Spanned<String>,
+    /// Path of the .fmu, relative to the scenario file (or a `system`).
+    pub fmu: Option<Spanned<String>>,
+    /// Several connected FMUs instead of one `fmu`.
+    pub system: Option<SystemFile>,
     /// Start time, s (default: the FMU's DefaultExperiment, else 0).
     pub start_time: Option<f64>,
     /// Stop time, s (default: the FMU's DefaultExperiment).

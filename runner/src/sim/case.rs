@@ -6,13 +6,14 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
 use std::time::Instant;
 
 use super::mcap_out::McapRecorder;
 use super::record::{slots, storage_full, Outcome, Point, RecordError, Recorder, Sample, Slot};
-use crate::fmu::{FmiError, FmuLibrary, Instance, VarType};
+use crate::fmu::{FmiError, Instance, Simulator, VarType};
 use crate::scenario::{Assignment, Case, MetricKind, Plan, Typed};
+use crate::system::master::Master;
+use crate::system::Loaded;
 
 /// How a case ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -144,7 +145,7 @@ pub fn record_path(out: &Path, id: &str) -> PathBuf {
 }
 
 /// Sets each assignment of `set` (a case's values or an event's) on `inst`, by its type.
-pub fn set_values(inst: &mut Instance, plan: &Plan, set: &[Assignment]) -> Result<(), FmiError> {
+pub fn set_values(inst: &mut impl Simulator, plan: &Plan, set: &[Assignment]) -> Result<(), FmiError> {
     let md = plan.description();
     for a in set {
         let vr = [md.variables[a.var].value_reference];
@@ -158,7 +159,7 @@ pub fn set_values(inst: &mut Instance, plan: &Plan, set: &[Assignment]) -> Resul
     Ok(())
 }
 
-fn apply_inputs(inst: &mut Instance, plan: &Plan, t: f64, vrs: &[u32], vals: &mut [f64]) -> Result<(), FmiError> {
+fn apply_inputs(inst: &mut impl Simulator, plan: &Plan, t: f64, vrs: &[u32], vals: &mut [f64]) -> Result<(), FmiError> {
     for (v, table) in vals.iter_mut().zip(&plan.inputs) {
         *v = table.at(t);
     }
@@ -196,7 +197,7 @@ impl Readers {
             strings: vec![String::new(); self.string.len()],
         }
     }
-    fn read(&self, inst: &mut Instance, s: &mut Sample) -> Result<(), FmiError> {
+    fn read(&self, inst: &mut impl Simulator, s: &mut Sample) -> Result<(), FmiError> {
         inst.get_real(&self.real, &mut s.reals)?;
         inst.get_integer(&self.int, &mut s.ints)?;
         inst.get_boolean(&self.bool_, &mut s.bools)?;
@@ -351,7 +352,7 @@ fn record(
 /// relative of it). An FMU that ends the simulation itself (fmi2Discard with fmi2Terminated)
 /// is sampled once more at fmi2LastSuccessfulTime if that is past the step's start.
 fn simulate(
-    inst: &mut Instance,
+    inst: &mut impl Simulator,
     plan: &Plan,
     case: &Case,
     recorder: &mut dyn Recorder,
@@ -443,22 +444,44 @@ struct Ran {
     recorded: bool,
 }
 
-/// Instantiates, starts the recorder, simulates, terminates, finishes the recorder (not for a
-/// cancelled run); the FMU's log lines go to `log`.
+/// Instantiates (one FMU, or every instance of the system), then [`run_on`].
 fn run(
     plan: &Plan,
-    lib: &Arc<FmuLibrary>,
+    lib: &Loaded,
+    case: &Case,
+    recorder: &mut dyn Recorder,
+    cancel: &AtomicBool,
+    log: &mut Vec<String>,
+) -> Ran {
+    let unstarted = |e: FmiError| Ran { end: Err(e.into()), progress: None, recorded: false };
+    match (plan.model.composite(), &plan.model.wiring) {
+        (Some(composite), Some(wiring)) => match Master::new(composite, wiring, lib, plan.step) {
+            Ok(m) => {
+                log.extend(wiring.warnings.iter().map(|w| format!("[fmurunner] warning: {w}")));
+                run_on(m, plan, "system", case, recorder, cancel, log)
+            }
+            Err(e) => unstarted(e),
+        },
+        _ => match Instance::new(lib.libraries[0].clone(), &case.id, false) {
+            Ok(i) => run_on(i, plan, &lib.libraries[0].model_identifier, case, recorder, cancel, log),
+            Err(e) => unstarted(e),
+        },
+    }
+}
+
+/// Starts the recorder, simulates, terminates, finishes the recorder (not for a cancelled run);
+/// the FMU's log lines go to `log`.
+fn run_on(
+    mut inst: impl Simulator,
+    plan: &Plan,
+    model_identifier: &str,
     case: &Case,
     recorder: &mut dyn Recorder,
     cancel: &AtomicBool,
     log: &mut Vec<String>,
 ) -> Ran {
     let unstarted = |f: Failure| Ran { end: Err(f), progress: None, recorded: false };
-    let mut inst = match Instance::new(lib.clone(), &case.id, false) {
-        Ok(i) => i,
-        Err(e) => return unstarted(e.into()),
-    };
-    if let Err(e) = recorder.start(plan, case, &lib.model_identifier) {
+    if let Err(e) = recorder.start(plan, case, model_identifier) {
         return unstarted(e.into());
     }
     let mut p = Progress { time: plan.start_time, steps: 0, metrics: Metrics::new(plan) };
@@ -500,13 +523,7 @@ pub struct Execution {
 
 /// Runs one case of `plan`, telling `recorder` its samples; writes no file of its own and never
 /// panics on FMU misbehaviour. The metrics are reduced here, whatever the recorder.
-pub fn execute(
-    plan: &Plan,
-    lib: &Arc<FmuLibrary>,
-    case: &Case,
-    recorder: &mut dyn Recorder,
-    cancel: &AtomicBool,
-) -> Execution {
+pub fn execute(plan: &Plan, lib: &Loaded, case: &Case, recorder: &mut dyn Recorder, cancel: &AtomicBool) -> Execution {
     let wall = Instant::now();
     let mut result = CaseResult::unrun(plan, case, parameters(case), CaseStatus::Failed);
     let mut log = Vec::new();
@@ -541,7 +558,7 @@ pub fn execute(
 /// `output_every`-th sample, or none under `log_samples: false`), then writes `<id>.log` and
 /// `cases/<id>.json`. Never panics on FMU misbehaviour, and leaves either the whole files of the
 /// case or none of them.
-pub fn run_case(plan: &Plan, lib: &Arc<FmuLibrary>, case: &Case, out: &Path, cancel: &AtomicBool) -> CaseResult {
+pub fn run_case(plan: &Plan, lib: &Loaded, case: &Case, out: &Path, cancel: &AtomicBool) -> CaseResult {
     let mcap_final = mcap_path(out, &case.id);
     let mcap_tmp = temp_name(&mcap_final);
     let mut recorder = McapRecorder::new(&mcap_tmp, plan.log_samples.then_some(plan.output_every));

@@ -158,7 +158,7 @@ pub fn shard_timing_name(shard: Shard) -> String {
 /// (whole run) or `<out>/timing-<i>of<N>.csv` (shard). A folder of another study is an error
 /// before anything is written; `resume: false` on a whole run takes such a folder over instead.
 pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Result<BatchReport, RunError> {
-    let lib = plan.fmu.load()?;
+    let lib = plan.model.load()?;
     if matches!(opts.isolation, Isolation::InProcess) && plan.memory_limit_bytes.is_some() {
         return Err(RunError::MemoryLimitInProcess { scenario: plan.scenario_path.clone() });
     }

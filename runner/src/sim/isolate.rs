@@ -40,6 +40,7 @@ use super::case::{record_failure, run_case, CaseResult};
 use super::temps::{remove_stale, OwnerLock};
 use crate::fmu::Fmu;
 use crate::scenario::{Case, Compression, Format, InputTable, MetricSpec, Plan, PlannedEvent, VarRef};
+use crate::system::{Member, Model, Wiring};
 
 /// How a run executes its cases.
 #[derive(Debug, Clone, Default)]
@@ -66,17 +67,42 @@ impl WorkerCommand {
     }
 }
 
-/// The first line a worker reads: the parent's plan and where its FMU and output are.
+/// The first line a worker reads: the parent's plan and where its FMUs and output are.
 #[derive(Debug, serde::Serialize, serde::Deserialize)]
 pub struct Setup {
+    /// The plan's FMU, or each instance's of its system, in the plan's order.
+    pub fmus: Vec<FmuSetup>,
+    pub out_dir: PathBuf,
+    pub plan: PlanParts,
+}
+
+/// Where a worker finds one FMU of the plan.
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
+pub struct FmuSetup {
+    /// The instance's name in a system (empty for a single FMU).
+    pub name: String,
     /// The FMU's path (names errors) and the folder the parent unpacked it into (kept by the
     /// parent while workers run).
     pub fmu: PathBuf,
     pub unpacked: PathBuf,
     /// The model's GUID in the parent's description; the worker's must be the same.
     pub guid: String,
-    pub out_dir: PathBuf,
-    pub plan: PlanParts,
+}
+
+impl FmuSetup {
+    /// Parses the description in the parent's folder and checks its GUID.
+    fn open(&self) -> Result<Member, String> {
+        let fmu = Fmu::unpacked(&self.fmu, &self.unpacked).map_err(|e| e.to_string())?;
+        if fmu.description.guid != self.guid {
+            return Err(format!(
+                "the FMU in {} has GUID {}, the runner's {}",
+                self.unpacked.display(),
+                fmu.description.guid,
+                self.guid
+            ));
+        }
+        Ok(Member { name: self.name.clone(), fmu })
+    }
 }
 
 /// Everything of a [`Plan`] but its FMU, as the parent holds it.
@@ -100,6 +126,8 @@ pub struct PlanParts {
     pub parameter_columns: Vec<String>,
     pub cases: Vec<Case>,
     pub fingerprint: String,
+    /// The system's wiring (`None` for a single FMU).
+    pub wiring: Option<Wiring>,
 }
 
 impl PlanParts {
@@ -123,14 +151,20 @@ impl PlanParts {
             parameter_columns: p.parameter_columns.clone(),
             cases: p.cases.clone(),
             fingerprint: p.fingerprint.clone(),
+            wiring: p.model.wiring.clone(),
         }
     }
 
-    pub fn with(self, fmu: Fmu) -> Plan {
+    /// The plan again, with `members` (as [`Setup::fmus`] lists them) as its FMUs.
+    pub fn with(self, mut members: Vec<Member>) -> Plan {
+        let model = match self.wiring {
+            Some(w) => Model::system(members, w),
+            None => Model::single(members.remove(0).fmu),
+        };
         Plan {
             scenario_path: self.scenario_path,
             scenario_text: self.scenario_text,
-            fmu,
+            model,
             start_time: self.start_time,
             stop_time: self.stop_time,
             step: self.step,
@@ -205,17 +239,12 @@ fn serve_on(mut proto: impl Write) -> Result<(), String> {
         Err(e) => Err(format!("cannot read the setup: {e}")),
     };
     let ready = setup.and_then(|s| {
-        let fmu = Fmu::unpacked(&s.fmu, &s.unpacked).map_err(|e| e.to_string())?;
-        if fmu.description.guid != s.guid {
-            return Err(format!(
-                "the FMU in {} has GUID {}, the runner's {}",
-                s.unpacked.display(),
-                fmu.description.guid,
-                s.guid
-            ));
+        if s.fmus.is_empty() || s.plan.wiring.as_ref().is_some_and(|w| w.instances.len() != s.fmus.len()) {
+            return Err(format!("the setup lists {} FMU(s), which is not the plan's", s.fmus.len()));
         }
-        let plan = s.plan.with(fmu);
-        let lib = plan.fmu.load().map_err(|e| e.to_string())?;
+        let members = s.fmus.iter().map(FmuSetup::open).collect::<Result<Vec<_>, _>>()?;
+        let plan = s.plan.with(members);
+        let lib = plan.model.load().map_err(|e| e.to_string())?;
         let lock = OwnerLock::take(&s.out_dir).map_err(|e| format!("output folder {}: {e}", s.out_dir.display()))?;
         Ok((plan, lib, lock, s.out_dir))
     });
@@ -606,13 +635,18 @@ impl<'p> Workers<'p> {
     /// Starts one worker for `plan` writing into `out` and waits until it is ready, so a worker
     /// that cannot start at all is one error before any case runs.
     pub fn start(plan: &'p Plan, cmd: &WorkerCommand, out: &Path) -> Result<Self, WorkerError> {
-        let setup = Setup {
-            fmu: plan.fmu.path.clone(),
-            unpacked: plan.fmu.dir.path().to_path_buf(),
-            guid: plan.description().guid.clone(),
-            out_dir: out.to_path_buf(),
-            plan: PlanParts::of(plan),
-        };
+        let fmus = plan
+            .model
+            .members
+            .iter()
+            .map(|m| FmuSetup {
+                name: m.name.clone(),
+                fmu: m.fmu.path.clone(),
+                unpacked: m.fmu.dir.path().to_path_buf(),
+                guid: m.fmu.description.guid.clone(),
+            })
+            .collect();
+        let setup = Setup { fmus, out_dir: out.to_path_buf(), plan: PlanParts::of(plan) };
         // A value JSON cannot carry (a non-finite number) is an error here, not a changed plan.
         let setup = serde_json::to_string(&setup).map_err(|e| WorkerError {
             program: cmd.program.clone(),

@@ -389,7 +389,16 @@ impl Recorder for McapRecorder {
         if plan.scenario_text.len() <= SCENARIO_ATTACHMENT_MAX_BYTES {
             writer.attach("scenario.yaml", "application/yaml", plan.scenario_text.as_bytes()).map_err(at)?;
         }
-        writer.attach("modelDescription.xml", "application/xml", plan.fmu.description_xml.as_bytes()).map_err(at)?;
+        if let Some(w) = &plan.model.wiring {
+            writer.metadata("system", system_metadata(plan, w)).map_err(at)?;
+            for m in &plan.model.members {
+                let name = format!("{}/modelDescription.xml", m.name);
+                writer.attach(&name, "application/xml", m.fmu.description_xml.as_bytes()).map_err(at)?;
+            }
+        } else {
+            let xml = &plan.model.members[0].fmu.description_xml;
+            writer.attach("modelDescription.xml", "application/xml", xml.as_bytes()).map_err(at)?;
+        }
         self.writer = Some(writer);
         Ok(())
     }
@@ -464,6 +473,33 @@ fn case_metadata(plan: &Plan, case: &Case, model_identifier: &str) -> BTreeMap<S
     for a in &case.assignments {
         meta.insert(format!("parameter.{}", a.name), value_text(&a.value));
     }
+    meta
+}
+
+/// The `system` metadata record of a system's case: the algorithm, each instance (`instance.<name>`:
+/// its FMU's file, GUID and step multiple, as JSON) and the connections (`connections`: a JSON list
+/// of [from, to]; also one `connection.<k>` entry each, `from -> to`).
+fn system_metadata(plan: &Plan, w: &crate::system::Wiring) -> BTreeMap<String, String> {
+    let mut meta = BTreeMap::new();
+    meta.insert("algorithm".into(), serde_json::to_value(w.algorithm).map(|v| v.to_string()).unwrap_or_default());
+    meta.insert("parallel".into(), w.parallel.to_string());
+    let names: Vec<&str> = w.instances.iter().map(|i| i.name.as_str()).collect();
+    meta.insert("instances".into(), serde_json::json!(names).to_string());
+    for (spec, m) in w.instances.iter().zip(&plan.model.members) {
+        let info = serde_json::json!({
+            "fmu": m.fmu.path.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default(),
+            "guid": m.fmu.description.guid,
+            "model_identifier": m.fmu.description.co_simulation.model_identifier,
+            "step_multiple": spec.step_multiple,
+        });
+        meta.insert(format!("instance.{}", spec.name), info.to_string());
+    }
+    let pairs: Vec<[&str; 2]> = w.connections.iter().map(|c| [c.from.name.as_str(), c.to.name.as_str()]).collect();
+    meta.insert("connections".into(), serde_json::json!(pairs).to_string());
+    for (k, c) in w.connections.iter().enumerate() {
+        meta.insert(format!("connection.{k}"), c.label());
+    }
+    meta.insert("warnings".into(), serde_json::json!(w.warnings).to_string());
     meta
 }
 
