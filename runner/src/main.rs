@@ -68,6 +68,17 @@ enum Command {
         #[arg(long, value_enum, default_value_t = IsolationArg::Process)]
         isolation: IsolationArg,
     },
+    /// Write a system scenario as an SSP archive (SystemStructure.ssd, the FMUs, one .ssv of
+    /// values per instance) that libcosim, OMSimulator or fmpy can run.
+    Ssp {
+        scenario: PathBuf,
+        /// The archive to write.
+        #[arg(short, long)]
+        out: PathBuf,
+        /// The case whose values the archive carries (its index; default the first).
+        #[arg(long, default_value_t = 0)]
+        case: usize,
+    },
     /// A case worker of `run --isolation process` (started by the runner itself, not by hand):
     /// reads its setup and then case requests on stdin, answers on stdout.
     #[command(hide = true)]
@@ -208,10 +219,14 @@ fn install_sigint() {
 }
 
 fn load_plan(path: &std::path::Path) -> Result<Plan, ExitCode> {
-    Plan::from_yaml_file(path).map_err(|e| {
+    let plan = Plan::from_yaml_file(path).map_err(|e| {
         eprintln!("error: {e}");
         ExitCode::from(e.exit_code() as u8)
-    })
+    })?;
+    for w in plan.model.wiring.iter().flat_map(|w| &w.warnings) {
+        eprintln!("warning: {w}");
+    }
+    Ok(plan)
 }
 
 fn print_plan(plan: &Plan, json: bool) {
@@ -298,6 +313,22 @@ fn main() -> ExitCode {
                 print_plan(&plan, json);
                 ExitCode::SUCCESS
             }
+            Err(c) => c,
+        },
+        Command::Ssp { scenario, out, case } => match load_plan(&scenario) {
+            Ok(plan) => match fmu_runner::system::ssp::export_plan(&plan, case, &out) {
+                Ok(left_out) => {
+                    for l in left_out {
+                        eprintln!("warning: not in the archive: {l}");
+                    }
+                    eprintln!("wrote {}", out.display());
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::from(4)
+                }
+            },
             Err(c) => c,
         },
         Command::Worker => match fmu_runner::sim::isolate::serve() {

@@ -174,9 +174,10 @@ fn integer_and_boolean_connections_carry_their_values() {
          parameters:\n  g1.n: 40\n  g1.b: true\noutputs: [g2.n_plus_one, g2.not_b]\n",
     );
     let (keep, _) = run_in_process(&p, 0);
+    // Recorded: g2.n_plus_one, g2.not_b, then the connections' destinations g2.n and g2.b.
     for (_, s) in &keep.points {
-        assert_eq!(s.ints, vec![42]);
-        assert_eq!(s.bools, vec![true]);
+        assert_eq!(s.ints, vec![42, 41]);
+        assert_eq!(s.bools, vec![true, false]);
     }
 }
 
@@ -328,4 +329,163 @@ fn a_system_study_resumes_and_its_shards_merge_into_the_whole_run() {
     let o = runner(&["merge", s, "--out", sharded.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(std::fs::read_to_string(sharded.join("summary.csv")).unwrap(), summary);
+}
+
+#[test]
+fn a_system_case_file_has_a_topic_per_instance_and_the_connections() {
+    let d = tempfile::tempdir().unwrap();
+    let body = chain(2.0, 1.0, "", 1).replace("outputs: [a.x, b.u, b.y, c.u, c.x]\n", "format: json\n");
+    let p = system_scenario(d.path(), &body);
+    let out = d.path().join("out");
+    let o = runner(&["run", p.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mcap = files(&out).into_iter().find(|f| f.ends_with(".mcap")).unwrap();
+    let data = std::fs::read(out.join(mcap)).unwrap();
+    let mut by_topic: std::collections::BTreeMap<String, Vec<serde_json::Value>> = Default::default();
+    for m in mcap::MessageStream::new(&data).unwrap() {
+        let m = m.unwrap();
+        by_topic.entry(m.channel.topic.clone()).or_default().push(serde_json::from_slice(&m.data).unwrap());
+    }
+    let topics: Vec<&str> = by_topic.keys().map(|k| k.as_str()).collect();
+    assert_eq!(topics, ["/a/outputs", "/b/outputs", "/c/outputs", "/connections"]);
+    // Every output of each instance by its own name, and the inputs its connections drive.
+    let keys = |t: &str| -> Vec<String> { by_topic[t][0].as_object().unwrap().keys().cloned().collect() };
+    assert_eq!(keys("/a/outputs"), ["time", "x"]);
+    assert_eq!(keys("/b/outputs"), ["n_plus_one", "not_b", "time", "u", "y"]);
+    assert_eq!(keys("/c/outputs"), ["time", "u", "x"]);
+    assert_eq!(keys("/connections"), ["a.x -> b.u", "b.y -> c.u", "time"]);
+    // A connection carries its source's output as read at the exchange: for a.x (no
+    // feedthrough) the recorded output itself; for b.y, read before the exchange set b.u, twice
+    // the a.x of the point before (Jacobi).
+    let a = &by_topic["/a/outputs"];
+    for (n, m) in by_topic["/connections"].iter().enumerate() {
+        assert_eq!(m["time"], serde_json::json!(n as f64));
+        assert_eq!(m["a.x -> b.u"], a[n]["x"]);
+        let before = a[n.saturating_sub(1)]["x"].as_f64().unwrap();
+        assert_eq!(m["b.y -> c.u"].as_f64().unwrap(), 2.0 * before, "at t = {n}");
+    }
+    // The system metadata lists the instances with their FMUs' GUIDs and the connections.
+    let summary = mcap::Summary::read(&data).unwrap().unwrap();
+    let index = summary.metadata_indexes.iter().find(|i| i.name == "system").unwrap();
+    let meta = mcap::read::metadata(&data, index).unwrap().metadata;
+    assert_eq!(meta["instances"], r#"["a","b","c"]"#);
+    assert!(meta["instance.b"].contains("{6b2f0c1e-gain-fixture-0007}"), "{}", meta["instance.b"]);
+    assert_eq!(meta["connections"], r#"[["a.x","b.u"],["b.y","c.u"]]"#);
+    assert_eq!(meta["algorithm"], r#""jacobi""#);
+    let attachments: Vec<String> = summary.attachment_indexes.iter().map(|a| a.name.clone()).collect();
+    assert_eq!(
+        attachments,
+        ["scenario.yaml", "a/modelDescription.xml", "b/modelDescription.xml", "c/modelDescription.xml"]
+    );
+}
+
+#[test]
+fn a_system_written_as_ssp_runs_from_the_archive_bit_for_bit() {
+    let d = tempfile::tempdir().unwrap();
+    let yaml = system_scenario(
+        d.path(),
+        &chain(6.0, 0.5, "", 1).replace("  a.u: 1.0\n", "  a.u: 1.0\n  a.x0: 0.25\n  b.k: 3.0\n"),
+    );
+    let ssp = d.path().join("chain.ssp");
+    let o = runner(&["ssp", yaml.to_str().unwrap(), "-o", ssp.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // The archive: the description, each FMU once, the values of the instances that have some.
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(&ssp).unwrap()).unwrap();
+    let mut names: Vec<String> = (0..zip.len()).map(|i| zip.by_index(i).unwrap().name().to_string()).collect();
+    names.sort();
+    assert_eq!(
+        names,
+        ["SystemStructure.ssd", "resources/a.ssv", "resources/b.ssv", "resources/gain.fmu", "resources/integrator.fmu"]
+    );
+    // Run from the archive: the same values as from the YAML system.
+    let from_ssp = d.path().join("from-ssp.yaml");
+    std::fs::write(
+        &from_ssp,
+        "system:\n  ssp: chain.ssp\nstep: 0.5\noutputs: [a.x, b.u, b.y, c.u, c.x]\nmetrics:\n  c.x: [final]\n",
+    )
+    .unwrap();
+    let (a, ra) = run_in_process(&yaml, 0);
+    let (b, rb) = run_in_process(&from_ssp, 0);
+    assert_eq!(rb.final_time_s, 6.0, "the stop time comes from the archive's DefaultExperiment");
+    assert_eq!(a.points.len(), b.points.len());
+    for ((ta, sa), (tb, sb)) in a.points.iter().zip(&b.points) {
+        assert_eq!(ta.time, tb.time);
+        assert_eq!(sa.reals, sb.reals);
+    }
+    assert_eq!(ra.metrics, rb.metrics);
+    // x0 = 0.25 and k = 3 reached the instances through the .ssv files.
+    assert_eq!(b.points[0].1.reals[..3], [0.25, 0.25, 0.75]);
+    // The scenario's own parameters override the archive's bindings.
+    std::fs::write(&from_ssp, "system:\n  ssp: chain.ssp\nstep: 0.5\nparameters:\n  b.k: 5.0\noutputs: [b.y]\n")
+        .unwrap();
+    let (c, _) = run_in_process(&from_ssp, 0);
+    assert_eq!(c.points[0].1.reals[0], 1.25);
+}
+
+/// Archive entries: (name, bytes).
+type Entries<'a> = Vec<(&'a str, Vec<u8>)>;
+
+/// Writes `entries` as a zip at `path`.
+fn zip_with(path: &Path, entries: &[(&str, Vec<u8>)]) {
+    use std::io::Write;
+    let mut z = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
+    for (n, data) in entries {
+        z.start_file(*n, zip::write::SimpleFileOptions::default()).unwrap();
+        z.write_all(data).unwrap();
+    }
+    z.finish().unwrap();
+}
+
+#[test]
+fn a_bad_ssp_archive_is_a_scenario_error_naming_the_element_and_the_file() {
+    let d = tempfile::tempdir().unwrap();
+    let good = std::fs::read_to_string({
+        let yaml = system_scenario(d.path(), &chain(2.0, 1.0, "", 1));
+        let ssp = d.path().join("good.ssp");
+        assert!(runner(&["ssp", yaml.to_str().unwrap(), "-o", ssp.to_str().unwrap()]).status.success());
+        let mut z = zip::ZipArchive::new(std::fs::File::open(&ssp).unwrap()).unwrap();
+        let mut s = String::new();
+        std::io::Read::read_to_string(&mut z.by_name("SystemStructure.ssd").unwrap(), &mut s).unwrap();
+        let p = d.path().join("ssd.xml");
+        std::fs::write(&p, &s).unwrap();
+        p
+    })
+    .unwrap();
+    let fmus = || {
+        vec![
+            ("resources/integrator.fmu", std::fs::read(fmu("integrator")).unwrap()),
+            ("resources/gain.fmu", std::fs::read(fmu("gain")).unwrap()),
+        ]
+    };
+    let ssv = ("resources/a.ssv", b"<ssv:ParameterSet version=\"1.0\" name=\"a\" xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\"><ssv:Parameters><ssv:Parameter name=\"u\"><ssv:Real value=\"1.0\"/></ssv:Parameter></ssv:Parameters></ssv:ParameterSet>".to_vec());
+    let cases: Vec<(&str, Entries, &str)> = vec![
+        ("no ssd", fmus(), "no SystemStructure.ssd in the archive"),
+        ("malformed", vec![("SystemStructure.ssd", good.replace("<ssd:Connections>", "<ssd:Connections <").into_bytes()), ssv.clone()], "malformed XML"),
+        ("missing fmu", vec![("SystemStructure.ssd", good.clone().into_bytes()), ssv.clone(), fmus().remove(0)], "component 'b' names the FMU 'resources/gain.fmu', which is not in the archive"),
+        (
+            "unsupported",
+            [vec![("SystemStructure.ssd", good.replace("<ssd:Connections>", "<ssd:Connections><ssd:Connection startConnector=\"x\" endElement=\"b\" endConnector=\"u\"/>").into_bytes()), ssv.clone()], fmus()].concat(),
+            "connections to the system's own connectors are not supported",
+        ),
+        (
+            "incompatible",
+            [vec![("SystemStructure.ssd", good.replace("startElement=\"a\" startConnector=\"x\"", "startElement=\"a\" startConnector=\"time\"").into_bytes()), ssv.clone()], fmus()].concat(),
+            "SystemStructure.ssd, connection a.time -> b.u): connection a.time -> b.u: units differ",
+        ),
+    ];
+    for (what, entries, want) in cases {
+        let ssp = d.path().join("bad.ssp");
+        zip_with(&ssp, &entries);
+        let s = d.path().join("bad.yaml");
+        std::fs::write(&s, "system:\n  ssp: bad.ssp\nstep: 1\nstop_time: 2\n").unwrap();
+        let out = d.path().join("out");
+        let o = runner(&["run", s.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{what}: {err}");
+        assert!(
+            err.contains(want) && err.contains("bad.ssp") && err.contains("line 2"),
+            "{what}: want {want:?} in {err}"
+        );
+        assert!(!out.exists(), "{what}: output written");
+    }
 }

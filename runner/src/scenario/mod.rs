@@ -28,6 +28,8 @@ pub enum PlanError {
     Invalid { path: PathBuf, issues: Vec<Issue> },
     #[error("scenario {scenario}: FMU {fmu} (line {line}): {source}")]
     Fmu { scenario: PathBuf, fmu: PathBuf, line: u64, source: OpenError },
+    #[error("scenario {scenario} (line {line}): {source}")]
+    Ssp { scenario: PathBuf, line: u64, source: crate::system::ssp::SspError },
 }
 
 impl PlanError {
@@ -165,15 +167,39 @@ impl Plan {
             })
         };
         let invalid = |issues| PlanError::Invalid { path: path.to_path_buf(), issues };
+        let mut file = file;
         let model = match (&file.fmu, &file.system) {
             (Some(f), None) => Model::single(open(f)?),
-            (None, Some(sys)) => {
-                let mut members = Vec::new();
-                for (name, inst) in &sys.instances.0 {
-                    members.push(Member { name: name.value.clone(), fmu: open(&inst.fmu)? });
+            (None, Some(sys)) => match &sys.ssp {
+                None => {
+                    let mut members = Vec::new();
+                    for (name, inst) in &sys.instances.0 {
+                        members.push(Member { name: name.value.clone(), fmu: open(&inst.fmu)? });
+                    }
+                    let written: Vec<(String, String)> =
+                        sys.connections.iter().map(|c| (c.from.value.clone(), c.to.value.clone())).collect();
+                    let locate = |k: usize, end: u8| {
+                        let c = &sys.connections[k];
+                        let s = if end == 0 { &c.from } else { &c.to };
+                        (s.referenced.line(), s.referenced.column(), "in system.connections".to_string())
+                    };
+                    system_model(sys, members, &written, &locate).map_err(invalid)?
                 }
-                system_model(sys, members).map_err(invalid)?
-            }
+                Some(ssp_name) => {
+                    let (model, ssp) = ssp_model(sys, ssp_name, base, path)?;
+                    // The archive's bindings and experiment are the defaults of the scenario's.
+                    let mut params: Vec<(serde_saphyr::Spanned<String>, Value)> = ssp
+                        .parameters
+                        .into_iter()
+                        .map(|(n, v)| (serde_saphyr::Spanned { value: n, ..ssp_name.clone() }, v))
+                        .collect();
+                    params.append(&mut file.parameters.0);
+                    file.parameters.0 = params;
+                    file.start_time = file.start_time.or(ssp.start_time);
+                    file.stop_time = file.stop_time.or(ssp.stop_time);
+                    model
+                }
+            },
             (Some(f), Some(_)) => {
                 return Err(invalid(vec![issue_at(
                     f,
@@ -192,31 +218,85 @@ impl Plan {
     }
 }
 
-/// Checks a system's instances and connections and wires them ([`crate::system::assemble`]).
-fn system_model(sys: &model::SystemFile, members: Vec<Member>) -> Result<Model, Vec<Issue>> {
+/// The system of an SSP archive: its components (FMUs extracted from it and opened), checked and
+/// wired like a system of the scenario file, and what the archive says besides.
+fn ssp_model(
+    sys: &model::SystemFile,
+    ssp_name: &serde_saphyr::Spanned<String>,
+    base: &Path,
+    path: &Path,
+) -> Result<(Model, crate::system::ssp::SspSystem), PlanError> {
+    use crate::system::ssp;
+    let line = ssp_name.referenced.line();
+    let invalid = |issues| PlanError::Invalid { path: path.to_path_buf(), issues };
+    if !sys.instances.0.is_empty() || !sys.connections.is_empty() {
+        return Err(invalid(vec![issue_at(
+            ssp_name,
+            "system.ssp gives the instances and connections; system.instances and system.connections must be left out"
+                .into(),
+        )]));
+    }
+    let ssp_path = base.join(&ssp_name.value);
+    let ssp_err = |source| PlanError::Ssp { scenario: path.to_path_buf(), line, source };
+    let archive = ssp::read(&ssp_path).map_err(ssp_err)?;
+    let dir = tempfile::Builder::new().prefix("fmurunner-ssp-").tempdir().map_err(|e| {
+        ssp_err(ssp::SspError { path: ssp_path.clone(), message: format!("cannot create a temporary folder: {e}") })
+    })?;
+    let mut members = Vec::new();
+    for c in &archive.components {
+        let sub = dir.path().join(&c.name);
+        let _ = std::fs::create_dir_all(&sub);
+        let file = ssp::extract_fmu(&ssp_path, &c.source, &sub).map_err(ssp_err)?;
+        let named = ssp_path.join(&c.source);
+        let mut fmu = Fmu::open(&file).map_err(|source| PlanError::Fmu {
+            scenario: path.to_path_buf(),
+            fmu: named.clone(),
+            line,
+            source,
+        })?;
+        fmu.path = named;
+        members.push(Member { name: c.name.clone(), fmu });
+    }
+    let here = (ssp_name.referenced.line(), ssp_name.referenced.column());
+    let locate = |k: usize, _end: u8| {
+        let (from, to) = &archive.connections[k];
+        (here.0, here.1, format!("in {} (SystemStructure.ssd, connection {from} -> {to})", ssp_path.display()))
+    };
+    let model = system_model(sys, members, &archive.connections, &locate).map_err(invalid)?;
+    Ok((model, archive))
+}
+
+/// Checks a system's instances and connections and wires them ([`crate::system::assemble`]);
+/// `locate` gives the line, column and context of a connection's end for a message.
+fn system_model(
+    sys: &model::SystemFile,
+    members: Vec<Member>,
+    written: &[(String, String)],
+    locate: &dyn Fn(usize, u8) -> (u64, u64, String),
+) -> Result<Model, Vec<Issue>> {
     let mut issues = Vec::new();
-    if sys.instances.0.is_empty() {
-        issues.push(Issue { line: 0, column: 0, message: "system.instances names no instance".into() });
+    if members.is_empty() {
+        issues.push(Issue { line: 0, column: 0, message: "the system has no instance".into() });
     }
     let mut multiples = Vec::new();
-    for (name, inst) in &sys.instances.0 {
-        let ok = !name.value.is_empty() && name.value.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    for m in &members {
+        let spanned = sys.instances.0.iter().find(|(n, _)| n.value == m.name);
+        let ok = !m.name.is_empty() && m.name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
         if !ok {
-            issues.push(issue_at(
-                name,
-                format!("instance name '{}' must be letters, digits and '_' (it prefixes the variables)", name.value),
-            ));
+            let message =
+                format!("instance name '{}' must be letters, digits and '_' (it prefixes the variables)", m.name);
+            issues.push(match spanned {
+                Some((n, _)) => issue_at(n, message),
+                None => Issue { line: 0, column: 0, message },
+            });
         }
-        multiples.push(match &inst.step_multiple {
+        multiples.push(match spanned.and_then(|(_, i)| i.step_multiple.as_ref()) {
             None => 1,
             Some(d) if d.value >= 1 && d.value <= 1_000_000 => d.value as u64,
             Some(d) => {
                 issues.push(issue_at(
                     d,
-                    format!(
-                        "step_multiple of '{}' must be a whole number from 1 to 1000000, got {}",
-                        name.value, d.value
-                    ),
+                    format!("step_multiple of '{}' must be a whole number from 1 to 1000000, got {}", m.name, d.value),
                 ));
                 1
             }
@@ -225,19 +305,16 @@ fn system_model(sys: &model::SystemFile, members: Vec<Member>) -> Result<Model, 
     if !issues.is_empty() {
         return Err(issues);
     }
-    let written: Vec<crate::system::ConnectionText> = sys
-        .connections
-        .iter()
-        .map(|c| crate::system::ConnectionText { from: &c.from.value, to: &c.to.value })
-        .collect();
-    match crate::system::assemble(&members, &multiples, &written, sys.algorithm, sys.parallel, sys.loops) {
+    let texts: Vec<crate::system::ConnectionText> =
+        written.iter().map(|(from, to)| crate::system::ConnectionText { from, to }).collect();
+    match crate::system::assemble(&members, &multiples, &texts, sys.algorithm, sys.parallel, sys.loops) {
         Ok(wiring) => Ok(Model::system(members, wiring)),
         Err(found) => Err(found
             .into_iter()
             .map(|w| match w.connection {
                 Some(k) => {
-                    let c = &sys.connections[k];
-                    issue_at(if w.end == 0 { &c.from } else { &c.to }, format!("in system.connections: {}", w.message))
+                    let (line, column, context) = locate(k, w.end);
+                    Issue { line, column, message: format!("{context}: {}", w.message) }
                 }
                 None => Issue { line: 0, column: 0, message: w.message },
             })
@@ -371,6 +448,15 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
                     }
                     Err(i) => issues.push(i),
                 }
+            }
+        }
+    }
+
+    // A system's connections are recorded too, as their destinations receive them.
+    if let Some(w) = &model.wiring {
+        for c in &w.connections {
+            if let Some(v) = md.variable(&c.to.name) {
+                push_rec(v, &mut recorded);
             }
         }
     }

@@ -178,8 +178,13 @@ pub struct ConnectionFile {
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SystemFile {
+    /// An SSP archive (relative to the scenario file) whose system this is: its components are
+    /// the instances, its connections and parameter bindings are used (the scenario's own
+    /// `parameters` override the bindings). Not with `instances` or `connections`.
+    pub ssp: Option<Spanned<String>>,
     /// Instance name -> its FMU; names are letters, digits and `_`, and prefix the variables
     /// (`plant.depth`).
+    #[serde(default)]
     pub instances: SpannedMap<InstanceFile>,
     #[serde(default)]
     pub connections: Vec<ConnectionFile>,

@@ -194,13 +194,94 @@ impl<W: Write + Seek> Seek for PosWriter<W> {
 
 pub struct CaseWriter<W: Write + Seek> {
     writer: mcap::Writer<PosWriter<W>>,
+    streams: Vec<Stream>,
+    format: Format,
+    buf: Vec<u8>,
+}
+
+/// One channel and the part of each sample it carries.
+struct Stream {
     channel: u16,
     sequence: u32,
-    format: Format,
     slots: Vec<Slot>,
     /// JSON: the keys in the order they are written, each with its value's slot.
     json_keys: Vec<(Vec<u8>, Option<Slot>)>,
-    buf: Vec<u8>,
+}
+
+/// A channel of the file: its topic, its message type and the recorded variables it carries,
+/// each under a label (the field's name before [`field_names`] makes it a ros2msg field).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Topic {
+    pub topic: String,
+    /// The message type: `fmurunner/msg/<type>` (ros2msg) or `fmurunner.<type>` (JSON).
+    pub message_type: String,
+    /// (index into the recorded variables, label).
+    pub fields: Vec<(usize, String)>,
+}
+
+impl Topic {
+    /// The one channel of a single FMU's file: [`TOPIC`], every recorded variable by its name.
+    pub fn outputs(recorded: &[VarRef]) -> Topic {
+        Topic {
+            topic: TOPIC.into(),
+            message_type: "Outputs".into(),
+            fields: recorded.iter().enumerate().map(|(i, r)| (i, r.name.clone())).collect(),
+        }
+    }
+}
+
+/// The channels of a case's file: [`Topic::outputs`] for one FMU; for a system, one topic
+/// `/<instance>/outputs` per instance with recorded variables (labelled by the instance's own
+/// names) and `/connections`, each connection's value as its destination input received it
+/// (labelled `from -> to`).
+pub fn topics(plan: &Plan) -> Vec<Topic> {
+    let Some(w) = &plan.model.wiring else {
+        return vec![Topic::outputs(&plan.recorded)];
+    };
+    let mut out = Vec::new();
+    for spec in &w.instances {
+        let prefix = format!("{}.", spec.name);
+        let fields: Vec<(usize, String)> = plan
+            .recorded
+            .iter()
+            .enumerate()
+            .filter_map(|(i, r)| r.name.strip_prefix(&prefix).map(|local| (i, local.to_string())))
+            .collect();
+        if !fields.is_empty() {
+            out.push(Topic {
+                topic: format!("/{}/outputs", spec.name),
+                message_type: format!("{}Outputs", camel(&spec.name)),
+                fields,
+            });
+        }
+    }
+    let conns: Vec<(usize, String)> = w
+        .connections
+        .iter()
+        .filter_map(|c| plan.recorded.iter().position(|r| r.name == c.to.name).map(|i| (i, c.label())))
+        .collect();
+    if !conns.is_empty() {
+        out.push(Topic { topic: "/connections".into(), message_type: "Connections".into(), fields: conns });
+    }
+    out
+}
+
+/// `wing_2a` -> `Wing2a`: a ros2msg type name part.
+fn camel(name: &str) -> String {
+    let mut out = String::new();
+    let mut up = true;
+    for c in name.chars() {
+        if c.is_ascii_alphanumeric() {
+            out.push(if up { c.to_ascii_uppercase() } else { c });
+            up = false;
+        } else {
+            up = true;
+        }
+    }
+    if !out.starts_with(|c: char| c.is_ascii_alphabetic()) {
+        out.insert(0, 'I');
+    }
+    out
 }
 
 pub const TOPIC: &str = "/outputs";
@@ -265,6 +346,19 @@ impl<W: Write + Seek> CaseWriter<W> {
         recorded: &[VarRef],
         model_identifier: &str,
     ) -> Result<Self, mcap::McapError> {
+        Self::with_topics(out, format, compression, framing, recorded, &[Topic::outputs(recorded)], model_identifier)
+    }
+
+    /// A writer with one channel per topic, each carrying its fields of every sample.
+    pub fn with_topics(
+        out: W,
+        format: Format,
+        compression: Compression,
+        framing: Framing,
+        recorded: &[VarRef],
+        topics: &[Topic],
+        model_identifier: &str,
+    ) -> Result<Self, mcap::McapError> {
         let opts = mcap::WriteOptions::new()
             .compression(match compression {
                 Compression::Zstd => Some(mcap::Compression::Zstd),
@@ -283,54 +377,73 @@ impl<W: Write + Seek> CaseWriter<W> {
             })
             .library(format!("fmurunner {}", env!("CARGO_PKG_VERSION")));
         let mut writer = opts.create(PosWriter::new(out))?;
-        let fields = field_names(recorded);
-        let schema = match format {
-            Format::Ros2msg => {
-                writer.add_schema("fmurunner/msg/Outputs", "ros2msg", ros2msg_schema(recorded, &fields).as_bytes())?
-            }
-            Format::Json => writer.add_schema("fmurunner.Outputs", "jsonschema", json_schema(recorded).as_bytes())?,
-        };
-        let mut meta = BTreeMap::new();
-        meta.insert("model_identifier".to_string(), model_identifier.to_string());
-        meta.insert(
-            "field.time".to_string(),
-            serde_json::json!({"variable": null, "unit": "s", "type": "Real", "description": "simulated time"})
-                .to_string(),
-        );
-        for (r, f) in recorded.iter().zip(&fields) {
-            let key = match format {
-                Format::Ros2msg => f.clone(),
-                Format::Json => r.name.clone(),
+        let (all_slots, _) = slots(recorded);
+        let mut streams = Vec::new();
+        for t in topics {
+            // The topic's variables under their labels.
+            let sub: Vec<VarRef> =
+                t.fields.iter().map(|(i, label)| VarRef { name: label.clone(), ..recorded[*i].clone() }).collect();
+            let fields = field_names(&sub);
+            let schema = match format {
+                Format::Ros2msg => writer.add_schema(
+                    &format!("fmurunner/msg/{}", t.message_type),
+                    "ros2msg",
+                    ros2msg_schema(&sub, &fields).as_bytes(),
+                )?,
+                Format::Json => writer.add_schema(
+                    &format!("fmurunner.{}", t.message_type),
+                    "jsonschema",
+                    json_schema(&sub).as_bytes(),
+                )?,
             };
+            let mut meta = BTreeMap::new();
+            meta.insert("model_identifier".to_string(), model_identifier.to_string());
             meta.insert(
-                format!("field.{key}"),
-                serde_json::json!({"variable": r.name, "unit": r.unit, "type": r.var_type.as_str(), "value_reference": r.value_reference}).to_string(),
+                "field.time".to_string(),
+                serde_json::json!({"variable": null, "unit": "s", "type": "Real", "description": "simulated time"})
+                    .to_string(),
             );
+            for ((i, label), f) in t.fields.iter().zip(&fields) {
+                let r = &recorded[*i];
+                let key = match format {
+                    Format::Ros2msg => f.clone(),
+                    Format::Json => label.clone(),
+                };
+                meta.insert(
+                    format!("field.{key}"),
+                    serde_json::json!({"variable": r.name, "unit": r.unit, "type": r.var_type.as_str(), "value_reference": r.value_reference}).to_string(),
+                );
+            }
+            let encoding = match format {
+                Format::Ros2msg => "cdr",
+                Format::Json => "json",
+            };
+            let channel = writer.add_channel(schema, &t.topic, encoding, &meta)?;
+            let slots: Vec<Slot> = t.fields.iter().map(|(i, _)| all_slots[*i]).collect();
+            let json_keys = if format == Format::Json { json_keys(&slots, &sub) } else { Vec::new() };
+            streams.push(Stream { channel, sequence: 0, slots, json_keys });
         }
-        let encoding = match format {
-            Format::Ros2msg => "cdr",
-            Format::Json => "json",
-        };
-        let channel = writer.add_channel(schema, TOPIC, encoding, &meta)?;
-        let (slots, _) = slots(recorded);
-        let json_keys = if format == Format::Json { json_keys(&slots, recorded) } else { Vec::new() };
-        Ok(Self { writer, channel, sequence: 0, format, slots, json_keys, buf: Vec::with_capacity(256) })
+        Ok(Self { writer, streams, format, buf: Vec::with_capacity(256) })
     }
 
+    /// One message per topic at `time`.
     pub fn write_sample(&mut self, time: f64, sample: &Sample) -> Result<(), mcap::McapError> {
-        match self.format {
-            Format::Ros2msg => encode_cdr(time, sample, &self.slots, &mut self.buf),
-            Format::Json => encode_json(time, sample, &self.json_keys, &mut self.buf),
-        }
         let ns = log_time_ns(time);
-        let header = mcap::records::MessageHeader {
-            channel_id: self.channel,
-            sequence: self.sequence,
-            log_time: ns,
-            publish_time: ns,
-        };
-        self.sequence += 1;
-        self.writer.write_to_known_channel(&header, &self.buf)
+        for st in &mut self.streams {
+            match self.format {
+                Format::Ros2msg => encode_cdr(time, sample, &st.slots, &mut self.buf),
+                Format::Json => encode_json(time, sample, &st.json_keys, &mut self.buf),
+            }
+            let header = mcap::records::MessageHeader {
+                channel_id: st.channel,
+                sequence: st.sequence,
+                log_time: ns,
+                publish_time: ns,
+            };
+            st.sequence += 1;
+            self.writer.write_to_known_channel(&header, &self.buf)?;
+        }
+        Ok(())
     }
 
     pub fn metadata(&mut self, name: &str, metadata: BTreeMap<String, String>) -> Result<(), mcap::McapError> {
@@ -383,8 +496,17 @@ impl Recorder for McapRecorder {
     fn start(&mut self, plan: &Plan, case: &Case, model_identifier: &str) -> Result<(), RecordError> {
         let file = File::create(&self.path).map_err(|e| RecordError::io(self.path.display(), &e))?;
         let at = |e: mcap::McapError| RecordError::from(e).at(&self.path);
-        let mut writer =
-            CaseWriter::new(file, plan.format, plan.compression, &plan.recorded, model_identifier).map_err(at)?;
+        let (format, compression, framing) = (plan.format, plan.compression, Framing::default());
+        let mut writer = CaseWriter::with_topics(
+            file,
+            format,
+            compression,
+            framing,
+            &plan.recorded,
+            &topics(plan),
+            model_identifier,
+        )
+        .map_err(at)?;
         writer.metadata("case", case_metadata(plan, case, model_identifier)).map_err(at)?;
         if plan.scenario_text.len() <= SCENARIO_ATTACHMENT_MAX_BYTES {
             writer.attach("scenario.yaml", "application/yaml", plan.scenario_text.as_bytes()).map_err(at)?;

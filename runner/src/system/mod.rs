@@ -14,6 +14,7 @@
 //! connections ([`graph`]).
 pub mod graph;
 pub mod master;
+pub mod ssp;
 
 use std::sync::Arc;
 
