@@ -132,8 +132,8 @@ fn initialisation_propagates_connected_values_before_the_first_step() {
 fn an_instance_with_a_step_multiple_steps_every_kth_point_over_k_steps() {
     // Jacobi, c stepping every 2nd point over 2 h: at even k it integrates the u delivered after
     // step k - 1, 2 a.x(t_{k-1}) = 2 (k - 1) h (0 at k = 0), over 2h, so with m = n/2,
-    // c.x(t_n) = sum_{j=1}^{m-1} 2h * 2 (2j - 1) h = 4 h^2 (m - 1)^2, and at the odd point after
-    // an even k it already holds its value at t_{k+2}.
+    // c.x(t_n) = sum_{j=1}^{m-1} 2h * 2 (2j - 1) h = 4 h^2 (m - 1)^2; at the odd point inside a
+    // macro step it is recorded at its value of the step's start (m = floor(n/2)).
     let d = tempfile::tempdir().unwrap();
     let h = 1.0;
     let p = system_scenario(d.path(), &chain(10.0, h, "", 2));
@@ -141,9 +141,28 @@ fn an_instance_with_a_step_multiple_steps_every_kth_point_over_k_steps() {
     assert_eq!(result.status, fmu_runner::sim::CaseStatus::Passed, "{:?}", result.error);
     let cx = column(&keep, 4);
     for (n, &x) in cx.iter().enumerate() {
-        let m = n.div_ceil(2) as f64; // at odd n the macro step to n + 1 is already done
+        let m = (n / 2) as f64;
         let want = if m < 1.0 { 0.0 } else { 4.0 * h * h * (m - 1.0) * (m - 1.0) };
         assert_eq!(x, want, "c.x at t = {n}: {cx:?}");
+    }
+}
+
+#[test]
+fn a_decimated_source_passes_its_outputs_on_when_its_macro_step_ends() {
+    // a steps every 2nd point over 2h: a.x(t) = t at its own step ends, and b.u receives it at
+    // the exchange where a's macro step ends, never the value of a time still ahead: b.u(t_n) =
+    // 2h floor(n/2), and a.x is recorded the same (held inside its macro step).
+    let d = tempfile::tempdir().unwrap();
+    let h = 0.5;
+    let body =
+        chain(5.0, h, "", 1).replace("a: { fmu: '{integrator}' }", "a: { fmu: '{integrator}', step_multiple: 2 }");
+    for algorithm in ["jacobi", "gauss-seidel"] {
+        let p = system_scenario(d.path(), &body.replace("stop_time", &format!("  algorithm: {algorithm}\nstop_time")));
+        let (keep, _) = run_in_process(&p, 0);
+        for (n, (_, s)) in keep.points.iter().enumerate() {
+            assert_eq!(s.reals[0], 2.0 * h * (n / 2) as f64, "{algorithm}: a.x at point {n}");
+            assert_eq!(s.reals[1], 2.0 * h * (n / 2) as f64, "{algorithm}: b.u at point {n}");
+        }
     }
 }
 
@@ -350,9 +369,13 @@ fn a_system_case_file_has_a_topic_per_instance_and_the_connections() {
     assert_eq!(topics, ["/a/outputs", "/b/outputs", "/c/outputs", "/connections"]);
     // Every output of each instance by its own name, and the inputs its connections drive.
     let keys = |t: &str| -> Vec<String> { by_topic[t][0].as_object().unwrap().keys().cloned().collect() };
-    assert_eq!(keys("/a/outputs"), ["time", "x"]);
+    // The integrator's own output `time` is renamed time_2: `time` is the message's.
+    assert_eq!(keys("/a/outputs"), ["time", "time_2", "x"]);
     assert_eq!(keys("/b/outputs"), ["n_plus_one", "not_b", "time", "u", "y"]);
-    assert_eq!(keys("/c/outputs"), ["time", "u", "x"]);
+    assert_eq!(keys("/c/outputs"), ["time", "time_2", "u", "x"]);
+    for (n, m) in by_topic["/a/outputs"].iter().enumerate() {
+        assert_eq!((m["time"].as_f64(), m["time_2"].as_f64()), (Some(n as f64), Some(n as f64)));
+    }
     assert_eq!(keys("/connections"), ["a.x -> b.u", "b.y -> c.u", "time"]);
     // A connection carries its source's output as read at the exchange: for a.x (no
     // feedthrough) the recorded output itself; for b.y, read before the exchange set b.u, twice

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Builds the release cdylib and packs target/fmu/Glider.fmu (later stages and tests use it).
+# Builds the release cdylibs and packs target/fmu/Glider.fmu and target/fmu/Ocean.fmu (later
+# stages and tests use them).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 cargo run --release -p glider --bin pack-fmu -- target/fmu/Glider.fmu
+cargo run --release -p glider --bin pack-fmu -- --model ocean target/fmu/Ocean.fmu

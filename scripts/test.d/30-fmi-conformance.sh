@@ -9,3 +9,31 @@ PY="${GLIDER_PYTHON:-target/venv/bin/python}"
 cargo run --release -p glider --bin pack-fmu -- target/fmu/Glider.fmu
 cargo build --release -p glider --bin drive-fmu
 "$PY" tests/python/test_fmpy.py target/fmu/Glider.fmu target/release/drive-fmu
+
+# The Ocean FMU (same export layer, packed by the same command): fmpy validates it with no
+# problem and simulates it; its outputs follow the model's closed form (docs/systems.md).
+cargo run --release -p glider --bin pack-fmu -- --model ocean target/fmu/Ocean.fmu
+"$PY" - target/fmu/Ocean.fmu <<'PY'
+import math, sys
+import numpy as np
+from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
+fmu = sys.argv[1]
+problems = validate_fmu(fmu)
+print("Ocean: fmpy validation problems:", len(problems))
+assert not problems, problems
+depth = np.array([(0.0, 0.0), (100.0, 200.0)], dtype=[("time", np.float64), ("depth", np.float64)])
+p = {"tide.amplitude_x": 0.3, "tide.period": 400.0, "tide.phase": 0.5, "current.mean_x": 0.05, "current.shear_x": -1e-4}
+r = simulate_fmu(fmu, start_time=0.0, stop_time=100.0, output_interval=10.0, start_values=p, input=depth,
+                 output=["current.x", "temperature", "density"])
+for row in r:
+    t = row["time"]
+    # fmpy sets the input (linear in time) at each step's start, 10 s before the point it records
+    # after the step: the outputs, which depend directly on the depth, carry that depth.
+    z = 2.0 * max(t - 10.0, 0.0)
+    want = 0.05 - 1e-4 * z + 0.3 * math.cos(2 * math.pi * t / 400.0 + 0.5)
+    assert abs(row["current.x"] - want) < 1e-12, (t, row["current.x"], want)
+    assert abs(row["temperature"] - (4.0 + 11.0 * math.exp(-z / 200.0))) < 1e-12, (t, row["temperature"])
+    assert 1020.0 < row["density"] < 1030.0, (t, row["density"])
+print(f"Ocean: {len(r)} points of current and temperature on the closed form to 1e-12")
+PY

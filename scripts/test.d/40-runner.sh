@@ -86,3 +86,35 @@ for w in ["1", "5", "6"]:
     assert err["rosenbrock"] < 1e-4 and err["rosenbrock"] < err["rk4-default"], (w, err)
     print(f"integrators, KMOU case {w}: error-controlled {err['rosenbrock']:.1e}, RK4 default {err['rk4-default']:.1e} from RK4 at 0.02 s")
 PY
+
+# Systems. The fixture chain (decimated source and destination, Integer and Boolean connections,
+# a feedthrough chain) written as SSP runs in libcosim (libcosimpy) and in fmu-runner with the
+# same Jacobi algorithm and step: every output equal to 1e-12 at every point, the outputs with
+# direct feedthrough one point later in libcosim (its observer records before it sets inputs).
+cat > "$OUT/fixtures/chain.yaml" <<'YAML'
+system:
+  instances:
+    a: { fmu: integrator.fmu, step_multiple: 2 }
+    b: { fmu: gain.fmu }
+    c: { fmu: integrator.fmu, step_multiple: 3 }
+    g1: { fmu: gain.fmu }
+    g2: { fmu: gain.fmu }
+  connections:
+    - { from: a.x, to: b.u }
+    - { from: b.y, to: c.u }
+    - { from: c.x, to: g1.u }
+    - { from: g1.n_plus_one, to: g2.n }
+    - { from: g1.not_b, to: g2.b }
+stop_time: 6.0
+step: 0.5
+format: json
+parameters: { a.u: 1.0, a.x0: 1.0, b.k: 3.0, g1.n: 40, g1.b: true }
+YAML
+"$R" ssp "$OUT/fixtures/chain.yaml" -o "$OUT/chain.ssp"
+"$R" run "$OUT/fixtures/chain.yaml" -o "$OUT/chain-runner"
+"$PY" tests/fixtures/libcosim_run.py "$OUT/chain.ssp" "$OUT/chain-libcosim.csv" --step 0.5 --stop 6
+"$PY" tests/fixtures/libcosim_parity.py "$OUT/chain.ssp" "$OUT/chain-runner" "$OUT/chain-libcosim.csv"
+# The glider in its ocean (two FMUs of ours): the system study, every case file readable.
+cargo run --release -p glider --bin pack-fmu -- --model ocean target/fmu/Ocean.fmu
+"$R" run scenarios/system-tide.yaml -o "$OUT/system-tide" -j 2
+"$PY" tests/fixtures/check_mcap.py "$OUT/system-tide"

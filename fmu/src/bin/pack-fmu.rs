@@ -1,5 +1,6 @@
 //! Builds `Glider.fmu`: `cargo run --release -p glider --bin pack-fmu [-- OUT.fmu]`
-//! (default `target/fmu/Glider.fmu`). Packs the root modelDescription.xml (refusing to pack if it
+//! (default `target/fmu/Glider.fmu`), or with `-- --model ocean [OUT.fmu]` the ocean environment
+//! `Ocean.fmu` (default `target/fmu/Ocean.fmu`), built with the same export layer. Packs the root modelDescription.xml (refusing to pack if it
 //! drifted from the variable table), the release cdylib as binaries/linux64/Glider.so, the
 //! generated documentation and resources/. Writes to a temporary name and renames when complete.
 //! The packed binary carries no debug info; it is kept beside the FMU (`Glider.so.debug`).
@@ -9,25 +10,91 @@ use glider::fmi::GliderSlave;
 use std::io::Write;
 use std::path::PathBuf;
 
+/// One FMU this command packs: its package, its cdylib, its committed model description and
+/// the command that regenerates it from the variable table.
+struct Target {
+    package: &'static str,
+    lib_file: &'static str,
+    /// The committed description, relative to the repository root.
+    xml: &'static str,
+    /// The variable table's description (the packed one must equal it).
+    table_xml: String,
+    /// How to regenerate the committed description.
+    regenerate: &'static str,
+    /// documentation/index.html, if the FMU has one.
+    documentation: Option<String>,
+}
+
+/// `--model NAME`: the glider (default) or the ocean environment.
+fn target(name: &str) -> Result<Target> {
+    match name {
+        "glider" => Ok(Target {
+            package: "glider",
+            lib_file: "libglider.so",
+            xml: "modelDescription.xml",
+            table_xml: GliderSlave::model().xml().to_string(),
+            regenerate: "cargo run -p glider --bin gen-model-description > modelDescription.xml",
+            documentation: Some(glider::fmi::documentation_html()),
+        }),
+        "ocean" => {
+            // The ocean's table lives in its own cdylib crate (linking it here would clash with the
+            // glider's fmi2 symbols): its generator prints it.
+            let o = std::process::Command::new(std::env::var("CARGO").unwrap_or("cargo".into()))
+                .args(["run", "-q", "-p", "glider-ocean", "--bin", "gen-ocean-description"])
+                .output()
+                .context("running the ocean's description generator")?;
+            if !o.status.success() {
+                bail!("gen-ocean-description failed: {}", String::from_utf8_lossy(&o.stderr));
+            }
+            Ok(Target {
+                package: "glider-ocean",
+                lib_file: "libocean.so",
+                xml: "fmu/ocean/modelDescription.xml",
+                table_xml: String::from_utf8(o.stdout).context("the ocean's description is not UTF-8")?,
+                regenerate: "cargo run -p glider-ocean --bin gen-ocean-description > fmu/ocean/modelDescription.xml",
+                documentation: None,
+            })
+        }
+        other => bail!("--model {other}: no such FMU; allowed: glider, ocean"),
+    }
+}
+
+/// The value of the first attribute `name` in the description (the root's guid, the
+/// CoSimulation element's modelIdentifier).
+fn root_attribute(xml: &str, name: &str) -> Result<String> {
+    let key = format!(" {name}=\"");
+    let start = xml.find(&key).with_context(|| format!("no {name} attribute in the model description"))? + key.len();
+    let len = xml[start..].find('"').context("an unterminated attribute")?;
+    Ok(xml[start..start + len].to_string())
+}
+
 fn main() -> Result<()> {
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
-    let out = std::env::args().nth(1).map(PathBuf::from).unwrap_or_else(|| root.join("target/fmu/Glider.fmu"));
-    let model = GliderSlave::model();
-
-    let xml_path = root.join("modelDescription.xml");
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let model = match args.iter().position(|a| a == "--model") {
+        Some(i) if i + 1 < args.len() => {
+            let m = args.remove(i + 1);
+            args.remove(i);
+            m
+        }
+        Some(_) => bail!("--model needs a name: glider or ocean"),
+        None => "glider".into(),
+    };
+    let t = target(&model)?;
+    let xml_path = root.join(t.xml);
     let committed = std::fs::read_to_string(&xml_path).with_context(|| format!("reading {}", xml_path.display()))?;
-    if committed != model.xml() {
-        bail!(
-            "{} differs from the variable table; regenerate it with\n  cargo run -p glider --bin gen-model-description > modelDescription.xml",
-            xml_path.display()
-        );
+    if committed != t.table_xml {
+        bail!("{} differs from the variable table; regenerate it with\n  {}", xml_path.display(), t.regenerate);
     }
-    let so = find_cdylib()?;
+    let guid = root_attribute(&committed, "guid")?;
+    let id = root_attribute(&committed, "modelIdentifier")?;
+    let out = args.first().map(PathBuf::from).unwrap_or_else(|| root.join(format!("target/fmu/{id}.fmu")));
+    let so = find_cdylib(t.package, t.lib_file)?;
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
     let so = stripped(&so, &out)?;
-    check_binary(&so, model.guid())?;
+    check_binary(&so, &guid)?;
     let so_bytes = std::fs::read(&so).with_context(|| format!("reading {}", so.display()))?;
 
     let tmp = out.with_extension("fmu.partial");
@@ -36,13 +103,14 @@ fn main() -> Result<()> {
         let f = std::fs::File::create(&tmp).with_context(|| format!("creating {}", tmp.display()))?;
         let mut z = zip::ZipWriter::new(f);
         let opt = zip::write::SimpleFileOptions::default().compression_method(zip::CompressionMethod::Deflated);
-        let id = model.info.model_identifier;
-        let files: Vec<(String, Vec<u8>)> = vec![
-            ("modelDescription.xml".into(), committed.into_bytes()),
+        let mut files: Vec<(String, Vec<u8>)> = vec![
+            ("modelDescription.xml".into(), committed.clone().into_bytes()),
             (format!("binaries/linux64/{id}.so"), so_bytes),
-            ("documentation/index.html".into(), glider::fmi::documentation_html().into_bytes()),
-            ("resources/README.txt".into(), format!("{id}.fmu resources directory (GUID {}). The model needs no resource files; fmi2Instantiate checks that this directory exists.\n", model.guid()).into_bytes()),
         ];
+        if let Some(doc) = &t.documentation {
+            files.push(("documentation/index.html".into(), doc.clone().into_bytes()));
+        }
+        files.push(("resources/README.txt".into(), format!("{id}.fmu resources directory (GUID {guid}). The model needs no resource files; fmi2Instantiate checks that this directory exists.\n").into_bytes()));
         for (name, data) in files {
             z.start_file(name.as_str(), opt).with_context(|| format!("adding {name}"))?;
             z.write_all(&data).with_context(|| format!("writing {name}"))?;
@@ -54,13 +122,8 @@ fn main() -> Result<()> {
         let _ = std::fs::remove_file(&tmp);
     }
     packed?;
-    println!(
-        "wrote {} (GUID {}, {} variables, binary {})",
-        out.display(),
-        model.guid(),
-        model.variables.len(),
-        so.display()
-    );
+    let variables = committed.matches("<ScalarVariable ").count();
+    println!("wrote {} (GUID {guid}, {variables} variables, binary {})", out.display(), so.display());
     Ok(())
 }
 
@@ -87,14 +150,14 @@ fn stripped(so: &std::path::Path, out: &std::path::Path) -> Result<PathBuf> {
 /// The cdylib of the same profile as this binary, (re)built now: `cargo run --bin pack-fmu`
 /// compiles the library but does not refresh `target/<profile>/libglider.so`, so building the
 /// lib target explicitly is what keeps a stale binary out of the FMU.
-fn find_cdylib() -> Result<PathBuf> {
+fn find_cdylib(package: &str, lib_file: &str) -> Result<PathBuf> {
     if let Ok(p) = std::env::var("GLIDER_CDYLIB") {
         return Ok(PathBuf::from(p));
     }
     let exe = std::env::current_exe()?;
     let dir = exe.parent().context("binary has no directory")?.to_path_buf();
     let mut cmd = std::process::Command::new(std::env::var("CARGO").unwrap_or("cargo".into()));
-    cmd.args(["build", "-p", "glider", "--lib"]);
+    cmd.args(["build", "-p", package, "--lib"]);
     if !cfg!(debug_assertions) {
         cmd.arg("--release");
     }
@@ -103,9 +166,9 @@ fn find_cdylib() -> Result<PathBuf> {
     }
     let st = cmd.status().context("running cargo build for the cdylib")?;
     if !st.success() {
-        bail!("cargo build -p glider --lib failed");
+        bail!("cargo build -p {package} --lib failed");
     }
-    let cand = dir.join("libglider.so");
+    let cand = dir.join(lib_file);
     if !cand.exists() {
         bail!("cdylib {} not found after cargo build", cand.display());
     }

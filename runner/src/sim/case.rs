@@ -455,18 +455,25 @@ fn run(
 ) -> Ran {
     let unstarted = |e: FmiError| Ran { end: Err(e.into()), progress: None, recorded: false };
     match (plan.model.composite(), &plan.model.wiring) {
-        (Some(composite), Some(wiring)) => match Master::new(composite, wiring, lib, plan.step) {
-            Ok(m) => {
-                log.extend(wiring.warnings.iter().map(|w| format!("[fmurunner] warning: {w}")));
-                run_on(m, plan, "system", case, recorder, cancel, log)
+        (Some(composite), Some(wiring)) => {
+            match Master::new(composite, wiring, lib, plan.step, &recorded_types(plan)) {
+                Ok(m) => {
+                    log.extend(wiring.warnings.iter().map(|w| format!("[fmurunner] warning: {w}")));
+                    run_on(m, plan, "system", case, recorder, cancel, log)
+                }
+                Err(e) => unstarted(e),
             }
-            Err(e) => unstarted(e),
-        },
+        }
         _ => match Instance::new(lib.libraries[0].clone(), &case.id, false) {
             Ok(i) => run_on(i, plan, &lib.libraries[0].model_identifier, case, recorder, cancel, log),
             Err(e) => unstarted(e),
         },
     }
+}
+
+/// The plan's recorded variables: (value reference, type).
+fn recorded_types(plan: &Plan) -> Vec<(u32, VarType)> {
+    plan.recorded.iter().map(|r| (r.value_reference, r.var_type)).collect()
 }
 
 /// Starts the recorder, simulates, terminates, finishes the recorder (not for a cancelled run);

@@ -266,6 +266,23 @@ pub fn topics(plan: &Plan) -> Vec<Topic> {
     out
 }
 
+/// The labels with `time` and repeats renamed `<label>_2`, `_3`, ...: a JSON message's keys.
+fn unique_labels<'a>(labels: impl Iterator<Item = &'a str>) -> Vec<String> {
+    let mut used: Vec<String> = vec!["time".into()];
+    labels
+        .map(|l| {
+            let mut cand = l.to_string();
+            let mut k = 2;
+            while used.contains(&cand) {
+                cand = format!("{l}_{k}");
+                k += 1;
+            }
+            used.push(cand.clone());
+            cand
+        })
+        .collect()
+}
+
 /// `wing_2a` -> `Wing2a`: a ros2msg type name part.
 fn camel(name: &str) -> String {
     let mut out = String::new();
@@ -380,9 +397,15 @@ impl<W: Write + Seek> CaseWriter<W> {
         let (all_slots, _) = slots(recorded);
         let mut streams = Vec::new();
         for t in topics {
-            // The topic's variables under their labels.
-            let sub: Vec<VarRef> =
-                t.fields.iter().map(|(i, label)| VarRef { name: label.clone(), ..recorded[*i].clone() }).collect();
+            // The topic's variables under their labels, made unique (a label `time` would be the
+            // message's own time).
+            let labels = unique_labels(t.fields.iter().map(|(_, l)| l.as_str()));
+            let sub: Vec<VarRef> = t
+                .fields
+                .iter()
+                .zip(&labels)
+                .map(|((i, _), label)| VarRef { name: label.clone(), ..recorded[*i].clone() })
+                .collect();
             let fields = field_names(&sub);
             let schema = match format {
                 Format::Ros2msg => writer.add_schema(
@@ -403,7 +426,7 @@ impl<W: Write + Seek> CaseWriter<W> {
                 serde_json::json!({"variable": null, "unit": "s", "type": "Real", "description": "simulated time"})
                     .to_string(),
             );
-            for ((i, label), f) in t.fields.iter().zip(&fields) {
+            for (((i, _), label), f) in t.fields.iter().zip(&labels).zip(&fields) {
                 let r = &recorded[*i];
                 let key = match format {
                     Format::Ros2msg => f.clone(),

@@ -80,7 +80,17 @@ fn find_cycle(
 /// loop) entered at its first-declared instance.
 pub fn instance_order(n: usize, connections: &[Connection]) -> Vec<usize> {
     let feeds = |a: usize, b: usize| a != b && connections.iter().any(|c| c.from.instance == a && c.to.instance == b);
-    order(n, feeds).0
+    let mut placed = vec![false; n];
+    let mut out = Vec::with_capacity(n);
+    while out.len() < n {
+        let ready = (0..n).find(|&b| !placed[b] && (0..n).all(|a| placed[a] || !feeds(a, b)));
+        // Stuck: every instance left is fed by another one left; the cycle is entered at the
+        // first-declared of them.
+        let b = ready.or_else(|| (0..n).find(|&b| !placed[b])).expect("an instance is left");
+        placed[b] = true;
+        out.push(b);
+    }
+    out
 }
 
 #[cfg(test)]
@@ -115,6 +125,20 @@ mod tests {
         let violated: Vec<(usize, usize)> =
             [(0, 1), (1, 2), (2, 0)].into_iter().filter(|&(a, b)| pos(a) > pos(b)).collect();
         assert_eq!(violated, vec![(c[2], c[0])]);
+    }
+
+    #[test]
+    fn instances_follow_their_sources_and_a_cycle_is_entered_at_its_first_declared() {
+        use super::super::{Connection, Port};
+        let port = |instance: usize| Port { instance, value_reference: 0, variable: 0, name: String::new() };
+        let c = |a: usize, b: usize| Connection { from: port(a), to: port(b), var_type: crate::fmu::VarType::Real };
+        // 2 feeds 0; 0 and 1 feed each other: 2 first, then the cycle from 0.
+        assert_eq!(instance_order(3, &[c(2, 0), c(0, 1), c(1, 0)]), vec![2, 0, 1]);
+        // A plant (0) and its ocean (1) feeding each other: the plant, declared first, steps first.
+        assert_eq!(instance_order(2, &[c(0, 1), c(1, 0)]), vec![0, 1]);
+        assert_eq!(instance_order(2, &[c(1, 0), c(0, 1)]), vec![0, 1]);
+        // A self-connection orders nothing.
+        assert_eq!(instance_order(2, &[c(1, 1), c(1, 0)]), vec![1, 0]);
     }
 
     #[test]

@@ -3,13 +3,19 @@
 //!
 //! Communication points are `t_k = t_0 + k h`, as for one FMU. At each one:
 //! - **Jacobi**: every instance due at `k` steps (on parallel threads if asked), then the outputs
-//!   of the instances that stepped are read, then set on the inputs they feed.
+//!   of the instances whose step ended are read, then set on the inputs they feed.
 //! - **Gauss-Seidel**: the instances step one by one in [`Wiring::order`]; after each step its
 //!   outputs are read and set on the inputs they feed, before the next instance steps.
 //!
 //! An instance with step multiple `d` is due at the points with `k mod d = 0` and steps from
-//! `t_k` to `t_{k+d}` (or to the stop time, if that is nearer), so its outputs are delivered at
-//! `t_{k+1}` already carrying `t_{k+d}`, as libcosim delivers a decimated simulator's.
+//! `t_k` to `t_{k+d}` (or to the stop time, if that is nearer). Its outputs are passed on when
+//! that macro step ends, at the exchange of `t_{k+d}` (never earlier than the time they carry),
+//! as libcosim passes on a decimated simulator's. (libcosim also holds a connection back until
+//! its destination is due, transferring only every lcm(d_source, d_destination) steps; here the
+//! destination's input is set at once and used at its next step, which is the same unless both
+//! multiples are above 1 and neither divides the other.) While its macro step is under way, what
+//! the case records of the instance is held at its values of the step's start, as libcosim's
+//! observers show a decimated simulator: a point never shows a value of a time still ahead.
 //!
 //! Initialisation: `fmi2SetupExperiment` and the case's values on every instance, then
 //! `fmi2EnterInitializationMode` on all, the connections propagated once in
@@ -36,9 +42,58 @@ pub struct Master<'p> {
     /// Communication steps taken.
     k: u64,
     due: Vec<bool>,
+    /// Instances whose macro step ends at the current exchange (their outputs are passed on).
+    ends: Vec<bool>,
+    /// Instances inside a macro step (stepped already to its end, which is still ahead): what is
+    /// recorded of them is held at its values of the macro step's start.
+    mid: Vec<bool>,
+    /// Per instance: its recorded variables (own value references, by type) and their held values.
+    held: Vec<Held>,
     /// The instance whose step ended in `Discard` (it may have terminated the simulation).
     discarded: Option<usize>,
     scratch: Vec<u32>,
+}
+
+/// The recorded variables of one instance and their values at the start of its macro step.
+#[derive(Default)]
+struct Held {
+    reals: Vec<(u32, f64)>,
+    ints: Vec<(u32, i32)>,
+    bools: Vec<(u32, bool)>,
+    strings: Vec<(u32, String)>,
+}
+
+impl Held {
+    /// Reads the current values of the held variables from `inst`.
+    fn take(&mut self, inst: &mut Instance) -> Result<(), FmiError> {
+        fn fill<T: Clone>(
+            list: &mut [(u32, T)],
+            get: impl FnOnce(&[u32], &mut [T]) -> Result<(), FmiError>,
+        ) -> Result<(), FmiError> {
+            let vrs: Vec<u32> = list.iter().map(|x| x.0).collect();
+            let mut vals: Vec<T> = list.iter().map(|x| x.1.clone()).collect();
+            get(&vrs, &mut vals)?;
+            for (slot, v) in list.iter_mut().zip(vals) {
+                slot.1 = v;
+            }
+            Ok(())
+        }
+        fill(&mut self.reals, |v, o| inst.get_real(v, o))?;
+        fill(&mut self.ints, |v, o| inst.get_integer(v, o))?;
+        fill(&mut self.bools, |v, o| inst.get_boolean(v, o))?;
+        fill(&mut self.strings, |v, o| inst.get_string(v, o))
+    }
+}
+
+/// The held values of `local` into `out`, if every one is held.
+fn from_held<T: Clone>(list: &[(u32, T)], local: &[u32], out: &mut [T]) -> bool {
+    for (o, vr) in out.iter_mut().zip(local) {
+        match list.iter().find(|x| x.0 == *vr) {
+            Some(x) => *o = x.1.clone(),
+            None => return false,
+        }
+    }
+    true
 }
 
 /// Tags an instance's failure with its name.
@@ -48,13 +103,32 @@ fn on(instance: &Instance, e: FmiError) -> FmiError {
 
 impl<'p> Master<'p> {
     /// Instantiates every member (instance names are the members' names); `step_s` is the
-    /// communication step the case's loop uses.
-    pub fn new(composite: &'p Composite, wiring: &'p Wiring, loaded: &Loaded, step_s: f64) -> Result<Self, FmiError> {
+    /// communication step the case's loop uses, `recorded` the composite value references (with
+    /// their types) the case records.
+    pub fn new(
+        composite: &'p Composite,
+        wiring: &'p Wiring,
+        loaded: &Loaded,
+        step_s: f64,
+        recorded: &[(u32, VarType)],
+    ) -> Result<Self, FmiError> {
         let mut instances = Vec::with_capacity(wiring.instances.len());
         for (spec, lib) in wiring.instances.iter().zip(&loaded.libraries) {
             let inst = Instance::new(lib.clone(), &spec.name, false)
                 .map_err(|e| FmiError::Member { instance: spec.name.clone(), source: Box::new(e) })?;
             instances.push(inst);
+        }
+        let mut held: Vec<Held> = (0..instances.len()).map(|_| Held::default()).collect();
+        for &(vr, ty) in recorded {
+            if let Some(&(i, local)) = composite.targets.get(vr as usize) {
+                let h = &mut held[i];
+                match ty {
+                    VarType::Real => h.reals.push((local, 0.0)),
+                    VarType::Integer | VarType::Enumeration => h.ints.push((local, 0)),
+                    VarType::Boolean => h.bools.push((local, false)),
+                    VarType::String => h.strings.push((local, String::new())),
+                }
+            }
         }
         let mut outgoing = vec![Vec::new(); instances.len()];
         for &c in &wiring.propagation {
@@ -62,6 +136,9 @@ impl<'p> Master<'p> {
         }
         Ok(Master {
             due: vec![false; instances.len()],
+            ends: vec![false; instances.len()],
+            mid: vec![false; instances.len()],
+            held,
             instances,
             wiring,
             targets: &composite.targets,
@@ -180,13 +257,13 @@ impl<'p> Master<'p> {
         let n = self.wiring.propagation.len();
         for j in 0..n {
             let c = self.wiring.propagation[j];
-            if self.due[self.wiring.connections[c].from.instance] {
+            if self.ends[self.wiring.connections[c].from.instance] {
                 self.read(c)?;
             }
         }
         for j in 0..n {
             let c = self.wiring.propagation[j];
-            if self.due[self.wiring.connections[c].from.instance] {
+            if self.ends[self.wiring.connections[c].from.instance] {
                 self.write(c)?;
             }
         }
@@ -196,10 +273,12 @@ impl<'p> Master<'p> {
     fn gauss_seidel(&mut self, t_s: f64, h_s: f64) -> Result<(), FmiError> {
         for j in 0..self.wiring.order.len() {
             let i = self.wiring.order[j];
-            if !self.due[i] {
+            if self.due[i] {
+                self.step_one(i, t_s, h_s)?;
+            }
+            if !self.ends[i] {
                 continue;
             }
-            self.step_one(i, t_s, h_s)?;
             for n in 0..self.outgoing[i].len() {
                 let c = self.outgoing[i][n];
                 self.read(c)?;
@@ -215,7 +294,7 @@ impl<'p> Master<'p> {
         &mut self,
         function: &'static str,
         vrs: &[u32],
-        mut f: impl FnMut(&mut Instance, &[u32], std::ops::Range<usize>) -> Result<(), FmiError>,
+        mut f: impl FnMut(&mut Instance, Option<&Held>, &[u32], std::ops::Range<usize>) -> Result<(), FmiError>,
     ) -> Result<(), FmiError> {
         let targets = self.targets;
         let target = |vr: u32| {
@@ -238,7 +317,8 @@ impl<'p> Master<'p> {
                 j += 1;
             }
             let inst = &mut self.instances[m];
-            f(inst, &self.scratch, i..j).map_err(|e| on(inst, e))?;
+            let held = self.mid[m].then_some(&self.held[m]);
+            f(inst, held, &self.scratch, i..j).map_err(|e| on(inst, e))?;
             i = j;
         }
         Ok(())
@@ -283,13 +363,27 @@ impl Simulator for Master<'_> {
         self.propagate()
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
+        // The last step (to the stop time) ends every macro step.
+        let at_stop = self.stop_s.is_some_and(|s| t + h >= s || (t + h - s).abs() <= 1e-9 * s.abs().max(t.abs()));
         for (i, spec) in self.wiring.instances.iter().enumerate() {
-            self.due[i] = self.k.is_multiple_of(spec.step_multiple);
+            let d = spec.step_multiple;
+            self.due[i] = self.k.is_multiple_of(d);
+            self.ends[i] = (self.k + 1).is_multiple_of(d) || at_stop;
+            if self.due[i] && !self.ends[i] {
+                // Stepped now to the end of its macro step: until then what is recorded of it
+                // stays at the values of this point.
+                let inst = &mut self.instances[i];
+                self.held[i].take(inst).map_err(|e| on(inst, e))?;
+                self.mid[i] = true;
+            }
         }
         let r = match self.wiring.algorithm {
             super::Algorithm::Jacobi => self.jacobi(t, h),
             super::Algorithm::GaussSeidel => self.gauss_seidel(t, h),
         };
+        for (mid, &end) in self.mid.iter_mut().zip(&self.ends) {
+            *mid &= !end;
+        }
         self.k += 1;
         r
     }
@@ -314,28 +408,40 @@ impl Simulator for Master<'_> {
         self.instances.iter().flat_map(|i| i.take_log()).collect()
     }
     fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
-        self.by_instance("fmi2GetReal", vr, |i, local, r| i.get_real(local, &mut out[r]))
+        self.by_instance("fmi2GetReal", vr, |i, held, local, r| match held {
+            Some(h) if from_held(&h.reals, local, &mut out[r.clone()]) => Ok(()),
+            _ => i.get_real(local, &mut out[r]),
+        })
     }
     fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<(), FmiError> {
-        self.by_instance("fmi2GetInteger", vr, |i, local, r| i.get_integer(local, &mut out[r]))
+        self.by_instance("fmi2GetInteger", vr, |i, held, local, r| match held {
+            Some(h) if from_held(&h.ints, local, &mut out[r.clone()]) => Ok(()),
+            _ => i.get_integer(local, &mut out[r]),
+        })
     }
     fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<(), FmiError> {
-        self.by_instance("fmi2GetBoolean", vr, |i, local, r| i.get_boolean(local, &mut out[r]))
+        self.by_instance("fmi2GetBoolean", vr, |i, held, local, r| match held {
+            Some(h) if from_held(&h.bools, local, &mut out[r.clone()]) => Ok(()),
+            _ => i.get_boolean(local, &mut out[r]),
+        })
     }
     fn get_string(&mut self, vr: &[u32], out: &mut [String]) -> Result<(), FmiError> {
-        self.by_instance("fmi2GetString", vr, |i, local, r| i.get_string(local, &mut out[r]))
+        self.by_instance("fmi2GetString", vr, |i, held, local, r| match held {
+            Some(h) if from_held(&h.strings, local, &mut out[r.clone()]) => Ok(()),
+            _ => i.get_string(local, &mut out[r]),
+        })
     }
     fn set_real(&mut self, vr: &[u32], v: &[f64]) -> Result<(), FmiError> {
-        self.by_instance("fmi2SetReal", vr, |i, local, r| i.set_real(local, &v[r]))
+        self.by_instance("fmi2SetReal", vr, |i, _, local, r| i.set_real(local, &v[r]))
     }
     fn set_integer(&mut self, vr: &[u32], v: &[i32]) -> Result<(), FmiError> {
-        self.by_instance("fmi2SetInteger", vr, |i, local, r| i.set_integer(local, &v[r]))
+        self.by_instance("fmi2SetInteger", vr, |i, _, local, r| i.set_integer(local, &v[r]))
     }
     fn set_boolean(&mut self, vr: &[u32], v: &[bool]) -> Result<(), FmiError> {
-        self.by_instance("fmi2SetBoolean", vr, |i, local, r| i.set_boolean(local, &v[r]))
+        self.by_instance("fmi2SetBoolean", vr, |i, _, local, r| i.set_boolean(local, &v[r]))
     }
     fn set_string(&mut self, vr: &[u32], v: &[String]) -> Result<(), FmiError> {
-        self.by_instance("fmi2SetString", vr, |i, local, r| i.set_string(local, &v[r]))
+        self.by_instance("fmi2SetString", vr, |i, _, local, r| i.set_string(local, &v[r]))
     }
 }
 

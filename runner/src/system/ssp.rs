@@ -339,9 +339,10 @@ pub fn extract_fmu(path: &Path, source: &str, dir: &Path) -> Result<PathBuf, Ssp
 /// What [`write`] writes: a system, its FMUs' files and one case's values.
 pub struct Export<'a> {
     pub name: &'a str,
-    /// (component name, FMU file on disk).
-    pub components: Vec<(&'a str, &'a Path)>,
-    pub connections: Vec<(&'a str, &'a str)>,
+    /// (component name, FMU file on disk, step multiple).
+    pub components: Vec<(&'a str, &'a Path, u64)>,
+    /// (`from`, `to`, the type's SSP name: Real, Integer or Boolean).
+    pub connections: Vec<(&'a str, &'a str, &'static str)>,
     /// (`component.variable`, value) set before initialisation.
     pub parameters: Vec<(&'a str, crate::scenario::Typed)>,
     pub start_time: f64,
@@ -353,7 +354,24 @@ fn esc(s: &str) -> String {
     quick_xml::escape::escape(s).into_owned()
 }
 
-/// The `.ssd` text of `x`; `sources[i]` is component i's FMU entry in the archive.
+/// `x` (s, non-negative) written so that a reader that truncates `x * 1e9` to whole nanoseconds,
+/// as libcosim does, gets the nearest nanosecond: the next doubles up are tried until it does.
+pub fn ns_exact(x: f64) -> String {
+    let want = (x * 1e9).round();
+    let mut y = x;
+    for _ in 0..8 {
+        if (y * 1e9).trunc() == want || y <= 0.0 {
+            break;
+        }
+        y = f64::from_bits(y.to_bits() + 1);
+    }
+    format!("{y:?}")
+}
+
+/// The `.ssd` text of `x`; `sources[i]` is component i's FMU entry in the archive. It is written
+/// as libcosim reads it: the `ssd:`, `ssc:`, `ssv:` and `osp:` prefixes, a connector (with its
+/// type) for every connected variable, the base step as the DefaultExperiment's
+/// `osp:FixedStepAlgorithm` and a step multiple as the component's `osp:StepSizeHint`.
 pub fn ssd_text(x: &Export, sources: &[String]) -> String {
     let mut s = String::new();
     s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
@@ -367,25 +385,51 @@ pub fn ssd_text(x: &Export, sources: &[String]) -> String {
         env!("CARGO_PKG_VERSION")
     ));
     s.push_str(&format!("  <ssd:System name=\"{}\">\n    <ssd:Elements>\n", esc(x.name)));
-    for (i, (c, _)) in x.components.iter().enumerate() {
+    for (i, (c, _, multiple)) in x.components.iter().enumerate() {
         s.push_str(&format!(
             "      <ssd:Component name=\"{}\" source=\"{}\" type=\"application/x-fmu-sharedlibrary\">\n",
             esc(c),
             esc(&sources[i])
         ));
+        // A connector for each end of a connection at this component, each once.
+        let mut connectors: Vec<(&str, &str, &str)> = Vec::new();
+        for (from, to, ty) in &x.connections {
+            for (end, kind) in [(from, "output"), (to, "input")] {
+                if let Some((e, var)) = end.split_once('.') {
+                    if e == *c && !connectors.iter().any(|k| k.0 == var) {
+                        connectors.push((var, kind, ty));
+                    }
+                }
+            }
+        }
+        if !connectors.is_empty() {
+            s.push_str("        <ssd:Connectors>\n");
+            for (var, kind, ty) in connectors {
+                s.push_str(&format!(
+                    "          <ssd:Connector name=\"{}\" kind=\"{kind}\"><ssc:{ty}/></ssd:Connector>\n",
+                    esc(var)
+                ));
+            }
+            s.push_str("        </ssd:Connectors>\n");
+        }
         let prefix = format!("{c}.");
-        let mine: Vec<&(&str, crate::scenario::Typed)> =
-            x.parameters.iter().filter(|(n, _)| n.starts_with(&prefix)).collect();
-        if !mine.is_empty() {
+        if x.parameters.iter().any(|(n, _)| n.starts_with(&prefix)) {
             s.push_str(&format!(
                 "        <ssd:ParameterBindings>\n          <ssd:ParameterBinding source=\"resources/{}.ssv\"/>\n        </ssd:ParameterBindings>\n",
                 esc(c)
             ));
         }
+        if *multiple > 1 {
+            s.push_str(&format!(
+                "        <ssd:Annotations>\n          <ssc:Annotation type=\"com.opensimulationplatform\">\n            \
+                 <osp:StepSizeHint value=\"{}\"/>\n          </ssc:Annotation>\n        </ssd:Annotations>\n",
+                ns_exact(*multiple as f64 * x.step)
+            ));
+        }
         s.push_str("      </ssd:Component>\n");
     }
     s.push_str("    </ssd:Elements>\n    <ssd:Connections>\n");
-    for (from, to) in &x.connections {
+    for (from, to, _) in &x.connections {
         let (se, sc) = from.split_once('.').unwrap_or((from, ""));
         let (ee, ec) = to.split_once('.').unwrap_or((to, ""));
         s.push_str(&format!(
@@ -396,17 +440,15 @@ pub fn ssd_text(x: &Export, sources: &[String]) -> String {
             esc(ec)
         ));
     }
-    s.push_str("    </ssd:Connections>\n");
+    s.push_str("    </ssd:Connections>\n  </ssd:System>\n");
     s.push_str(&format!(
-        "    <ssd:Annotations>\n      <ssc:Annotation type=\"com.opensimulationplatform\">\n        \
-         <osp:FixedStepMaster description=\"FixedStepAlgorithm\" stepSize=\"{:?}\"/>\n      </ssc:Annotation>\n    \
-         </ssd:Annotations>\n",
-        x.step
-    ));
-    s.push_str("  </ssd:System>\n");
-    s.push_str(&format!(
-        "  <ssd:DefaultExperiment startTime=\"{:?}\" stopTime=\"{:?}\"/>\n",
-        x.start_time, x.stop_time
+        "  <ssd:DefaultExperiment startTime=\"{}\" stopTime=\"{}\">\n    <ssd:Annotations>\n      \
+         <ssc:Annotation type=\"com.opensimulationplatform\">\n        <osp:Algorithm>\n          \
+         <osp:FixedStepAlgorithm baseStepSize=\"{}\"/>\n        </osp:Algorithm>\n      </ssc:Annotation>\n    \
+         </ssd:Annotations>\n  </ssd:DefaultExperiment>\n",
+        ns_exact(x.start_time),
+        ns_exact(x.stop_time),
+        ns_exact(x.step)
     ));
     s.push_str("</ssd:SystemStructureDescription>\n");
     s
@@ -447,7 +489,7 @@ pub fn write(x: &Export, out: &Path) -> Result<(), SspError> {
     // Each distinct FMU file once, under its own file name (numbered if two share one).
     let mut files: Vec<(&Path, String)> = Vec::new();
     let mut sources = Vec::new();
-    for (_, p) in &x.components {
+    for (_, p, _) in &x.components {
         if let Some((_, e)) = files.iter().find(|(q, _)| q == p) {
             sources.push(e.clone());
             continue;
@@ -472,7 +514,7 @@ pub fn write(x: &Export, out: &Path) -> Result<(), SspError> {
             z.write_all(data).map_err(|e| format!("cannot write {name}: {e}"))
         };
         add("SystemStructure.ssd", ssd_text(x, &sources).as_bytes())?;
-        for (c, _) in &x.components {
+        for (c, _, _) in &x.components {
             let prefix = format!("{c}.");
             if x.parameters.iter().any(|(n, _)| n.starts_with(&prefix)) {
                 add(&format!("resources/{c}.ssv"), ssv_text(c, x).as_bytes())?;
@@ -509,19 +551,30 @@ pub fn export_plan(plan: &crate::scenario::Plan, case: usize, out: &Path) -> Res
     if !plan.inputs.is_empty() {
         left_out.push(format!("{} input table(s): SSP has no input signals", plan.inputs.len()));
     }
-    for i in w.instances.iter().filter(|i| i.step_multiple > 1) {
-        left_out.push(format!(
-            "the step multiple {} of '{}': the OSP annotation has one step for all",
-            i.step_multiple, i.name
-        ));
-    }
     if w.algorithm != super::Algorithm::Jacobi {
         left_out.push("the algorithm gauss-seidel: the OSP fixed-step master is Jacobi".into());
     }
     let x = Export {
         name: plan.scenario_path.file_stem().and_then(|s| s.to_str()).unwrap_or("system"),
-        components: plan.model.members.iter().map(|m| (m.name.as_str(), m.fmu.path.as_path())).collect(),
-        connections: w.connections.iter().map(|k| (k.from.name.as_str(), k.to.name.as_str())).collect(),
+        components: plan
+            .model
+            .members
+            .iter()
+            .zip(&w.instances)
+            .map(|(m, i)| (m.name.as_str(), m.fmu.path.as_path(), i.step_multiple))
+            .collect(),
+        connections: w
+            .connections
+            .iter()
+            .map(|k| {
+                let ty = match k.var_type {
+                    crate::fmu::VarType::Real => "Real",
+                    crate::fmu::VarType::Boolean => "Boolean",
+                    _ => "Integer",
+                };
+                (k.from.name.as_str(), k.to.name.as_str(), ty)
+            })
+            .collect(),
         parameters: c.assignments.iter().map(|a| (a.name.as_str(), a.value.clone())).collect(),
         start_time: plan.start_time,
         stop_time: plan.stop_time,
@@ -534,6 +587,17 @@ pub fn export_plan(plan: &crate::scenario::Plan, case: usize, out: &Path) -> Res
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn times_are_written_so_truncating_readers_get_the_nanosecond() {
+        for x in [0.0, 0.1, 0.5, 4.1, 0.3, 12.345678901, 86_400.0] {
+            let y: f64 = ns_exact(x).parse().unwrap();
+            assert_eq!((y * 1e9).trunc(), (x * 1e9).round(), "{x} written as {y}");
+            assert!((y - x).abs() <= 4.0 * f64::EPSILON * x.max(1.0), "{x} moved to {y}");
+        }
+        // 4.1 * 1e9 truncates to 4099999999 as it stands.
+        assert_eq!((4.1f64 * 1e9).trunc(), 4_099_999_999.0);
+    }
 
     const SSD: &str = r#"<?xml version="1.0"?>
 <ssd:SystemStructureDescription version="1.0" name="s" xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues">
@@ -637,11 +701,11 @@ mod tests {
         let x = Export {
             name: "chain & co",
             components: vec![
-                ("a", Path::new("/f/integrator.fmu")),
-                ("b", Path::new("/f/gain.fmu")),
-                ("c", Path::new("/f/integrator.fmu")),
+                ("a", Path::new("/f/integrator.fmu"), 1),
+                ("b", Path::new("/f/gain.fmu"), 1),
+                ("c", Path::new("/f/integrator.fmu"), 3),
             ],
-            connections: vec![("a.x", "b.u"), ("b.y", "c.u")],
+            connections: vec![("a.x", "b.u", "Real"), ("b.y", "c.u", "Real")],
             parameters: vec![
                 ("a.u", Typed::Real(0.1)),
                 ("b.n", Typed::Integer(-3)),
@@ -661,6 +725,16 @@ mod tests {
             let c = name.strip_prefix("resources/").and_then(|n| n.strip_suffix(".ssv")).unwrap();
             Ok(Some(ssv_text(c, &x)))
         };
+        // libcosim's reading: a typed connector for each connected variable, the step multiple as
+        // a step size hint, the base step on the DefaultExperiment.
+        for want in [
+            r#"<ssd:Connector name="x" kind="output"><ssc:Real/></ssd:Connector>"#,
+            r#"<ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector>"#,
+            r#"<osp:StepSizeHint value="1.5"/>"#,
+            r#"<osp:FixedStepAlgorithm baseStepSize="0.5"/>"#,
+        ] {
+            assert!(ssd.contains(want), "{want} missing from\n{ssd}");
+        }
         let s = parse_ssd(&ssd, &mut files).unwrap();
         assert_eq!(s.name, "chain & co");
         assert_eq!(
