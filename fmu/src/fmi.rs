@@ -20,6 +20,11 @@ pub struct GliderSlave {
     /// The parameters the host set explicitly (by value reference): a change of `vehicle.preset`
     /// re-derives every other parameter and keeps these.
     pub explicit: HostSet,
+    /// The configuration `glider` was built from in initialization mode (a host that reads
+    /// outputs there, as a co-simulation master propagating its connections does, has it built
+    /// before fmi2ExitInitializationMode): the same configuration at the exit keeps that plant,
+    /// whose construction (the pitch-loop design) is most of an initialisation.
+    pub built_from: Option<Config>,
 }
 
 /// A set of value references per base type (a bitset over the table's references).
@@ -79,13 +84,18 @@ impl GliderSlave {
             out: Outputs::default(),
             start_time_s: 0.0,
             explicit: HostSet::default(),
+            built_from: None,
         }
     }
 
+    /// Builds the plant from the configuration, unless it was built from the same one already.
     fn build(&mut self, start_time_s: f64) -> Result<(), String> {
-        let g = Glider::new(&self.config).map_err(|e| e.to_string())?;
-        self.out = g.outputs();
-        self.glider = Some(g);
+        if self.glider.is_none() || self.built_from.as_ref() != Some(&self.config) {
+            let g = Glider::new(&self.config).map_err(|e| e.to_string())?;
+            self.out = g.outputs();
+            self.glider = Some(g);
+            self.built_from = Some(self.config.clone());
+        }
         self.start_time_s = start_time_s;
         Ok(())
     }
@@ -194,6 +204,8 @@ impl Fmi2Slave for GliderSlave {
                 g.restore_state(&bytes[10..]).map_err(|e| e.to_string())?;
                 self.out = g.outputs();
                 self.glider = Some(g);
+                // A restored plant is no plant of initialization mode: an exit rebuilds it.
+                self.built_from = None;
                 self.start_time_s = start;
                 self.explicit = explicit;
                 Ok(())
@@ -230,6 +242,25 @@ pub fn documentation_html() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A plant built in initialization mode is kept at the exit when the configuration is the
+    /// same, and rebuilt when a parameter changed in between.
+    #[test]
+    fn the_plant_built_in_initialization_mode_is_rebuilt_only_for_a_changed_configuration() {
+        let mut s = GliderSlave::new();
+        s.refresh(0.0).unwrap();
+        assert_eq!(s.built_from.as_ref(), Some(&s.config));
+        let depth0 = s.out.depth_m;
+        s.config.init.start_depth_m = depth0 + 40.0;
+        s.exit_initialization(0.0).unwrap();
+        assert_eq!(s.out.depth_m, depth0 + 40.0, "the changed initial depth reached the plant");
+        assert_eq!(s.built_from.as_ref(), Some(&s.config));
+        // Unchanged: the same plant, not a new one (a stepped plant stays where it is).
+        s.do_step(0.0, 100.0).unwrap();
+        let t = s.out.time_s;
+        s.build(0.0).unwrap();
+        assert_eq!(s.out.time_s, t);
+    }
 
     /// Leaving the flight envelope fails the step (fmi2Error) with the breach as its message;
     /// the outputs stay at the last communication point.
