@@ -17,7 +17,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET=${1:-60}
 shift || true
-ALL=(fmi_calls fmu_state model_description fmu_archive scenario)
+ALL=(fmi_calls fmu_state model_description fmu_archive scenario ssp)
 TARGETS=("${@:-${ALL[@]}}")
 export RUSTC_BOOTSTRAP=1
 export GLIDER_FMU=${GLIDER_FMU:-$PWD/target/fmu/Glider.fmu}

@@ -14,13 +14,8 @@ use std::sync::atomic::AtomicBool;
 use fmu_runner::scenario::Plan;
 use fmu_runner::sim::{execute, CaseStatus, NoRecorder};
 
-fn cpu_s() -> f64 {
-    let mut ru: libc::rusage = unsafe { std::mem::zeroed() };
-    // SAFETY: getrusage fills the struct.
-    unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut ru) };
-    let tv = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
-    tv(ru.ru_utime) + tv(ru.ru_stime)
-}
+mod common;
+use common::cpu_s;
 
 fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")

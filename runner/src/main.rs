@@ -252,6 +252,21 @@ fn print_plan(plan: &Plan, json: bool) {
         plan.cases.len(),
         plan.recorded.len()
     );
+    if let Some(w) = &plan.model.wiring {
+        println!("# system: {}{}", w.algorithm.as_str(), if w.parallel { ", parallel" } else { "" });
+        for (m, spec) in plan.model.members.iter().zip(&w.instances) {
+            println!(
+                "#   instance {}: {} (model {}, step multiple {})",
+                m.name,
+                m.fmu.path.display(),
+                m.fmu.description.co_simulation.model_identifier,
+                spec.step_multiple
+            );
+        }
+        for c in &w.connections {
+            println!("#   connection {}", c.label());
+        }
+    }
     for c in &plan.cases {
         let params: Vec<String> = c
             .assignments

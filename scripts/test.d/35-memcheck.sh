@@ -78,7 +78,7 @@ while read -r bin; do
   memcheck "$(basename "$bin")" "$bin" --test-threads=1 -q
 done < <(test_binaries -p fmi2-export --test call_states --test toy; test_binaries -p glider --test fmi_abi)
 
-# 3. The runner with the C fixture FMUs.
+# 3. The runner with the C fixture FMUs, one FMU a case and systems of them.
 while read -r bin; do
   memcheck "$(basename "$bin")" "$bin" --test-threads=1 -q
-done < <(test_binaries -p fmu-runner --test batch --test instance)
+done < <(test_binaries -p fmu-runner --test batch --test instance --test system)

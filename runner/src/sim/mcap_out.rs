@@ -18,28 +18,23 @@ use crate::scenario::{Case, Compression, Format, Plan, Typed, VarRef};
 /// A ros2msg field name for an FMU variable name: lower case, `[a-z0-9_]`, starts with a
 /// letter, unique among the fields (and never `time`).
 pub fn field_names(recorded: &[VarRef]) -> Vec<String> {
-    let mut used: Vec<String> = vec!["time".into()];
-    let mut out = Vec::new();
-    for r in recorded {
-        let mut s: String =
-            r.name.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' }).collect();
-        while s.contains("__") {
-            s = s.replace("__", "_");
-        }
-        let mut s = s.trim_matches('_').to_string();
-        if !s.starts_with(|c: char| c.is_ascii_lowercase()) {
-            s = format!("v_{s}");
-        }
-        let mut cand = s.clone();
-        let mut k = 2;
-        while used.contains(&cand) {
-            cand = format!("{s}_{k}");
-            k += 1;
-        }
-        used.push(cand.clone());
-        out.push(cand);
+    let fields: Vec<String> = recorded.iter().map(|r| ros2msg_field(&r.name)).collect();
+    unique_labels(fields.iter().map(String::as_str))
+}
+
+/// `Attitude.Pitch[1]` -> `attitude_pitch_1`; a name that does not start with a letter gets `v_`.
+fn ros2msg_field(name: &str) -> String {
+    let mut s: String =
+        name.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' }).collect();
+    while s.contains("__") {
+        s = s.replace("__", "_");
     }
-    out
+    let s = s.trim_matches('_').to_string();
+    if s.starts_with(|c: char| c.is_ascii_lowercase()) {
+        s
+    } else {
+        format!("v_{s}")
+    }
 }
 
 fn ros2msg_type(t: VarType) -> &'static str {
@@ -266,7 +261,7 @@ pub fn topics(plan: &Plan) -> Vec<Topic> {
     out
 }
 
-/// The labels with `time` and repeats renamed `<label>_2`, `_3`, ...: a JSON message's keys.
+/// The labels with `time` and repeats renamed `<label>_2`, `_3`, ...: a message's field names.
 fn unique_labels<'a>(labels: impl Iterator<Item = &'a str>) -> Vec<String> {
     let mut used: Vec<String> = vec!["time".into()];
     labels
@@ -626,7 +621,7 @@ fn case_metadata(plan: &Plan, case: &Case, model_identifier: &str) -> BTreeMap<S
 /// of [from, to]; also one `connection.<k>` entry each, `from -> to`).
 fn system_metadata(plan: &Plan, w: &crate::system::Wiring) -> BTreeMap<String, String> {
     let mut meta = BTreeMap::new();
-    meta.insert("algorithm".into(), serde_json::to_value(w.algorithm).map(|v| v.to_string()).unwrap_or_default());
+    meta.insert("algorithm".into(), serde_json::json!(w.algorithm.as_str()).to_string());
     meta.insert("parallel".into(), w.parallel.to_string());
     let names: Vec<&str> = w.instances.iter().map(|i| i.name.as_str()).collect();
     meta.insert("instances".into(), serde_json::json!(names).to_string());

@@ -33,6 +33,16 @@ pub enum Algorithm {
     GaussSeidel,
 }
 
+impl Algorithm {
+    /// The name a scenario gives it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Algorithm::Jacobi => "jacobi",
+            Algorithm::GaussSeidel => "gauss-seidel",
+        }
+    }
+}
+
 /// What the master does with an algebraic loop among direct-feedthrough connections.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "lowercase")]
