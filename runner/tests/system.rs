@@ -512,3 +512,24 @@ fn a_bad_ssp_archive_is_a_scenario_error_naming_the_element_and_the_file() {
         assert!(!out.exists(), "{what}: output written");
     }
 }
+
+#[test]
+fn input_tables_and_events_reach_any_instance() {
+    // a.u follows the table u(t) = t / 2, set at each step's start and held over the step:
+    // a.x(t_n) = sum_{k<n} h u(t_k) = h^2 n (n - 1) / 4. An event sets d.u = 1 at t = 2:
+    // d.x(t) = t - 2 from then on.
+    let d = tempfile::tempdir().unwrap();
+    let h = 0.5;
+    let p = system_scenario(
+        d.path(),
+        "system:\n  instances:\n    a: { fmu: '{integrator}' }\n    d: { fmu: '{integrator}' }\nstop_time: 4.0\nstep: 0.5\n\
+         outputs: [a.x, d.x]\ninputs:\n  a.u: [[0.0, 0.0], [4.0, 2.0]]\nevents:\n  - { time: 2.0, set: { d.u: 1.0 } }\n",
+    );
+    let (keep, _) = run_in_process(&p, 0);
+    assert_eq!(keep.points.len(), 9);
+    for (n, (at, s)) in keep.points.iter().enumerate() {
+        let nf = n as f64;
+        assert!((s.reals[0] - h * h * nf * (nf - 1.0) / 4.0).abs() < 1e-12, "a.x at {}: {}", at.time, s.reals[0]);
+        assert_eq!(s.reals[1], (at.time - 2.0).max(0.0), "d.x at {}", at.time);
+    }
+}
