@@ -438,6 +438,14 @@ fn a_system_written_as_ssp_runs_from_the_archive_bit_for_bit() {
     assert_eq!(ra.metrics, rb.metrics);
     // x0 = 0.25 and k = 3 reached the instances through the .ssv files.
     assert_eq!(b.points[0].1.reals[..3], [0.25, 0.25, 0.75]);
+    // The command line runs the archive in case workers (the FMUs unpacked by the parent): the
+    // same metric.
+    let out = d.path().join("out");
+    let o = runner(&["run", from_ssp.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    let want = format!("{:?}", rb.metric("c.x.final").unwrap());
+    assert!(summary.contains(&want), "c.x.final {want} missing from\n{summary}");
     // The scenario's own parameters override the archive's bindings.
     std::fs::write(&from_ssp, "system:\n  ssp: chain.ssp\nstep: 0.5\nparameters:\n  b.k: 5.0\noutputs: [b.y]\n")
         .unwrap();
@@ -489,6 +497,11 @@ fn a_bad_ssp_archive_is_a_scenario_error_naming_the_element_and_the_file() {
             "unsupported",
             [vec![("SystemStructure.ssd", good.replace("<ssd:Connections>", "<ssd:Connections><ssd:Connection startConnector=\"x\" endElement=\"b\" endConnector=\"u\"/>").into_bytes()), ssv.clone()], fmus()].concat(),
             "connections to the system's own connectors are not supported",
+        ),
+        (
+            "a component named as a path",
+            [vec![("SystemStructure.ssd", good.replace("<ssd:Component name=\"a\"", "<ssd:Component name=\"../../up\"").into_bytes()), ssv.clone()], fmus()].concat(),
+            "instance name '../../up' must be letters, digits and '_'",
         ),
         (
             "incompatible",

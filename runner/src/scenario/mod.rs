@@ -178,12 +178,15 @@ impl Plan {
                     }
                     let written: Vec<(String, String)> =
                         sys.connections.iter().map(|c| (c.from.value.clone(), c.to.value.clone())).collect();
-                    let locate = |k: usize, end: u8| {
-                        let c = &sys.connections[k];
-                        let s = if end == 0 { &c.from } else { &c.to };
-                        (s.referenced.line(), s.referenced.column(), "in system.connections".to_string())
+                    let place = |at: Option<(usize, u8)>| match at {
+                        Some((k, end)) => {
+                            let c = &sys.connections[k];
+                            let s = if end == 0 { &c.from } else { &c.to };
+                            (s.referenced.line(), s.referenced.column(), "in system.connections".to_string())
+                        }
+                        None => (0, 0, "in system.instances".to_string()),
                     };
-                    system_model(sys, members, &written, &locate).map_err(invalid)?
+                    system_model(sys, members, &written, &place).map_err(invalid)?
                 }
                 Some(ssp_name) => {
                     let (model, ssp) = ssp_model(sys, ssp_name, base, path)?;
@@ -243,8 +246,9 @@ fn ssp_model(
         ssp_err(ssp::SspError { path: ssp_path.clone(), message: format!("cannot create a temporary folder: {e}") })
     })?;
     let mut members = Vec::new();
-    for c in &archive.components {
-        let sub = dir.path().join(&c.name);
+    for (i, c) in archive.components.iter().enumerate() {
+        // A folder by index: a component's name comes from the archive and is checked later.
+        let sub = dir.path().join(i.to_string());
         let _ = std::fs::create_dir_all(&sub);
         let file = ssp::extract_fmu(&ssp_path, &c.source, &sub).map_err(ssp_err)?;
         let named = ssp_path.join(&c.source);
@@ -258,21 +262,25 @@ fn ssp_model(
         members.push(Member { name: c.name.clone(), fmu });
     }
     let here = (ssp_name.referenced.line(), ssp_name.referenced.column());
-    let locate = |k: usize, _end: u8| {
-        let (from, to) = &archive.connections[k];
-        (here.0, here.1, format!("in {} (SystemStructure.ssd, connection {from} -> {to})", ssp_path.display()))
+    let place = |at: Option<(usize, u8)>| match at {
+        Some((k, _)) => {
+            let (from, to) = &archive.connections[k];
+            (here.0, here.1, format!("in {} (SystemStructure.ssd, connection {from} -> {to})", ssp_path.display()))
+        }
+        None => (here.0, here.1, format!("in {} (SystemStructure.ssd, its components)", ssp_path.display())),
     };
-    let model = system_model(sys, members, &archive.connections, &locate).map_err(invalid)?;
+    let model = system_model(sys, members, &archive.connections, &place).map_err(invalid)?;
     Ok((model, archive))
 }
 
 /// Checks a system's instances and connections and wires them ([`crate::system::assemble`]);
-/// `locate` gives the line, column and context of a connection's end for a message.
+/// `place` gives the line, column and context for a message: of a connection's end (its index
+/// and end), or with `None` of the system's source when an instance is not in the YAML.
 fn system_model(
     sys: &model::SystemFile,
     members: Vec<Member>,
     written: &[(String, String)],
-    locate: &dyn Fn(usize, u8) -> (u64, u64, String),
+    place: &dyn Fn(Option<(usize, u8)>) -> (u64, u64, String),
 ) -> Result<Model, Vec<Issue>> {
     let mut issues = Vec::new();
     if members.is_empty() {
@@ -287,7 +295,11 @@ fn system_model(
                 format!("instance name '{}' must be letters, digits and '_' (it prefixes the variables)", m.name);
             issues.push(match spanned {
                 Some((n, _)) => issue_at(n, message),
-                None => Issue { line: 0, column: 0, message },
+                None => {
+                    // An instance of an SSP archive: the archive's place in the scenario.
+                    let (line, column, context) = place(None);
+                    Issue { line, column, message: format!("{context}: {message}") }
+                }
             });
         }
         multiples.push(match spanned.and_then(|(_, i)| i.step_multiple.as_ref()) {
@@ -313,7 +325,7 @@ fn system_model(
             .into_iter()
             .map(|w| match w.connection {
                 Some(k) => {
-                    let (line, column, context) = locate(k, w.end);
+                    let (line, column, context) = place(Some((k, w.end)));
                     Issue { line, column, message: format!("{context}: {}", w.message) }
                 }
                 None => Issue { line: 0, column: 0, message: w.message },

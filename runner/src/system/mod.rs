@@ -181,7 +181,7 @@ impl Model {
     pub fn driven_by(&self, var: usize) -> Option<&Connection> {
         let (c, w) = (self.composite.as_ref()?, self.wiring.as_ref()?);
         let (instance, vr) = c.targets[var];
-        let ty = c.description.variables[var].var_type;
+        let ty = exchanged_type(c.description.variables[var].var_type);
         w.connections.iter().find(|k| k.to.instance == instance && k.to.value_reference == vr && k.var_type == ty)
     }
 }
@@ -298,7 +298,7 @@ pub fn assemble(
             ));
             continue;
         }
-        let base = |t: VarType| if t == VarType::Enumeration { VarType::Integer } else { t };
+        let base = exchanged_type;
         if base(fv.var_type) != base(tv.var_type) || fv.var_type == VarType::String {
             bad(format!(
                 "connection {label}: types differ or are not exchanged: '{}' is {}, '{}' is {}; a connection joins two Real, two Integer or two Boolean variables",
@@ -378,6 +378,16 @@ pub fn assemble(
         .map(|(m, &step_multiple)| InstanceSpec { name: m.name.clone(), step_multiple })
         .collect();
     Ok(Wiring { algorithm, parallel, instances, connections, order, propagation, warnings })
+}
+
+/// The type a value is exchanged as: an Enumeration as the Integer it is (its value references
+/// are Integer ones).
+fn exchanged_type(t: VarType) -> VarType {
+    if t == VarType::Enumeration {
+        VarType::Integer
+    } else {
+        t
+    }
 }
 
 fn var<'m>(members: &'m [Member], p: &Port) -> &'m ScalarVariable {
