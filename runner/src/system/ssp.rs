@@ -17,8 +17,10 @@ use quick_xml::Reader;
 
 use crate::scenario::Value;
 
-/// The largest `.ssd` or `.ssv` file read from an archive, bytes.
+/// The largest `.ssd` read from an archive, and the most `.ssv` text all its bindings read, bytes.
 pub const MAX_XML_BYTES: u64 = 16 << 20;
+/// The deepest element nesting of an `.ssd` (SSP needs 7 levels, inline parameter sets 10).
+pub const MAX_DEPTH: usize = 64;
 
 /// A problem with an SSP archive: the file, the element and what is wrong.
 #[derive(Debug, thiserror::Error)]
@@ -85,7 +87,20 @@ pub fn read(path: &Path) -> Result<SspSystem, SspError> {
     let ssd = read_entry(&mut zip, "SystemStructure.ssd")
         .map_err(&err)?
         .ok_or_else(|| err("no SystemStructure.ssd in the archive (an SSP archive has one at its root)".into()))?;
-    let sys = parse_ssd(&ssd, &mut |name| read_entry(&mut zip, name)).map_err(&err)?;
+    // Every binding reads its .ssv: bounded in all, as a hostile archive could bind one large
+    // file to many components.
+    let mut read_so_far = 0u64;
+    let mut entry = |name: &str| {
+        let text = read_entry(&mut zip, name)?;
+        read_so_far += text.as_ref().map_or(0, |t| t.len() as u64);
+        if read_so_far > MAX_XML_BYTES {
+            return Err(format!(
+                "the parameter files bound add up to more than {MAX_XML_BYTES} bytes; refused as hostile"
+            ));
+        }
+        Ok(text)
+    };
+    let sys = parse_ssd(&ssd, &mut entry).map_err(&err)?;
     for c in &sys.components {
         if zip.by_name(&c.source).is_err() {
             return Err(err(format!(
@@ -262,6 +277,12 @@ pub fn parse_ssd(
         }
         if !empty {
             stack.push(name);
+            if stack.len() > MAX_DEPTH {
+                return Err(format!(
+                    "{}: elements nested deeper than {MAX_DEPTH} levels; refused as hostile",
+                    at(&reader)
+                ));
+            }
         } else if inline_depth == Some(stack.len() + 1) {
             inline_depth = None; // an empty ParameterValues element
         }
@@ -685,6 +706,13 @@ mod tests {
             (SSD.replace("<ssd:Connections>", "<ssd:Connections><ssd:Connection"), "malformed XML"),
             (SSD.replace("ssd:SystemStructureDescription", "ssd:Other"), "root element is Other"),
             (SSV.to_string(), "root element is ParameterSet"),
+            (
+                SSD.replace(
+                    "<ssd:DefaultExperiment",
+                    &format!("{}<ssd:DefaultExperiment", "<ssd:Annotations>".repeat(100)),
+                ),
+                "nested deeper than 64 levels",
+            ),
         ];
         for (xml, want) in cases {
             let e = parse_ssd(&xml, &mut entries).unwrap_err();
