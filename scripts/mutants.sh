@@ -3,8 +3,8 @@
 #
 #   bash scripts/mutants.sh fmi2          # the FMI definitions, with the export layer's and the glider's tests
 #   bash scripts/mutants.sh fmi2-export   # the export layer, with the glider's tests (its C-ABI tests)
-#   bash scripts/mutants.sh glider [FILE_GLOB...]   # e.g. 'fmu/src/physics/*.rs'
-#   SHARD=0/20 bash scripts/mutants.sh glider 'fmu/src/physics/*.rs'   # a fixed sample: every 20th
+#   bash scripts/mutants.sh glider [FILE_GLOB...]   # the plant (crate glider-plant), e.g. 'fmu/plant/src/physics/*.rs'
+#   SHARD=0/20 bash scripts/mutants.sh glider 'fmu/plant/src/physics/*.rs'   # a fixed sample: every 20th
 #   JOBS=2 ...                            # two mutants at a time
 #
 # Writes target/mutants/<package>/mutants.out (caught.txt, missed.txt, timeout.txt, unviable.txt)
@@ -23,7 +23,8 @@ command -v cargo-mutants >/dev/null || cargo install cargo-mutants --locked --qu
 case "$pkg" in
   fmi2) tests=(--test-package fmi2 --test-package fmi2-export --test-package glider --timeout 300) ;;
   fmi2-export) tests=(--test-package fmi2-export --test-package glider --timeout 300) ;;
-  glider) tests=(--test-package glider) ;;
+  # the plant lives in glider-plant; the glider crate (its FMU) holds most of its tests
+  glider) pkg=glider-plant; tests=(--test-package glider-plant --test-package glider) ;;
   *) echo "unknown package $pkg" >&2; exit 2 ;;
 esac
 files=()

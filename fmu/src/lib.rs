@@ -1,22 +1,13 @@
-//! Underwater glider plant model (vertical plane), the reference simulation exported as an
-//! FMI 2.0 Co-Simulation FMU.
-//!
-//! - [`model`]: the instance API ([`model::Glider`], inputs/outputs, errors);
-//! - [`config`]: the configuration ([`config::Config`]) by subsystem, each validated and built in
-//!   its own file, the checks across subsystems in one place ([`config::cross::check`]);
-//! - [`physics`]: one module per physical concept (sea water, hull, hydrodynamics, engines,
-//!   currents, dynamics, trim, energy, shifter);
-//! - [`vehicles`]: presets; [`autopilot`]: CGSM/HGSM/external; [`pitch_control`]: the pitch
-//!   PID designed per vehicle from the linearised plant; [`solver`]: RK4;
-//! - [`envelope`]: the flight envelope every solver step is checked against.
+//! The glider FMU: the plant model of the `glider-plant` crate exported as the FMI 2.0
+//! Co-Simulation FMU `Glider` (the `fmi2*` symbols of this cdylib, in [`fmi`]), and the FMU tools
+//! (pack-fmu, gen-model-description, drive-fmu). Every module of the plant is re-exported here,
+//! so `glider::model::Glider` and the rest keep their paths.
 
-pub mod autopilot;
-pub mod config;
-pub mod envelope;
-pub mod fmi;
-pub mod model;
-pub mod physics;
-pub mod pitch_control;
-pub mod solver;
-pub mod variables;
-pub mod vehicles;
+pub use glider_plant::*;
+
+/// The FMI slave of the plant and the `fmi2*` functions this library exports for it.
+pub mod fmi {
+    pub use glider_plant::fmi::*;
+
+    fmi2_export::fmi2_export!(GliderSlave);
+}

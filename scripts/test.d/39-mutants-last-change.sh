@@ -16,9 +16,9 @@ if ! git rev-parse -q --verify "$base^{commit}" >/dev/null; then
   echo "mutants: there is no commit $base to compare with (a clone without history): not run"
   exit 77
 fi
-git diff "$base" -- fmu/src fmu/fmi2/src fmi2/src >"$out/change.diff"
+git diff -M "$base" -- fmu/src fmu/plant/src fmu/fmi2/src fmi2/src >"$out/change.diff"
 if [ ! -s "$out/change.diff" ]; then
-  echo "mutants: the change since $base touches no mutated source (fmu/src, fmu/fmi2/src, fmi2/src): 0 mutants"
+  echo "mutants: the change since $base touches no mutated source (fmu/src, fmu/plant/src, fmu/fmi2/src, fmi2/src): 0 mutants"
   exit 0
 fi
 command -v cargo-mutants >/dev/null || cargo install cargo-mutants --locked --quiet
@@ -27,7 +27,7 @@ echo "mutants: $n mutant(s) in the lines changed since $base"
 [ "$n" -eq 0 ] && exit 0
 rc=0
 cargo mutants --workspace --in-diff "$out/change.diff" --profile mutants \
-  --test-package fmi2 --test-package fmi2-export --test-package glider --timeout 300 -o "$out" || rc=$?
+  --test-package fmi2 --test-package fmi2-export --test-package glider-plant --test-package glider --timeout 300 -o "$out" || rc=$?
 for k in caught missed timeout unviable; do
   printf '%-9s %s\n' "$k" "$(cat "$out/mutants.out/$k.txt" 2>/dev/null | wc -l)"
 done

@@ -3,7 +3,8 @@
 //! [`GliderSlave`] holds the configuration and inputs the host sets (through the variable table
 //! of [`crate::variables`]), the plant built from them at initialisation, and the outputs of the
 //! last communication point. The generic machinery (C ABI, call-state machine, checks, logging,
-//! FMU state) is the `fmi2-export` crate; `fmi2_export!` below emits the `fmi2*` symbols.
+//! FMU state) is the `fmi2-export` crate; the `glider` crate's `fmi2_export!` emits the `fmi2*`
+//! symbols for it (this crate has none, so that other FMUs can link the plant).
 
 use crate::model::{Config, Glider, Inputs, Outputs, SimError};
 use fmi2_export::{BaseType, Fmi2Slave, InstantiateContext, Model, ModelCell, StepError, StepOutcome};
@@ -231,8 +232,6 @@ fn on_fmi_clock(e: SimError, start_time_s: f64) -> SimError {
         other => other,
     }
 }
-
-fmi2_export::fmi2_export!(GliderSlave);
 
 /// `documentation/index.html` of the FMU: the variable list and the physics references.
 pub fn documentation_html() -> String {
