@@ -1,11 +1,15 @@
-//! The glider and the Ocean FMU as a system through the runner. Needs target/fmu/Glider.fmu and
-//! target/fmu/Ocean.fmu (scripts/test.d/10-pack-fmu.sh packs both).
+//! The glider, the Autopilot and the Ocean FMU as systems through the runner. Needs
+//! target/fmu/{Glider,Autopilot,Ocean}.fmu (scripts/test.d/10-pack-fmu.sh packs them).
 //! - The plant driven by the ocean (Gauss-Seidel, the plant first) flies bit for bit the mission
 //!   of the plant alone with the same tide set by an event at every communication point: the
 //!   ocean's current at the step's start is what the plant holds over the step either way.
-//! - scenarios/system-tide.yaml passes every case and each one is physical: the glider dives to
-//!   its target, keeps its pitch inside ±60°, and a tide along the track lengthens the cycle's
-//!   range, one against it shortens it, compared at the same wing case.
+//! - The plant in guided mode flown by the Autopilot FMU, in the current of the Ocean FMU, flies
+//!   the built-in autopilot's mission within the bounds that follow from the exchange's delay
+//!   (each switch acts one to two steps late under Jacobi), and the differences halve with the
+//!   step: they are the sampling's, not another model's.
+//! - scenarios/system-tide.yaml (the three FMUs) passes every case and each one is physical: the
+//!   glider dives to its target, keeps its pitch inside ±60°, and a tide along the track
+//!   lengthens the cycle's range, one against it shortens it, compared at the same wing case.
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
@@ -21,7 +25,8 @@ fn packed(name: &str) -> PathBuf {
 fn plan(dir: &Path, name: &str, text: &str) -> Plan {
     let text = text
         .replace("../target/fmu/Glider.fmu", &packed("Glider.fmu").display().to_string())
-        .replace("../target/fmu/Ocean.fmu", &packed("Ocean.fmu").display().to_string());
+        .replace("../target/fmu/Ocean.fmu", &packed("Ocean.fmu").display().to_string())
+        .replace("../target/fmu/Autopilot.fmu", &packed("Autopilot.fmu").display().to_string());
     let p = dir.join(name);
     std::fs::write(&p, text).unwrap();
     Plan::from_yaml_file(&p).unwrap_or_else(|e| panic!("{e}"))
@@ -98,12 +103,18 @@ fn the_system_study_passes_and_each_case_is_physical() {
     for r in &report.results {
         assert_eq!(r.status, CaseStatus::Passed, "{}: {:?}", r.id, r.error);
         let m = |k: &str| r.metric(k).unwrap_or_else(|| panic!("{}: no {k}", r.id));
-        assert!(m("plant.depth.max") > 50.0, "{}: the glider dives ({} m)", r.id, m("plant.depth.max"));
+        assert_eq!(r.end, "terminated by the FMU", "{}: the autopilot ends the mission after its cycle", r.id);
+        // KMOU dives to 200 m and starts the climb ballast 50 m above it
+        let depth = m("plant.depth.max");
+        assert!((150.0..205.0).contains(&depth), "{}: the glider dives to its target ({depth} m)", r.id);
         let pitch = m("plant.attitude.pitch.min").abs().max(m("plant.attitude.pitch.max").abs());
         assert!(pitch < 60f64.to_radians(), "{}: pitch reached {pitch} rad", r.id);
-        assert!(m("plant.cycle.energy.final") > 0.0 && m("plant.cycle.time.final") > 0.0, "{}", r.id);
+        assert!(m("plant.flow.speed.max") < 2.0, "{}: speed {} m/s", r.id, m("plant.flow.speed.max"));
+        assert!(m("autopilot.cycle.energy.final") > 0.0, "{}", r.id);
+        assert!((600.0..2000.0).contains(&m("autopilot.cycle.time.final")), "{}", r.id);
         let p = |n: &str| r.parameters.iter().find(|(k, _)| k == n).map(|(_, v)| v.clone()).unwrap();
-        by.insert((p("plant.vehicle.wing_case"), p("ocean.tide.phase")), m("plant.cycle.range.final"));
+        assert_eq!(p("plant.vehicle.wing_case"), p("autopilot.vehicle.wing_case"));
+        by.insert((p("plant.vehicle.wing_case"), p("ocean.tide.phase")), m("autopilot.cycle.range.final"));
         // The mean current the glider met has the tide's sign at the phase it starts in.
         let c = m("ocean.current.x.mean");
         match p("ocean.tide.phase").as_str() {
@@ -119,5 +130,108 @@ fn the_system_study_passes_and_each_case_is_physical() {
         let flood = by[&(w.clone(), "0.0".to_string())];
         let ebb = by[&(w.clone(), "3.141592653589793".to_string())];
         assert!(flood > ebb + 100.0, "wing case {w}: range {flood} m at flood, {ebb} m at ebb");
+    }
+}
+
+/// The plant in guided mode, the Autopilot FMU and the Ocean FMU (a uniform current), Jacobi at
+/// step `h`: the connections of scenarios/system-tide.yaml.
+fn guided_system(h: f64, current_m_s: f64) -> String {
+    let study =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/system-tide.yaml")).unwrap();
+    let system = &study[study.find("system:").unwrap()..study.find("stop_time:").unwrap()];
+    format!(
+        "{system}stop_time: 4000.0\nstep: {h:?}\noutputs: [plant.depth]\nparameters:\n  plant.vehicle.preset: 1\n  \
+         plant.autopilot.mode: 4\n  autopilot.vehicle.preset: 1\n  autopilot.autopilot.mode: 1\n  \
+         autopilot.autopilot.max_cycles: 2\n  ocean.current.mean_x: {current_m_s:?}\nmetrics:\n  \
+         autopilot.cycle.range: [final]\n  autopilot.cycle.energy: [final]\n  autopilot.cycle.time: [final]\n  \
+         plant.depth: [max]\n  plant.attitude.pitch: [min, max]\n  autopilot.phase: [max]\n"
+    )
+}
+
+#[test]
+fn the_autopilot_fmu_flies_the_built_in_mission_within_the_delay_of_the_exchange() {
+    let d = tempfile::tempdir().unwrap();
+    let c = 0.1;
+    let single = plan(
+        d.path(),
+        "single.yaml",
+        &format!(
+            "fmu: ../target/fmu/Glider.fmu\nstop_time: 4000.0\nstep: 1.0\noutputs: [depth]\nparameters:\n  \
+             vehicle.preset: 1\n  autopilot.mode: 1\n  autopilot.max_cycles: 2\n  current.kind: 1\n  \
+             current.uniform_x: {c:?}\nmetrics:\n  cycle.range: [final]\n  cycle.energy: [final]\n  \
+             cycle.time: [final]\n  depth: [max]\n  velocity.vertical: [min, max]\n  velocity.horizontal: [max]\n  \
+             energy.hotel: [final]\n  energy.pump: [final]\n  attitude.pitch: [min, max]\n"
+        ),
+    );
+    let b = run(&single, &d.path().join("single"));
+    let b = &b.results[0];
+    assert_eq!(b.status, CaseStatus::Passed, "{:?}", b.error);
+    let bm = |k: &str| b.metric(k).unwrap_or_else(|| panic!("built-in: no {k}"));
+    let (range, energy, time, depth) =
+        (bm("cycle.range.final"), bm("cycle.energy.final"), bm("cycle.time.final"), bm("depth.max"));
+    // the built-in run the bounds are taken from: KMOU's mission to 200 m, pumping from 150 m
+    let (w_dive, w_climb) = (bm("velocity.vertical.max"), -bm("velocity.vertical.min"));
+    let u_max = bm("velocity.horizontal.max");
+    let hotel_w = bm("energy.hotel.final") / b.final_time_s;
+    let pump_start_m = 150.0;
+    assert!(w_dive > 0.1 && w_climb > 0.1 && u_max > 0.1, "{w_dive} {w_climb} {u_max}");
+
+    let mut differences = vec![];
+    for h in [1.0, 0.5] {
+        let p = plan(d.path(), &format!("system-{h}.yaml"), &guided_system(h, c));
+        let a = run(&p, &d.path().join(format!("system-{h}")));
+        let a = &a.results[0];
+        assert_eq!(a.status, CaseStatus::Passed, "h = {h}: {:?}", a.error);
+        assert_eq!(a.end, "terminated by the FMU", "h = {h}: the autopilot ends the mission");
+        let am = |k: &str| a.metric(k).unwrap_or_else(|| panic!("system: no {k}"));
+        // The envelope of the flight: to the target depth and back at the mission's pitches.
+        assert!(am("plant.attitude.pitch.min") > bm("attitude.pitch.min") - 0.02, "h = {h}");
+        assert!(am("plant.attitude.pitch.max") < bm("attitude.pitch.max") + 0.02, "h = {h}");
+        assert_eq!(am("autopilot.phase.max"), 6.0, "h = {h}: the mission ends finished");
+        let diff = [
+            am("autopilot.cycle.time.final") - time,
+            am("autopilot.cycle.range.final") - range,
+            am("autopilot.cycle.energy.final") - energy,
+            am("plant.depth.max") - depth,
+            a.final_time_s - b.final_time_s,
+        ];
+        // Under Jacobi a switch acts between one and two steps after the built-in autopilot's
+        // located one: delay < 2h. The second cycle (the one compared) starts at the first
+        // surfacing, where the hold comes late: the glider goes on up for the delay and dives
+        // back through that height. Two switches at the surface (the communication's end, the
+        // release) lengthen the cycle by their delay; two at depth (the pump start, the pitch
+        // switch at neutral buoyancy) by their delay going on down and by the climb back from
+        // that far below. The first cycle has all but the surfacing's; the mission ends at the
+        // step after the second surfacing.
+        let delay = 2.0 * h;
+        let at_depth = delay * (1.0 + w_dive / w_climb);
+        let at_surfacing = delay * (1.0 + w_climb / w_dive);
+        let bound_time = at_surfacing + 2.0 * delay + 2.0 * at_depth;
+        let bound_mission = 2.0 * bound_time - at_surfacing + delay;
+        let bound_range = 2.0 * delay * c.abs() + (at_surfacing + 2.0 * at_depth) * u_max;
+        let bound_depth = 2.0 * delay * w_dive;
+        // the hotel load over the longer cycle, and the pump's work at most deeper by that much
+        let pump_per_cycle_j = bm("energy.pump.final") / 2.0;
+        let bound_energy = hotel_w * bound_time + pump_per_cycle_j * bound_depth / pump_start_m;
+        for (what, d, bound) in [
+            ("mission time (s)", diff[4], bound_mission),
+            ("cycle time (s)", diff[0], bound_time),
+            ("cycle range (m)", diff[1], bound_range),
+            ("cycle energy (J)", diff[2], bound_energy),
+            ("depth reached (m)", diff[3], bound_depth),
+        ] {
+            eprintln!("h = {h}: {what}: built-in and system differ by {d:+.4}, bound {bound:.4}");
+            assert!(
+                d.abs() <= bound,
+                "h = {h}: {what} differs by {d}, more than the exchange's delay allows ({bound})"
+            );
+        }
+        differences.push(diff);
+    }
+    // The differences are first order in the step: halving it halves them (they vanish with
+    // the exchange's delay; a different model would leave a difference at any step).
+    for (i, what) in ["cycle time", "cycle range", "cycle energy", "depth reached"].iter().enumerate() {
+        let ratio = differences[0][i] / differences[1][i];
+        assert!((1.6..2.6).contains(&ratio), "{what}: {} at 1 s, {} at 0.5 s", differences[0][i], differences[1][i]);
     }
 }

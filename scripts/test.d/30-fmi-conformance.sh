@@ -37,3 +37,34 @@ for row in r:
     assert 1020.0 < row["density"] < 1030.0, (t, row["density"])
 print(f"Ocean: {len(r)} points of current and temperature on the closed form to 1e-12")
 PY
+
+# The Autopilot FMU (same export layer, packed by the same command): fmpy validates it with no
+# problem and simulates it on a plant at rest at the surface. The CGSM starts communicating (held
+# at the surface, the communication energy over its time as a load), and the sample at the end of
+# the communication time switches it to venting for the dive (still held, the dive's target below
+# neutral: Petrel-L's oil bladder is heavier with less oil out), from the next point on.
+cargo run --release -p glider --bin pack-fmu -- --model autopilot target/fmu/Autopilot.fmu
+"$PY" - target/fmu/Autopilot.fmu <<'PY'
+import sys
+from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
+fmu = sys.argv[1]
+problems = validate_fmu(fmu)
+print("Autopilot: fmpy validation problems:", len(problems))
+assert not problems, problems
+p = {"energy.communication_energy": 1244.0, "energy.communication_time": 300.0}
+r = simulate_fmu(fmu, start_time=0.0, stop_time=400.0, output_interval=10.0, start_values=p,
+                 output=["phase", "control.surface_hold", "control.communication_power", "control.buoyancy",
+                         "control.pitch_hold", "control.movable_mass"])
+for row in r:
+    t = row["time"]
+    assert row["control.surface_hold"] and not row["control.pitch_hold"], (t, row)
+    assert abs(row["control.movable_mass"]) < 0.1, (t, row)
+    if t <= 300.0:
+        assert row["phase"] == 1 and abs(row["control.communication_power"] - 1244.0 / 300.0) < 1e-12, (t, row)
+        assert row["control.buoyancy"] == 0.0, (t, row)
+    else:
+        assert row["phase"] == 2 and row["control.communication_power"] == 0.0, (t, row)
+        assert row["control.buoyancy"] < 0.0, (t, row)
+print(f"Autopilot: {len(r)} points: communicating to 300 s, then venting for the dive")
+PY

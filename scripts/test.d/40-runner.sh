@@ -114,27 +114,24 @@ YAML
 "$R" run "$OUT/fixtures/chain.yaml" -o "$OUT/chain-runner"
 "$PY" tests/fixtures/libcosim_run.py "$OUT/chain.ssp" "$OUT/chain-libcosim.csv" --step 0.5 --stop 6
 "$PY" tests/fixtures/libcosim_parity.py "$OUT/chain.ssp" "$OUT/chain-runner" "$OUT/chain-libcosim.csv" --memoryless b,g1,g2
-# The glider in its ocean (two FMUs of ours): the system study, every case file readable; and the
-# glider driven by a sheared tide (the ocean reading the glider's depth) as SSP in libcosim and in
-# fmu-runner: every output of the glider equal at every point of a 3000 s CGSM run.
+# The glider, its autopilot and its ocean (three FMUs of ours): the system study, every case file
+# readable; and the same system in a sheared tide (the ocean reading the glider's depth) as SSP in
+# libcosim and in fmu-runner: every output of the glider and the autopilot equal at every point
+# of a 3000 s CGSM run at 1 s (the connections are the study's).
 cargo run --release -p glider --bin pack-fmu -- --model ocean target/fmu/Ocean.fmu
+cargo run --release -p glider --bin pack-fmu -- --model autopilot target/fmu/Autopilot.fmu
 "$R" run scenarios/system-tide.yaml -o "$OUT/system-tide" -j 2
 "$PY" tests/fixtures/check_mcap.py "$OUT/system-tide"
-cat > "$OUT/glider-ocean.yaml" <<YAML
-system:
-  instances:
-    plant: { fmu: $PWD/target/fmu/Glider.fmu }
-    ocean: { fmu: $PWD/target/fmu/Ocean.fmu }
-  connections:
-    - { from: plant.depth, to: ocean.depth }
-    - { from: ocean.current.x, to: plant.current.added_x }
-    - { from: ocean.current.z, to: plant.current.added_z }
+{
+  sed -n '/^system:/,/^stop_time:/p' scenarios/system-tide.yaml | sed '$d' | sed "s#\.\./target/fmu/#$PWD/target/fmu/#"
+  cat <<YAML
 stop_time: 3000.0
-step: 10.0
+step: 1.0
 format: json
-parameters: { plant.vehicle.preset: 1, plant.autopilot.mode: 1, ocean.tide.amplitude_x: 0.2, ocean.tide.period: 7200.0, ocean.current.shear_x: -0.0005 }
+parameters: { plant.vehicle.preset: 1, plant.autopilot.mode: 4, autopilot.vehicle.preset: 1, autopilot.autopilot.mode: 1, ocean.tide.amplitude_x: 0.2, ocean.tide.period: 7200.0, ocean.current.shear_x: -0.0005 }
 YAML
+} >"$OUT/glider-ocean.yaml"
 "$R" ssp "$OUT/glider-ocean.yaml" -o "$OUT/glider-ocean.ssp"
 "$R" run "$OUT/glider-ocean.yaml" -o "$OUT/glider-ocean-runner"
-"$PY" tests/fixtures/libcosim_run.py "$OUT/glider-ocean.ssp" "$OUT/glider-ocean-libcosim.csv" --step 10 --stop 3000
+"$PY" tests/fixtures/libcosim_run.py "$OUT/glider-ocean.ssp" "$OUT/glider-ocean-libcosim.csv" --step 1 --stop 3000
 "$PY" tests/fixtures/libcosim_parity.py "$OUT/glider-ocean.ssp" "$OUT/glider-ocean-runner" "$OUT/glider-ocean-libcosim.csv"

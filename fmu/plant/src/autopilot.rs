@@ -173,10 +173,100 @@ pub struct AutopilotState {
     pub surfacing_pending: bool,
 }
 
+/// Reals of [`AutopilotState::reals`].
+pub const STATE_REALS: usize = 11;
+/// Reals of [`AutopilotState::leg_reals`].
+pub const STATE_LEG_REALS: usize = 3 * CYCLE_KINDS;
+/// Integers of [`AutopilotState::integers`].
+pub const STATE_INTEGERS: usize = 7 + CYCLE_KINDS;
+
 impl AutopilotState {
     /// The last completed cycle of kind `k` (zero if none yet).
     pub fn leg(&self, k: CycleKind) -> Leg {
         self.legs[k.code() as usize]
+    }
+
+    /// The state's Reals but the legs, in the order of a saved state.
+    pub fn reals(&self) -> [f64; STATE_REALS] {
+        [
+            self.phase_time_s,
+            self.cycle_start_x_m,
+            self.cycle_start_time_s,
+            self.cycle_start_energy_j,
+            self.last_cycle_range_m,
+            self.last_cycle_energy_j,
+            self.last_cycle_time_s,
+            self.stall_timer_s,
+            self.vented,
+            self.pumped,
+            self.attitude_charged_j,
+        ]
+    }
+
+    /// Range, energy and time of the last leg of each kind.
+    pub fn leg_reals(&self) -> [f64; STATE_LEG_REALS] {
+        let mut r = [0.0; STATE_LEG_REALS];
+        for (k, l) in self.legs.iter().enumerate() {
+            r[3 * k..3 * k + 3].copy_from_slice(&[l.range_m, l.energy_j, l.time_s]);
+        }
+        r
+    }
+
+    /// The phase, counters and flags, then the completed cycles of each kind.
+    pub fn integers(&self) -> [i32; STATE_INTEGERS] {
+        let mut i = [0; STATE_INTEGERS];
+        i[..7].copy_from_slice(&[
+            self.phase.code(),
+            self.cycle_count as i32,
+            self.yoyo_count as i32,
+            self.stalled as i32,
+            self.finished as i32,
+            self.last_kind.code(),
+            self.surfacing_pending as i32,
+        ]);
+        for (d, c) in i[7..].iter_mut().zip(&self.kind_counts) {
+            *d = *c as i32;
+        }
+        i
+    }
+
+    /// The state saved as [`Self::reals`], [`Self::leg_reals`] and [`Self::integers`]; `None`
+    /// for a phase or cycle-kind code that does not exist.
+    pub fn from_parts(
+        r: &[f64; STATE_REALS],
+        legs: &[f64; STATE_LEG_REALS],
+        iv: &[i32; STATE_INTEGERS],
+    ) -> Option<AutopilotState> {
+        let mut kind_counts = [0u32; CYCLE_KINDS];
+        for (k, c) in kind_counts.iter_mut().zip(&iv[7..]) {
+            *k = *c as u32;
+        }
+        let mut l = [Leg::default(); CYCLE_KINDS];
+        for (k, leg) in l.iter_mut().enumerate() {
+            *leg = Leg { range_m: legs[3 * k], energy_j: legs[3 * k + 1], time_s: legs[3 * k + 2] };
+        }
+        Some(AutopilotState {
+            phase: Phase::from_code(iv[0])?,
+            phase_time_s: r[0],
+            cycle_count: iv[1] as u32,
+            yoyo_count: iv[2] as u32,
+            stalled: iv[3] != 0,
+            finished: iv[4] != 0,
+            cycle_start_x_m: r[1],
+            cycle_start_time_s: r[2],
+            cycle_start_energy_j: r[3],
+            last_cycle_range_m: r[4],
+            last_cycle_energy_j: r[5],
+            last_cycle_time_s: r[6],
+            stall_timer_s: r[7],
+            vented: r[8],
+            pumped: r[9],
+            attitude_charged_j: r[10],
+            last_kind: CycleKind::from_code(iv[5])?,
+            kind_counts,
+            legs: l,
+            surfacing_pending: iv[6] != 0,
+        })
     }
 }
 
@@ -255,8 +345,14 @@ impl Autopilot {
         let turning_at_depth = self.mode == AutopilotMode::Hgsm && aps.yoyo_count > 0;
         match aps.phase {
             Phase::External => {
-                c.shifter = ShifterCommand::Fixed(inputs.movable_mass_cmd_m);
+                c.shifter = if inputs.pitch_hold {
+                    self.pid(inputs.pitch_cmd_rad, inputs.movable_mass_cmd_m)
+                } else {
+                    ShifterCommand::Fixed(inputs.movable_mass_cmd_m)
+                };
                 c.engine_target = self.neutral_engine + inputs.buoyancy_cmd;
+                c.hold = inputs.surface_hold;
+                c.communication_power_w = inputs.communication_power_w;
             }
             Phase::SteadyGlide => {
                 c.shifter = ShifterCommand::Fixed(self.steady_r_p1_m);

@@ -18,7 +18,7 @@ use thiserror::Error;
 mod stepping;
 
 pub use crate::autopilot::CycleKind;
-use crate::autopilot::{Autopilot, AutopilotState, Leg, Phase, CYCLE_KINDS};
+use crate::autopilot::{Autopilot, AutopilotState, Leg, Phase, STATE_INTEGERS, STATE_LEG_REALS, STATE_REALS};
 use crate::config;
 pub use crate::config::{
     AttitudeEnergy, AutopilotConfig, AutopilotMode, CompressionKind, Config, ConfigError, CurrentConfig, CurrentKind,
@@ -43,10 +43,12 @@ pub use crate::vehicles::Preset;
 // Inputs, outputs, errors
 // ---------------------------------------------------------------------------------------------
 
-/// External commands (used in [`AutopilotMode::External`]; the added current acts in every mode).
+/// External commands (used in [`AutopilotMode::External`] and [`AutopilotMode::Guided`]; the
+/// added current acts in every mode).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Inputs {
-    /// Movable-mass position command `r_p1`, m (clamped to the travel).
+    /// Movable-mass position command `r_p1`, m (clamped to the travel); with `pitch_hold` the
+    /// pitch loop's feed-forward.
     pub movable_mass_cmd_m: f64,
     /// Engine command as an offset from neutral in the engine unit: oil bladder m³ (positive =
     /// more oil out = more buoyant), piston m `d_p1` (positive = heavier), water pump kg
@@ -55,6 +57,17 @@ pub struct Inputs {
     /// Current added on top of the profile, inertial x / z (positive down), m/s.
     pub current_add_x_m_s: f64,
     pub current_add_z_m_s: f64,
+    /// The plant's pitch loop holds `pitch_cmd_rad` on the movable mass (seed 001), with
+    /// `movable_mass_cmd_m` as its feed-forward; else the movable mass is positioned.
+    pub pitch_hold: bool,
+    /// Pitch setpoint under `pitch_hold`, rad.
+    pub pitch_cmd_rad: f64,
+    /// Hold the vehicle at rest at the surface (there is no free-surface model). Its start stops
+    /// the vehicle; its end releases it at rest, at `pitch_cmd_rad` under `pitch_hold`
+    /// ([`Glider::step`]), as the built-in autopilot releases a dive.
+    pub surface_hold: bool,
+    /// Communication load, W (booked as communication energy).
+    pub communication_power_w: f64,
 }
 
 /// Everything a run reports (SI).
@@ -213,11 +226,14 @@ pub struct Glider {
 /// Magic of the saved-state layout.
 pub const STATE_MAGIC: [u8; 8] = *b"GLIDERST";
 /// Version of the saved-state layout.
-pub const STATE_VERSION: u32 = 3;
+pub const STATE_VERSION: u32 = 4;
 /// The error-controlled integrator's part: next and last step, the Jacobian.
 const N_SOLVER_F64: usize = 2 + STATE_LEN * crate::solver::rosenbrock::CORE;
-const N_F64: usize = 1 + STATE_LEN + 11 + 4 + 3 * CYCLE_KINDS + N_SOLVER_F64;
-const N_I32: usize = 5 + 2 + CYCLE_KINDS + 2;
+const N_F64: usize = 1 + STATE_LEN + STATE_REALS + N_INPUT_F64 + STATE_LEG_REALS + N_SOLVER_F64;
+/// The autopilot's integers, the integrator's Jacobian flag and age, the inputs' Booleans.
+const N_I32: usize = STATE_INTEGERS + 2 + 2;
+/// The inputs' Real part in the saved state.
+const N_INPUT_F64: usize = 6;
 /// Length of a saved state, bytes.
 pub const STATE_BYTES: usize = 8 + 4 + 8 + 8 * N_F64 + 4 * N_I32;
 
@@ -347,6 +363,10 @@ impl Glider {
     pub fn phase(&self) -> Phase {
         self.aps.phase
     }
+    /// The autopilot's state (phase, counters, cycles).
+    pub fn autopilot_state(&self) -> &AutopilotState {
+        &self.aps
+    }
     /// The resolved flight envelope.
     pub fn envelope(&self) -> &Envelope {
         &self.envelope
@@ -363,6 +383,9 @@ impl Glider {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(SimError::BadStep { dt_s });
         }
+        if self.aps.phase == Phase::External {
+            self.apply_holds(inputs);
+        }
         self.inputs = *inputs;
         let mut report = match self.cfg.solver.kind {
             SolverKind::Rk4 => self.step_rk4(dt_s, inputs)?,
@@ -371,6 +394,22 @@ impl Glider {
         report.finished = self.aps.finished;
         report.stalled = self.aps.stalled;
         Ok(report)
+    }
+
+    /// The starts and ends of the surface hold between the last inputs and `inputs`: a start
+    /// stops the vehicle (the built-in autopilot's surfacing); an end releases it at rest, at the
+    /// pitch setpoint under the pitch hold (its release of a dive: the pitch-over at the surface
+    /// is not modelled).
+    fn apply_holds(&mut self, inputs: &Inputs) {
+        let (was, is) = (self.inputs.surface_hold, inputs.surface_hold);
+        if was != is {
+            self.state.v1_m_s = 0.0;
+            self.state.v3_m_s = 0.0;
+            self.state.q_rad_s = 0.0;
+        }
+        if was && !is && inputs.pitch_hold {
+            self.state.theta_rad = inputs.pitch_cmd_rad;
+        }
     }
 
     /// Evaluate the right-hand side at the current state (for outputs and tests).
@@ -472,24 +511,17 @@ impl Glider {
         let a = &self.aps;
         let mut f = vec![self.time_s];
         f.extend_from_slice(&self.state.to_array());
-        f.extend_from_slice(&[
-            a.phase_time_s,
-            a.cycle_start_x_m,
-            a.cycle_start_time_s,
-            a.cycle_start_energy_j,
-            a.last_cycle_range_m,
-            a.last_cycle_energy_j,
-            a.last_cycle_time_s,
-            a.stall_timer_s,
-            a.vented,
-            a.pumped,
-            a.attitude_charged_j,
-        ]);
+        f.extend_from_slice(&a.reals());
         let i = &self.inputs;
-        f.extend_from_slice(&[i.movable_mass_cmd_m, i.buoyancy_cmd, i.current_add_x_m_s, i.current_add_z_m_s]);
-        for l in &a.legs {
-            f.extend_from_slice(&[l.range_m, l.energy_j, l.time_s]);
-        }
+        f.extend_from_slice(&[
+            i.movable_mass_cmd_m,
+            i.buoyancy_cmd,
+            i.current_add_x_m_s,
+            i.current_add_z_m_s,
+            i.pitch_cmd_rad,
+            i.communication_power_w,
+        ]);
+        f.extend_from_slice(&a.leg_reals());
         let ad = &self.adaptive;
         f.extend_from_slice(&[ad.h_next_s, ad.last_step_s]);
         f.extend_from_slice(ad.jacobian.unwrap_or_else(Matrix::zeros).as_slice());
@@ -497,18 +529,11 @@ impl Glider {
         for v in f {
             out.extend_from_slice(&v.to_le_bytes());
         }
-        for v in [
-            a.phase.code(),
-            a.cycle_count as i32,
-            a.yoyo_count as i32,
-            a.stalled as i32,
-            a.finished as i32,
-            a.last_kind.code(),
-            a.surfacing_pending as i32,
-        ]
-        .into_iter()
-        .chain(a.kind_counts.iter().map(|c| *c as i32))
-        .chain([self.adaptive.jacobian.is_some() as i32, self.adaptive.jacobian_age as i32])
+        for v in a
+            .integers()
+            .into_iter()
+            .chain([self.adaptive.jacobian.is_some() as i32, self.adaptive.jacobian_age as i32])
+            .chain([i.pitch_hold as i32, i.surface_hold as i32])
         {
             out.extend_from_slice(&v.to_le_bytes());
         }
@@ -543,55 +568,35 @@ impl Glider {
             *v = i32::from_le_bytes(bytes[off..off + 4].try_into().unwrap_or([0; 4]));
             off += 4;
         }
-        let phase = Phase::from_code(iv[0]).ok_or(StateError::BadMagic)?;
-        let last_kind = CycleKind::from_code(iv[5]).ok_or(StateError::BadMagic)?;
-        let mut kind_counts = [0u32; CYCLE_KINDS];
-        for (k, c) in kind_counts.iter_mut().zip(&iv[7..7 + CYCLE_KINDS]) {
-            *k = *c as u32;
-        }
-        let mut legs = [Leg::default(); CYCLE_KINDS];
-        for (k, l) in legs.iter_mut().enumerate() {
-            let o = 1 + STATE_LEN + 15 + 3 * k;
-            *l = Leg { range_m: f[o], energy_j: f[o + 1], time_s: f[o + 2] };
-        }
-        let o = 1 + STATE_LEN + 15 + 3 * CYCLE_KINDS;
+        // the layout of save_state: time, state, autopilot reals, inputs, legs, the integrator
+        let (ra, ri) = (1 + STATE_LEN, 1 + STATE_LEN + STATE_REALS);
+        let rl = ri + N_INPUT_F64;
+        let o = rl + STATE_LEG_REALS;
+        let (mut reals, mut legs, mut ints) = ([0.0; STATE_REALS], [0.0; STATE_LEG_REALS], [0; STATE_INTEGERS]);
+        reals.copy_from_slice(&f[ra..ri]);
+        legs.copy_from_slice(&f[rl..o]);
+        ints.copy_from_slice(&iv[..STATE_INTEGERS]);
+        let aps = AutopilotState::from_parts(&reals, &legs, &ints).ok_or(StateError::BadMagic)?;
         let mut adaptive = Adaptive::new(f[o]);
         adaptive.last_step_s = f[o + 1];
-        adaptive.jacobian = (iv[7 + CYCLE_KINDS] != 0).then(|| Matrix::from_column_slice(&f[o + 2..o + N_SOLVER_F64]));
-        adaptive.jacobian_age = iv[8 + CYCLE_KINDS] as u32;
+        adaptive.jacobian = (iv[STATE_INTEGERS] != 0).then(|| Matrix::from_column_slice(&f[o + 2..o + N_SOLVER_F64]));
+        adaptive.jacobian_age = iv[STATE_INTEGERS + 1] as u32;
         let mut sa = [0.0; STATE_LEN];
         sa.copy_from_slice(&f[1..1 + STATE_LEN]);
-        let r = &f[1 + STATE_LEN..];
+        let r = &f[ri..rl];
         self.time_s = f[0];
         self.adaptive = adaptive;
         self.state = State::from_array(&sa);
-        self.aps = AutopilotState {
-            phase,
-            phase_time_s: r[0],
-            cycle_count: iv[1] as u32,
-            yoyo_count: iv[2] as u32,
-            stalled: iv[3] != 0,
-            finished: iv[4] != 0,
-            cycle_start_x_m: r[1],
-            cycle_start_time_s: r[2],
-            cycle_start_energy_j: r[3],
-            last_cycle_range_m: r[4],
-            last_cycle_energy_j: r[5],
-            last_cycle_time_s: r[6],
-            stall_timer_s: r[7],
-            vented: r[8],
-            pumped: r[9],
-            attitude_charged_j: r[10],
-            last_kind,
-            kind_counts,
-            legs,
-            surfacing_pending: iv[6] != 0,
-        };
+        self.aps = aps;
         self.inputs = Inputs {
-            movable_mass_cmd_m: r[11],
-            buoyancy_cmd: r[12],
-            current_add_x_m_s: r[13],
-            current_add_z_m_s: r[14],
+            movable_mass_cmd_m: r[0],
+            buoyancy_cmd: r[1],
+            current_add_x_m_s: r[2],
+            current_add_z_m_s: r[3],
+            pitch_cmd_rad: r[4],
+            communication_power_w: r[5],
+            pitch_hold: iv[STATE_INTEGERS + 2] != 0,
+            surface_hold: iv[STATE_INTEGERS + 3] != 0,
         };
         Ok(())
     }

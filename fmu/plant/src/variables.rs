@@ -196,6 +196,11 @@ impl T {
         self.next_in += 1;
         self.push(name, vr, desc, Causality::Input, Variability::Continuous, None, Self::real_kind(r, get, Some(set)));
     }
+    fn binput(&mut self, name: &str, desc: &str, get: fn(&S) -> bool, set: fn(&mut S, bool)) {
+        let vr = self.next_in;
+        self.next_in += 1;
+        self.push(name, vr, desc, Causality::Input, Variability::Discrete, None, Kind::Boolean { get, set: Some(set) });
+    }
     fn out(&mut self, name: &str, desc: &str, r: R, get: Get) {
         let vr = self.next_out;
         self.next_out += 1;
@@ -477,6 +482,32 @@ pub fn variables() -> Vec<Variable<S>> {
         u("m/s").range(-1.0, 1.0),
         |s| s.inputs.current_add_z_m_s,
         |s, v| s.inputs.current_add_z_m_s = v,
+    );
+    t.binput(
+        "control.pitch_hold",
+        "The plant's pitch loop holds control.pitch on the movable mass, control.movable_mass its feed-forward (autopilot.mode = 0 or 4; the loop is designed for the mission in mode 4, autopilot.kp/ki/kd in mode 0)",
+        |s| s.inputs.pitch_hold,
+        |s, v| s.inputs.pitch_hold = v,
+    );
+    t.input(
+        "control.pitch",
+        "Pitch setpoint under control.pitch_hold (autopilot.mode = 0 or 4)",
+        u("rad").range(-1.5, 1.5),
+        |s| s.inputs.pitch_cmd_rad,
+        |s, v| s.inputs.pitch_cmd_rad = v,
+    );
+    t.binput(
+        "control.surface_hold",
+        "Hold the vehicle at rest at the surface (autopilot.mode = 0 or 4): set, it stops the vehicle; cleared, it releases it at rest, at control.pitch under control.pitch_hold",
+        |s| s.inputs.surface_hold,
+        |s, v| s.inputs.surface_hold = v,
+    );
+    t.input(
+        "control.communication_power",
+        "Communication load, booked as communication energy (autopilot.mode = 0 or 4)",
+        u("W").range(0.0, 1000.0),
+        |s| s.inputs.communication_power_w,
+        |s, v| s.inputs.communication_power_w = v,
     );
 
     // ---- parameters: vehicle
@@ -816,9 +847,9 @@ pub fn variables() -> Vec<Variable<S>> {
     );
 
     // ---- parameters: autopilot and mission
-    t.ipar("autopilot.mode", "Autopilot: 0 external (actuators follow control.*), 1 CGSM (seed 000), 2 HGSM (seed 000), 3 steady glide at the trim", 0, 3,
-        |s| match s.config.autopilot.mode { AutopilotMode::External => 0, AutopilotMode::Cgsm => 1, AutopilotMode::Hgsm => 2, AutopilotMode::SteadyGlide => 3 },
-        |s, v| s.config.autopilot.mode = match v { 0 => AutopilotMode::External, 2 => AutopilotMode::Hgsm, 3 => AutopilotMode::SteadyGlide, _ => AutopilotMode::Cgsm });
+    t.ipar("autopilot.mode", "Autopilot: 0 external (actuators follow control.*), 1 CGSM (seed 000), 2 HGSM (seed 000), 3 steady glide at the trim, 4 guided (actuators follow control.*, the plant set up for the mission as in CGSM: its pitch loop designed, a start at rest at neutral at the surface; for an autopilot FMU)", 0, 4,
+        |s| match s.config.autopilot.mode { AutopilotMode::External => 0, AutopilotMode::Cgsm => 1, AutopilotMode::Hgsm => 2, AutopilotMode::SteadyGlide => 3, AutopilotMode::Guided => 4 },
+        |s, v| s.config.autopilot.mode = match v { 0 => AutopilotMode::External, 2 => AutopilotMode::Hgsm, 3 => AutopilotMode::SteadyGlide, 4 => AutopilotMode::Guided, _ => AutopilotMode::Cgsm });
     // Mission amounts a preset carries: what a host reads is what the autopilot flies — the
     // host's value (any value the plant accepts) once set, else the preset's.
     macro_rules! ap {

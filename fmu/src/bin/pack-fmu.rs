@@ -1,6 +1,7 @@
 //! Builds `Glider.fmu`: `cargo run --release -p glider --bin pack-fmu [-- OUT.fmu]`
 //! (default `target/fmu/Glider.fmu`), or with `-- --model ocean [OUT.fmu]` the ocean environment
-//! `Ocean.fmu` (default `target/fmu/Ocean.fmu`), built with the same export layer. Packs the root modelDescription.xml (refusing to pack if it
+//! `Ocean.fmu` (default `target/fmu/Ocean.fmu`), with `--model autopilot` the autopilot
+//! `Autopilot.fmu`, built with the same export layer. Packs the root modelDescription.xml (refusing to pack if it
 //! drifted from the variable table), the release cdylib as binaries/linux64/Glider.so, the
 //! generated documentation and resources/. Writes to a temporary name and renames when complete.
 //! The packed binary carries no debug info; it is kept beside the FMU (`Glider.so.debug`).
@@ -16,11 +17,11 @@ struct Target {
     package: &'static str,
     lib_file: &'static str,
     /// The committed description, relative to the repository root.
-    xml: &'static str,
+    xml: String,
     /// The variable table's description (the packed one must equal it).
     table_xml: String,
     /// How to regenerate the committed description.
-    regenerate: &'static str,
+    regenerate: String,
     /// documentation/index.html, if the FMU has one.
     documentation: Option<String>,
 }
@@ -31,32 +32,39 @@ fn target(name: &str) -> Result<Target> {
         "glider" => Ok(Target {
             package: "glider",
             lib_file: "libglider.so",
-            xml: "modelDescription.xml",
+            xml: "modelDescription.xml".into(),
             table_xml: GliderSlave::model().xml().to_string(),
-            regenerate: "cargo run -p glider --bin gen-model-description > modelDescription.xml",
+            regenerate: "cargo run -p glider --bin gen-model-description > modelDescription.xml".into(),
             documentation: Some(glider::fmi::documentation_html()),
         }),
-        "ocean" => {
-            // The ocean's table lives in its own cdylib crate (linking it here would clash with the
-            // glider's fmi2 symbols): its generator prints it.
-            let o = std::process::Command::new(std::env::var("CARGO").unwrap_or("cargo".into()))
-                .args(["run", "-q", "-p", "glider-ocean", "--bin", "gen-ocean-description"])
-                .output()
-                .context("running the ocean's description generator")?;
-            if !o.status.success() {
-                bail!("gen-ocean-description failed: {}", String::from_utf8_lossy(&o.stderr));
-            }
-            Ok(Target {
-                package: "glider-ocean",
-                lib_file: "libocean.so",
-                xml: "fmu/ocean/modelDescription.xml",
-                table_xml: String::from_utf8(o.stdout).context("the ocean's description is not UTF-8")?,
-                regenerate: "cargo run -p glider-ocean --bin gen-ocean-description > fmu/ocean/modelDescription.xml",
-                documentation: None,
-            })
+        "ocean" => linked_elsewhere("glider-ocean", "libocean.so", "fmu/ocean", "gen-ocean-description"),
+        "autopilot" => {
+            linked_elsewhere("glider-autopilot", "libautopilot.so", "fmu/autopilot", "gen-autopilot-description")
         }
-        other => bail!("--model {other}: no such FMU; allowed: glider, ocean"),
+        other => bail!("--model {other}: no such FMU; allowed: glider, ocean, autopilot"),
     }
+}
+
+/// An FMU whose table lives in its own cdylib crate `package` (linking it here would clash with
+/// the glider's fmi2 symbols): its generator `bin` prints the description, committed at
+/// `dir/modelDescription.xml`.
+fn linked_elsewhere(package: &'static str, lib_file: &'static str, dir: &str, bin: &str) -> Result<Target> {
+    let o = std::process::Command::new(std::env::var("CARGO").unwrap_or("cargo".into()))
+        .args(["run", "-q", "-p", package, "--bin", bin])
+        .output()
+        .with_context(|| format!("running {bin}"))?;
+    if !o.status.success() {
+        bail!("{bin} failed: {}", String::from_utf8_lossy(&o.stderr));
+    }
+    let xml = format!("{dir}/modelDescription.xml");
+    Ok(Target {
+        package,
+        lib_file,
+        regenerate: format!("cargo run -p {package} --bin {bin} > {xml}"),
+        xml,
+        table_xml: String::from_utf8(o.stdout).with_context(|| format!("{bin}'s description is not UTF-8"))?,
+        documentation: None,
+    })
 }
 
 /// The value of the first attribute `name` in the description (the root's guid, the
@@ -77,11 +85,11 @@ fn main() -> Result<()> {
             args.remove(i);
             m
         }
-        Some(_) => bail!("--model needs a name: glider or ocean"),
+        Some(_) => bail!("--model needs a name: glider, ocean or autopilot"),
         None => "glider".into(),
     };
     let t = target(&model)?;
-    let xml_path = root.join(t.xml);
+    let xml_path = root.join(&t.xml);
     let committed = std::fs::read_to_string(&xml_path).with_context(|| format!("reading {}", xml_path.display()))?;
     if committed != t.table_xml {
         bail!("{} differs from the variable table; regenerate it with\n  {}", xml_path.display(), t.regenerate);

@@ -27,6 +27,20 @@ pub enum AutopilotMode {
     Hgsm,
     /// Actuators held at the trim of the dive (or climb) setpoint.
     SteadyGlide,
+    /// Guided by a controller outside the plant (the Autopilot FMU, or a user's): the actuators
+    /// follow [`Inputs`](crate::model::Inputs) as in [`AutopilotMode::External`], and the plant
+    /// is set up as for a CGSM mission: its pitch loop designed and checked for the mission's
+    /// dive and climb, the mission's depth envelope, a start at the surface at rest at neutral.
+    /// The controller gives the phase's commands: the pitch setpoint the plant's pitch loop holds
+    /// (`control.pitch_hold`), the surface hold and the communication load.
+    Guided,
+}
+
+impl AutopilotMode {
+    /// A mission is flown with the plant's pitch loop and depth limits (CGSM, HGSM, guided).
+    pub fn flies_mission(self) -> bool {
+        matches!(self, AutopilotMode::Cgsm | AutopilotMode::Hgsm | AutopilotMode::Guided)
+    }
 }
 
 /// Autopilot and mission.
@@ -253,7 +267,7 @@ pub fn pitch_loop(
         ki_m_rad_s: finite("autopilot.ki", a.ki_m_rad_s)?,
         kd_m_s_rad: finite("autopilot.kd", a.kd_m_s_rad)?,
     };
-    let flies_pid = matches!(a.mode, AutopilotMode::Cgsm | AutopilotMode::Hgsm);
+    let flies_pid = a.mode.flies_mission();
     let given_design = Design { gains: given, poles: pitch_control::worst_poles(plant, &trims, &given) };
     let designed = a.gains == GainSource::Designed && flies_pid;
     // the best few linear designs; the flight tests below take the first that flies

@@ -64,7 +64,7 @@ pub fn check(cfg: &Config, plant: &Plant, m: &Mission, amounts: &Amounts) -> Res
     }
 
     // 2. the start depth
-    let flies_mission = matches!(a.mode, AutopilotMode::Cgsm | AutopilotMode::Hgsm);
+    let flies_mission = a.mode.flies_mission();
     let max_start = if flies_mission { m.dive_depth_m } else { 11000.0 };
     let start_z =
         super::checks::in_range("init.depth", cfg.init.start_depth_m, 0.0, max_start, &format!("0..={max_start} m"))?;

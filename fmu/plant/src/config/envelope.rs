@@ -36,7 +36,7 @@ impl Default for EnvelopeConfig {
 /// the shallowest depth < 0 (above the surface).
 pub fn build(e: &EnvelopeConfig, mode: AutopilotMode, dive_depth_m: f64) -> Result<Envelope, ConfigError> {
     let default_depth_m = match mode {
-        AutopilotMode::Cgsm | AutopilotMode::Hgsm => envelope::DIVE_DEPTH_FACTOR * dive_depth_m,
+        AutopilotMode::Cgsm | AutopilotMode::Hgsm | AutopilotMode::Guided => envelope::DIVE_DEPTH_FACTOR * dive_depth_m,
         AutopilotMode::External | AutopilotMode::SteadyGlide => envelope::FULL_OCEAN_DEPTH_M,
     };
     Ok(Envelope {

@@ -33,14 +33,15 @@ pub fn validate(ini: &InitConfig) -> Result<(), ConfigError> {
 
 /// The state the run starts in and the autopilot's phase: at the surface a CGSM/HGSM mission
 /// starts communicating at neutral, below it diving; on the trim of the first glide (released
-/// `pitch_offset` off its pitch) or at rest.
+/// `pitch_offset` off its pitch) or at rest. A guided plant starts as a CGSM one would, its
+/// phase external.
 pub fn initial_state(ini: &InitConfig, mode: AutopilotMode, m: &Mission, op: &Operating) -> (State, AutopilotState) {
     let first = &op.first;
     let start_z = ini.start_depth_m;
     let mut s = State { x_m: ini.start_x_m, z_m: start_z, ..Default::default() };
     let at_surface = start_z <= m.surface_depth_m;
     let phase = match mode {
-        AutopilotMode::External => Phase::External,
+        AutopilotMode::External | AutopilotMode::Guided => Phase::External,
         AutopilotMode::SteadyGlide => Phase::SteadyGlide,
         AutopilotMode::Cgsm | AutopilotMode::Hgsm => {
             if at_surface {
@@ -50,7 +51,7 @@ pub fn initial_state(ini: &InitConfig, mode: AutopilotMode, m: &Mission, op: &Op
             }
         }
     };
-    if phase == Phase::Communication {
+    if phase == Phase::Communication || (mode == AutopilotMode::Guided && at_surface) {
         s.theta_rad = first.theta_rad;
         s.r_p1_m = first.r_p1_m;
         s.engine = op.neutral_ref;

@@ -1,0 +1,661 @@
+//! The glider's autopilot as an FMI 2.0 Co-Simulation FMU (model identifier `Autopilot`), built
+//! with the project's export layer, for systems where the controller is its own model
+//! (docs/systems.md): the plant runs in guided mode (`autopilot.mode = 4`) and this FMU gives it
+//! the commands of each phase.
+//!
+//! It is the plant's own autopilot ([`glider_plant::autopilot`]): the same phase logic (CGSM, HGSM
+//! and the steady glide of docs/physics.md §8), resolved from the same vehicle model and mission
+//! (the trim feed-forwards, the engine targets, the pitch loop) by [`Glider::new`], so that one
+//! piece of code serves the built-in autopilot and this FMU. What differs is where it runs:
+//! - **sampled:** the built-in autopilot acts inside the plant's integrator, at the located
+//!   crossing of a depth or a buoyancy sign; this FMU reads the plant at each communication point
+//!   and its commands act from the next one. Its inputs, set before `fmi2DoStep(t, h)`, are taken
+//!   as the plant at `t` (the standard's meaning of an input); the phase logic runs on them and
+//!   the outputs, the commands from `t + h` on, follow.
+//! - **the pitch loop stays in the plant:** under a pitch command the FMU sends the setpoint and
+//!   the trim's feed-forward (`control.pitch_hold`, `control.pitch`, `control.movable_mass`),
+//!   and the plant's loop, designed for the same mission in guided mode, closes it continuously
+//!   (its poles, up to a few 1/s, are faster than a communication step could sample).
+//! - **the surface hold and the release** are commands (`control.surface_hold`): the plant stops
+//!   the vehicle when the hold starts and releases it at rest at the dive pitch when it ends.
+//! - **cycles** are closed here, at the crossing interpolated between two samples, with the
+//!   plant's `energy.total`; the plant's own cycle outputs stay 0 in guided mode.
+//!
+//! Paper energy booking and the per-cycle attitude charge are the plant's built-in options only:
+//! the plant books what it pumps, vents and moves.
+
+use fmi2_export::{
+    fmi2_export, Causality, DefaultExperiment, Deps, Fmi2Slave, Initial, InstantiateContext, Kind, Model, ModelCell,
+    ModelInfo, StepError, StepOutcome, Unit, Variability, Variable,
+};
+use glider_plant::autopilot::CycleKind;
+use glider_plant::autopilot::{Autopilot, AutopilotState, STATE_INTEGERS, STATE_LEG_REALS, STATE_REALS};
+use glider_plant::config::{AutopilotMode, Config};
+use glider_plant::model::{Glider, Inputs};
+use glider_plant::physics::dynamics::{Plant, ShifterCommand, State};
+use glider_plant::vehicles::{Preset, Vehicle};
+
+/// What the host sets: the vehicle and the mission. A value left unset is the preset's (and
+/// reads as the preset's).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mission {
+    pub preset: Preset,
+    pub wing_case: u8,
+    pub mode: AutopilotMode,
+    pub max_cycles: Option<u32>,
+    pub count_kind: Option<CycleKind>,
+    pub dive_pitch_rad: Option<f64>,
+    pub climb_pitch_rad: Option<f64>,
+    pub dive_depth_m: Option<f64>,
+    pub pump_start_above_m: Option<f64>,
+    pub surface_depth_m: Option<f64>,
+    pub hgsm_top_depth_m: Option<f64>,
+    pub hgsm_turn_margin_m: Option<f64>,
+    pub hgsm_yoyos: Option<u32>,
+    pub communication_energy_j: Option<f64>,
+    pub communication_time_s: Option<f64>,
+}
+
+impl Default for Mission {
+    fn default() -> Self {
+        Mission {
+            preset: Preset::PetrelL,
+            wing_case: 1,
+            mode: AutopilotMode::Cgsm,
+            max_cycles: None,
+            count_kind: None,
+            dive_pitch_rad: None,
+            climb_pitch_rad: None,
+            dive_depth_m: None,
+            pump_start_above_m: None,
+            surface_depth_m: None,
+            hgsm_top_depth_m: None,
+            hgsm_turn_margin_m: None,
+            hgsm_yoyos: None,
+            communication_energy_j: None,
+            communication_time_s: None,
+        }
+    }
+}
+
+impl Mission {
+    /// The preset's vehicle (wing case 1 where the case does not exist).
+    fn vehicle(&self) -> Vehicle {
+        Vehicle::preset(self.preset, self.wing_case)
+            .or_else(|| Vehicle::preset(self.preset, 1))
+            .expect("every preset resolves with wing case 1")
+    }
+
+    /// The plant's configuration of this mission, as a plant with the same parameters has it:
+    /// the preset's, the mission's values set, starting at `start` (x, depth), m.
+    pub fn config(&self, start: (f64, f64)) -> Config {
+        let mut c = Config::for_preset(self.preset);
+        c.vehicle.wing_case = self.wing_case;
+        let a = &mut c.autopilot;
+        a.mode = self.mode;
+        a.max_cycles = self.max_cycles.unwrap_or(a.max_cycles);
+        a.count_kind = self.count_kind.or(a.count_kind);
+        a.dive_pitch_rad = self.dive_pitch_rad.or(a.dive_pitch_rad);
+        a.climb_pitch_rad = self.climb_pitch_rad.or(a.climb_pitch_rad);
+        a.dive_depth_m = self.dive_depth_m.or(a.dive_depth_m);
+        a.pump_start_above_m = self.pump_start_above_m.or(a.pump_start_above_m);
+        a.surface_depth_m = self.surface_depth_m.or(a.surface_depth_m);
+        a.hgsm_top_depth_m = self.hgsm_top_depth_m.unwrap_or(a.hgsm_top_depth_m);
+        a.hgsm_turn_margin_m = self.hgsm_turn_margin_m.unwrap_or(a.hgsm_turn_margin_m);
+        a.hgsm_yoyos = self.hgsm_yoyos.unwrap_or(a.hgsm_yoyos);
+        let e = &mut c.energy;
+        e.communication_energy_j = self.communication_energy_j.unwrap_or(e.communication_energy_j);
+        e.communication_time_s = self.communication_time_s.unwrap_or(e.communication_time_s);
+        (c.init.start_x_m, c.init.start_depth_m) = start;
+        c
+    }
+}
+
+/// The plant as the autopilot reads it at a communication point.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Observation {
+    pub x_m: f64,
+    pub depth_m: f64,
+    /// Ground vertical speed, positive down, m/s.
+    pub vertical_speed_m_s: f64,
+    /// Engine state as an offset from neutral at the surface, engine unit.
+    pub engine_offset: f64,
+    pub movable_mass_m: f64,
+    /// Energy booked so far, J.
+    pub energy_j: f64,
+}
+
+/// The commands this FMU gives the plant (its `control.*` inputs).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Controls {
+    pub movable_mass_m: f64,
+    pub buoyancy: f64,
+    pub pitch_hold: bool,
+    pub pitch_rad: f64,
+    pub surface_hold: bool,
+    pub communication_power_w: f64,
+}
+
+/// The autopilot resolved for a mission: its parameters and the plant model it reads the net
+/// buoyancy from.
+#[derive(Clone, Debug)]
+pub struct Resolved {
+    pub autopilot: Autopilot,
+    pub plant: Plant,
+    /// The state the autopilot starts in (its phase from the start depth).
+    pub start: AutopilotState,
+}
+
+impl Resolved {
+    /// Resolve `cfg` as the plant does ([`Glider::new`]: trims, targets, pitch loop, with the
+    /// same refusals).
+    pub fn new(cfg: &Config) -> Result<Resolved, String> {
+        let g = Glider::new(cfg).map_err(|e| e.to_string())?;
+        Ok(Resolved { autopilot: *g.autopilot(), plant: g.plant().clone(), start: *g.autopilot_state() })
+    }
+
+    /// The plant's state as far as the autopilot's logic reads it from `o`: position, depth,
+    /// engine, movable mass, and the energy (as one booked total).
+    pub fn state(&self, o: &Observation) -> State {
+        State {
+            x_m: o.x_m,
+            z_m: o.depth_m,
+            engine: self.autopilot.neutral_engine + o.engine_offset,
+            r_p1_m: o.movable_mass_m,
+            pump_j: o.energy_j,
+            ..State::default()
+        }
+    }
+
+    /// The commands of the phase of `aps` with the plant at `o`.
+    pub fn controls(&self, aps: &AutopilotState, o: &Observation) -> Controls {
+        let ap = &self.autopilot;
+        let c = ap.commands(aps, &self.plant, &self.state(o), &Inputs::default());
+        let (pitch_hold, pitch_rad, movable_mass_m) = match c.shifter {
+            ShifterCommand::Fixed(r) => (false, 0.0, r),
+            ShifterCommand::Pid { setpoint_rad, feedforward_m, .. } => (true, setpoint_rad, feedforward_m),
+        };
+        Controls {
+            movable_mass_m,
+            buoyancy: c.engine_target - ap.neutral_engine,
+            pitch_hold,
+            pitch_rad,
+            surface_hold: c.hold,
+            communication_power_w: c.communication_power_w,
+        }
+    }
+}
+
+/// One instance.
+#[derive(Clone, Debug)]
+pub struct AutopilotSlave {
+    pub mission: Mission,
+    /// The inputs: the plant now.
+    pub observed: Observation,
+    /// The last sample the logic ran on, and its time, s.
+    pub last: Observation,
+    pub last_time_s: f64,
+    pub aps: AutopilotState,
+    pub controls: Controls,
+    /// The resolution and the configuration it was made from (kept while that is unchanged).
+    pub resolved: Option<(Config, Resolved)>,
+}
+
+impl AutopilotSlave {
+    fn new() -> AutopilotSlave {
+        AutopilotSlave {
+            mission: Mission::default(),
+            observed: Observation::default(),
+            last: Observation::default(),
+            last_time_s: 0.0,
+            aps: AutopilotState::default(),
+            controls: Controls::default(),
+            resolved: None,
+        }
+    }
+
+    /// Resolve the mission where the plant is now (kept if the configuration is unchanged), the
+    /// autopilot at its start, the commands of its first phase.
+    fn start(&mut self, start_time_s: f64) -> Result<(), String> {
+        let cfg = self.mission.config((self.observed.x_m, self.observed.depth_m));
+        if !matches!(&self.resolved, Some((c, _)) if *c == cfg) {
+            let r = Resolved::new(&cfg)?;
+            self.resolved = Some((cfg, r));
+        }
+        let r = &self.resolved.as_ref().expect("resolved above").1;
+        self.aps = r.start;
+        self.aps.cycle_start_time_s = start_time_s;
+        self.aps.cycle_start_energy_j = self.observed.energy_j;
+        self.last = self.observed;
+        self.last_time_s = start_time_s;
+        self.controls = r.controls(&self.aps, &self.observed);
+        Ok(())
+    }
+
+    fn resolved(&self) -> Result<&Resolved, StepError> {
+        self.resolved
+            .as_ref()
+            .map(|(_, r)| r)
+            .ok_or_else(|| StepError::Error("the autopilot was not initialised".into()))
+    }
+}
+
+impl Fmi2Slave for AutopilotSlave {
+    fn model_cell() -> &'static ModelCell<Self> {
+        static MODEL: ModelCell<AutopilotSlave> = ModelCell::new();
+        &MODEL
+    }
+    fn build_model() -> Model<Self> {
+        let defaults = AutopilotSlave::new();
+        Model::new(model_info(), variables(), &defaults).unwrap_or_else(|e| panic!("the Autopilot variable table: {e}"))
+    }
+    fn instantiate(_: &InstantiateContext) -> Result<Self, String> {
+        Ok(AutopilotSlave::new())
+    }
+    fn refresh(&mut self, start_time_s: f64) -> Result<(), String> {
+        self.start(start_time_s)
+    }
+    fn exit_initialization(&mut self, start_time_s: f64) -> Result<(), String> {
+        self.start(start_time_s)
+    }
+    fn do_step(&mut self, t_s: f64, _h_s: f64) -> Result<StepOutcome, StepError> {
+        let r = self.resolved()?.clone();
+        let ap = &r.autopilot;
+        // the inputs of fmi2DoStep(t, h) are the plant at t: the sample is dated t
+        let dt_s = t_s - self.last_time_s;
+        let (old, mut now) = (r.state(&self.last), r.state(&self.observed));
+        let was_stalled = self.aps.stalled;
+        // the state edits of the logic (the surface hold, the release) are the plant's, on the
+        // commands below
+        ap.update(&mut self.aps, &old, &mut now, self.observed.vertical_speed_m_s, dt_s, t_s);
+        self.last = self.observed;
+        self.last_time_s = t_s;
+        self.controls = r.controls(&self.aps, &self.observed);
+        if self.aps.finished {
+            return Ok(StepOutcome::Finished(format!("mission complete after {} cycles", self.aps.cycle_count)));
+        }
+        if self.aps.stalled && !was_stalled {
+            return Ok(StepOutcome::Warning(format!(
+                "the glider stalled (no vertical progress) at depth {:.1} m, phase {}",
+                self.observed.depth_m,
+                self.aps.phase.code()
+            )));
+        }
+        Ok(StepOutcome::Continue)
+    }
+    fn save_state(&self) -> Vec<u8> {
+        let mut b = Vec::new();
+        let o =
+            |o: &Observation| [o.x_m, o.depth_m, o.vertical_speed_m_s, o.engine_offset, o.movable_mass_m, o.energy_j];
+        let reals =
+            [self.last_time_s].into_iter().chain(o(&self.last)).chain(self.aps.reals()).chain(self.aps.leg_reals());
+        for v in reals {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+        for v in self.aps.integers() {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+        b
+    }
+    fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        const N_REALS: usize = 1 + 6 + STATE_REALS + STATE_LEG_REALS;
+        let want = 8 * N_REALS + 4 * STATE_INTEGERS;
+        if bytes.len() != want {
+            return Err(format!("the Autopilot state is {want} bytes, got {}", bytes.len()));
+        }
+        let f: Vec<f64> = bytes[..8 * N_REALS].chunks(8).map(|c| f64::from_le_bytes(c.try_into().unwrap())).collect();
+        let mut iv = [0i32; STATE_INTEGERS];
+        for (v, c) in iv.iter_mut().zip(bytes[8 * N_REALS..].chunks(4)) {
+            *v = i32::from_le_bytes(c.try_into().unwrap());
+        }
+        let (mut reals, mut legs) = ([0.0; STATE_REALS], [0.0; STATE_LEG_REALS]);
+        reals.copy_from_slice(&f[7..7 + STATE_REALS]);
+        legs.copy_from_slice(&f[7 + STATE_REALS..]);
+        let aps =
+            AutopilotState::from_parts(&reals, &legs, &iv).ok_or("the Autopilot state has a bad phase or kind")?;
+        // parameters and inputs were restored first; the resolution is the exit's
+        self.last_time_s = f[0];
+        self.last = Observation {
+            x_m: f[1],
+            depth_m: f[2],
+            vertical_speed_m_s: f[3],
+            engine_offset: f[4],
+            movable_mass_m: f[5],
+            energy_j: f[6],
+        };
+        self.aps = aps;
+        if let Some((_, r)) = &self.resolved {
+            self.controls = r.controls(&self.aps, &self.observed);
+        }
+        Ok(())
+    }
+}
+
+fmi2_export!(AutopilotSlave);
+
+fn model_info() -> ModelInfo {
+    ModelInfo {
+        model_name: "Autopilot",
+        model_identifier: "Autopilot",
+        description: "The glider's autopilot (CGSM, HGSM, steady glide; docs/physics.md section 8) for the plant in \
+                      guided mode: reads the plant at each communication point, gives the commands of its phase",
+        author: "glider-suite",
+        version: env!("CARGO_PKG_VERSION"),
+        license: "MIT OR Apache-2.0",
+        generation_tool: "glider-suite fmi2-export",
+        units: vec![
+            Unit::si("m", [0, 1, 0, 0, 0, 0, 0, 0]),
+            Unit::si("m/s", [0, 1, -1, 0, 0, 0, 0, 0]),
+            Unit::si("s", [0, 0, 1, 0, 0, 0, 0, 0]),
+            Unit::si("rad", [0, 0, 0, 0, 0, 0, 0, 1]),
+            Unit::si("J", [1, 2, -2, 0, 0, 0, 0, 0]),
+            Unit::si("W", [1, 2, -3, 0, 0, 0, 0, 0]),
+        ],
+        log_categories: vec![],
+        default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 20_000.0, tolerance: None, step_size: 1.0 },
+    }
+}
+
+type S = AutopilotSlave;
+
+fn var(name: &str, vr: u32, description: &str, causality: Causality, kind: Kind<S>) -> Variable<S> {
+    let discrete = !matches!(kind, Kind::Real { .. });
+    let (variability, initial, dependencies) = match causality {
+        Causality::Parameter => (Variability::Fixed, Some(Initial::Exact), Deps::All),
+        Causality::Input => (if discrete { Variability::Discrete } else { Variability::Continuous }, None, Deps::All),
+        // the outputs change at communication points only and depend on no input directly
+        _ => (Variability::Discrete, Some(Initial::Calculated), Deps::On(vec![])),
+    };
+    Variable {
+        name: name.into(),
+        value_reference: vr,
+        description: description.into(),
+        causality,
+        variability,
+        initial,
+        kind,
+        dependencies,
+    }
+}
+
+fn real(
+    unit: &'static str,
+    get: fn(&S) -> f64,
+    set: Option<fn(&mut S, f64)>,
+    range: (Option<f64>, Option<f64>),
+) -> Kind<S> {
+    Kind::Real { get, set, min: range.0, max: range.1, unit: Some(unit), display_unit: None }
+}
+
+fn integer(get: fn(&S) -> i32, set: fn(&mut S, i32), min: i32, max: i32) -> Kind<S> {
+    Kind::Integer { get, set: Some(set), min: Some(min), max: Some(max) }
+}
+
+/// The preset's configuration of the mission's vehicle (where the unset values come from).
+fn preset_config(s: &S) -> Config {
+    s.mission.config((0.0, 0.0))
+}
+
+fn variables() -> Vec<Variable<S>> {
+    use Causality::{Input, Output, Parameter};
+    let none = (None, None);
+    let mut v = vec![
+        // ---- inputs: the plant
+        var("position.x", 0, "The plant's position.x", Input, real("m", |s| s.observed.x_m, Some(|s, v| s.observed.x_m = v), none)),
+        var("depth", 1, "The plant's depth", Input, real("m", |s| s.observed.depth_m, Some(|s, v| s.observed.depth_m = v), none)),
+        var(
+            "velocity.vertical",
+            2,
+            "The plant's velocity.vertical (over ground, positive down)",
+            Input,
+            real("m/s", |s| s.observed.vertical_speed_m_s, Some(|s, v| s.observed.vertical_speed_m_s = v), none),
+        ),
+        var(
+            "engine.offset",
+            3,
+            "The plant's engine.offset (engine state from neutral at the surface, the engine's unit)",
+            Input,
+            Kind::Real {
+                get: |s| s.observed.engine_offset,
+                set: Some(|s, v| s.observed.engine_offset = v),
+                min: None,
+                max: None,
+                unit: None,
+                display_unit: None,
+            },
+        ),
+        var(
+            "movable_mass.position",
+            4,
+            "The plant's movable_mass.position",
+            Input,
+            real("m", |s| s.observed.movable_mass_m, Some(|s, v| s.observed.movable_mass_m = v), none),
+        ),
+        var(
+            "energy.total",
+            5,
+            "The plant's energy.total",
+            Input,
+            real("J", |s| s.observed.energy_j, Some(|s, v| s.observed.energy_j = v), none),
+        ),
+        // ---- outputs: the plant's control inputs
+        var(
+            "control.movable_mass",
+            10,
+            "Movable-mass position command; under control.pitch_hold the feed-forward of the plant's pitch loop (the trim of the glide)",
+            Output,
+            real("m", |s| s.controls.movable_mass_m, None, none),
+        ),
+        var(
+            "control.buoyancy",
+            11,
+            "Buoyancy-engine target as an offset from neutral at the surface (the engine's unit)",
+            Output,
+            Kind::Real { get: |s| s.controls.buoyancy, set: None, min: None, max: None, unit: None, display_unit: None },
+        ),
+        var("control.pitch_hold", 12, "The plant's pitch loop holds control.pitch", Output, Kind::Boolean { get: |s| s.controls.pitch_hold, set: None }),
+        var("control.pitch", 13, "Pitch setpoint under control.pitch_hold", Output, real("rad", |s| s.controls.pitch_rad, None, none)),
+        var(
+            "control.surface_hold",
+            14,
+            "Hold the vehicle at rest at the surface (communication, venting for the dive, mission complete)",
+            Output,
+            Kind::Boolean { get: |s| s.controls.surface_hold, set: None },
+        ),
+        var(
+            "control.communication_power",
+            15,
+            "Communication load (energy.communication_energy over energy.communication_time while communicating)",
+            Output,
+            real("W", |s| s.controls.communication_power_w, None, none),
+        ),
+        // ---- outputs: the mission
+        var(
+            "phase",
+            20,
+            "Phase: 1 communication, 2 vent, 3 dive, 4 pump, 5 climb, 6 finished, 7 steady glide (the plant's codes)",
+            Output,
+            Kind::Integer { get: |s| s.aps.phase.code(), set: None, min: None, max: None },
+        ),
+        var("cycle.count", 21, "Completed cycles", Output, Kind::Integer { get: |s| s.aps.cycle_count as i32, set: None, min: None, max: None }),
+        var(
+            "cycle.kind",
+            22,
+            "Kind of the last completed cycle (1 surface to surface, 2 descent, 3 yo-yo, 4 surfacing)",
+            Output,
+            Kind::Integer { get: |s| s.aps.last_kind.code(), set: None, min: None, max: None },
+        ),
+        var("cycle.range", 23, "Range (signed) of the last completed cycle, between the interpolated crossings", Output, real("m", |s| s.aps.last_cycle_range_m, None, none)),
+        var("cycle.energy", 24, "Energy of the last completed cycle (the plant's energy.total between the crossings)", Output, real("J", |s| s.aps.last_cycle_energy_j, None, none)),
+        var("cycle.time", 25, "Duration of the last completed cycle", Output, real("s", |s| s.aps.last_cycle_time_s, None, none)),
+        var("stalled", 26, "A stall (no vertical progress) has been detected", Output, Kind::Boolean { get: |s| s.aps.stalled, set: None }),
+        // ---- parameters: the vehicle and the mission, the plant's names and meanings
+        var(
+            "vehicle.preset",
+            100,
+            "Vehicle preset, as the plant's (0 Petrel-L, 1 KMOU, 2 SJTU lab glider, 3 UTP, 4 Leonard-Graver reference): the autopilot resolves its trims, targets and pitch loop from the preset's vehicle model",
+            Parameter,
+            integer(|s| s.mission.preset.code(), |s, v| s.mission.preset = Preset::from_code(v).unwrap_or_default(), 0, 4),
+        ),
+        var(
+            "vehicle.wing_case",
+            101,
+            "Seed-001 wing case 1..8 (KMOU preset)",
+            Parameter,
+            integer(|s| s.mission.wing_case as i32, |s, v| s.mission.wing_case = v as u8, 1, 8),
+        ),
+        var(
+            "autopilot.mode",
+            102,
+            "Strategy, the plant's codes: 1 CGSM, 2 HGSM, 3 steady glide",
+            Parameter,
+            integer(
+                |s| match s.mission.mode {
+                    AutopilotMode::Hgsm => 2,
+                    AutopilotMode::SteadyGlide => 3,
+                    _ => 1,
+                },
+                |s, v| {
+                    s.mission.mode = match v {
+                        2 => AutopilotMode::Hgsm,
+                        3 => AutopilotMode::SteadyGlide,
+                        _ => AutopilotMode::Cgsm,
+                    }
+                },
+                1,
+                3,
+            ),
+        ),
+        var(
+            "autopilot.max_cycles",
+            103,
+            "Mission length in completed cycles of the kind autopilot.cycle_kind (0 = run on)",
+            Parameter,
+            integer(
+                |s| s.mission.max_cycles.unwrap_or(preset_config(s).autopilot.max_cycles) as i32,
+                |s, v| s.mission.max_cycles = Some(v.max(0) as u32),
+                0,
+                100_000,
+            ),
+        ),
+        var(
+            "autopilot.cycle_kind",
+            104,
+            "The cycle kind autopilot.max_cycles counts: 0 every completed cycle, else a cycle.kind code",
+            Parameter,
+            integer(
+                |s| s.mission.count_kind.map_or(0, CycleKind::code),
+                |s, v| s.mission.count_kind = CycleKind::from_code(v).filter(|k| *k != CycleKind::None),
+                0,
+                4,
+            ),
+        ),
+        var(
+            "autopilot.hgsm_yoyos",
+            105,
+            "HGSM: yo-yos between surfacings",
+            Parameter,
+            integer(
+                |s| s.mission.hgsm_yoyos.unwrap_or(preset_config(s).autopilot.hgsm_yoyos) as i32,
+                |s, v| s.mission.hgsm_yoyos = Some(v.max(0) as u32),
+                1,
+                1000,
+            ),
+        ),
+    ];
+    // name, description, unit, range, getter, setter
+    type Row = (&'static str, &'static str, &'static str, (Option<f64>, Option<f64>), fn(&S) -> f64, fn(&mut S, f64));
+    let reals: [Row; 9] = [
+        (
+            "autopilot.dive_pitch",
+            "Dive pitch setpoint (negative; the preset's value until set)",
+            "rad",
+            (Some(-1.5), Some(-1e-3)),
+            |s| s.mission.dive_pitch_rad.unwrap_or(-s.mission.vehicle().pitch_rad),
+            |s, v| s.mission.dive_pitch_rad = Some(v),
+        ),
+        (
+            "autopilot.climb_pitch",
+            "Climb pitch setpoint (positive; the preset's value until set)",
+            "rad",
+            (Some(1e-3), Some(1.5)),
+            |s| s.mission.climb_pitch_rad.unwrap_or(s.mission.vehicle().pitch_rad),
+            |s, v| s.mission.climb_pitch_rad = Some(v),
+        ),
+        (
+            "autopilot.dive_depth",
+            "Target (bottom) depth of the dive (the preset's value until set)",
+            "m",
+            (Some(1.0), Some(11000.0)),
+            |s| s.mission.dive_depth_m.unwrap_or(s.mission.vehicle().dive_depth_m),
+            |s, v| s.mission.dive_depth_m = Some(v),
+        ),
+        (
+            "autopilot.pump_start_above",
+            "Start the climb ballast this far above the target depth (the preset's value until set)",
+            "m",
+            (Some(0.0), Some(11000.0)),
+            |s| s.mission.pump_start_above_m.unwrap_or(s.mission.vehicle().pump_start_above_m),
+            |s, v| s.mission.pump_start_above_m = Some(v),
+        ),
+        (
+            "autopilot.surface_depth",
+            "The climb ends at depth <= this (the preset's value until set)",
+            "m",
+            (Some(0.0), Some(100.0)),
+            |s| s.mission.surface_depth_m.unwrap_or(s.mission.vehicle().surface_depth_m),
+            |s, v| s.mission.surface_depth_m = Some(v),
+        ),
+        (
+            "autopilot.hgsm_top_depth",
+            "HGSM top depth",
+            "m",
+            (Some(0.0), Some(11000.0)),
+            |s| s.mission.hgsm_top_depth_m.unwrap_or(preset_config(s).autopilot.hgsm_top_depth_m),
+            |s, v| s.mission.hgsm_top_depth_m = Some(v),
+        ),
+        (
+            "autopilot.hgsm_turn_margin",
+            "HGSM: start the dive ballast this far below the top depth",
+            "m",
+            (Some(0.0), Some(1000.0)),
+            |s| s.mission.hgsm_turn_margin_m.unwrap_or(preset_config(s).autopilot.hgsm_turn_margin_m),
+            |s, v| s.mission.hgsm_turn_margin_m = Some(v),
+        ),
+        (
+            "energy.communication_energy",
+            "Communication energy per surfacing",
+            "J",
+            (Some(0.0), Some(1e7)),
+            |s| s.mission.communication_energy_j.unwrap_or(preset_config(s).energy.communication_energy_j),
+            |s, v| s.mission.communication_energy_j = Some(v),
+        ),
+        (
+            "energy.communication_time",
+            "Communication time at the surface",
+            "s",
+            (Some(0.0), Some(1e6)),
+            |s| s.mission.communication_time_s.unwrap_or(preset_config(s).energy.communication_time_s),
+            |s, v| s.mission.communication_time_s = Some(v),
+        ),
+    ];
+    for (i, (name, description, unit, range, get, set)) in reals.into_iter().enumerate() {
+        v.push(var(name, 110 + i as u32, description, Parameter, real(unit, get, Some(set), range)));
+    }
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_committed_model_description_is_the_variable_table() {
+        let committed = include_str!("../modelDescription.xml");
+        assert!(
+            committed == AutopilotSlave::model().xml(),
+            "fmu/autopilot/modelDescription.xml differs from the variable table; regenerate it with\n  \
+             cargo run -p glider-autopilot --bin gen-autopilot-description > fmu/autopilot/modelDescription.xml"
+        );
+    }
+}
