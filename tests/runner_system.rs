@@ -134,17 +134,32 @@ fn the_system_study_passes_and_each_case_is_physical() {
 }
 
 /// The plant in guided mode, the Autopilot FMU and the Ocean FMU (a uniform current), Jacobi at
-/// step `h`: the connections of scenarios/system-tide.yaml.
-fn guided_system(h: f64, current_m_s: f64) -> String {
+/// step `h` (the connections of scenarios/system-tide.yaml), the KMOU mission `mission` set on
+/// the autopilot.
+fn guided_system(h: f64, current_m_s: f64, mission: &[(&str, &str)]) -> String {
     let study =
         std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/system-tide.yaml")).unwrap();
     let system = &study[study.find("system:").unwrap()..study.find("stop_time:").unwrap()];
+    let mission: String = mission.iter().map(|(k, v)| format!("  autopilot.{k}: {v}\n")).collect();
     format!(
-        "{system}stop_time: 4000.0\nstep: {h:?}\noutputs: [plant.depth]\nparameters:\n  plant.vehicle.preset: 1\n  \
-         plant.autopilot.mode: 4\n  autopilot.vehicle.preset: 1\n  autopilot.autopilot.mode: 1\n  \
-         autopilot.autopilot.max_cycles: 2\n  ocean.current.mean_x: {current_m_s:?}\nmetrics:\n  \
-         autopilot.cycle.range: [final]\n  autopilot.cycle.energy: [final]\n  autopilot.cycle.time: [final]\n  \
-         plant.depth: [max]\n  plant.attitude.pitch: [min, max]\n  autopilot.phase: [max]\n"
+        "{system}stop_time: 8000.0\nstep: {h:?}\noutputs: [plant.depth]\nparameters:\n  plant.vehicle.preset: 1\n  \
+         plant.autopilot.mode: 4\n  autopilot.vehicle.preset: 1\n{mission}  ocean.current.mean_x: {current_m_s:?}\n\
+         metrics:\n  autopilot.cycle.range: [final]\n  autopilot.cycle.energy: [final]\n  autopilot.cycle.time: [final]\n  \
+         autopilot.cycle.count: [final]\n  autopilot.cycle.kind: [final]\n  plant.depth: [max]\n  \
+         plant.attitude.pitch: [min, max]\n  autopilot.phase: [max]\n"
+    )
+}
+
+/// The Glider FMU alone flying the KMOU mission `mission` with its built-in autopilot in a
+/// uniform current from its own profile, at 1 s.
+fn built_in(current_m_s: f64, mission: &[(&str, &str)]) -> String {
+    let mission: String = mission.iter().map(|(k, v)| format!("  {k}: {v}\n")).collect();
+    format!(
+        "fmu: ../target/fmu/Glider.fmu\nstop_time: 8000.0\nstep: 1.0\noutputs: [depth]\nparameters:\n  \
+         vehicle.preset: 1\n{mission}  current.kind: 1\n  current.uniform_x: {current_m_s:?}\nmetrics:\n  \
+         cycle.range: [final]\n  cycle.energy: [final]\n  cycle.time: [final]\n  cycle.count: [final]\n  \
+         cycle.kind: [final]\n  depth: [max]\n  velocity.vertical: [min, max]\n  velocity.horizontal: [max]\n  \
+         energy.hotel: [final]\n  energy.pump: [final]\n  attitude.pitch: [min, max]\n"
     )
 }
 
@@ -152,17 +167,8 @@ fn guided_system(h: f64, current_m_s: f64) -> String {
 fn the_autopilot_fmu_flies_the_built_in_mission_within_the_delay_of_the_exchange() {
     let d = tempfile::tempdir().unwrap();
     let c = 0.1;
-    let single = plan(
-        d.path(),
-        "single.yaml",
-        &format!(
-            "fmu: ../target/fmu/Glider.fmu\nstop_time: 4000.0\nstep: 1.0\noutputs: [depth]\nparameters:\n  \
-             vehicle.preset: 1\n  autopilot.mode: 1\n  autopilot.max_cycles: 2\n  current.kind: 1\n  \
-             current.uniform_x: {c:?}\nmetrics:\n  cycle.range: [final]\n  cycle.energy: [final]\n  \
-             cycle.time: [final]\n  depth: [max]\n  velocity.vertical: [min, max]\n  velocity.horizontal: [max]\n  \
-             energy.hotel: [final]\n  energy.pump: [final]\n  attitude.pitch: [min, max]\n"
-        ),
-    );
+    let cgsm = [("autopilot.mode", "1"), ("autopilot.max_cycles", "2")];
+    let single = plan(d.path(), "single.yaml", &built_in(c, &cgsm));
     let b = run(&single, &d.path().join("single"));
     let b = &b.results[0];
     assert_eq!(b.status, CaseStatus::Passed, "{:?}", b.error);
@@ -178,7 +184,7 @@ fn the_autopilot_fmu_flies_the_built_in_mission_within_the_delay_of_the_exchange
 
     let mut differences = vec![];
     for h in [1.0, 0.5] {
-        let p = plan(d.path(), &format!("system-{h}.yaml"), &guided_system(h, c));
+        let p = plan(d.path(), &format!("system-{h}.yaml"), &guided_system(h, c, &cgsm));
         let a = run(&p, &d.path().join(format!("system-{h}")));
         let a = &a.results[0];
         assert_eq!(a.status, CaseStatus::Passed, "h = {h}: {:?}", a.error);
@@ -234,4 +240,54 @@ fn the_autopilot_fmu_flies_the_built_in_mission_within_the_delay_of_the_exchange
         let ratio = differences[0][i] / differences[1][i];
         assert!((1.6..2.6).contains(&ratio), "{what}: {} at 1 s, {} at 0.5 s", differences[0][i], differences[1][i]);
     }
+}
+
+#[test]
+fn the_autopilot_fmu_flies_the_built_in_hgsm_legs_converging_with_the_step() {
+    // KMOU's HGSM: a descent leg to 200 m and back to 60 m, a yo-yo, a surfacing leg.
+    let d = tempfile::tempdir().unwrap();
+    let hgsm = [
+        ("autopilot.mode", "2"),
+        ("autopilot.hgsm_top_depth", "60.0"),
+        ("autopilot.hgsm_yoyos", "2"),
+        ("autopilot.cycle_kind", "4"),
+        ("autopilot.max_cycles", "1"),
+    ];
+    let b = run(&plan(d.path(), "single.yaml", &built_in(0.1, &hgsm)), &d.path().join("single"));
+    let b = &b.results[0];
+    assert_eq!(b.status, CaseStatus::Passed, "{:?}", b.error);
+    let bm = |k: &str| b.metric(k).unwrap_or_else(|| panic!("built-in: no {k}"));
+    assert_eq!((bm("cycle.count.final"), bm("cycle.kind.final")), (3.0, 4.0), "descent, yo-yo, surfacing");
+    let mut differences = vec![];
+    for h in [1.0, 0.5] {
+        let p = plan(d.path(), &format!("system-{h}.yaml"), &guided_system(h, 0.1, &hgsm));
+        let a = run(&p, &d.path().join(format!("system-{h}")));
+        let a = &a.results[0];
+        assert_eq!(a.status, CaseStatus::Passed, "h = {h}: {:?}", a.error);
+        let am = |k: &str| a.metric(k).unwrap_or_else(|| panic!("system: no {k}"));
+        assert_eq!((am("autopilot.cycle.count.final"), am("autopilot.cycle.kind.final")), (3.0, 4.0), "h = {h}");
+        assert!(am("plant.attitude.pitch.min") > bm("attitude.pitch.min") - 0.02, "h = {h}");
+        assert!(am("plant.attitude.pitch.max") < bm("attitude.pitch.max") + 0.02, "h = {h}");
+        let diff = [
+            a.final_time_s - b.final_time_s,
+            am("autopilot.cycle.time.final") - bm("cycle.time.final"),
+            am("autopilot.cycle.range.final") - bm("cycle.range.final"),
+            am("plant.depth.max") - bm("depth.max"),
+            am("autopilot.cycle.energy.final") - bm("cycle.energy.final"),
+        ];
+        eprintln!(
+            "HGSM, h = {h}: mission time, surfacing leg's time, range, depth reached, energy differ by {diff:+.4?}"
+        );
+        // late, never early: every switch of the sampled autopilot comes after the built-in's
+        assert!(diff.iter().all(|d| *d > 0.0), "h = {h}: {diff:?}");
+        differences.push(diff);
+    }
+    // First order in the step, as for the CGSM; the surfacing leg's energy also keeps a few
+    // joules as the step goes to 0 (docs/systems.md), so it is only asked to shrink.
+    for (i, what) in ["mission time", "leg time", "leg range", "depth reached"].iter().enumerate() {
+        let ratio = differences[0][i] / differences[1][i];
+        assert!((1.5..2.6).contains(&ratio), "{what}: {} at 1 s, {} at 0.5 s", differences[0][i], differences[1][i]);
+    }
+    assert!(differences[1][4] < 0.7 * differences[0][4], "leg energy: {differences:?}");
+    assert!(differences[0][4] < 0.01 * bm("cycle.energy.final"));
 }

@@ -1,13 +1,17 @@
 //! System benchmark (bench binary): `cargo bench -p fmu-runner --bench system [-- --repeat N]`.
-//! Needs the fixture FMUs (built here from tests/fixtures) and target/fmu/Glider.fmu and
-//! target/fmu/Ocean.fmu (scripts/test.d/10-pack-fmu.sh). Every figure is CPU time per
+//! Needs the fixture FMUs (built here from tests/fixtures) and target/fmu/{Glider,Ocean,Autopilot}.fmu
+//! (scripts/test.d/10-pack-fmu.sh). Every figure is CPU time per
 //! communication step of one case run through the runner's execution with no recorder (logging
 //! off), the best of N alternating repeats, so the figures of one table were measured side by side:
 //! 1. the master's overhead: two `gain` fixtures as a system with 0 connections against the same
 //!    two with 3 (Real, Integer, Boolean), and a one-instance system against the FMU alone: the
 //!    cost of the master per step and per connection;
 //! 2. the glider: the plant alone with its built-in current against the plant driven by the Ocean
-//!    FMU (two connections in, one out), on one KMOU CGSM cycle at 1 s and at 10 s steps.
+//!    FMU (two connections in, one out), on one KMOU CGSM cycle at 1 s and at 10 s steps;
+//! 3. the three-FMU system of scenarios/system-tide.yaml (the plant in guided mode, the Autopilot
+//!    and the Ocean FMU, 15 connections, Jacobi) against the plant alone with its built-in
+//!    autopilot, on the same cycle at 1 s and 0.5 s (a step count of its own: the sampled
+//!    autopilot's cycle is a few steps longer).
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
@@ -145,6 +149,52 @@ fn main() {
         println!(
             "| {h} s ({} steps) | {:.2} µs | {:.2} µs | {:.3}× |",
             r[0].1,
+            us(r[0].0),
+            us(r[1].0),
+            r[1].0 / r[0].0
+        );
+    }
+
+    // 3. The glider alone against plant + autopilot + ocean.
+    let autopilot = root().join("target/fmu/Autopilot.fmu");
+    assert!(autopilot.is_file(), "pack target/fmu/Autopilot.fmu first (scripts/test.d/10-pack-fmu.sh)");
+    let study = std::fs::read_to_string(root().join("scenarios/system-tide.yaml")).expect("the system study");
+    let system_block = study[study.find("system:").expect("a system")..study.find("stop_time:").expect("a stop time")]
+        .replace("../target/fmu/Glider.fmu", &format!("'{glider}'"))
+        .replace("../target/fmu/Ocean.fmu", &format!("'{ocean}'"))
+        .replace("../target/fmu/Autopilot.fmu", &format!("'{}'", autopilot.display()));
+    println!();
+    println!(
+        "## The glider alone and as plant + Autopilot + Ocean (one KMOU CGSM cycle, CPU per step, best of {repeat})"
+    );
+    println!(
+        "| step | glider alone (built-in autopilot) | plant + Autopilot + Ocean (Jacobi, 15 connections) | ratio |"
+    );
+    println!("|---|---|---|---|");
+    for h in [1.0, 0.5] {
+        let mission = format!("stop_time: 3000.0\nstep: {h:?}\n");
+        let single = plan(
+            dir.path(),
+            "single.yaml",
+            &format!(
+                "fmu: '{glider}'\n{mission}parameters:\n  vehicle.preset: 1\n  autopilot.mode: 1\n  autopilot.max_cycles: 1\n  \
+                 current.kind: 1\n  current.uniform_x: 0.1\n"
+            ),
+        );
+        let system = plan(
+            dir.path(),
+            "system.yaml",
+            &format!(
+                "{system_block}{mission}parameters:\n  plant.vehicle.preset: 1\n  plant.autopilot.mode: 4\n  \
+                 autopilot.vehicle.preset: 1\n  autopilot.autopilot.mode: 1\n  autopilot.autopilot.max_cycles: 1\n  \
+                 ocean.current.mean_x: 0.1\n"
+            ),
+        );
+        let r = side_by_side(&[&single, &system], repeat);
+        println!(
+            "| {h} s ({} and {} steps) | {:.2} µs | {:.2} µs | {:.3}× |",
+            r[0].1,
+            r[1].1,
             us(r[0].0),
             us(r[1].0),
             r[1].0 / r[0].0

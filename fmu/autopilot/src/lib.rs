@@ -5,8 +5,8 @@
 //!
 //! It is the plant's own autopilot ([`glider_plant::autopilot`]): the same phase logic (CGSM, HGSM
 //! and the steady glide of docs/physics.md §8), resolved from the same vehicle model and mission
-//! (the trim feed-forwards, the engine targets, the pitch loop) by [`Glider::new`], so that one
-//! piece of code serves the built-in autopilot and this FMU. What differs is where it runs:
+//! (the trim feed-forwards, the engine targets) by [`autopilot_of`], so that one piece of code
+//! serves the built-in autopilot and this FMU. What differs is where it runs:
 //! - **sampled:** the built-in autopilot acts inside the plant's integrator, at the located
 //!   crossing of a depth or a buoyancy sign; this FMU reads the plant at each communication point
 //!   and its commands act from the next one. Its inputs, set before `fmi2DoStep(t, h)`, are taken
@@ -31,7 +31,7 @@ use fmi2_export::{
 use glider_plant::autopilot::CycleKind;
 use glider_plant::autopilot::{Autopilot, AutopilotState, STATE_INTEGERS, STATE_LEG_REALS, STATE_REALS};
 use glider_plant::config::{AutopilotMode, Config};
-use glider_plant::model::{Glider, Inputs};
+use glider_plant::model::{autopilot_of, Inputs};
 use glider_plant::physics::dynamics::{Plant, ShifterCommand, State};
 use glider_plant::vehicles::{Preset, Vehicle};
 
@@ -147,11 +147,12 @@ pub struct Resolved {
 }
 
 impl Resolved {
-    /// Resolve `cfg` as the plant does ([`Glider::new`]: trims, targets, pitch loop, with the
-    /// same refusals).
+    /// Resolve `cfg` as the plant does ([`autopilot_of`]: the trims and their feed-forwards,
+    /// the engine targets, with the same checks), but for the pitch loop: the guided plant
+    /// designs and checks its own.
     pub fn new(cfg: &Config) -> Result<Resolved, String> {
-        let g = Glider::new(cfg).map_err(|e| e.to_string())?;
-        Ok(Resolved { autopilot: *g.autopilot(), plant: g.plant().clone(), start: *g.autopilot_state() })
+        let (autopilot, plant, start) = autopilot_of(cfg).map_err(|e| e.to_string())?;
+        Ok(Resolved { autopilot, plant, start })
     }
 
     /// The plant's state as far as the autopilot's logic reads it from `o`: position, depth,
@@ -231,13 +232,6 @@ impl AutopilotSlave {
         self.controls = r.controls(&self.aps, &self.observed);
         Ok(())
     }
-
-    fn resolved(&self) -> Result<&Resolved, StepError> {
-        self.resolved
-            .as_ref()
-            .map(|(_, r)| r)
-            .ok_or_else(|| StepError::Error("the autopilot was not initialised".into()))
-    }
 }
 
 impl Fmi2Slave for AutopilotSlave {
@@ -259,7 +253,9 @@ impl Fmi2Slave for AutopilotSlave {
         self.start(start_time_s)
     }
     fn do_step(&mut self, t_s: f64, _h_s: f64) -> Result<StepOutcome, StepError> {
-        let r = self.resolved()?.clone();
+        let Some((_, r)) = &self.resolved else {
+            return Err(StepError::Error("the autopilot was not initialised".into()));
+        };
         let ap = &r.autopilot;
         // the inputs of fmi2DoStep(t, h) are the plant at t: the sample is dated t
         let dt_s = t_s - self.last_time_s;

@@ -266,21 +266,55 @@ fn deployment_range_per_energy(ap: &Autopilot, aps: &AutopilotState) -> f64 {
     range_per_energy_m_j(d.range_m + k * y.range_m + s.range_m, d.energy_j + k * y.energy_j + s.energy_j)
 }
 
+/// What a configuration resolves to before its pitch loop: the plant, the mission and its
+/// operating points (trims, engine targets), the flight envelope.
+struct Resolution {
+    plant: Plant,
+    mission: config::Mission,
+    op: config::cross::Operating,
+    flight_envelope: Envelope,
+}
+
+/// Validate `cfg` but its pitch loop and resolve it: each subsystem validates and builds its own
+/// part ([`crate::config`]), the checks across subsystems follow in one place
+/// ([`config::cross::check`]).
+fn resolve(cfg: &Config) -> Result<Resolution, ConfigError> {
+    let (plant, vehicle) = config::build_plant(cfg)?;
+    let a = &cfg.autopilot;
+    let mission = config::autopilot::mission(a, &vehicle)?;
+    config::energy::validate(&cfg.energy)?;
+    config::solver::validate(&cfg.solver)?;
+    config::init::validate(&cfg.init)?;
+    let flight_envelope = config::envelope::build(&cfg.envelope, a.mode, mission.dive_depth_m)?;
+    let amounts = config::engine::amounts(&cfg.engine, &vehicle)?;
+    let op = config::cross::check(cfg, &plant, &mission, &amounts)?;
+    Ok(Resolution { plant, mission, op, flight_envelope })
+}
+
+/// The autopilot `cfg` resolves to, the plant it reads and the state it starts in, for a
+/// controller outside the plant whose pitch commands the guided plant's own loop closes (the
+/// Autopilot FMU): every check and value of [`Glider::new`] but the pitch loop, whose design (the
+/// costly part of an initialisation) is the plant's; the gains held are the host's
+/// (`autopilot.kp/ki/kd`) and command nothing.
+pub fn autopilot_of(cfg: &Config) -> Result<(Autopilot, Plant, AutopilotState), ConfigError> {
+    let Resolution { plant, mission, op, .. } = resolve(cfg)?;
+    let a = &cfg.autopilot;
+    let gains =
+        crate::pitch_control::PidGains { kp_m_rad: a.kp_m_rad, ki_m_rad_s: a.ki_m_rad_s, kd_m_s_rad: a.kd_m_s_rad };
+    let given = Design { gains, poles: crate::pitch_control::worst_poles(&plant, &[op.t_dive, op.t_climb], &gains) };
+    let ap = config::autopilot::build(a, &cfg.energy, &mission, &op, &given, &plant.engine);
+    let (_, aps) = config::init::initial_state(&cfg.init, a.mode, &mission, &op);
+    Ok((ap, plant, aps))
+}
+
 impl Glider {
     /// Validate `cfg` and build the instance, initialised as `cfg.init` says: each subsystem
     /// validates and builds its own part ([`crate::config`]), the checks across subsystems
     /// follow in one place ([`config::cross::check`]), then the pitch loop, the substep and the
     /// initial state.
     pub fn new(cfg: &Config) -> Result<Glider, ConfigError> {
-        let (plant, vehicle) = config::build_plant(cfg)?;
+        let Resolution { plant, mission, op, flight_envelope } = resolve(cfg)?;
         let a = &cfg.autopilot;
-        let mission = config::autopilot::mission(a, &vehicle)?;
-        config::energy::validate(&cfg.energy)?;
-        config::solver::validate(&cfg.solver)?;
-        config::init::validate(&cfg.init)?;
-        let flight_envelope = config::envelope::build(&cfg.envelope, a.mode, mission.dive_depth_m)?;
-        let amounts = config::engine::amounts(&cfg.engine, &vehicle)?;
-        let op = config::cross::check(cfg, &plant, &mission, &amounts)?;
         let pitch_loop = config::autopilot::pitch_loop(cfg, &plant, &op.t_dive, &op.t_climb, &op.first)?;
         let step_s = config::solver::substep_s(&cfg.solver, &plant, &op, &pitch_loop);
         let ap = config::autopilot::build(a, &cfg.energy, &mission, &op, &pitch_loop, &plant.engine);
@@ -362,10 +396,6 @@ impl Glider {
     /// The current phase.
     pub fn phase(&self) -> Phase {
         self.aps.phase
-    }
-    /// The autopilot's state (phase, counters, cycles).
-    pub fn autopilot_state(&self) -> &AutopilotState {
-        &self.aps
     }
     /// The resolved flight envelope.
     pub fn envelope(&self) -> &Envelope {

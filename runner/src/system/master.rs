@@ -32,13 +32,15 @@ pub struct Master<'p> {
     wiring: &'p Wiring,
     /// Composite value reference -> (instance, its own value reference).
     targets: &'p [(usize, u32)],
-    /// For each instance, the connections it is the source of, in propagation order.
-    outgoing: Vec<Vec<usize>>,
+    /// For each instance, the connections it is the source of, at their sources, read in one
+    /// call per type.
+    outgoing: Vec<Batch>,
+    /// The connections from one instance to another, at their destinations, set in one call per
+    /// type; in the order a pair first appears in [`Wiring::propagation`].
+    links: Vec<Link>,
     /// The value each connection carried at its last exchange.
     values: Vec<f64>,
-    step_s: f64,
-    start_s: f64,
-    stop_s: Option<f64>,
+    grid: Grid,
     /// Communication steps taken.
     k: u64,
     due: Vec<bool>,
@@ -54,46 +56,150 @@ pub struct Master<'p> {
     scratch: Vec<u32>,
 }
 
+/// Variables of one instance and a value for each: one `fmi2Get*`/`fmi2Set*` call's
+/// arguments, kept so that a call allocates nothing.
+struct Values<T> {
+    vrs: Vec<u32>,
+    values: Vec<T>,
+}
+
+impl<T> Default for Values<T> {
+    fn default() -> Self {
+        Values { vrs: Vec::new(), values: Vec::new() }
+    }
+}
+
+impl<T: Clone + Default> Values<T> {
+    fn push(&mut self, vr: u32) {
+        self.vrs.push(vr);
+        self.values.push(T::default());
+    }
+    /// The values of `local` into `out`, if every one is here.
+    fn lookup(&self, local: &[u32], out: &mut [T]) -> bool {
+        for (o, vr) in out.iter_mut().zip(local) {
+            match self.vrs.iter().position(|x| x == vr) {
+                Some(k) => *o = self.values[k].clone(),
+                None => return false,
+            }
+        }
+        true
+    }
+}
+
 /// The recorded variables of one instance and their values at the start of its macro step.
 #[derive(Default)]
 struct Held {
-    reals: Vec<(u32, f64)>,
-    ints: Vec<(u32, i32)>,
-    bools: Vec<(u32, bool)>,
-    strings: Vec<(u32, String)>,
+    reals: Values<f64>,
+    ints: Values<i32>,
+    bools: Values<bool>,
+    strings: Values<String>,
 }
 
 impl Held {
     /// Reads the current values of the held variables from `inst`.
     fn take(&mut self, inst: &mut Instance) -> Result<(), FmiError> {
-        fn fill<T: Clone>(
-            list: &mut [(u32, T)],
-            get: impl FnOnce(&[u32], &mut [T]) -> Result<(), FmiError>,
-        ) -> Result<(), FmiError> {
-            let vrs: Vec<u32> = list.iter().map(|x| x.0).collect();
-            let mut vals: Vec<T> = list.iter().map(|x| x.1.clone()).collect();
-            get(&vrs, &mut vals)?;
-            for (slot, v) in list.iter_mut().zip(vals) {
-                slot.1 = v;
-            }
-            Ok(())
-        }
-        fill(&mut self.reals, |v, o| inst.get_real(v, o))?;
-        fill(&mut self.ints, |v, o| inst.get_integer(v, o))?;
-        fill(&mut self.bools, |v, o| inst.get_boolean(v, o))?;
-        fill(&mut self.strings, |v, o| inst.get_string(v, o))
+        inst.get_real(&self.reals.vrs, &mut self.reals.values)?;
+        inst.get_integer(&self.ints.vrs, &mut self.ints.values)?;
+        inst.get_boolean(&self.bools.vrs, &mut self.bools.values)?;
+        inst.get_string(&self.strings.vrs, &mut self.strings.values)
     }
 }
 
-/// The held values of `local` into `out`, if every one is held.
-fn from_held<T: Clone>(list: &[(u32, T)], local: &[u32], out: &mut [T]) -> bool {
-    for (o, vr) in out.iter_mut().zip(local) {
-        match list.iter().find(|x| x.0 == *vr) {
-            Some(x) => *o = x.1.clone(),
-            None => return false,
-        }
+/// Connections at one end in one instance, by type, with the connection each variable carries.
+#[derive(Default)]
+struct Batch {
+    reals: (Values<f64>, Vec<usize>),
+    ints: (Values<i32>, Vec<usize>),
+    bools: (Values<bool>, Vec<usize>),
+}
+
+impl Batch {
+    fn push(&mut self, vr: u32, c: usize, t: VarType) {
+        match t {
+            VarType::Real => (self.reals.0.push(vr), self.reals.1.push(c)),
+            VarType::Boolean => (self.bools.0.push(vr), self.bools.1.push(c)),
+            _ => (self.ints.0.push(vr), self.ints.1.push(c)),
+        };
     }
-    true
+
+    /// Reads the sources of these connections from `inst` into `values` (Integers and Booleans
+    /// as their f64 codes).
+    fn read(&mut self, inst: &mut Instance, values: &mut [f64]) -> Result<(), FmiError> {
+        let (r, rc) = &mut self.reals;
+        if !r.vrs.is_empty() {
+            inst.get_real(&r.vrs, &mut r.values)?;
+            rc.iter().zip(&r.values).for_each(|(c, v)| values[*c] = *v);
+        }
+        let (i, ic) = &mut self.ints;
+        if !i.vrs.is_empty() {
+            inst.get_integer(&i.vrs, &mut i.values)?;
+            ic.iter().zip(&i.values).for_each(|(c, v)| values[*c] = *v as f64);
+        }
+        let (b, bc) = &mut self.bools;
+        if !b.vrs.is_empty() {
+            inst.get_boolean(&b.vrs, &mut b.values)?;
+            bc.iter().zip(&b.values).for_each(|(c, v)| values[*c] = *v as u8 as f64);
+        }
+        Ok(())
+    }
+
+    /// Sets these connections' `values` on their destinations in `inst`.
+    fn write(&mut self, inst: &mut Instance, values: &[f64]) -> Result<(), FmiError> {
+        let (r, rc) = &mut self.reals;
+        if !r.vrs.is_empty() {
+            rc.iter().zip(&mut r.values).for_each(|(c, v)| *v = values[*c]);
+            inst.set_real(&r.vrs, &r.values)?;
+        }
+        let (i, ic) = &mut self.ints;
+        if !i.vrs.is_empty() {
+            ic.iter().zip(&mut i.values).for_each(|(c, v)| *v = values[*c] as i32);
+            inst.set_integer(&i.vrs, &i.values)?;
+        }
+        let (b, bc) = &mut self.bools;
+        if !b.vrs.is_empty() {
+            bc.iter().zip(&mut b.values).for_each(|(c, v)| *v = values[*c] != 0.0);
+            inst.set_boolean(&b.vrs, &b.values)?;
+        }
+        Ok(())
+    }
+}
+
+/// The connections from instance `from` to instance `to`, at `to`.
+struct Link {
+    from: usize,
+    to: usize,
+    batch: Batch,
+}
+
+/// The communication grid: `t_k = start + k step`, up to the stop time.
+#[derive(Clone, Copy)]
+struct Grid {
+    start_s: f64,
+    step_s: f64,
+    stop_s: Option<f64>,
+}
+
+impl Grid {
+    /// The step of an instance with step multiple `d` due at point `k` (start `t_s`): `h_s`, the
+    /// case's own step, for `d = 1`; else up to `t_{k+d}`, or to the stop time if that is nearer.
+    fn macro_step(&self, d: u64, k: u64, t_s: f64, h_s: f64) -> f64 {
+        if d == 1 {
+            return h_s;
+        }
+        let mut end = self.start_s + (k + d) as f64 * self.step_s;
+        if let Some(stop) = self.stop_s {
+            if end > stop || (end - stop).abs() <= 1e-9 * end.abs().max(stop.abs()) {
+                end = stop;
+            }
+        }
+        end - t_s
+    }
+}
+
+/// Steps `inst` (of step multiple `d`) over its macro step from the point `k` at `t_s`; its
+/// failure is tagged with its name.
+fn step_instance(inst: &mut Instance, d: u64, grid: &Grid, k: u64, t_s: f64, h_s: f64) -> Result<(), FmiError> {
+    inst.do_step(t_s, grid.macro_step(d, k, t_s, h_s)).map_err(|e| on(inst, e))
 }
 
 /// Tags an instance's failure with its name.
@@ -123,16 +229,26 @@ impl<'p> Master<'p> {
             if let Some(&(i, local)) = composite.targets.get(vr as usize) {
                 let h = &mut held[i];
                 match ty {
-                    VarType::Real => h.reals.push((local, 0.0)),
-                    VarType::Integer | VarType::Enumeration => h.ints.push((local, 0)),
-                    VarType::Boolean => h.bools.push((local, false)),
-                    VarType::String => h.strings.push((local, String::new())),
+                    VarType::Real => h.reals.push(local),
+                    VarType::Integer | VarType::Enumeration => h.ints.push(local),
+                    VarType::Boolean => h.bools.push(local),
+                    VarType::String => h.strings.push(local),
                 }
             }
         }
-        let mut outgoing = vec![Vec::new(); instances.len()];
+        let mut outgoing: Vec<Batch> = (0..instances.len()).map(|_| Batch::default()).collect();
+        let mut links: Vec<Link> = Vec::new();
         for &c in &wiring.propagation {
-            outgoing[wiring.connections[c].from.instance].push(c);
+            let Connection { from, to, var_type } = &wiring.connections[c];
+            outgoing[from.instance].push(from.value_reference, c, *var_type);
+            let k = match links.iter().position(|l| (l.from, l.to) == (from.instance, to.instance)) {
+                Some(k) => k,
+                None => {
+                    links.push(Link { from: from.instance, to: to.instance, batch: Batch::default() });
+                    links.len() - 1
+                }
+            };
+            links[k].batch.push(to.value_reference, c, *var_type);
         }
         Ok(Master {
             due: vec![false; instances.len()],
@@ -143,10 +259,9 @@ impl<'p> Master<'p> {
             wiring,
             targets: &composite.targets,
             outgoing,
+            links,
             values: vec![0.0; wiring.connections.len()],
-            step_s,
-            start_s: 0.0,
-            stop_s: None,
+            grid: Grid { start_s: 0.0, step_s, stop_s: None },
             k: 0,
             discarded: None,
             scratch: Vec::new(),
@@ -200,71 +315,63 @@ impl<'p> Master<'p> {
         Ok(())
     }
 
-    /// Steps instance `i` over its macro step starting at the communication point `t_s`, when due.
-    fn step_one(&mut self, i: usize, t_s: f64, h_s: f64) -> Result<(), FmiError> {
-        let h = macro_step(
-            self.wiring.instances[i].step_multiple,
-            self.start_s,
-            self.step_s,
-            self.k,
-            t_s,
-            h_s,
-            self.stop_s,
-        );
-        let inst = &mut self.instances[i];
-        let r = inst.do_step(t_s, h);
-        if let Err(e) = r {
-            if e.status() == Some(fmi2::Status::Discard) {
-                self.discarded = Some(i);
-            }
-            return Err(on(inst, e));
+    /// Notes an instance's step failure: an instance that discarded the step may have
+    /// terminated the simulation.
+    fn failed(&mut self, i: usize, e: FmiError) -> FmiError {
+        if e.status() == Some(fmi2::Status::Discard) {
+            self.discarded = Some(i);
         }
-        Ok(())
+        e
+    }
+
+    /// Reads the outputs instance `i` feeds connections with.
+    fn read_outgoing(&mut self, i: usize) -> Result<(), FmiError> {
+        let inst = &mut self.instances[i];
+        self.outgoing[i].read(inst, &mut self.values).map_err(|e| on(inst, e))
+    }
+
+    /// Sets the connections of link `l` on its destination.
+    fn write_link(&mut self, l: usize) -> Result<(), FmiError> {
+        let link = &mut self.links[l];
+        let inst = &mut self.instances[link.to];
+        link.batch.write(inst, &self.values).map_err(|e| on(inst, e))
+    }
+
+    /// Steps instance `i` over its macro step from the point at `t_s`, if it is due there.
+    fn step_if_due(&mut self, i: usize, t_s: f64, h_s: f64) -> Result<(), FmiError> {
+        if !self.due[i] {
+            return Ok(());
+        }
+        let d = self.wiring.instances[i].step_multiple;
+        step_instance(&mut self.instances[i], d, &self.grid, self.k, t_s, h_s).map_err(|e| self.failed(i, e))
     }
 
     fn jacobi(&mut self, t_s: f64, h_s: f64) -> Result<(), FmiError> {
         if self.wiring.parallel {
-            let (k, start, step, stop) = (self.k, self.start_s, self.step_s, self.stop_s);
-            let specs = &self.wiring.instances[..];
-            let results: Vec<Result<(), FmiError>> = self
-                .instances
-                .par_iter_mut()
-                .zip(specs)
-                .zip(&self.due)
-                .map(|((inst, spec), &due)| {
-                    if !due {
-                        return Ok(());
-                    }
-                    let h = macro_step(spec.step_multiple, start, step, k, t_s, h_s, stop);
-                    inst.do_step(t_s, h).map_err(|e| on(inst, e))
+            let (k, grid, specs) = (self.k, self.grid, &self.wiring.instances[..]);
+            let results: Vec<Result<(), FmiError>> = (self.instances.par_iter_mut(), specs, &self.due)
+                .into_par_iter()
+                .map(|(inst, spec, &due)| match due {
+                    true => step_instance(inst, spec.step_multiple, &grid, k, t_s, h_s),
+                    false => Ok(()),
                 })
                 .collect();
             for (i, r) in results.into_iter().enumerate() {
-                if let Err(e) = r {
-                    if e.status() == Some(fmi2::Status::Discard) {
-                        self.discarded = Some(i);
-                    }
-                    return Err(e);
-                }
+                r.map_err(|e| self.failed(i, e))?;
             }
         } else {
             for i in 0..self.instances.len() {
-                if self.due[i] {
-                    self.step_one(i, t_s, h_s)?;
-                }
+                self.step_if_due(i, t_s, h_s)?;
             }
         }
-        let n = self.wiring.propagation.len();
-        for j in 0..n {
-            let c = self.wiring.propagation[j];
-            if self.ends[self.wiring.connections[c].from.instance] {
-                self.read(c)?;
+        for i in 0..self.instances.len() {
+            if self.ends[i] {
+                self.read_outgoing(i)?;
             }
         }
-        for j in 0..n {
-            let c = self.wiring.propagation[j];
-            if self.ends[self.wiring.connections[c].from.instance] {
-                self.write(c)?;
+        for l in 0..self.links.len() {
+            if self.ends[self.links[l].from] {
+                self.write_link(l)?;
             }
         }
         Ok(())
@@ -273,16 +380,15 @@ impl<'p> Master<'p> {
     fn gauss_seidel(&mut self, t_s: f64, h_s: f64) -> Result<(), FmiError> {
         for j in 0..self.wiring.order.len() {
             let i = self.wiring.order[j];
-            if self.due[i] {
-                self.step_one(i, t_s, h_s)?;
-            }
+            self.step_if_due(i, t_s, h_s)?;
             if !self.ends[i] {
                 continue;
             }
-            for n in 0..self.outgoing[i].len() {
-                let c = self.outgoing[i][n];
-                self.read(c)?;
-                self.write(c)?;
+            self.read_outgoing(i)?;
+            for l in 0..self.links.len() {
+                if self.links[l].from == i {
+                    self.write_link(l)?;
+                }
             }
         }
         Ok(())
@@ -333,25 +439,10 @@ impl<'p> Master<'p> {
     }
 }
 
-/// The step of an instance with step multiple `d` due at point `k` (start `t_s`): `h_s`, the
-/// case's own step, for `d = 1`; else up to `t_{k+d}`, or to the stop time if that is nearer.
-fn macro_step(d: u64, start_s: f64, step_s: f64, k: u64, t_s: f64, h_s: f64, stop_s: Option<f64>) -> f64 {
-    if d == 1 {
-        return h_s;
-    }
-    let mut end = start_s + (k + d) as f64 * step_s;
-    if let Some(stop) = stop_s {
-        if end > stop || (end - stop).abs() <= 1e-9 * end.abs().max(stop.abs()) {
-            end = stop;
-        }
-    }
-    end - t_s
-}
-
 impl Simulator for Master<'_> {
     fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), FmiError> {
-        self.start_s = start;
-        self.stop_s = stop;
+        self.grid.start_s = start;
+        self.grid.stop_s = stop;
         self.each(|i| i.setup_experiment(tolerance, start, stop))
     }
     fn enter_initialization_mode(&mut self) -> Result<(), FmiError> {
@@ -364,7 +455,7 @@ impl Simulator for Master<'_> {
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
         // The last step (to the stop time) ends every macro step.
-        let at_stop = self.stop_s.is_some_and(|s| t + h >= s || (t + h - s).abs() <= 1e-9 * s.abs().max(t.abs()));
+        let at_stop = self.grid.stop_s.is_some_and(|s| t + h >= s || (t + h - s).abs() <= 1e-9 * s.abs().max(t.abs()));
         for (i, spec) in self.wiring.instances.iter().enumerate() {
             let d = spec.step_multiple;
             self.due[i] = self.k.is_multiple_of(d);
@@ -409,25 +500,25 @@ impl Simulator for Master<'_> {
     }
     fn get_real(&mut self, vr: &[u32], out: &mut [f64]) -> Result<(), FmiError> {
         self.by_instance("fmi2GetReal", vr, |i, held, local, r| match held {
-            Some(h) if from_held(&h.reals, local, &mut out[r.clone()]) => Ok(()),
+            Some(h) if h.reals.lookup(local, &mut out[r.clone()]) => Ok(()),
             _ => i.get_real(local, &mut out[r]),
         })
     }
     fn get_integer(&mut self, vr: &[u32], out: &mut [i32]) -> Result<(), FmiError> {
         self.by_instance("fmi2GetInteger", vr, |i, held, local, r| match held {
-            Some(h) if from_held(&h.ints, local, &mut out[r.clone()]) => Ok(()),
+            Some(h) if h.ints.lookup(local, &mut out[r.clone()]) => Ok(()),
             _ => i.get_integer(local, &mut out[r]),
         })
     }
     fn get_boolean(&mut self, vr: &[u32], out: &mut [bool]) -> Result<(), FmiError> {
         self.by_instance("fmi2GetBoolean", vr, |i, held, local, r| match held {
-            Some(h) if from_held(&h.bools, local, &mut out[r.clone()]) => Ok(()),
+            Some(h) if h.bools.lookup(local, &mut out[r.clone()]) => Ok(()),
             _ => i.get_boolean(local, &mut out[r]),
         })
     }
     fn get_string(&mut self, vr: &[u32], out: &mut [String]) -> Result<(), FmiError> {
         self.by_instance("fmi2GetString", vr, |i, held, local, r| match held {
-            Some(h) if from_held(&h.strings, local, &mut out[r.clone()]) => Ok(()),
+            Some(h) if h.strings.lookup(local, &mut out[r.clone()]) => Ok(()),
             _ => i.get_string(local, &mut out[r]),
         })
     }
@@ -447,13 +538,14 @@ impl Simulator for Master<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::macro_step;
+    use super::Grid;
 
     #[test]
     fn a_macro_step_spans_its_multiple_and_stops_at_the_stop_time() {
-        assert_eq!(macro_step(1, 0.0, 0.5, 3, 1.5, 0.25, Some(1.75)), 0.25);
-        assert_eq!(macro_step(3, 0.0, 0.5, 3, 1.5, 0.5, Some(10.0)), 1.5);
+        let grid = |stop| Grid { start_s: 0.0, step_s: 0.5, stop_s: Some(stop) };
+        assert_eq!(grid(1.75).macro_step(1, 3, 1.5, 0.25), 0.25);
+        assert_eq!(grid(10.0).macro_step(3, 3, 1.5, 0.5), 1.5);
         // t_{3+3} = 3.0 is past the stop 2.2: the step ends at the stop.
-        assert!((macro_step(3, 0.0, 0.5, 3, 1.5, 0.5, Some(2.2)) - 0.7).abs() < 1e-15);
+        assert!((grid(2.2).macro_step(3, 3, 1.5, 0.5) - 0.7).abs() < 1e-15);
     }
 }
