@@ -309,7 +309,6 @@ impl Fmi2Slave for AutopilotSlave {
         legs.copy_from_slice(&f[7 + STATE_REALS..]);
         let aps =
             AutopilotState::from_parts(&reals, &legs, &iv).ok_or("the Autopilot state has a bad phase or kind")?;
-        // parameters and inputs were restored first; the resolution is the exit's
         self.last_time_s = f[0];
         self.last = Observation {
             x_m: f[1],
@@ -320,9 +319,13 @@ impl Fmi2Slave for AutopilotSlave {
             energy_j: f[6],
         };
         self.aps = aps;
-        if let Some((_, r)) = &self.resolved {
-            self.controls = r.controls(&self.aps, &self.observed);
+        // parameters and inputs were restored first: a fresh instance resolves the mission now
+        if self.resolved.is_none() {
+            let cfg = self.mission.config((self.last.x_m, self.last.depth_m));
+            self.resolved = Some((cfg.clone(), Resolved::new(&cfg)?));
         }
+        let r = &self.resolved.as_ref().expect("resolved above").1;
+        self.controls = r.controls(&self.aps, &self.observed);
         Ok(())
     }
 }
@@ -644,6 +647,66 @@ fn variables() -> Vec<Variable<S>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The plant of a KMOU CGSM as the autopilot reads it: at the surface at rest, then
+    /// diving at 0.3 m/s from `t = 600 s`, the engine at the dive target from then on.
+    fn plant_at(s: &mut AutopilotSlave, t_s: f64) {
+        let r = &s.resolved.as_ref().unwrap().1.autopilot;
+        let dive = t_s >= 600.0;
+        s.observed = Observation {
+            x_m: if dive { 0.5 * (t_s - 600.0) } else { 0.0 },
+            depth_m: if dive { 0.3 * (t_s - 600.0) } else { 0.0 },
+            vertical_speed_m_s: if dive { 0.3 } else { 0.0 },
+            engine_offset: if t_s >= 400.0 { r.dive_target - r.neutral_engine } else { 0.0 },
+            movable_mass_m: r.ff_dive_m,
+            energy_j: t_s,
+        };
+    }
+
+    fn kmou() -> AutopilotSlave {
+        let mut s = AutopilotSlave::new();
+        s.mission.preset = Preset::Kmou;
+        s.start(0.0).unwrap();
+        s
+    }
+
+    #[test]
+    fn the_phases_follow_the_plant_and_a_saved_state_goes_on_the_same() {
+        let mut s = kmou();
+        let comm = s.resolved.as_ref().unwrap().1.autopilot.communication_time_s;
+        let mut phases = vec![s.aps.phase.code()];
+        let mut saved = None;
+        for k in 0..1300 {
+            let t = k as f64;
+            plant_at(&mut s, t);
+            s.do_step(t, 1.0).unwrap();
+            if *phases.last().unwrap() != s.aps.phase.code() {
+                phases.push(s.aps.phase.code());
+            }
+            if k == 500 {
+                saved = Some((s.save_state(), s.observed, s.mission));
+            }
+        }
+        // communication, venting (the engine reaches the target at 400 s, after the
+        // communication), the dive once released, the pump start 50 m above 200 m
+        assert!(comm < 400.0, "{comm}");
+        assert_eq!(phases, vec![1, 2, 3, 4], "{phases:?}");
+        assert!(s.controls.pitch_hold && !s.controls.surface_hold);
+        // a fresh instance restored from the state at 500 s flies on to the same commands
+        let (bytes, observed, mission) = saved.unwrap();
+        let mut f = AutopilotSlave::new();
+        f.mission = mission;
+        f.observed = observed;
+        f.restore_state(&bytes).unwrap();
+        for k in 501..1300 {
+            let t = k as f64;
+            plant_at(&mut f, t);
+            f.do_step(t, 1.0).unwrap();
+        }
+        assert_eq!(f.aps, s.aps);
+        assert_eq!(f.controls, s.controls);
+        assert!(f.restore_state(&bytes[1..]).is_err());
+    }
 
     #[test]
     fn the_committed_model_description_is_the_variable_table() {

@@ -10,7 +10,6 @@ format: json
 outputs: [depth, position.x, attitude.pitch, flow.speed, movable_mass.position, engine.offset, phase]
 parameters:
   vehicle.preset: 1                 # KMOU
-  solver.step: 0.1                  # s; the KMOU pitch mode needs a short RK4 substep
   autopilot.mode: 1                 # CGSM
   autopilot.max_cycles: 2
 matrix:
@@ -37,4 +36,5 @@ metrics:
   velocity.horizontal: [mean]
   depth: [max]
   movable_mass.position: [min, max]
+  attitude.pitch: [min, max]         # the README quotes the largest |pitch| of a flown case
   stalled: [max]

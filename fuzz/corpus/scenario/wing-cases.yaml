@@ -15,7 +15,6 @@ timeout_s: 120
 outputs: [depth, position.x, flow.speed, flow.glide_angle, attitude.pitch, movable_mass.position, engine.offset]
 parameters:
   vehicle.preset: 1
-  solver.step: 0.05
   env.water_model: 0               # constant water: fixed net buoyancy along the glide
 matrix:
   cases:
