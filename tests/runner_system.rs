@@ -282,8 +282,8 @@ fn the_autopilot_fmu_flies_the_built_in_hgsm_legs_converging_with_the_step() {
         assert!(diff.iter().all(|d| *d > 0.0), "h = {h}: {diff:?}");
         differences.push(diff);
     }
-    // First order in the step, as for the CGSM; the surfacing leg's energy also keeps a few
-    // joules as the step goes to 0 (docs/systems.md), so it is only asked to shrink.
+    // First order in the step, as for the CGSM; the surfacing leg's energy converges too, but not
+    // in proportion at these coarse steps (docs/systems.md), so it is only asked to shrink.
     for (i, what) in ["mission time", "leg time", "leg range", "depth reached"].iter().enumerate() {
         let ratio = differences[0][i] / differences[1][i];
         assert!((1.5..2.6).contains(&ratio), "{what}: {} at 1 s, {} at 0.5 s", differences[0][i], differences[1][i]);

@@ -57,6 +57,15 @@ fn side_by_side(plans: &[&Plan], repeat: usize) -> Vec<(f64, u64)> {
     best
 }
 
+/// The glider alone flying one KMOU CGSM cycle with its built-in autopilot in a uniform 0.1 m/s
+/// current, over the grid `mission` (the stop time and step lines).
+fn glider_alone(glider: &str, mission: &str) -> String {
+    format!(
+        "fmu: '{glider}'\n{mission}parameters:\n  vehicle.preset: 1\n  autopilot.mode: 1\n  autopilot.max_cycles: 1\n  \
+         current.kind: 1\n  current.uniform_x: 0.1\n"
+    )
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let repeat = args
@@ -126,14 +135,7 @@ fn main() {
     println!("|---|---|---|---|");
     for h in [1.0, 10.0] {
         let mission = format!("stop_time: 3000.0\nstep: {h:?}\n");
-        let single = plan(
-            dir.path(),
-            "single.yaml",
-            &format!(
-                "fmu: '{glider}'\n{mission}parameters:\n  vehicle.preset: 1\n  autopilot.mode: 1\n  autopilot.max_cycles: 1\n  \
-                 current.kind: 1\n  current.uniform_x: 0.1\n"
-            ),
-        );
+        let single = plan(dir.path(), "single.yaml", &glider_alone(&glider, &mission));
         let system = plan(
             dir.path(),
             "system.yaml",
@@ -173,14 +175,7 @@ fn main() {
     println!("|---|---|---|---|");
     for h in [1.0, 0.5] {
         let mission = format!("stop_time: 3000.0\nstep: {h:?}\n");
-        let single = plan(
-            dir.path(),
-            "single.yaml",
-            &format!(
-                "fmu: '{glider}'\n{mission}parameters:\n  vehicle.preset: 1\n  autopilot.mode: 1\n  autopilot.max_cycles: 1\n  \
-                 current.kind: 1\n  current.uniform_x: 0.1\n"
-            ),
-        );
+        let single = plan(dir.path(), "single.yaml", &glider_alone(&glider, &mission));
         let system = plan(
             dir.path(),
             "system.yaml",
