@@ -91,7 +91,14 @@ fn the_surface_hold_stops_holds_and_releases_at_the_setpoint_pitch() {
 #[test]
 fn the_communication_load_is_booked_as_communication_energy() {
     let mut g = Glider::new(&kmou(AutopilotMode::Guided)).unwrap();
-    let talk = Inputs { surface_hold: true, communication_power_w: 4.0, ..Inputs::default() };
+    // held, talking, the pitch loop on: every new input set, for the saved state below
+    let talk = Inputs {
+        surface_hold: true,
+        pitch_hold: true,
+        pitch_cmd_rad: -0.2,
+        communication_power_w: 4.0,
+        ..Inputs::default()
+    };
     for _ in 0..100 {
         g.step(1.0, &talk).unwrap();
     }
@@ -106,4 +113,9 @@ fn the_communication_load_is_booked_as_communication_energy() {
     // the restored instance knows the hold was on: clearing the load is no release
     h.step(1.0, &quiet).unwrap();
     assert_eq!(h.state().theta_rad, g.state().theta_rad);
+    // and that the loop was on: ending the hold under it releases at the setpoint
+    let mut k = Glider::new(&kmou(AutopilotMode::Guided)).unwrap();
+    k.restore_state(&bytes).unwrap();
+    k.step(1e-3, &Inputs { surface_hold: false, ..talk }).unwrap();
+    assert!((k.state().theta_rad + 0.2).abs() < 1e-3, "released at {} rad", k.state().theta_rad);
 }
