@@ -600,3 +600,47 @@ impl Autopilot {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_saved_parts_of_a_state_read_back_as_the_same_state() {
+        // every field its own value, so that a value read from another's place shows
+        let mut legs = [Leg::default(); CYCLE_KINDS];
+        for (k, l) in legs.iter_mut().enumerate() {
+            let k = k as f64;
+            *l = Leg { range_m: 100.0 + k, energy_j: 200.0 + k, time_s: 300.0 + k };
+        }
+        let s = AutopilotState {
+            phase: Phase::Pump,
+            phase_time_s: 1.0,
+            cycle_count: 2,
+            yoyo_count: 3,
+            stalled: true,
+            finished: false,
+            cycle_start_x_m: 4.0,
+            cycle_start_time_s: 5.0,
+            cycle_start_energy_j: 6.0,
+            last_cycle_range_m: 7.0,
+            last_cycle_energy_j: 8.0,
+            last_cycle_time_s: 9.0,
+            stall_timer_s: 10.0,
+            vented: 11.0,
+            pumped: 12.0,
+            attitude_charged_j: 13.0,
+            last_kind: CycleKind::Yoyo,
+            kind_counts: [14, 15, 16, 17, 18],
+            legs,
+            surfacing_pending: true,
+        };
+        assert_eq!(AutopilotState::from_parts(&s.reals(), &s.leg_reals(), &s.integers()), Some(s));
+        let mut bad = s.integers();
+        bad[0] = 99;
+        assert_eq!(AutopilotState::from_parts(&s.reals(), &s.leg_reals(), &bad), None, "no phase 99");
+        let mut bad = s.integers();
+        bad[5] = 99;
+        assert_eq!(AutopilotState::from_parts(&s.reals(), &s.leg_reals(), &bad), None, "no cycle kind 99");
+    }
+}
