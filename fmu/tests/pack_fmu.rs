@@ -1,5 +1,7 @@
 //! `pack-fmu` writes under a temporary name and removes it when a later step fails: a failed
-//! pack leaves neither a half-written FMU nor its `.fmu.partial`.
+//! pack leaves neither a half-written FMU nor its `.fmu.partial`. For an FMU whose table lives in
+//! another crate (`--model autopilot`) the description comes from that crate's generator, and a
+//! failing generator stops the pack with its message.
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -26,5 +28,44 @@ fn a_failed_rename_leaves_no_partial_file() {
     assert!(err.contains("renaming"), "{err}");
     assert!(!dir.join("Glider.fmu.partial").exists(), "the temporary file was left behind");
     assert!(out.join("keep").is_file());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A stand-in for cargo (pack-fmu runs `$CARGO run ... --bin gen-autopilot-description` for an
+/// FMU whose table lives in another crate): a script with `body`.
+fn fake_cargo(dir: &Path, body: &str) -> PathBuf {
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::create_dir_all(dir).unwrap();
+    let p = dir.join("cargo");
+    std::fs::write(&p, format!("#!/bin/sh\n{body}\n")).unwrap();
+    std::fs::set_permissions(&p, std::fs::Permissions::from_mode(0o755)).unwrap();
+    p
+}
+
+#[test]
+fn another_fmus_description_comes_from_its_generator_and_its_failure_stops_the_pack() {
+    let dir = std::env::temp_dir().join(format!("pack-fmu-model-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = dir.join("Autopilot.fmu");
+    let pack = |cargo: &Path| {
+        let o = Command::new(env!("CARGO_BIN_EXE_pack-fmu"))
+            .args(["--model", "autopilot"])
+            .arg(&out)
+            .env("CARGO", cargo)
+            .env("GLIDER_CDYLIB", dir.join("no-such-library.so"))
+            .output()
+            .unwrap();
+        assert!(!o.status.success());
+        String::from_utf8_lossy(&o.stderr).to_string()
+    };
+    // the generator fails: its message, nothing written
+    let err = pack(&fake_cargo(&dir.join("failing"), "echo 'no such package' >&2; exit 3"));
+    assert!(err.contains("gen-autopilot-description failed") && err.contains("no such package"), "{err}");
+    // the generator prints the committed description: the pack goes on to the binary, here missing
+    let committed = Path::new(env!("CARGO_MANIFEST_DIR")).join("autopilot/modelDescription.xml");
+    let err = pack(&fake_cargo(&dir.join("printing"), &format!("cat '{}'", committed.display())));
+    assert!(!err.contains("gen-autopilot-description") && !err.contains("differs"), "{err}");
+    assert!(err.contains("no-such-library.so"), "{err}");
+    assert!(!out.exists() && !dir.join("Autopilot.fmu.partial").exists());
     std::fs::remove_dir_all(&dir).unwrap();
 }
