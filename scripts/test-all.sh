@@ -12,6 +12,7 @@ export GLIDER_PYTHON="$PWD/target/venv/bin/python"
 # never as passed.
 start=$(date +%s)
 not_run=()
+times=()
 for s in scripts/test.d/*.sh; do
   printf '\n=== %s ===\n' "$s"
   t0=$(date +%s)
@@ -26,7 +27,14 @@ for s in scripts/test.d/*.sh; do
   else
     printf '=== %s passed in %ss ===\n' "$s" "$(( $(date +%s) - t0 ))"
   fi
+  times+=("$(basename "$s" .sh) $(( $(date +%s) - t0 ))")
 done
+# The time of each stage, for the README's table of what each stage costs.
+printf '\nstage times (s):'
+printf ' %s' "${times[@]/ /=}"
+printf '\n'
+mkdir -p target
+printf '%s\n' "stage,seconds" "${times[@]/ /,}" >target/test-times.csv
 if [ "${#not_run[@]}" -gt 0 ]; then
   printf '\nall other test stages passed in %ss; not run: %s\n' "$(( $(date +%s) - start ))" "${not_run[*]}"
 else

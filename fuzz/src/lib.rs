@@ -1,6 +1,8 @@
 //! What the fuzz targets share: a reader that turns the fuzzer's bytes into arguments, and a host
 //! of the glider's exported FMI functions (linked from the rlib, as the tests do).
 
+pub mod targets;
+
 use fmi2_export::fmi2::host::HostLog;
 use fmi2_export::types::*;
 use fmi2_export::Fmi2Slave;

@@ -1,5 +1,5 @@
 # shellcheck shell=bash
-# The same shard twice at once into one folder (sourced; used by scripts/test.d/61-slurm-multinode.sh).
+# The same shard twice at once into one folder (sourced; used by the Slurm campaign, scripts/campaign.d/slurm.sh).
 #
 #   same_shard_twice RUNNER SCENARIO REF_DIR
 #

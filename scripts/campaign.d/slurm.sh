@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# Slurm on three compute nodes in network namespaces: a study spread over the nodes, a node killed mid-shard and requeued, the same shard twice at once.
+#   bash scripts/campaign.sh slurm   (needs root)
 # Slurm on a multi-node cluster made on this machine (tests/slurm/multinode.sh): a controller and
 # three compute nodes, each its own network namespace on a private veth network, sharing the
 # study's output folder as a cluster file system. Checks
@@ -13,6 +15,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 export GLIDER_PYTHON=${GLIDER_PYTHON:-$PWD/target/venv/bin/python}
+[ -x "$GLIDER_PYTHON" ] || bash scripts/test.d/00-python-env.sh
 # shellcheck source=tests/slurm/multinode.sh
 source tests/slurm/multinode.sh
 # shellcheck source=tests/slurm/same-shard-twice.sh
@@ -27,3 +30,4 @@ mn_up
 mn_runner_study target/release/fmu-runner tests/slurm/multinode-study.yaml
 same_shard_twice target/release/fmu-runner tests/slurm/multinode-study.yaml "$MN_WORK/ref"
 _slurm_log "install ${SLURM_INSTALL_MS:-0} ms (0 = already installed), cluster startup ${MN_STARTUP_MS} ms, runner build ${build_ms} ms, whole stage $(( $(date +%s%3N) - stage_t0 )) ms"
+echo "figure: three-node study over the nodes, a node lost mid-shard and requeued, the same shard twice at once: all checks passed in $(( ($(date +%s%3N) - stage_t0) / 1000 )) s"
