@@ -73,7 +73,7 @@ pub fn fmi_calls(data: &[u8]) {
                     check(fmi2GetInteger(c, &vr, 1, &mut i));
                     fmi2GetBoolean(c, &vr, 1, &mut x)
                 }
-                10 | 11 | 12 => {
+                10..=12 => {
                     // Mostly continuing steps; sometimes any time.
                     let h = b.f64();
                     let h = if h.is_finite() && h.abs() > MAX_STEP_S { h.signum() * MAX_STEP_S } else { h };
