@@ -263,3 +263,73 @@ fn workers_die_with_a_killed_runner() {
         std::thread::sleep(Duration::from_millis(20));
     }
 }
+
+/// A plan of the faulty fixture with these faults (one case each, `k` 1), without a time limit.
+fn faulty_untimed(dir: &Path, faults: &str) -> Plan {
+    let s = scenario(
+        dir,
+        "faulty",
+        &format!("fmu: {{fmu}}\nstop_time: 1.0\nstep: 0.1\nmatrix:\n  product:\n    fault: [{faults}]\nmetrics:\n  x: [final]\n"),
+    );
+    Plan::from_yaml_file(&s).unwrap()
+}
+
+fn run_threads(plan: &Plan, out: &Path, threads: usize) -> BatchReport {
+    let mut o = RunOptions::new(out);
+    o.threads = threads;
+    o.isolation = Isolation::Process(worker());
+    run_plan(plan, &o, &Quiet).unwrap()
+}
+
+#[test]
+fn a_case_that_breaks_its_worker_never_fails_the_next() {
+    // One thread: each good case runs in the worker the bad case before it used. The FMU
+    // closes its standard input and output (6), or the pipe its worker reads requests from (7),
+    // and its own case goes on to pass.
+    let d = tempfile::tempdir().unwrap();
+    let plan = faulty_untimed(d.path(), "6, 0, 7, 0, 6, 7, 0");
+    let rep = run_threads(&plan, &d.path().join("out"), 1);
+    for r in &rep.results {
+        assert_eq!(r.status, CaseStatus::Passed, "fault {}: {:?}", r.parameters[0].1, r.error);
+        assert_eq!((r.steps, r.final_time_s, r.metric("x.final")), (10, 1.0, Some(1.0)));
+    }
+    assert!(rep.all_passed());
+}
+
+/// The pids of live processes named `name`.
+fn named(name: &str) -> Vec<u32> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir("/proc").unwrap().flatten() {
+        let Ok(p) = e.file_name().to_string_lossy().parse::<u32>() else { continue };
+        if std::fs::read_to_string(format!("/proc/{p}/comm")).is_ok_and(|c| c.trim_end() == name) && alive(p) {
+            out.push(p);
+        }
+    }
+    out
+}
+
+#[test]
+fn no_process_an_fmu_starts_outlives_its_case() {
+    // Fault 8 leaves a daemon (its own session, every descriptor of the worker held, 60 s
+    // asleep) and passes; fault 9 leaves one and aborts. No time limit: nothing but the
+    // daemon's end would end a wait on its pipes.
+    let d = tempfile::tempdir().unwrap();
+    let plan = faulty_untimed(d.path(), "8, 0, 9, 0, 8, 9");
+    let orphan = format!("fo-{}", std::process::id());
+    let t = Instant::now();
+    let rep = run_threads(&plan, &d.path().join("out"), 2);
+    let wall = t.elapsed();
+    let left = named(&orphan);
+    assert!(left.is_empty(), "processes an FMU started outlived the batch: {left:?}");
+    assert!(wall < Duration::from_secs(15), "the batch waited for the FMU's process: {wall:?}");
+    for r in &rep.results {
+        match r.parameters[0].1.as_str() {
+            "9" => {
+                let err = r.error.as_deref().unwrap_or_default();
+                assert!(err.starts_with("the case's process was killed by SIGABRT (aborted, signal 6)"), "{err}");
+                assert!(err.contains("a process the FMU started kept the worker's pipes open"), "{err}");
+            }
+            f => assert_eq!(r.status, CaseStatus::Passed, "fault {f}: {:?}", r.error),
+        }
+    }
+}

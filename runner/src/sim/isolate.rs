@@ -26,10 +26,10 @@
 //! they never dump core.
 use std::collections::HashSet;
 use std::io::{BufRead, BufReader, Read, Write};
-use std::os::unix::io::FromRawFd;
+use std::os::unix::io::{AsRawFd, FromRawFd};
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
-use std::process::{Child, ChildStdin, Command, Stdio};
+use std::process::{Child, Command, Stdio};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
 use std::sync::{Arc, Mutex};
@@ -196,28 +196,36 @@ pub struct Request {
 pub enum Reply {
     Ready,
     SetupFailed(String),
+    /// The request for this case was read: from here on, an end of the worker is the case's.
+    Started(usize),
     Done(Box<CaseResult>),
 }
 
-/// The body of `fmu-runner worker`: serves requests until its standard input ends. An error is
+/// The variable that tells a worker its protocol's descriptors: `<requests>,<replies>`.
+pub const FDS_VAR: &str = "FMU_RUNNER_WORKER_FDS";
+/// The variable that marks a worker and every process started from it (the environment is
+/// inherited by fork and kept by exec by default): the parent finds them by it, in
+/// `/proc/<pid>/environ`, to end them with the worker.
+pub const TOKEN_VAR: &str = "FMU_RUNNER_WORKER_TOKEN";
+
+/// The body of `fmu-runner worker`: serves requests until its request pipe ends. An error is
 /// a setup that failed (also told to the parent as [`Reply::SetupFailed`]).
 pub fn serve() -> Result<(), String> {
-    // The protocol keeps the original stdout; the FMU's prints go to stderr from here on.
-    // SAFETY: dup/dup2 on the process's own standard descriptors; `proto` is a fresh descriptor
-    // owned by the File from here on.
-    let proto = unsafe {
-        let fd = libc::dup(1);
-        if fd < 0 || libc::dup2(2, 1) < 0 {
-            return Err(format!("cannot set up the worker's output: {}", std::io::Error::last_os_error()));
-        }
-        std::io::BufWriter::new(std::fs::File::from_raw_fd(fd))
-    };
+    // The protocol is on two pipes of its own, not on the standard descriptors: an FMU that
+    // closes or writes to its standard input or output does not touch it. The parent started
+    // this process with stdin from /dev/null and stdout on stderr.
+    let (requests, proto) = protocol_files()?;
+    // The worker is the subreaper of what its FMU starts: a daemon that forks away from its
+    // parent stays a descendant of the worker, which ends it after the case (end_descendants).
+    // SAFETY: prctl with constant arguments.
+    unsafe { libc::prctl(libc::PR_SET_CHILD_SUBREAPER, 1, 0, 0, 0) };
+    let proto = std::io::BufWriter::new(proto);
     // Cases run on a thread of the standard size, as the runner's own threads run them in
     // process: an FMU gets the same stack either way, and an overflow of it hits the thread's
     // guard page, which the Rust runtime reports ("has overflowed its stack").
     let case_thread = std::thread::Builder::new().name("case".into()).spawn(move || {
         overflow::watch_this_thread();
-        serve_on(proto)
+        serve_on(BufReader::new(requests), proto)
     });
     match case_thread {
         Ok(h) => h.join().unwrap_or_else(|_| Err("the case thread panicked".into())),
@@ -225,13 +233,100 @@ pub fn serve() -> Result<(), String> {
     }
 }
 
-fn serve_on(mut proto: impl Write) -> Result<(), String> {
+/// The request and reply pipes [`FDS_VAR`] names, closed on exec from here on (a program the
+/// FMU runs does not get them).
+fn protocol_files() -> Result<(std::fs::File, std::fs::File), String> {
+    let v = std::env::var(FDS_VAR)
+        .map_err(|_| format!("{FDS_VAR} is not set: a case worker is started by fmu-runner run, not by hand"))?;
+    let fds = v
+        .split_once(',')
+        .and_then(|(r, w)| Some((r.parse::<libc::c_int>().ok()?, w.parse::<libc::c_int>().ok()?)))
+        .filter(|&(r, w)| r > 2 && w > 2 && r != w)
+        .ok_or_else(|| {
+            format!("{FDS_VAR}={v:?}: expected two different descriptors above 2, as <requests>,<replies>")
+        })?;
+    for fd in [fds.0, fds.1] {
+        // SAFETY: fcntl on a descriptor number; a closed one is an error, not undefined.
+        if unsafe { libc::fcntl(fd, libc::F_SETFD, libc::FD_CLOEXEC) } != 0 {
+            return Err(format!("{FDS_VAR}: descriptor {fd}: {}", std::io::Error::last_os_error()));
+        }
+    }
+    // SAFETY: both are open (fcntl succeeded), given to this process for the protocol alone, and
+    // owned by the Files from here on.
+    Ok(unsafe { (std::fs::File::from_raw_fd(fds.0), std::fs::File::from_raw_fd(fds.1)) })
+}
+
+/// Ends every process the FMU started that is still alive and reaps it; returns how many it
+/// ended. The worker is their subreaper, so each is its child or a child's descendant, and a
+/// worker without children has none (the common case costs one `waitpid`).
+fn end_descendants() -> usize {
+    let me = std::process::id();
+    let mut ended = HashSet::new();
+    for _ in 0..100 {
+        if !reap_children() {
+            break;
+        }
+        let alive = descendants_of(me);
+        if alive.is_empty() {
+            std::thread::sleep(Duration::from_millis(1));
+            continue;
+        }
+        for p in alive {
+            // SAFETY: a signal to a process of this worker's tree.
+            unsafe { libc::kill(p as libc::pid_t, libc::SIGKILL) };
+            ended.insert(p);
+        }
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    ended.len()
+}
+
+/// Reaps the children that have ended; true while some child (ended or not) remains.
+fn reap_children() -> bool {
+    loop {
+        let mut status = 0;
+        // SAFETY: waitpid on any child of this process, not blocking.
+        match unsafe { libc::waitpid(-1, &mut status, libc::WNOHANG) } {
+            0 => return true,
+            r if r > 0 => continue,
+            _ => return std::io::Error::last_os_error().raw_os_error() == Some(libc::EINTR),
+        }
+    }
+}
+
+/// The live processes below `root` (its children, theirs, ...), from `/proc/<pid>/stat`.
+fn descendants_of(root: u32) -> Vec<u32> {
+    let mut parent_of: Vec<(u32, u32)> = Vec::new();
+    let Ok(rd) = std::fs::read_dir("/proc") else { return Vec::new() };
+    for e in rd.flatten() {
+        let Ok(pid) = e.file_name().to_string_lossy().parse::<u32>() else { continue };
+        let Ok(stat) = std::fs::read_to_string(format!("/proc/{pid}/stat")) else { continue };
+        // pid (comm) state ppid ...; comm may hold spaces and parentheses: read after the last ')'.
+        let mut rest = stat.rsplit_once(')').map(|(_, r)| r.split_whitespace()).into_iter().flatten();
+        let state = rest.next();
+        let ppid = rest.next().and_then(|p| p.parse::<u32>().ok());
+        if let (Some(st), Some(pp)) = (state, ppid) {
+            if st != "Z" && st != "X" {
+                parent_of.push((pid, pp));
+            }
+        }
+    }
+    let mut found = vec![root];
+    let mut i = 0;
+    while i < found.len() {
+        let p = found[i];
+        found.extend(parent_of.iter().filter(|&&(_, pp)| pp == p).map(|&(c, _)| c));
+        i += 1;
+    }
+    found.remove(0);
+    found
+}
+
+fn serve_on(mut input: impl BufRead, mut proto: impl Write) -> Result<(), String> {
     let mut send = |reply: &Reply| -> Result<(), String> {
         let line = serde_json::to_string(reply).map_err(|e| e.to_string())?;
         writeln!(proto, "{line}").and_then(|_| proto.flush()).map_err(|e| format!("the runner is gone: {e}"))
     };
-    let stdin = std::io::stdin();
-    let mut input = stdin.lock();
     let mut line = String::new();
     let setup = match input.read_line(&mut line) {
         Ok(0) => return Ok(()),
@@ -266,7 +361,15 @@ fn serve_on(mut proto: impl Write) -> Result<(), String> {
         }
         let req: Request = serde_json::from_str(&line).map_err(|e| format!("bad request {line:?}: {e}"))?;
         let case = plan.cases.get(req.case).ok_or_else(|| format!("no case {} in the plan", req.case))?;
+        send(&Reply::Started(req.case))?;
         let result = run_case(&plan, &lib, case, &out, &never);
+        let ended = end_descendants();
+        if ended > 0 {
+            eprintln!(
+                "fmu-runner worker: case {}: {ended} process(es) the FMU started were still running after the case; ended",
+                case.id
+            );
+        }
         send(&Reply::Done(Box::new(result)))?;
     }
 }
@@ -432,40 +535,153 @@ impl Tail {
 /// One live worker process and the threads that read its two outputs.
 struct Worker {
     child: Child,
-    stdin: Option<ChildStdin>,
+    /// Its request pipe (closed: the worker ends).
+    requests: Option<std::fs::File>,
     replies: Receiver<String>,
     stderr: Arc<Mutex<Tail>>,
     readers: Vec<JoinHandle<()>>,
-    reaped: bool,
+    /// Told by each reader when its pipe has ended.
+    readers_done: Receiver<()>,
+    /// The value of [`TOKEN_VAR`] this worker and what it starts carry.
+    token: String,
+    /// Its wait status and resource usage, once reaped.
+    ended: Option<(libc::c_int, libc::rusage)>,
 }
 
-/// What a worker's end tells: how it ended, the end of its stderr, its peak resident memory.
+/// What a worker's end tells: how it ended, the end of its stderr, its peak resident memory,
+/// and the processes its FMU had started that outlived it.
 struct Death {
     exit: Exit,
     stderr: String,
     peak_rss_bytes: u64,
+    lingering: Lingering,
+}
+
+/// Processes an FMU started that were still alive when its worker ended (all ended since).
+#[derive(Default)]
+struct Lingering {
+    count: usize,
+    /// Whether the worker's pipes stayed open after the worker itself had ended.
+    held_pipes: bool,
+}
+
+impl Lingering {
+    /// What to add to a reason, empty if nothing outlived the worker.
+    fn told(&self) -> String {
+        match (self.count, self.held_pipes) {
+            (0, _) => String::new(),
+            (1, true) => {
+                "; a process the FMU started kept the worker's pipes open after it ended; it was killed".into()
+            }
+            (n, true) => {
+                format!("; {n} processes the FMU started kept the worker's pipes open after it ended; they were killed")
+            }
+            (1, false) => "; a process the FMU started outlived it; it was killed".into(),
+            (n, false) => format!("; {n} processes the FMU started outlived it; they were killed"),
+        }
+    }
 }
 
 impl Death {
     /// No worker ended (none could start).
     fn none() -> Self {
-        Death { exit: Exit::Code(0), stderr: String::new(), peak_rss_bytes: 0 }
+        Death { exit: Exit::Code(0), stderr: String::new(), peak_rss_bytes: 0, lingering: Lingering::default() }
     }
 }
+
+/// A pipe, both ends closed on exec.
+fn pipe() -> std::io::Result<(std::fs::File, std::fs::File)> {
+    let mut fds = [0; 2];
+    // SAFETY: pipe2 fills two descriptors on success.
+    if unsafe { libc::pipe2(fds.as_mut_ptr(), libc::O_CLOEXEC) } != 0 {
+        return Err(std::io::Error::last_os_error());
+    }
+    // SAFETY: two fresh descriptors, each owned by one File from here on.
+    Ok(unsafe { (std::fs::File::from_raw_fd(fds[0]), std::fs::File::from_raw_fd(fds[1])) })
+}
+
+/// A value of [`TOKEN_VAR`] no other worker of any runner on this machine carries.
+fn fresh_token() -> String {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+    let n = NEXT.fetch_add(1, Ordering::Relaxed);
+    let t = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).unwrap_or_default();
+    format!("{}-{n}-{}", std::process::id(), t.as_nanos())
+}
+
+/// The live processes whose environment carries `TOKEN_VAR=token` (this user's processes; an
+/// unreadable environment is skipped).
+fn carrying(token: &str) -> Vec<libc::pid_t> {
+    let needle = format!("{TOKEN_VAR}={token}");
+    let mut found = Vec::new();
+    let Ok(rd) = std::fs::read_dir("/proc") else { return found };
+    for e in rd.flatten() {
+        let Ok(pid) = e.file_name().to_string_lossy().parse::<libc::pid_t>() else { continue };
+        let Ok(env) = std::fs::read(format!("/proc/{pid}/environ")) else { continue };
+        if env.split(|&b| b == 0).any(|v| v == needle.as_bytes()) {
+            found.push(pid);
+        }
+    }
+    found
+}
+
+/// Kills every process carrying `token` until none is left (a bounded number of rounds: one
+/// that keeps forking is killed with its children as they appear); returns how many.
+fn kill_carrying(token: &str) -> usize {
+    let mut killed = HashSet::new();
+    for _ in 0..50 {
+        let alive: Vec<_> = carrying(token).into_iter().filter(|p| !is_zombie(*p)).collect();
+        if alive.is_empty() {
+            break;
+        }
+        for p in alive {
+            // SAFETY: a signal to a process that carries this worker's token.
+            unsafe { libc::kill(p, libc::SIGKILL) };
+            killed.insert(p);
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    killed.len()
+}
+
+fn is_zombie(pid: libc::pid_t) -> bool {
+    std::fs::read_to_string(format!("/proc/{pid}/stat")).map_or(true, |s| {
+        s.rsplit_once(')').is_some_and(|(_, r)| matches!(r.trim_start().as_bytes().first(), Some(b'Z' | b'X')))
+    })
+}
+
+/// How long the parent waits for a worker's pipes to end once the worker itself has ended.
+const PIPES_GRACE: Duration = Duration::from_millis(50);
+/// How long, once the processes holding them are killed.
+const PIPES_AFTER_KILL: Duration = Duration::from_secs(1);
 
 impl Worker {
     fn spawn(cmd: &WorkerCommand, memory_limit_bytes: Option<u64>) -> std::io::Result<Worker> {
         let parent = std::process::id() as libc::pid_t;
+        let (req_r, req_w) = pipe()?;
+        let (rep_r, rep_w) = pipe()?;
+        let (cr, cw) = (req_r.as_raw_fd(), rep_w.as_raw_fd());
+        let token = fresh_token();
         let mut c = Command::new(&cmd.program);
-        c.args(&cmd.args).stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped());
+        // The FMU's standard input is /dev/null and its standard output the worker's stderr
+        // (set below); the protocol has its own pipes, passed by number.
+        c.args(&cmd.args).stdin(Stdio::null()).stdout(Stdio::null()).stderr(Stdio::piped());
+        c.env(FDS_VAR, format!("{cr},{cw}")).env(TOKEN_VAR, &token);
         // SAFETY: between fork and exec only async-signal-safe calls (setpgid, prctl, getppid,
-        // setrlimit, _exit), on values copied in before the fork.
+        // setrlimit, dup2, fcntl, _exit), on values copied in before the fork.
         unsafe {
             c.pre_exec(move || {
                 libc::setpgid(0, 0);
                 libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL);
                 if libc::getppid() != parent {
                     libc::_exit(1); // the runner died before the line above took effect
+                }
+                // The standard descriptors are in place by now: stdout becomes stderr, and the
+                // two protocol ends stay open across exec.
+                if libc::dup2(2, 1) < 0
+                    || libc::fcntl(cr, libc::F_SETFD, 0) != 0
+                    || libc::fcntl(cw, libc::F_SETFD, 0) != 0
+                {
+                    return Err(std::io::Error::last_os_error());
                 }
                 let none = libc::rlimit { rlim_cur: 0, rlim_max: 0 };
                 libc::setrlimit(libc::RLIMIT_CORE, &none);
@@ -480,10 +696,12 @@ impl Worker {
             });
         }
         let mut child = c.spawn()?;
-        let stdin = child.stdin.take();
-        let mut out = BufReader::new(child.stdout.take().expect("piped"));
+        drop((req_r, rep_w)); // the worker's ends: only the worker (and what it starts) holds them
+        let mut out = BufReader::new(rep_r);
         let mut err = child.stderr.take().expect("piped");
         let (tx, replies) = mpsc::channel();
+        let (done_tx, readers_done) = mpsc::channel();
+        let done_err = done_tx.clone();
         let stderr = Arc::new(Mutex::new(Tail::default()));
         let tail = stderr.clone();
         let readers = vec![
@@ -494,6 +712,7 @@ impl Worker {
                         break;
                     }
                 }
+                let _ = done_tx.send(());
             }),
             std::thread::spawn(move || {
                 let mut buf = [0u8; 4096];
@@ -501,13 +720,14 @@ impl Worker {
                     let _ = std::io::stderr().write_all(&buf[..n]);
                     tail.lock().unwrap_or_else(|p| p.into_inner()).push(&buf[..n]);
                 }
+                let _ = done_err.send(());
             }),
         ];
-        Ok(Worker { child, stdin, replies, stderr, readers, reaped: false })
+        Ok(Worker { child, requests: Some(req_w), replies, stderr, readers, readers_done, token, ended: None })
     }
 
     fn send(&mut self, line: &str) -> bool {
-        match &mut self.stdin {
+        match &mut self.requests {
             Some(s) => writeln!(s, "{line}").and_then(|_| s.flush()).is_ok(),
             None => false,
         }
@@ -517,9 +737,49 @@ impl Worker {
         self.child.id() as libc::pid_t
     }
 
+    /// Whether the worker has ended (`block`: waits until it has), without reaping it: its pid,
+    /// and so its process group's id, stays its own until [`Worker::reap`].
+    fn has_ended(&self, block: bool) -> bool {
+        if self.ended.is_some() {
+            return true;
+        }
+        loop {
+            // SAFETY: an all-zero siginfo is a valid value for waitid to fill.
+            let mut info: libc::siginfo_t = unsafe { std::mem::zeroed() };
+            let flags = libc::WEXITED | libc::WNOWAIT | if block { 0 } else { libc::WNOHANG };
+            // SAFETY: waits for our own child, not yet reaped; the pointer is valid.
+            let r = unsafe { libc::waitid(libc::P_PID, self.pid() as libc::id_t, &mut info, flags) };
+            if r < 0 && std::io::Error::last_os_error().raw_os_error() == Some(libc::EINTR) {
+                continue;
+            }
+            // SAFETY: si_pid is set by waitid (0 when WNOHANG found no ended child).
+            return r < 0 || unsafe { info.si_pid() } != 0;
+        }
+    }
+
+    /// Reaps the ended worker (waits for it to end first).
+    fn wait(&mut self) {
+        if self.ended.is_some() {
+            return;
+        }
+        let mut status = 0;
+        // SAFETY: an all-zero rusage is a valid value for wait4 to fill.
+        let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+        loop {
+            // SAFETY: waits for our own child, not yet reaped; the pointers are valid.
+            let r = unsafe { libc::wait4(self.pid(), &mut status, 0, &mut usage) };
+            if r < 0 && std::io::Error::last_os_error().raw_os_error() == Some(libc::EINTR) {
+                continue;
+            }
+            // r < 0: not our child any more; its status is unknown.
+            self.ended = Some(if r > 0 { (status, usage) } else { (0, usage) });
+            return;
+        }
+    }
+
     /// Kills the worker (its whole process group) and reaps it.
     fn kill(&mut self) -> Death {
-        if !self.reaped {
+        if self.ended.is_none() {
             // SAFETY: signals our own child's process group, which exists until it is reaped.
             unsafe {
                 libc::kill(-self.pid(), libc::SIGKILL);
@@ -529,43 +789,65 @@ impl Worker {
         self.reap()
     }
 
-    /// Waits for the worker to end (its output has ended or it was killed), then for its
+    /// Waits until the readers have seen both pipes end, at most `limit`; true if they have.
+    fn readers_end(&mut self, limit: Duration) -> bool {
+        let end = Instant::now() + limit;
+        while !self.readers.is_empty() {
+            match self.readers_done.recv_timeout(end.saturating_duration_since(Instant::now())) {
+                Ok(()) => {
+                    self.readers.pop();
+                }
+                Err(_) => return false,
+            }
+        }
+        true
+    }
+
+    /// Waits for the worker to end (its output has ended or it was killed), ends what its FMU
+    /// started (its process group, and every process carrying its token), then waits for its
     /// readers, so the end of its stderr is complete.
     fn reap(&mut self) -> Death {
-        let mut status = 0;
-        // SAFETY: an all-zero rusage is a valid value for wait4 to fill.
-        let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
-        if !self.reaped {
-            loop {
-                // SAFETY: waits for our own child, not yet reaped; the pointers are valid.
-                let r = unsafe { libc::wait4(self.pid(), &mut status, 0, &mut usage) };
-                if r >= 0 || std::io::Error::last_os_error().raw_os_error() != Some(libc::EINTR) {
-                    break;
-                }
-            }
-            self.reaped = true;
+        if self.ended.is_none() {
+            self.has_ended(true);
+            // SAFETY: the worker's process group: the worker has ended but is not reaped, so
+            // the id is still its own.
+            unsafe { libc::kill(-self.pid(), libc::SIGKILL) };
+            self.wait();
         }
-        self.stdin = None;
-        for r in self.readers.drain(..) {
-            let _ = r.join();
+        self.requests = None;
+        let mut lingering = Lingering { count: 0, held_pipes: !self.readers_end(PIPES_GRACE) };
+        lingering.count = kill_carrying(&self.token);
+        if !self.readers_end(PIPES_AFTER_KILL) {
+            // Something that does not carry the token (it replaced its environment) holds the
+            // pipes: the readers are left to end with it; the stderr so far is told.
+            lingering.held_pipes = true;
         }
+        let (status, usage) = self.ended.unwrap_or((0, unsafe { std::mem::zeroed() }));
         let exit = if libc::WIFSIGNALED(status) {
             Exit::Signal(libc::WTERMSIG(status))
         } else {
             Exit::Code(libc::WEXITSTATUS(status))
         };
         let stderr = self.stderr.lock().unwrap_or_else(|p| p.into_inner()).text();
-        Death { exit, stderr, peak_rss_bytes: usage.ru_maxrss.max(0) as u64 * 1024 }
+        Death { exit, stderr, peak_rss_bytes: usage.ru_maxrss.max(0) as u64 * 1024, lingering }
     }
 
-    /// Waits for the next reply line until `deadline`, watching `cancel` and the resident
-    /// memory against `memory_limit`.
-    fn next_reply(&self, deadline: Option<Instant>, memory_limit: Option<u64>, cancel: &AtomicBool) -> Wait {
+    /// Waits for the next reply line until `deadline`, watching `cancel`, the resident memory
+    /// against `memory_limit`, and the worker itself: a worker that has ended is [`Wait::Gone`]
+    /// also while a process it started holds its reply pipe open.
+    fn next_reply(&mut self, deadline: Option<Instant>, memory_limit: Option<u64>, cancel: &AtomicBool) -> Wait {
         loop {
             match self.replies.recv_timeout(POLL) {
                 Ok(line) => return Wait::Line(line),
                 Err(RecvTimeoutError::Disconnected) => return Wait::Gone,
                 Err(RecvTimeoutError::Timeout) => {
+                    if self.has_ended(false) {
+                        // What it wrote before it ended is still in the pipe.
+                        return match self.replies.recv_timeout(PIPES_GRACE) {
+                            Ok(line) => Wait::Line(line),
+                            Err(_) => Wait::Gone,
+                        };
+                    }
                     if cancel.load(Ordering::Relaxed) {
                         return Wait::Cancelled;
                     }
@@ -586,23 +868,23 @@ impl Worker {
 
 impl Drop for Worker {
     fn drop(&mut self) {
-        if self.reaped {
+        if self.ended.is_some() {
             return;
         }
-        // Asked to end (its input closes); killed if it has not after a second.
-        self.stdin = None;
+        // Asked to end (its request pipe closes); killed if it has not after a second.
+        self.requests = None;
         let end = Instant::now() + Duration::from_secs(1);
-        while Instant::now() < end {
-            let mut status = 0;
-            // SAFETY: polls our own child, not yet reaped.
-            if unsafe { libc::waitpid(self.pid(), &mut status, libc::WNOHANG) } != 0 {
-                self.reaped = true;
-                break;
-            }
+        while Instant::now() < end && !self.has_ended(false) {
             std::thread::sleep(Duration::from_millis(2));
         }
         self.kill();
     }
+}
+
+/// How one try at a case ended: with its row, or with its worker gone before it read the case.
+enum Attempt {
+    Done(CaseResult),
+    NotStarted(String, Death),
 }
 
 enum Wait {
@@ -690,22 +972,65 @@ impl<'p> Workers<'p> {
     }
 
     /// Runs `case` in a worker (an idle one, or a new one) and returns its row; a worker that
-    /// dies or is killed fails the case, with its files written here.
+    /// dies or is killed fails the case, with its files written here. An idle worker that ends
+    /// before it has read the request (a case before broke it) is not this case's fault: the case
+    /// runs again in a fresh worker, once.
     pub fn run_case(&self, case: &Case, cancel: &AtomicBool) -> CaseResult {
-        let plan = self.plan;
         let wall = Instant::now();
         let idle = self.idle.lock().unwrap_or_else(|p| p.into_inner()).pop();
-        let mut w = match idle.map_or_else(|| self.spawn_ready(cancel), Ok) {
+        let reused = idle.is_some();
+        match self.attempt(case, idle, cancel, wall) {
+            Attempt::Done(r) => r,
+            Attempt::NotStarted(why, _) if reused => {
+                eprintln!(
+                    "fmu-runner: the case worker a case before {} had used ended before it read the request ({why}); {} runs in a fresh one",
+                    case.id, case.id
+                );
+                match self.attempt(case, None, cancel, wall) {
+                    Attempt::Done(r) => r,
+                    Attempt::NotStarted(why, d) => self.failed(case, why, &d, wall),
+                }
+            }
+            Attempt::NotStarted(why, d) => self.failed(case, why, &d, wall),
+        }
+    }
+
+    /// One try at `case` in `worker` (`None`: a new one).
+    fn attempt(&self, case: &Case, worker: Option<Worker>, cancel: &AtomicBool, wall: Instant) -> Attempt {
+        let plan = self.plan;
+        let mut w = match worker.map_or_else(|| self.spawn_ready(cancel), Ok) {
             Ok(w) => w,
-            Err(_) if cancel.load(Ordering::Relaxed) => return CaseResult::cancelled(plan, case, "cancelled"),
-            Err(e) => return self.failed(case, e.to_string(), &Death::none(), wall),
+            Err(_) if cancel.load(Ordering::Relaxed) => {
+                return Attempt::Done(CaseResult::cancelled(plan, case, "cancelled"))
+            }
+            Err(e) => return Attempt::Done(self.failed(case, e.to_string(), &Death::none(), wall)),
         };
         w.stderr.lock().unwrap_or_else(|p| p.into_inner()).0.clear();
         let request = serde_json::to_string(&Request { case: case.index }).expect("a request is serialisable");
         let deadline = plan.timeout.map(|t| wall + t + kill_grace(t));
         let limit = plan.memory_limit_bytes;
-        let wait = if w.send(&request) { w.next_reply(deadline, limit, cancel) } else { Wait::Gone };
-        match wait {
+        let mut started = false;
+        let wait = loop {
+            let wait = if started || w.send(&request) { w.next_reply(deadline, limit, cancel) } else { Wait::Gone };
+            match wait {
+                Wait::Line(l)
+                    if !started && matches!(serde_json::from_str(&l), Ok(Reply::Started(i)) if i == case.index) =>
+                {
+                    started = true;
+                }
+                Wait::Gone if !started => {
+                    let d = w.reap();
+                    let why = format!(
+                        "the case worker ended before it read the case: {}{}",
+                        death_reason(d.exit, &d.stderr, d.peak_rss_bytes, limit),
+                        d.lingering.told()
+                    );
+                    return Attempt::NotStarted(why, d);
+                }
+                other => break other,
+            }
+        };
+        Attempt::Done(match wait {
             Wait::Line(l) => match serde_json::from_str::<Reply>(&l) {
                 Ok(Reply::Done(r)) if r.index == case.index => {
                     self.idle.lock().unwrap_or_else(|p| p.into_inner()).push(w);
@@ -730,9 +1055,10 @@ impl<'p> Workers<'p> {
                     std::thread::sleep(OUTSIDE_KILL_GRACE);
                 }
                 if cancel.load(Ordering::Relaxed) {
-                    return CaseResult::cancelled(plan, case, "cancelled");
+                    return Attempt::Done(CaseResult::cancelled(plan, case, "cancelled"));
                 }
-                let why = death_reason(d.exit, &d.stderr, d.peak_rss_bytes, plan.memory_limit_bytes);
+                let why =
+                    death_reason(d.exit, &d.stderr, d.peak_rss_bytes, plan.memory_limit_bytes) + &d.lingering.told();
                 self.failed(case, why, &d, wall)
             }
             Wait::Late => {
@@ -740,20 +1066,21 @@ impl<'p> Workers<'p> {
                 self.clear(case);
                 let limit = plan.timeout.expect("a deadline comes from a timeout");
                 let why = format!(
-                    "timeout: the case took longer than {} s of wall clock and had not returned from the FMU {} s later; its process was killed",
+                    "timeout: the case took longer than {} s of wall clock and had not returned from the FMU {} s later; its process was killed{}",
                     limit.as_secs_f64(),
-                    kill_grace(limit).as_secs_f64()
+                    kill_grace(limit).as_secs_f64(),
+                    d.lingering.told()
                 );
                 self.failed(case, why, &d, wall)
             }
             Wait::OverMemory(rss) => {
-                let d = w.kill();
+                let mut d = w.kill();
                 self.clear(case);
                 let why = format!(
-                    "memory limit: the case's process held more than its limit of {:.0} MiB; it was killed",
-                    mib(limit.unwrap_or(0))
+                    "memory limit: the case's process held more than its limit of {:.0} MiB; it was killed{}",
+                    mib(limit.unwrap_or(0)),
+                    d.lingering.told()
                 );
-                let mut d = d;
                 d.peak_rss_bytes = d.peak_rss_bytes.max(rss);
                 self.failed(case, why, &d, wall)
             }
@@ -762,7 +1089,7 @@ impl<'p> Workers<'p> {
                 self.clear(case);
                 CaseResult::cancelled(plan, case, "cancelled")
             }
-        }
+        })
     }
 
     /// Removes what a dead worker left of `case` under temporary names.
