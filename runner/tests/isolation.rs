@@ -333,3 +333,81 @@ fn no_process_an_fmu_starts_outlives_its_case() {
         }
     }
 }
+
+/// `fmu-runner run` of `scenario` into `out` with one thread, started now.
+fn start_run(scenario: &Path, out: &Path) -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_fmu-runner"))
+        .args(["run", scenario.to_str().unwrap(), "-j", "1", "-o"])
+        .arg(out)
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+fn finish(child: std::process::Child) -> (Option<i32>, String) {
+    let o = child.wait_with_output().unwrap();
+    (o.status.code(), String::from_utf8_lossy(&o.stderr).into_owned())
+}
+
+#[test]
+fn two_runners_on_one_folder_never_run_a_case_twice() {
+    // Eight cases of 0.2 s each (fault 10: 20 ms a step), two runners at once on one folder.
+    let d = tempfile::tempdir().unwrap();
+    let s = scenario(
+        d.path(),
+        "faulty",
+        "fmu: {fmu}\nstop_time: 1.0\nstep: 0.1\nmatrix:\n  product:\n    fault: [10]\n    k: [1, 2, 3, 4, 5, 6, 7, 8]\nmetrics:\n  x: [final]\n",
+    );
+    let (out, alone) = (d.path().join("out"), d.path().join("alone"));
+    let (a, b) = (start_run(&s, &out), start_run(&s, &out));
+    let ((ca, ea), (cb, eb)) = (finish(a), finish(b));
+    assert_eq!((ca, cb), (Some(0), Some(0)), "{ea}\n{eb}");
+    let ran = |e: &str| e.lines().filter(|l| l.contains(" passed in ") && !l.contains("another run")).count();
+    let (ra, rb) = (ran(&ea), ran(&eb));
+    assert_eq!(ra + rb, 8, "cases computed twice (first run {ra}, second {rb}):\n{ea}\n{eb}");
+    // The same tables as one run alone writes; no claim left behind.
+    assert_eq!(finish(start_run(&s, &alone)).0, Some(0));
+    assert_eq!(rows(&out), rows(&alone));
+    let left: Vec<String> =
+        files(&out).into_iter().filter(|f| f.contains(".claim-") || f.contains(".owner-")).collect();
+    assert!(left.is_empty(), "{left:?}");
+}
+
+#[test]
+fn a_stopped_runner_holding_a_case_does_not_block_another_for_ever() {
+    // The first run is stopped (SIGSTOP) inside its first case; the second runs the others,
+    // waits its bound for that one, then runs it too; the first, resumed, finds the rest done.
+    let d = tempfile::tempdir().unwrap();
+    let s = scenario(
+        d.path(),
+        "faulty",
+        "fmu: {fmu}\nstop_time: 1.0\nstep: 0.1\nmatrix:\n  product:\n    fault: [10]\n    k: [1, 2, 3]\nmetrics:\n  x: [final]\n",
+    );
+    let out = d.path().join("out");
+    let a = start_run(&s, &out);
+    let t = Instant::now();
+    while !std::fs::read_dir(&out)
+        .is_ok_and(|rd| rd.flatten().any(|e| e.file_name().to_string_lossy().starts_with(".claim-")))
+    {
+        assert!(t.elapsed() < Duration::from_secs(20), "the first run claimed no case");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    // The runner and its worker.
+    let group: Vec<u32> = std::iter::once(a.id()).chain(children(a.id())).collect();
+    for &p in &group {
+        unsafe { libc::kill(p as i32, libc::SIGSTOP) };
+    }
+    let t = Instant::now();
+    let (cb, eb) = finish(start_run(&s, &out));
+    let waited = t.elapsed();
+    for &p in &group {
+        unsafe { libc::kill(p as i32, libc::SIGCONT) };
+    }
+    let (ca, ea) = finish(a);
+    assert_eq!((ca, cb), (Some(0), Some(0)), "{ea}\n{eb}");
+    assert!(eb.contains("is still claimed by pid "), "{eb}");
+    assert!(waited < Duration::from_secs(20), "{waited:?}");
+    let summary = rows(&out);
+    assert_eq!(summary.len(), 4, "{summary:?}");
+    assert!(summary[1..].iter().all(|r| r.contains(",passed,")), "{summary:?}");
+}

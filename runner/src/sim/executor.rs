@@ -10,10 +10,12 @@ use std::collections::{HashMap, HashSet};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::Mutex;
+use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
 
 use super::case::{run_case, CaseResult, CaseStatus};
+use super::claim::{describe, try_claim, wait_bound, Claim, Try};
 use super::isolate::{Isolation, WorkerError, Workers};
 use super::merge::{claim_folder, StudyError};
 use super::summary::{case_row, write_summary, write_timing, TIMING};
@@ -193,39 +195,101 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
     let full = AtomicBool::new(false);
     let first_full: Mutex<Option<(String, String)>> = Mutex::new(None);
     let tally = Tally::default();
-    let kept: Vec<CaseResult> = pool.install(|| {
+    // The longest case of this study seen so far, s (bounds the wait for another run's case).
+    let longest = Mutex::new(0.0_f64);
+    let seen = |r: &CaseResult| {
+        let mut l = longest.lock().unwrap_or_else(|p| p.into_inner());
+        *l = l.max(r.wall_time_s);
+    };
+    // One case of this run: kept from an earlier run, run (claimed first), or `None` while
+    // another run holds it (with `wait`, until it lets go or the wait is over).
+    let one = |case: &Case, done: bool, wait: Option<Duration>| -> Option<Option<CaseResult>> {
+        if done {
+            tally.add(CaseStatus::Passed, true);
+            let r = previous_result(plan, case, out);
+            if let Some(r) = &r {
+                seen(r);
+            }
+            return Some(if opts.keep_passed { r } else { None });
+        }
+        let r = if cancel.load(Ordering::Relaxed) {
+            CaseResult::cancelled(plan, case, "not started: cancelled")
+        } else if full.load(Ordering::Relaxed) {
+            CaseResult::cancelled(plan, case, "not started: the output's storage is full")
+        } else {
+            let claim = match claim_case(out, case, wait, cancel) {
+                Claimed::Held => return None,
+                Claimed::Yes(c) => Some(c),
+                Claimed::Unclaimed => None,
+            };
+            if cancel.load(Ordering::Relaxed) {
+                tally.add(CaseStatus::Cancelled, false);
+                return Some(Some(CaseResult::cancelled(plan, case, "not started: cancelled")));
+            }
+            // Another run may have completed it since this run looked.
+            if claim.is_some() && opts.resume {
+                if let Some(r) = previous_result(plan, case, out) {
+                    tally.add(CaseStatus::Passed, true);
+                    seen(&r);
+                    observer.case_done(&r);
+                    return Some(opts.keep_passed.then_some(r));
+                }
+            }
+            let r =
+                if let Some(w) = &workers { w.run_case(case, cancel) } else { run_case(plan, &lib, case, out, cancel) };
+            drop(claim); // the case's files are in place
+            r
+        };
+        seen(&r);
+        if r.output_full && !full.swap(true, Ordering::Relaxed) {
+            let why = r.error.clone().unwrap_or_default();
+            *first_full.lock().unwrap_or_else(|p| p.into_inner()) = Some((r.id.clone(), why));
+        }
+        if r.output_full {
+            tally.output_full.fetch_add(1, Ordering::Relaxed);
+        }
+        tally.add(r.status, false);
+        if r.status != CaseStatus::Cancelled {
+            observer.case_done(&r);
+        }
+        Some((opts.keep_passed || r.status != CaseStatus::Passed).then_some(r))
+    };
+    let deferred: Mutex<Vec<&Case>> = Mutex::new(Vec::new());
+    let mut kept: Vec<CaseResult> = pool.install(|| {
         selected
             .par_iter()
             .zip(complete.par_iter())
-            .filter_map(|(case, &done)| {
-                if done {
-                    tally.add(CaseStatus::Passed, true);
-                    return if opts.keep_passed { previous_result(plan, case, out) } else { None };
+            .filter_map(|(case, &done)| match one(case, done, None) {
+                Some(r) => r,
+                None => {
+                    deferred.lock().unwrap_or_else(|p| p.into_inner()).push(case);
+                    None
                 }
-                let r = if cancel.load(Ordering::Relaxed) {
-                    CaseResult::cancelled(plan, case, "not started: cancelled")
-                } else if full.load(Ordering::Relaxed) {
-                    CaseResult::cancelled(plan, case, "not started: the output's storage is full")
-                } else if let Some(w) = &workers {
-                    w.run_case(case, cancel)
-                } else {
-                    run_case(plan, &lib, case, out, cancel)
-                };
-                if r.output_full && !full.swap(true, Ordering::Relaxed) {
-                    let why = r.error.clone().unwrap_or_default();
-                    *first_full.lock().unwrap_or_else(|p| p.into_inner()) = Some((r.id.clone(), why));
-                }
-                if r.output_full {
-                    tally.output_full.fetch_add(1, Ordering::Relaxed);
-                }
-                tally.add(r.status, false);
-                if r.status != CaseStatus::Cancelled {
-                    observer.case_done(&r);
-                }
-                (opts.keep_passed || r.status != CaseStatus::Passed).then_some(r)
             })
             .collect()
     });
+    // The cases other runs held: waited for, then kept or run here.
+    let mut deferred = deferred.into_inner().unwrap_or_else(|p| p.into_inner());
+    if !deferred.is_empty() {
+        deferred.sort_by_key(|c| c.index);
+        let wait = wait_bound(*longest.lock().unwrap_or_else(|p| p.into_inner()));
+        let first = deferred[0];
+        let holder = match try_claim(out, &first.id) {
+            Ok(Try::Held { holder, .. }) => describe(&holder),
+            _ => "another run".into(),
+        };
+        eprintln!(
+            "fmu-runner: {} case(s) of this run were being run by another run on {} (the first, {}, by {holder}); waiting up to {:.0} s for each before running it here",
+            deferred.len(),
+            out.display(),
+            first.id,
+            wait.as_secs_f64()
+        );
+        let more: Vec<CaseResult> =
+            pool.install(|| deferred.par_iter().filter_map(|case| one(case, false, Some(wait)).flatten()).collect());
+        kept.extend(more);
+        kept.sort_by_key(|r| r.index);
+    }
     drop(workers); // every worker ends before the tables are written
                    // Once more at the end: a worker of a killed run may have outlived it by a moment (it dies
                    // with its runner, but not at once), still holding its lock when this run began.
@@ -255,6 +319,48 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
         Some(shard) => write_timing(rows(Some(shard)), out, &shard_timing_name(shard)).map_err(out_err)?,
     }
     Ok(BatchReport { results: kept, counts, interrupted })
+}
+
+/// How a case's claim was had.
+enum Claimed {
+    Yes(Claim),
+    /// Another run holds it (only without a wait).
+    Held,
+    /// No claim: the file system has no locks, or the wait for another run is over.
+    Unclaimed,
+}
+
+/// Claims `case` in `out`. Without `wait`, a case another run holds is [`Claimed::Held`]; with
+/// it, the claim is tried again every 50 ms until it is had, the wait is over (the case then runs
+/// here unclaimed, told on stderr) or the run is cancelled.
+fn claim_case(out: &Path, case: &Case, wait: Option<Duration>, cancel: &AtomicBool) -> Claimed {
+    let start = Instant::now();
+    loop {
+        match try_claim(out, &case.id) {
+            Ok(Try::Claimed(c)) => return Claimed::Yes(c),
+            Ok(Try::NoLocks) => return Claimed::Unclaimed,
+            // A claim file that cannot be made (a read-only folder): the case's own files fail
+            // with the reason.
+            Err(_) => return Claimed::Unclaimed,
+            Ok(Try::Held { holder, path }) => {
+                let Some(limit) = wait else { return Claimed::Held };
+                if cancel.load(Ordering::Relaxed) {
+                    return Claimed::Unclaimed;
+                }
+                if start.elapsed() >= limit {
+                    eprintln!(
+                        "fmu-runner: case {} is still claimed by {} ({}) after {:.0} s; running it here too (both runs write the same files)",
+                        case.id,
+                        describe(&holder),
+                        path.display(),
+                        limit.as_secs_f64()
+                    );
+                    return Claimed::Unclaimed;
+                }
+                std::thread::sleep(Duration::from_millis(50));
+            }
+        }
+    }
 }
 
 /// How many cases ended how, counted from the worker threads.

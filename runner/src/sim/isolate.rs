@@ -983,8 +983,8 @@ impl<'p> Workers<'p> {
             Attempt::Done(r) => r,
             Attempt::NotStarted(why, _) if reused => {
                 eprintln!(
-                    "fmu-runner: the case worker a case before {} had used ended before it read the request ({why}); {} runs in a fresh one",
-                    case.id, case.id
+                    "fmu-runner: case {}: {why}, after an earlier case in it; the case runs in a fresh worker",
+                    case.id
                 );
                 match self.attempt(case, None, cancel, wall) {
                     Attempt::Done(r) => r,

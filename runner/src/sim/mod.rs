@@ -3,6 +3,7 @@
 //! the parallel batch ([`executor`]), cases in child processes ([`isolate`]) and the study
 //! folder and its merge ([`merge`]).
 pub mod case;
+pub mod claim;
 pub mod executor;
 pub mod isolate;
 pub mod mcap_out;
