@@ -331,7 +331,7 @@ _mn_study_whole() {
     || { _slurm_die "$what: timing.csv does not list every case once"; return 1; }
   _slurm_same_case_files "$ref" "$dir" || return 1
   _slurm_mcaps_whole "$dir" || { _slurm_die "$what: a partial MCAP file"; return 1; }
-  left=$(find "$dir" -name '*.tmp-*' -o -name '.owner-*')
+  left=$(find "$dir" -name '*.tmp-*' -o -name '.owner-*' -o -name '.claim-*')
   [ -z "$left" ] || { _slurm_die "$what: temporary or lock files left: $left"; return 1; }
 }
 

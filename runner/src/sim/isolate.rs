@@ -3,14 +3,16 @@
 //! batch goes on.
 //!
 //! A worker is this runner's own executable started with a hidden subcommand (`fmu-runner
-//! worker`). It reads a [`Setup`] line on its standard input: the parent's plan as it is (also
+//! worker`). The protocol runs on two pipes of its own, passed by number in [`FDS_VAR`]; the FMU's
+//! standard input is /dev/null and its standard output the worker's standard error, so an FMU
+//! that closes or writes to them leaves the protocol alone. It reads a [`Setup`] line first: the parent's plan as it is (also
 //! a plan a library user changed after building it), the folder the parent unpacked the FMU
 //! into and the output folder. It parses the model description there, loads the FMU's binary,
 //! takes its own owner lock on the output folder and answers [`Reply::Ready`]. It then runs one
 //! case per request line with [`run_case`], the batch path of an in-process run, so it writes
-//! exactly the files an in-process run writes, and answers each with the case's row. Its standard output carries only this protocol: the FMU's own prints go
-//! to standard error (stdout is moved there), which the parent passes on to its own and keeps
-//! the end of for the case log.
+//! exactly the files an in-process run writes, and answers each request when it has read it
+//! ([`Reply::Started`]) and with the case's row. The FMU's prints go to standard error, which the
+//! parent passes on to its own and keeps the end of for the case log.
 //!
 //! The parent keeps up to one worker per thread and reuses it case after case. It enforces the
 //! limits: the wall time (`timeout_s`; the worker stops a case itself between steps, the parent
@@ -21,7 +23,12 @@
 //! dies fails the case it was running with the reason read from its end (the signal, a stack
 //! overflow, the memory limit; [`death_reason`]); the parent removes its temporaries,
 //! writes the case's log and record ([`super::case::record_failure`]) and starts a fresh worker
-//! for the next case. Workers run in a process group of their own (a Ctrl-C on the terminal
+//! for the next case. A reused worker that ends before it has read a request (a case before
+//! broke it) is not the case's fault: the case runs again, once, in a fresh worker. What an FMU
+//! starts ends with its case: the worker is its subreaper and kills what is left below it after
+//! each case, and the parent, when a worker ends, kills its process group and every process
+//! carrying its [`TOKEN_VAR`]; the parent watches the worker's own end too, so a process holding
+//! its pipes does not stall the batch. Workers run in a process group of their own (a Ctrl-C on the terminal
 //! reaches the runner only, which stops them) and die with the runner (`PR_SET_PDEATHSIG`), and
 //! they never dump core.
 use std::collections::HashSet;
