@@ -304,7 +304,7 @@ impl Observer for Progress {
         *d += 1;
         let total = *self.total.lock().unwrap();
         let line = match &r.error {
-            None if r.reused => format!("[{}/{}] {} passed in another run (its row kept)", *d, total, r.id),
+            None if r.reused => format!("[{}/{}] {} run by another run (passed; its row kept)", *d, total, r.id),
             None => format!("[{}/{}] {} {} in {:.3} s", *d, total, r.id, r.status.as_str(), r.wall_time_s),
             Some(e) => format!("[{}/{}] {} {}: {e}", *d, total, r.id, r.status.as_str()),
         };

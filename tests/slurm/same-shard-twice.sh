@@ -13,10 +13,13 @@
 #   offset              the second 0.15 s after the first (within its first case)
 #   after-first-case    the second once the first has finished a case (it skips that one)
 #   stalled             the first is stopped (SIGSTOP) mid-shard, the second runs the whole shard,
-#                       then the first resumes and finishes: a stalled node that comes back
+#                       then the first resumes and finishes: a stalled node that comes back (the
+#                       second waits about 10 s for the case the stopped one has claimed, then
+#                       runs it too; the first, resumed, keeps the second's rows of the rest)
 #   pid-1               each in its own PID and UTS namespace (two containers, host names
 #                       gsl-pod-a and gsl-pod-b), so both runners are pid 1
-# After each: both runs exit 0; every case is there once and whole (one MCAP, log and record,
+# Each case is claimed while it runs (.claim-<id>.lock), so the two runs share the shard's cases
+# rather than both computing each. After each: both runs exit 0; every case is there once and whole (one MCAP, log and record,
 # the MCAP read to its end, byte for byte REF's), no temporary or lock file is left, and
 # `RUNNER merge` writes REF's summary.csv byte for byte. SAME_SHARD_TRIALS="stalled pid-1" runs
 # only those.

@@ -94,6 +94,17 @@ pub fn try_claim(out: &Path, id: &str) -> std::io::Result<Try> {
     }
 }
 
+/// Removes the claim file of case `id` if one is there and nobody holds it: a run killed between
+/// a case's last rename and the claim's removal left it beside a complete case, which no run
+/// claims again.
+pub fn clear_left(out: &Path, id: &str) {
+    if claim_path(out, id).exists() {
+        if let Ok(Try::Claimed(c)) = try_claim(out, id) {
+            drop(c);
+        }
+    }
+}
+
 /// `<host>-<pid>` told as "pid <pid> on <host>".
 pub fn describe(holder: &str) -> String {
     match holder.rsplit_once('-') {
@@ -145,6 +156,14 @@ mod tests {
         let d = tempfile::tempdir().unwrap();
         fs::write(claim_path(d.path(), "c0"), "nodeb-42").unwrap();
         assert!(matches!(try_claim(d.path(), "c0").unwrap(), Try::Claimed(_)));
+        // Left beside a complete case: removed, unless it is held.
+        fs::write(claim_path(d.path(), "c1"), "nodeb-42").unwrap();
+        clear_left(d.path(), "c1");
+        assert!(!claim_path(d.path(), "c1").exists());
+        let Try::Claimed(held) = try_claim(d.path(), "c2").unwrap() else { panic!("not claimed") };
+        clear_left(d.path(), "c2");
+        assert!(claim_path(d.path(), "c2").exists(), "a held claim was removed");
+        drop(held);
     }
 
     #[test]

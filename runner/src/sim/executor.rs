@@ -15,7 +15,7 @@ use std::time::{Duration, Instant};
 use rayon::prelude::*;
 
 use super::case::{run_case, CaseResult, CaseStatus};
-use super::claim::{describe, try_claim, wait_bound, Claim, Try};
+use super::claim::{clear_left, describe, try_claim, wait_bound, Claim, Try};
 use super::isolate::{Isolation, WorkerError, Workers};
 use super::merge::{claim_folder, StudyError};
 use super::summary::{case_row, write_summary, write_timing, TIMING};
@@ -180,6 +180,9 @@ pub fn run_plan(plan: &Plan, opts: &RunOptions, observer: &dyn Observer) -> Resu
     let to_run: HashSet<&str> =
         selected.iter().zip(&complete).filter(|(_, &done)| !done).map(|(c, _)| c.id.as_str()).collect();
     remove_stale_temporaries(out, &to_run);
+    for c in selected.iter().zip(&complete).filter(|(_, &done)| done).map(|(c, _)| c) {
+        clear_left(out, &c.id);
+    }
     let workers = match &opts.isolation {
         Isolation::Process(cmd) if !to_run.is_empty() => Some(Workers::start(plan, cmd, out)?),
         _ => None,
