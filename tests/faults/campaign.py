@@ -76,8 +76,8 @@ def check_folder(out):
                 elif name.endswith(".log"):
                     with open(path, "rb") as f:
                         f.read().decode("utf-8")
-                elif name.startswith(".owner-") and name.endswith(".lock"):
-                    continue
+                elif name.startswith((".owner-", ".claim-")) and name.endswith(".lock"):
+                    continue  # a killed run's locks: its owner lock, the claim of a case it ran
                 else:
                     raise ValueError("a file the runner does not write")
             except Exception as e:  # noqa: BLE001 - any failure to read is a torn file
@@ -91,7 +91,7 @@ def leftovers(out):
         os.path.relpath(os.path.join(r, n), out)
         for r, _, names in os.walk(out)
         for n in names
-        if ".tmp-" in n or n.startswith(".owner-")
+        if ".tmp-" in n or n.startswith((".owner-", ".claim-"))
     )
 
 

@@ -83,9 +83,12 @@ pub fn try_claim(out: &Path, id: &str) -> std::io::Result<Try> {
         let held = file.metadata()?;
         match fs::metadata(&path) {
             Ok(m) if m.dev() == held.dev() && m.ino() == held.ino() => {
-                file.set_len(0)?;
-                file.write_all(owner().as_bytes())?;
-                return Ok(Try::Claimed(Claim { path, _file: file }));
+                let mut claim = Claim { path, _file: file };
+                // A holder's name that cannot be written (a full disk): no claim, and no file
+                // left (the claim's drop removes it).
+                claim._file.set_len(0)?;
+                claim._file.write_all(owner().as_bytes())?;
+                return Ok(Try::Claimed(claim));
             }
             Ok(_) => continue,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => continue,
