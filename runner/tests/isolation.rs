@@ -263,3 +263,151 @@ fn workers_die_with_a_killed_runner() {
         std::thread::sleep(Duration::from_millis(20));
     }
 }
+
+/// A plan of the faulty fixture with these faults (one case each, `k` 1), without a time limit.
+fn faulty_untimed(dir: &Path, faults: &str) -> Plan {
+    let s = scenario(
+        dir,
+        "faulty",
+        &format!("fmu: {{fmu}}\nstop_time: 1.0\nstep: 0.1\nmatrix:\n  product:\n    fault: [{faults}]\nmetrics:\n  x: [final]\n"),
+    );
+    Plan::from_yaml_file(&s).unwrap()
+}
+
+fn run_threads(plan: &Plan, out: &Path, threads: usize) -> BatchReport {
+    let mut o = RunOptions::new(out);
+    o.threads = threads;
+    o.isolation = Isolation::Process(worker());
+    run_plan(plan, &o, &Quiet).unwrap()
+}
+
+#[test]
+fn a_case_that_breaks_its_worker_never_fails_the_next() {
+    // One thread: each good case runs in the worker the bad case before it used. The FMU
+    // closes its standard input and output (6), or the pipe its worker reads requests from (7),
+    // and its own case goes on to pass.
+    let d = tempfile::tempdir().unwrap();
+    let plan = faulty_untimed(d.path(), "6, 0, 7, 0, 6, 7, 0");
+    let rep = run_threads(&plan, &d.path().join("out"), 1);
+    for r in &rep.results {
+        assert_eq!(r.status, CaseStatus::Passed, "fault {}: {:?}", r.parameters[0].1, r.error);
+        assert_eq!((r.steps, r.final_time_s, r.metric("x.final")), (10, 1.0, Some(1.0)));
+    }
+    assert!(rep.all_passed());
+}
+
+/// The pids of live processes named `name`.
+fn named(name: &str) -> Vec<u32> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir("/proc").unwrap().flatten() {
+        let Ok(p) = e.file_name().to_string_lossy().parse::<u32>() else { continue };
+        if std::fs::read_to_string(format!("/proc/{p}/comm")).is_ok_and(|c| c.trim_end() == name) && alive(p) {
+            out.push(p);
+        }
+    }
+    out
+}
+
+#[test]
+fn no_process_an_fmu_starts_outlives_its_case() {
+    // Fault 8 leaves a daemon (its own session, every descriptor of the worker held, 60 s
+    // asleep) and passes; fault 9 leaves one and aborts. No time limit: nothing but the
+    // daemon's end would end a wait on its pipes.
+    let d = tempfile::tempdir().unwrap();
+    let plan = faulty_untimed(d.path(), "8, 0, 9, 0, 8, 9");
+    let orphan = format!("fo-{}", std::process::id());
+    let t = Instant::now();
+    let rep = run_threads(&plan, &d.path().join("out"), 2);
+    let wall = t.elapsed();
+    let left = named(&orphan);
+    assert!(left.is_empty(), "processes an FMU started outlived the batch: {left:?}");
+    assert!(wall < Duration::from_secs(15), "the batch waited for the FMU's process: {wall:?}");
+    for r in &rep.results {
+        match r.parameters[0].1.as_str() {
+            "9" => {
+                let err = r.error.as_deref().unwrap_or_default();
+                assert!(err.starts_with("the case's process was killed by SIGABRT (aborted, signal 6)"), "{err}");
+                assert!(err.contains("a process the FMU started kept the worker's pipes open"), "{err}");
+            }
+            f => assert_eq!(r.status, CaseStatus::Passed, "fault {f}: {:?}", r.error),
+        }
+    }
+}
+
+/// `fmu-runner run` of `scenario` into `out` with one thread, started now.
+fn start_run(scenario: &Path, out: &Path) -> std::process::Child {
+    Command::new(env!("CARGO_BIN_EXE_fmu-runner"))
+        .args(["run", scenario.to_str().unwrap(), "-j", "1", "-o"])
+        .arg(out)
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+fn finish(child: std::process::Child) -> (Option<i32>, String) {
+    let o = child.wait_with_output().unwrap();
+    (o.status.code(), String::from_utf8_lossy(&o.stderr).into_owned())
+}
+
+#[test]
+fn two_runners_on_one_folder_never_run_a_case_twice() {
+    // Eight cases of 0.2 s each (fault 10: 20 ms a step), two runners at once on one folder.
+    let d = tempfile::tempdir().unwrap();
+    let s = scenario(
+        d.path(),
+        "faulty",
+        "fmu: {fmu}\nstop_time: 1.0\nstep: 0.1\nmatrix:\n  product:\n    fault: [10]\n    k: [1, 2, 3, 4, 5, 6, 7, 8]\nmetrics:\n  x: [final]\n",
+    );
+    let (out, alone) = (d.path().join("out"), d.path().join("alone"));
+    let (a, b) = (start_run(&s, &out), start_run(&s, &out));
+    let ((ca, ea), (cb, eb)) = (finish(a), finish(b));
+    assert_eq!((ca, cb), (Some(0), Some(0)), "{ea}\n{eb}");
+    let ran = |e: &str| e.lines().filter(|l| l.contains(" passed in ") && !l.contains("another run")).count();
+    let (ra, rb) = (ran(&ea), ran(&eb));
+    assert_eq!(ra + rb, 8, "cases computed twice (first run {ra}, second {rb}):\n{ea}\n{eb}");
+    // The same tables as one run alone writes; no claim left behind.
+    assert_eq!(finish(start_run(&s, &alone)).0, Some(0));
+    assert_eq!(rows(&out), rows(&alone));
+    let left: Vec<String> =
+        files(&out).into_iter().filter(|f| f.contains(".claim-") || f.contains(".owner-")).collect();
+    assert!(left.is_empty(), "{left:?}");
+}
+
+#[test]
+fn a_stopped_runner_holding_a_case_does_not_block_another_for_ever() {
+    // The first run is stopped (SIGSTOP) inside its first case; the second runs the others,
+    // waits its bound for that one, then runs it too; the first, resumed, finds the rest done.
+    let d = tempfile::tempdir().unwrap();
+    let s = scenario(
+        d.path(),
+        "faulty",
+        "fmu: {fmu}\nstop_time: 1.0\nstep: 0.1\nmatrix:\n  product:\n    fault: [10]\n    k: [1, 2, 3]\nmetrics:\n  x: [final]\n",
+    );
+    let out = d.path().join("out");
+    let a = start_run(&s, &out);
+    let t = Instant::now();
+    while !std::fs::read_dir(&out)
+        .is_ok_and(|rd| rd.flatten().any(|e| e.file_name().to_string_lossy().starts_with(".claim-")))
+    {
+        assert!(t.elapsed() < Duration::from_secs(20), "the first run claimed no case");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    // The runner and its worker.
+    let group: Vec<u32> = std::iter::once(a.id()).chain(children(a.id())).collect();
+    for &p in &group {
+        unsafe { libc::kill(p as i32, libc::SIGSTOP) };
+    }
+    let t = Instant::now();
+    let (cb, eb) = finish(start_run(&s, &out));
+    let waited = t.elapsed();
+    for &p in &group {
+        unsafe { libc::kill(p as i32, libc::SIGCONT) };
+    }
+    let (ca, ea) = finish(a);
+    assert_eq!((ca, cb), (Some(0), Some(0)), "{ea}\n{eb}");
+    assert!(eb.contains("is still claimed by pid "), "{eb}");
+    assert!(waited < Duration::from_secs(20), "{waited:?}");
+    let summary = rows(&out);
+    assert_eq!(summary.len(), 4, "{summary:?}");
+    assert!(summary[1..].iter().all(|r| r.contains(",passed,")), "{summary:?}");
+}
