@@ -155,3 +155,114 @@ fn metrics_only_mode_writes_no_messages_and_the_same_metrics() {
         assert!(summary.metadata_indexes.iter().any(|m| m.name == "result"), "the result metadata is kept");
     }
 }
+
+/// The summary's rows by case name, with a column getter.
+fn summary_rows(out: &Path) -> (csv::StringRecord, Vec<csv::StringRecord>) {
+    let mut rows = csv::Reader::from_path(out.join("summary.csv")).unwrap();
+    let header = rows.headers().unwrap().clone();
+    (header, rows.records().map(|r| r.unwrap()).collect())
+}
+
+/// A sweep whose dive ballast is too small for the default vehicle to get down (0.4 l of oil):
+/// the glider hangs at its neutral depth, the autopilot detects the stall and the FMU's `stalled`
+/// output (annotated `<FailsCase/>`) fails the case there, with the reason in the summary's error
+/// column and no metric; before, this was a `passed` row with `range_per_energy.final` 0.0. The
+/// case with the preset's ballast beside it completes its cycle and passes with every metric.
+#[test]
+fn a_stalled_glider_is_a_failed_case_with_the_reason_and_no_metrics() {
+    let d = tempfile::tempdir().unwrap();
+    let yaml = format!(
+        "fmu: {}\nstop_time: 40000.0\nstep: 10.0\noutput_interval: 10.0\ntimeout_s: 120\n\
+         parameters:\n  autopilot.max_cycles: 1\n\
+         matrix:\n  cases:\n    - name: preset\n      set: {{}}\n\
+         \x20   - name: stalls\n      set: {{engine.dive_ballast: 0.0004}}\n\
+         metrics:\n  cycle.range: [final]\n  range_per_energy: [final, max]\n  energy.total: [final]\n  depth: [max]\n",
+        glider_fmu().display()
+    );
+    let s = d.path().join("stall.yaml");
+    std::fs::write(&s, yaml).unwrap();
+    let plan = Plan::from_yaml_file(&s).unwrap_or_else(|e| panic!("{e}"));
+    assert!(plan.recorded.iter().any(|r| r.name == "stalled"), "the failure flag is read although no metric names it");
+    assert!(plan.recorded.iter().any(|r| r.name == "cycle.count"), "the cycle metrics' definition is read");
+    let out = d.path().join("out");
+    let report = run(&plan, &out, 2);
+    let (ok, bad) = (&report.results[0], &report.results[1]);
+    assert_eq!(ok.status, CaseStatus::Passed, "{:?}", ok.error);
+    assert_eq!(ok.end, "terminated by the FMU");
+    for m in ["cycle.range.final", "range_per_energy.final", "range_per_energy.max", "energy.total.final"] {
+        assert!(ok.metric(m).is_some_and(|v| v > 0.0), "{m} of the cycle flown: {:?}", ok.metric(m));
+    }
+
+    assert_eq!(bad.status, CaseStatus::Failed, "{:?}", bad);
+    let error = bad.error.clone().unwrap();
+    eprintln!("{error}");
+    assert!(error.contains("output 'stalled' is true at t = "), "{error}");
+    assert!(error.contains("the glider stalled (no vertical progress) at depth"), "the FMU's own message: {error}");
+    assert!(bad.metrics.is_empty(), "{:?}", bad.metrics);
+    // stopped at the stall (stall_time 600 s after it hangs), not flown on to the stop time
+    assert!(bad.final_time_s > 600.0 && bad.final_time_s < 20000.0, "{}", bad.final_time_s);
+
+    let (header, rows) = summary_rows(&out);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap_or_else(|| panic!("no column {name}"));
+    let row = rows.iter().find(|r| &r[col("name")] == "stalls").unwrap();
+    assert_eq!(&row[col("status")], "failed");
+    assert!(row[col("error")].contains("stalled (no vertical progress)"), "{}", &row[col("error")]);
+    for m in ["cycle.range.final", "range_per_energy.final", "range_per_energy.max", "energy.total.final", "depth.max"]
+    {
+        assert_eq!(&row[col(m)], "", "{m} of the stalled case");
+    }
+    let row = rows.iter().find(|r| &r[col("name")] == "preset").unwrap();
+    assert_eq!(&row[col("status")], "passed");
+    assert!(row[col("range_per_energy.final")].parse::<f64>().unwrap() > 0.0);
+    // the recording keeps what the case reached, marked failed
+    let bytes = std::fs::read(out.join(format!("{}.mcap", bad.id))).unwrap();
+    let summary = mcap::read::Summary::read(&bytes).unwrap().expect("a summary");
+    assert!(summary.metadata_indexes.iter().any(|m| m.name == "result"));
+}
+
+/// A case that ends before its first cycle, asked for that cycle's range: the cycle outputs are
+/// defined only from the first completed cycle (`<DefinedWhen variable="cycle.count"/>`), so the
+/// case fails, naming the metrics without a value and why, rather than passing with 0.0; a
+/// metric of an output that is always defined keeps its value in the passed case beside it.
+#[test]
+fn a_metric_of_a_cycle_that_never_happened_has_no_value_and_fails_the_case() {
+    let d = tempfile::tempdir().unwrap();
+    let yaml = format!(
+        "fmu: {}\nstop_time: 600.0\nstep: 1.0\ntimeout_s: 120\n\
+         matrix:\n  cases:\n    - name: asks-cycle\n      set: {{}}\n\
+         metrics:\n  cycle.range: [final, mean]\n  yoyo.range_per_energy: [max]\n  deployment.range_per_energy: [final]\n  depth: [max]\n",
+        glider_fmu().display()
+    );
+    let s = d.path().join("short.yaml");
+    std::fs::write(&s, yaml).unwrap();
+    let plan = Plan::from_yaml_file(&s).unwrap_or_else(|e| panic!("{e}"));
+    let report = run(&plan, &d.path().join("out"), 1);
+    let r = &report.results[0];
+    assert_eq!(r.status, CaseStatus::Failed);
+    let error = r.error.clone().unwrap();
+    eprintln!("{error}");
+    for needle in [
+        "without a value for cycle.range.final, cycle.range.mean, yoyo.range_per_energy.max, deployment.range_per_energy.final",
+        "'cycle.range' is defined only where 'cycle.count' is non-zero, and it was 0 at every communication point",
+        "'yoyo.range_per_energy' is defined only where 'yoyo.count' is non-zero",
+        "'deployment.range_per_energy' is defined only where 'deployment.complete' is non-zero",
+    ] {
+        assert!(error.contains(needle), "{needle:?} in {error}");
+    }
+    let (header, rows) = summary_rows(&d.path().join("out"));
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    assert_eq!(&rows[0][col("status")], "failed");
+    assert_eq!(&rows[0][col("cycle.range.final")], "");
+
+    // The same case asked only for what it has: passed, as before.
+    let s2 = d.path().join("short-ok.yaml");
+    let text = std::fs::read_to_string(&s).unwrap();
+    let cut = text.find("metrics:").unwrap();
+    std::fs::write(&s2, format!("{}metrics:\n  depth: [max]\n  cycle.count: [final]\n", &text[..cut])).unwrap();
+    let plan = Plan::from_yaml_file(&s2).unwrap_or_else(|e| panic!("{e}"));
+    let report = run(&plan, &d.path().join("out-ok"), 1);
+    let r = &report.results[0];
+    assert_eq!(r.status, CaseStatus::Passed, "{:?}", r.error);
+    assert_eq!(r.metric("cycle.count.final"), Some(0.0), "a count is a number even before the first cycle");
+    assert!(r.metric("depth.max").unwrap() > 10.0);
+}

@@ -374,6 +374,7 @@ fn var(name: &str, vr: u32, description: &str, causality: Causality, kind: Kind<
         initial,
         kind,
         dependencies,
+        annotations: Vec::new(),
     }
 }
 

@@ -84,6 +84,9 @@ pub struct Variable<S> {
     pub kind: Kind<S>,
     /// For outputs: what it depends on (ModelStructure/Outputs).
     pub dependencies: Deps,
+    /// Vendor annotations (FMI 2.0 §2.2.7, `<Annotations><Tool name="...">`): (tool name, the
+    /// Tool element's content as XML), written after the type element.
+    pub annotations: Vec<(&'static str, String)>,
 }
 
 impl<S> Variable<S> {
@@ -441,6 +444,13 @@ impl<S> Model<S> {
                     let _ = writeln!(x, "      <Boolean{a}/>");
                 }
             }
+            if !v.annotations.is_empty() {
+                let _ = writeln!(x, "      <Annotations>");
+                for (tool, content) in &v.annotations {
+                    let _ = writeln!(x, r#"        <Tool name="{}">{content}</Tool>"#, esc(tool));
+                }
+                let _ = writeln!(x, "      </Annotations>");
+            }
             let _ = writeln!(x, "    </ScalarVariable>");
         }
         let _ = writeln!(x, "  </ModelVariables>");
@@ -542,6 +552,7 @@ mod tests {
                 display_unit: None,
             },
             dependencies: Deps::All,
+            annotations: Vec::new(),
         }
     }
 

@@ -140,6 +140,7 @@ fn real(
         initial,
         kind: Kind::Real { get, set, min: range.0, max: range.1, unit: Some(unit), display_unit: None },
         dependencies,
+        annotations: Vec::new(),
     }
 }
 

@@ -134,6 +134,12 @@ pub struct Outputs {
     /// One deployment's range per energy (CGSM: the last cycle; HGSM: descent + K yo-yos +
     /// surfacing, `autopilot.deployment_yoyos` = K).
     pub deployment_range_per_energy_m_j: f64,
+    /// Completed cycles of each HGSM kind: a leg's outputs are defined once one was flown.
+    pub descent_count: i32,
+    pub yoyo_count: i32,
+    pub surfacing_count: i32,
+    /// Every leg of one deployment has been flown: `deployment_range_per_energy_m_j` is defined.
+    pub deployment_complete: bool,
     /// Trim of the first glide: r_p1 m, engine state, theta, alpha, speed, stable, max Re(λ).
     pub trim_r_p1_m: f64,
     pub trim_ballast: f64,
@@ -250,20 +256,33 @@ fn leg_range_per_energy(l: Leg) -> f64 {
 /// descent leg, `deployment_yoyos` yo-yos and a surfacing leg, each its last completed one (0
 /// until each kind has been flown; with no yo-yos in the deployment, no yo-yo is needed).
 fn deployment_range_per_energy(ap: &Autopilot, aps: &AutopilotState) -> f64 {
+    match deployment_legs(ap, aps) {
+        None => 0.0,
+        Some(Deployment::Cycle) => leg_range_per_energy(aps.leg(CycleKind::SurfaceToSurface)),
+        Some(Deployment::Hgsm) => {
+            let k = ap.deployment_yoyos as f64;
+            let (d, y, s) = (aps.leg(CycleKind::Descent), aps.leg(CycleKind::Yoyo), aps.leg(CycleKind::Surfacing));
+            range_per_energy_m_j(d.range_m + k * y.range_m + s.range_m, d.energy_j + k * y.energy_j + s.energy_j)
+        }
+    }
+}
+
+/// What one deployment is made of, once every part of it has been flown.
+enum Deployment {
+    /// A surface-to-surface cycle (CGSM, an HGSM without turns).
+    Cycle,
+    /// A descent leg, `deployment_yoyos` yo-yos and a surfacing leg.
+    Hgsm,
+}
+
+/// The deployment whose parts have all been flown (`None`: not yet), as
+/// [`deployment_range_per_energy`] reduces it.
+fn deployment_legs(ap: &Autopilot, aps: &AutopilotState) -> Option<Deployment> {
     let n = |k: CycleKind| aps.kind_counts[k.code() as usize];
     if n(CycleKind::Descent) == 0 || n(CycleKind::Surfacing) == 0 {
-        return if n(CycleKind::SurfaceToSurface) > 0 {
-            leg_range_per_energy(aps.leg(CycleKind::SurfaceToSurface))
-        } else {
-            0.0
-        };
+        return (n(CycleKind::SurfaceToSurface) > 0).then_some(Deployment::Cycle);
     }
-    let k = ap.deployment_yoyos as f64;
-    if k > 0.0 && n(CycleKind::Yoyo) == 0 {
-        return 0.0;
-    }
-    let (d, y, s) = (aps.leg(CycleKind::Descent), aps.leg(CycleKind::Yoyo), aps.leg(CycleKind::Surfacing));
-    range_per_energy_m_j(d.range_m + k * y.range_m + s.range_m, d.energy_j + k * y.energy_j + s.energy_j)
+    (ap.deployment_yoyos == 0 || n(CycleKind::Yoyo) > 0).then_some(Deployment::Hgsm)
 }
 
 /// What a configuration resolves to before its pitch loop: the plant, the mission and its
@@ -511,6 +530,10 @@ impl Glider {
             surfacing: aps.leg(CycleKind::Surfacing),
             surfacing_range_per_energy_m_j: leg_range_per_energy(aps.leg(CycleKind::Surfacing)),
             deployment_range_per_energy_m_j: deployment_range_per_energy(&self.ap, aps),
+            descent_count: aps.kind_counts[CycleKind::Descent.code() as usize] as i32,
+            yoyo_count: aps.kind_counts[CycleKind::Yoyo.code() as usize] as i32,
+            surfacing_count: aps.kind_counts[CycleKind::Surfacing.code() as usize] as i32,
+            deployment_complete: deployment_legs(&self.ap, aps).is_some(),
             trim_r_p1_m: self.trim.r_p1_m,
             trim_ballast: self.trim.engine_state,
             trim_theta_rad: self.trim.theta_rad,

@@ -20,6 +20,9 @@ type Get = fn(&S) -> f64;
 type Set = fn(&mut S, f64);
 
 const DEG: f64 = 180.0 / std::f64::consts::PI;
+/// The tool name of the runner's annotations (docs/fmu/README.md, "Undefined outputs and failed
+/// missions").
+const RUNNER_TOOL: &str = "fmu-runner";
 
 /// The units used in the table: SI, angles in rad with display unit deg.
 fn units() -> Vec<Unit> {
@@ -146,7 +149,20 @@ impl T {
             initial: init,
             kind,
             dependencies: deps,
+            annotations: Vec::new(),
         });
+    }
+    /// The last variable's value is defined only where the Integer or Boolean output `by` is
+    /// non-zero (the runner's convention, docs/fmu/README.md "Undefined outputs and failed missions").
+    fn defined_when(&mut self, by: &str) {
+        let v = self.vars.last_mut().expect("a variable to annotate");
+        v.annotations.push((RUNNER_TOOL, format!(r#"<DefinedWhen variable="{by}"/>"#)));
+    }
+    /// The last variable, a Boolean output, is true when the mission cannot be completed: a
+    /// master following the convention fails the case there.
+    fn fails_case(&mut self) {
+        let v = self.vars.last_mut().expect("a variable to annotate");
+        v.annotations.push((RUNNER_TOOL, "<FailsCase/>".into()));
     }
     fn real_kind(r: R, get: Get, set: Option<Set>) -> Kind<S> {
         Kind::Real { get, set, min: r.min, max: r.max, unit: r.unit, display_unit: r.display }
@@ -345,6 +361,7 @@ pub fn variables() -> Vec<Variable<S>> {
             display_unit: None,
         },
         dependencies: Deps::All,
+        annotations: Vec::new(),
     });
 
     // ---- outputs
@@ -406,14 +423,18 @@ pub fn variables() -> Vec<Variable<S>> {
         u("m"),
         |s| s.out.cycle_range_m,
     );
+    t.defined_when("cycle.count");
     t.out("cycle.energy", "Energy of the last completed cycle", u("J").disp("kJ"), |s| s.out.cycle_energy_j);
+    t.defined_when("cycle.count");
     t.out("cycle.time", "Duration of the last completed cycle", u("s"), |s| s.out.cycle_time_s);
+    t.defined_when("cycle.count");
     t.out(
         "range_per_energy",
         "Figure of merit range/energy of the last completed cycle (seed 000 objective), signed like cycle.range",
         u("m/J"),
         |s| s.out.range_per_energy_m_j,
     );
+    t.defined_when("cycle.count");
     t.iout("phase", "Autopilot phase: 0 external, 1 communication, 2 vent, 3 dive, 4 pump, 5 climb, 6 mission complete, 7 steady glide", |s| s.out.phase);
     t.iout("cycle.count", "Completed cycles of every kind", |s| s.out.cycle_count);
     t.iout(
@@ -447,18 +468,41 @@ pub fn variables() -> Vec<Variable<S>> {
             |s: &S| s.out.descent_range_per_energy_m_j,
         ),
     ] {
+        let count = format!("{kind}.count");
         t.out(&format!("{kind}.range"), &format!("Range (signed) of {what}"), u("m"), rng);
+        t.defined_when(&count);
         t.out(&format!("{kind}.energy"), &format!("Energy of {what}"), u("J").disp("kJ"), en);
+        t.defined_when(&count);
         t.out(&format!("{kind}.time"), &format!("Duration of {what}"), u("s"), tm);
+        t.defined_when(&count);
         t.out(&format!("{kind}.range_per_energy"), &format!("Range per energy of {what}"), u("m/J"), rpe);
+        t.defined_when(&count);
     }
     t.out(
         "deployment.range_per_energy",
-        "Range per energy of one deployment: CGSM the last cycle; HGSM a descent leg, autopilot.deployment_yoyos yo-yos and a surfacing leg, from the last completed leg of each kind (0 until each has been flown)",
+        "Range per energy of one deployment: CGSM the last cycle; HGSM a descent leg, autopilot.deployment_yoyos yo-yos and a surfacing leg, from the last completed leg of each kind (defined once each has been flown: deployment.complete)",
         u("m/J"),
         |s| s.out.deployment_range_per_energy_m_j,
     );
-    t.bout("stalled", "A stall (no vertical progress) has been detected", |s| s.out.stalled);
+    t.defined_when("deployment.complete");
+    t.bout("stalled", "A stall (no vertical progress) has been detected: the mission cannot be completed", |s| {
+        s.out.stalled
+    });
+    t.fails_case();
+    t.iout("descent.count", "Completed HGSM descent legs (the descent.* outputs are defined from the first)", |s| {
+        s.out.descent_count
+    });
+    t.iout("yoyo.count", "Completed HGSM yo-yos (the yoyo.* outputs are defined from the first)", |s| s.out.yoyo_count);
+    t.iout(
+        "surfacing.count",
+        "Completed HGSM surfacing legs (the surfacing.* outputs are defined from the first)",
+        |s| s.out.surfacing_count,
+    );
+    t.bout(
+        "deployment.complete",
+        "Every leg of one deployment has been flown (deployment.range_per_energy is defined)",
+        |s| s.out.deployment_complete,
+    );
 
     // ---- inputs
     t.input(

@@ -88,7 +88,53 @@ pub struct ScalarVariable {
     pub unit: Option<String>,
     pub display_unit: Option<String>,
     pub start: Option<String>,
+    /// The runner's annotation `<DefinedWhen variable="v"/>`: this output's value is defined
+    /// only where the Integer, Enumeration or Boolean output `v` is non-zero (docs/fmu/README.md,
+    /// "Undefined outputs and failed missions").
+    pub defined_when: Option<String>,
+    /// The runner's annotation `<FailsCase/>` on a Boolean output: when it is true, the case
+    /// has failed (its mission cannot be completed).
+    pub fails_case: bool,
 }
+
+/// The runner's annotations refer to what they may: `DefinedWhen` to an Integer, Enumeration or
+/// Boolean variable, `FailsCase` on a Boolean output.
+fn check_annotations(variables: &[ScalarVariable]) -> Result<(), String> {
+    for v in variables {
+        if let Some(by) = &v.defined_when {
+            match variables.iter().find(|w| &w.name == by) {
+                None => {
+                    return Err(format!(
+                        "variable {:?}: <DefinedWhen variable={by:?}/> names no variable of the model",
+                        v.name
+                    ))
+                }
+                Some(w) if !matches!(w.var_type, VarType::Integer | VarType::Enumeration | VarType::Boolean) => {
+                    return Err(format!(
+                        "variable {:?}: <DefinedWhen variable={by:?}/> names a {} variable; allowed: Integer, \
+                         Enumeration or Boolean",
+                        v.name,
+                        w.var_type.as_str()
+                    ))
+                }
+                Some(_) => {}
+            }
+        }
+        if v.fails_case && (v.var_type != VarType::Boolean || v.causality != Causality::Output) {
+            return Err(format!(
+                "variable {:?}: <FailsCase/> is allowed on a Boolean output only, not on a {} {}",
+                v.name,
+                v.var_type.as_str(),
+                v.causality.as_str()
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The tool name of the runner's own annotations of a ScalarVariable
+/// (`<Annotations><Tool name="fmu-runner">`).
+pub const RUNNER_TOOL: &str = "fmu-runner";
 
 impl ScalarVariable {
     /// The attributes that decide when the variable may be set (FMI 2.0 §4.2.4).
@@ -183,6 +229,8 @@ impl ModelDescription {
         let mut pending_var: Option<BTreeMap<String, String>> = None;
         let mut output_indices: Vec<usize> = Vec::new();
         let mut output_deps: Vec<Option<Vec<usize>>> = Vec::new();
+        // The name of the `Tool` element open in a ScalarVariable's `Annotations`.
+        let mut tool: Option<String> = None;
         loop {
             let pos = reader.buffer_position();
             let ev = reader.read_event().map_err(|e| DescriptionError::Xml {
@@ -195,6 +243,9 @@ impl ModelDescription {
                 Event::Empty(e) => (e, true),
                 Event::End(_) => {
                     let closed = stack.pop();
+                    if closed.as_deref() == Some(b"Tool".as_slice()) {
+                        tool = None;
+                    }
                     if closed.as_deref() == Some(b"ScalarVariable".as_slice()) && pending_var.take().is_some() {
                         return Err(invalid("a ScalarVariable has no type element (Real, Integer, ...)".into()));
                     }
@@ -308,8 +359,34 @@ impl ModelDescription {
                                 .or_else(|| dt.and_then(|t| t.display_unit.clone())),
                             declared_type,
                             start: a.get("start").cloned(),
+                            defined_when: None,
+                            fails_case: false,
                         });
                         pending_var = None;
+                    }
+                }
+                (Some(b"Annotations"), b"Tool")
+                    if stack.len() >= 2 && stack[stack.len() - 2] == b"ScalarVariable" && !empty =>
+                {
+                    tool = a.get("name").cloned();
+                }
+                (Some(b"Tool"), tag) if tool.as_deref() == Some(RUNNER_TOOL) => {
+                    if let Some(v) = variables.last_mut() {
+                        match tag {
+                            b"DefinedWhen" => {
+                                let by = a.get("variable").cloned().ok_or_else(|| {
+                                    invalid(format!("variable {:?}: DefinedWhen has no variable attribute", v.name))
+                                })?;
+                                v.defined_when = Some(by);
+                            }
+                            b"FailsCase" => v.fails_case = true,
+                            other => return Err(invalid(format!(
+                                "variable {:?}: the {RUNNER_TOOL} annotation <{}> is unknown; allowed: DefinedWhen, \
+                                     FailsCase",
+                                v.name,
+                                String::from_utf8_lossy(other)
+                            ))),
+                        }
                     }
                 }
                 (Some(b"Outputs"), b"Unknown") => {
@@ -364,6 +441,7 @@ impl ModelDescription {
                 )));
             }
         }
+        check_annotations(&variables).map_err(invalid)?;
         Ok(Self {
             fmi_version,
             model_name: root.get("modelName").cloned().unwrap_or_default(),

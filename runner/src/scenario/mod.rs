@@ -485,9 +485,17 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
                 for k in kinds {
                     metrics.push(MetricSpec { recorded: r, kind: *k, column: format!("{}.{}", v.name, k.as_str()) });
                 }
+                // The output that says where this one is defined (docs/fmu/README.md).
+                if let Some(by) = v.defined_when.as_ref().and_then(|d| md.variable(d)) {
+                    push_rec(by, &mut recorded);
+                }
             }
             Err(i) => issues.push(i),
         }
+    }
+    // The outputs that fail a case when true are read at every communication point.
+    for v in md.output_variables().filter(|v| v.fails_case) {
+        push_rec(v, &mut recorded);
     }
 
     // Values before initialisation.

@@ -173,12 +173,20 @@ struct Readers {
     bool_: Vec<u32>,
     string: Vec<u32>,
     slots: Vec<Slot>,
+    /// The recorded outputs that fail the case when true (`<FailsCase/>`), as indices into
+    /// `Plan::recorded`.
+    fails: Vec<usize>,
 }
 
 impl Readers {
     fn new(plan: &Plan) -> Self {
         let (slots, _) = slots(&plan.recorded);
-        let mut r = Readers { real: vec![], int: vec![], bool_: vec![], string: vec![], slots };
+        let md = plan.description();
+        let fails = (0..plan.recorded.len())
+            .filter(|&i| matches!(slots[i], Slot::Bool(_)))
+            .filter(|&i| md.variable(&plan.recorded[i].name).is_some_and(|v| v.fails_case))
+            .collect();
+        let mut r = Readers { real: vec![], int: vec![], bool_: vec![], string: vec![], slots, fails };
         for v in &plan.recorded {
             match v.var_type {
                 VarType::Real => r.real.push(v.value_reference),
@@ -213,24 +221,33 @@ impl Readers {
     }
 }
 
-/// Running reduction of one metric.
+/// Running reduction of one metric over the samples where its output is defined (all of them
+/// unless the output is annotated `<DefinedWhen>`, docs/fmu/README.md).
 #[derive(Clone, Copy)]
 struct Acc {
-    last: f64,
+    /// The last sample's value, `None` when the output is undefined there.
+    last: Option<f64>,
     min: f64,
     max: f64,
     sum: f64,
+    /// Defined samples so far.
     n: u64,
+    /// The trapezoidal integral over the intervals with both ends defined.
     integral: f64,
     prev: Option<(f64, f64)>,
 }
 
 impl Acc {
     fn new() -> Self {
-        Acc { last: f64::NAN, min: f64::INFINITY, max: f64::NEG_INFINITY, sum: 0.0, n: 0, integral: 0.0, prev: None }
+        Acc { last: None, min: f64::INFINITY, max: f64::NEG_INFINITY, sum: 0.0, n: 0, integral: 0.0, prev: None }
     }
-    fn push(&mut self, t: f64, v: f64) {
-        self.last = v;
+    fn push(&mut self, t: f64, v: f64, defined: bool) {
+        if !defined {
+            self.last = None;
+            self.prev = None;
+            return;
+        }
+        self.last = Some(v);
         self.min = self.min.min(v);
         self.max = self.max.max(v);
         self.sum += v;
@@ -240,32 +257,78 @@ impl Acc {
         }
         self.prev = Some((t, v));
     }
-    fn get(&self, k: MetricKind) -> f64 {
-        match k {
-            MetricKind::Final => self.last,
-            MetricKind::Min => self.min,
+    /// The metric, `None` when it has no value: a final value where the output is undefined at
+    /// the end, any other kind where it was never defined.
+    fn get(&self, k: MetricKind) -> Option<f64> {
+        if k == MetricKind::Final {
+            return self.last;
+        }
+        (self.n > 0).then(|| match k {
+            MetricKind::Final | MetricKind::Min => self.min,
             MetricKind::Max => self.max,
             MetricKind::Mean => self.sum / self.n as f64,
             MetricKind::Integral => self.integral,
-        }
+        })
     }
 }
 
 /// The plan's metrics, reduced over the samples so far (one [`Acc`] per `Plan::metrics` entry).
-struct Metrics(Vec<Acc>);
+struct Metrics {
+    acc: Vec<Acc>,
+    /// Per metric, the recorded output (index into `Plan::recorded`) that says where its output
+    /// is defined (`<DefinedWhen>`), if any.
+    defined_by: Vec<Option<usize>>,
+}
 
 impl Metrics {
     fn new(plan: &Plan) -> Self {
-        Metrics(vec![Acc::new(); plan.metrics.len()])
+        let md = plan.description();
+        let defined_by = plan
+            .metrics
+            .iter()
+            .map(|m| {
+                let by = md.variable(&plan.recorded[m.recorded].name)?.defined_when.as_ref()?;
+                plan.recorded.iter().position(|r| &r.name == by)
+            })
+            .collect();
+        Metrics { acc: vec![Acc::new(); plan.metrics.len()], defined_by }
     }
     fn push(&mut self, plan: &Plan, readers: &Readers, t: f64, sample: &Sample) {
-        for (acc, m) in self.0.iter_mut().zip(&plan.metrics) {
-            acc.push(t, readers.numeric(sample, m.recorded));
+        for ((acc, m), by) in self.acc.iter_mut().zip(&plan.metrics).zip(&self.defined_by) {
+            let defined = by.map_or(true, |b| readers.numeric(sample, b) != 0.0);
+            acc.push(t, readers.numeric(sample, m.recorded), defined);
         }
     }
-    /// (column, value) in `Plan::metrics` order.
+    /// (column, value) in `Plan::metrics` order, of the metrics that have a value.
     fn values(&self, plan: &Plan) -> Vec<(String, f64)> {
-        self.0.iter().zip(&plan.metrics).map(|(a, m)| (m.column.clone(), a.get(m.kind))).collect()
+        self.acc.iter().zip(&plan.metrics).filter_map(|(a, m)| Some((m.column.clone(), a.get(m.kind)?))).collect()
+    }
+    /// The failure of a run whose metrics are not all defined: which have no value and why.
+    fn undefined(&self, plan: &Plan, end_s: f64) -> Option<Failure> {
+        let mut columns = Vec::new();
+        let mut why = Vec::new();
+        for ((a, m), by) in self.acc.iter().zip(&plan.metrics).zip(&self.defined_by) {
+            if a.get(m.kind).is_some() {
+                continue;
+            }
+            columns.push(m.column.clone());
+            let output = &plan.recorded[m.recorded].name;
+            let reason = match by {
+                Some(b) if a.n == 0 => format!(
+                    "'{output}' is defined only where '{}' is non-zero, and it was 0 at every communication point",
+                    plan.recorded[*b].name
+                ),
+                Some(b) => format!(
+                    "'{output}' is defined only where '{}' is non-zero, and it is 0 at the end (t = {end_s} s)",
+                    plan.recorded[*b].name
+                ),
+                None => format!("'{output}' has no sample"),
+            };
+            if !why.contains(&reason) {
+                why.push(reason);
+            }
+        }
+        (!columns.is_empty()).then(|| Failure::Undefined { columns, why: why.join("; ") })
     }
 }
 
@@ -287,8 +350,27 @@ impl End {
 #[derive(Debug)]
 enum Failure {
     Fmi(FmiError),
-    Nan { variable: String, time: f64 },
-    Timeout { limit_s: f64, time: f64 },
+    Nan {
+        variable: String,
+        time: f64,
+    },
+    /// An output annotated `<FailsCase/>` is true: the FMU says its mission cannot be completed;
+    /// `logged` is the FMU's last message that was not fmi2OK.
+    Flagged {
+        variable: String,
+        description: String,
+        time: f64,
+        logged: Option<String>,
+    },
+    /// The run ended, but some metrics have no value (their outputs were never defined).
+    Undefined {
+        columns: Vec<String>,
+        why: String,
+    },
+    Timeout {
+        limit_s: f64,
+        time: f64,
+    },
     Io(RecordError),
     Cancelled,
 }
@@ -298,6 +380,16 @@ impl std::fmt::Display for Failure {
         match self {
             Failure::Fmi(e) => write!(f, "{e}"),
             Failure::Nan { variable, time } => write!(f, "output '{variable}' is NaN at t = {time} s"),
+            Failure::Flagged { variable, description, time, logged } => {
+                write!(f, "output '{variable}' is true at t = {time} s: {description}")?;
+                match logged {
+                    Some(l) => write!(f, "; the FMU logged: {l}"),
+                    None => Ok(()),
+                }
+            }
+            Failure::Undefined { columns, why } => {
+                write!(f, "the run reached its end without a value for {}: {why}", columns.join(", "))
+            }
             Failure::Timeout { limit_s, time } => {
                 write!(f, "timeout: the case took longer than {limit_s} s of wall clock (reached t = {time} s)")
             }
@@ -343,6 +435,20 @@ fn record(
     }
     metrics.push(plan, readers, at.time, sample);
     recorder.sample(at, sample)?;
+    for &i in &readers.fails {
+        if let Slot::Bool(j) = readers.slots[i] {
+            if sample.bools[j] {
+                let v = plan.description().variable(&plan.recorded[i].name);
+                let description = v.and_then(|v| v.description.clone()).unwrap_or_default();
+                return Err(Failure::Flagged {
+                    variable: plan.recorded[i].name.clone(),
+                    description,
+                    time: at.time,
+                    logged: None,
+                });
+            }
+        }
+    }
     Ok(())
 }
 
@@ -493,9 +599,19 @@ fn run_on(
     }
     let mut p = Progress { time: plan.start_time, steps: 0, metrics: Metrics::new(plan) };
     let r = simulate(&mut inst, plan, case, recorder, cancel, &mut p);
-    log.extend(inst.take_log());
+    let fmu_log = inst.take_log();
+    let r = r.map_err(|f| match f {
+        Failure::Flagged { variable, description, time, .. } => {
+            let logged = fmu_log.iter().rev().find(|l| !l.contains("[fmi2OK]")).cloned();
+            Failure::Flagged { variable, description, time, logged }
+        }
+        f => f,
+    });
+    log.extend(fmu_log);
     let end = r.and_then(|end| inst.terminate().map(|()| end).map_err(Failure::Fmi));
     log.extend(inst.take_log());
+    // A run that ended without a value for every metric did not do what the case asked of it.
+    let end = end.and_then(|e| p.metrics.undefined(plan, p.time).map_or(Ok(e), Err));
     drop(inst);
     if matches!(end, Err(Failure::Cancelled)) {
         return Ran { end, progress: Some(p), recorded: false };

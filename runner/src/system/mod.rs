@@ -202,6 +202,7 @@ fn composite(members: &[Member]) -> Composite {
             variables.push(ScalarVariable {
                 name: format!("{}.{}", m.name, v.name),
                 value_reference: variables.len() as u32,
+                defined_when: v.defined_when.as_ref().map(|d| format!("{}.{d}", m.name)),
                 ..v.clone()
             });
         }

@@ -42,6 +42,7 @@ impl Fmi2Slave for Toy {
                 initial,
                 kind,
                 dependencies: deps,
+                annotations: Vec::new(),
             };
             let vars = vec![
                 v(
