@@ -6,7 +6,8 @@
 //! the writing cost per message (best of `--repeat`, including `finish` and the write to the page cache, no fsync, as the runner), the
 //! bytes per message in the finished file, and the ratios to the default setting. The file is
 //! then read back through the mcap library with its CRCs checked, so a setting that does not
-//! write a valid file fails the bench.
+//! write a valid file fails the bench. `--keep DIR` keeps one file of each setting in DIR (named
+//! after the setting) for other readers to check (scripts/test.d/42-foxglove.sh).
 use std::path::PathBuf;
 use std::time::Instant;
 
@@ -93,7 +94,11 @@ fn main() {
     let plan = Plan::from_yaml_file(&root.join("scenarios/smoke-bench.yaml")).unwrap_or_else(|e| panic!("{e}"));
     let all = glider_samples(&plan, steps);
     let dir = tempfile::tempdir().unwrap();
-    table(&plan, &all, repeat, dir.path(), "all outputs");
+    let keep_dir = opt("--keep").map(PathBuf::from);
+    if let Some(k) = &keep_dir {
+        std::fs::create_dir_all(k).unwrap();
+    }
+    table(&plan, &all, repeat, dir.path(), "all outputs", keep_dir.as_deref());
     // The same steps with two outputs: what a message costs whatever it holds.
     let mut two = Plan::from_yaml_file(&root.join("scenarios/smoke-bench.yaml")).unwrap();
     let keep: Vec<usize> =
@@ -103,11 +108,18 @@ fn main() {
         .iter()
         .map(|(t, s)| (*t, Sample { reals: s.reals[..2].to_vec(), ints: vec![], bools: vec![], strings: vec![] }))
         .collect();
-    table(&two, &small, repeat, dir.path(), "two outputs");
+    table(&two, &small, repeat, dir.path(), "two outputs", keep_dir.as_deref());
 }
 
 /// Writes `samples` under every setting, interleaved, and prints the table.
-fn table(plan: &Plan, samples: &[(f64, Sample)], repeat: usize, dir: &std::path::Path, what: &str) {
+fn table(
+    plan: &Plan,
+    samples: &[(f64, Sample)],
+    repeat: usize,
+    dir: &std::path::Path,
+    what: &str,
+    keep: Option<&std::path::Path>,
+) {
     println!(
         "\n{} samples of {} outputs ({what}: the first glider case of scenarios/smoke-bench.yaml, 1 s steps); best of {repeat}",
         samples.len(),
@@ -159,6 +171,14 @@ fn table(plan: &Plan, samples: &[(f64, Sample)], repeat: usize, dir: &std::path:
             let (dt, bytes) = write(&path, plan, samples, *format, *compression, *framing);
             if round == 0 {
                 assert_eq!(read_back(&path), samples.len(), "{}", settings[k].0);
+                if let Some(keep) = keep {
+                    let name: String = format!("{what} {}", settings[k].0)
+                        .chars()
+                        .map(|c| if c.is_ascii_alphanumeric() { c } else { '-' })
+                        .collect::<String>()
+                        .replace("--", "-");
+                    std::fs::copy(&path, keep.join(format!("{name}.mcap"))).unwrap();
+                }
             }
             std::fs::remove_file(&path).unwrap();
             best[k] = (best[k].0.min(dt), bytes);

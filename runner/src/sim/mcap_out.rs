@@ -325,10 +325,12 @@ impl Default for Framing {
     }
 }
 
-/// Whether each chunk is followed by its message index: no. It costs 16 bytes a message (a tenth
-/// of a compressed 50-output file, a third of a 2-output one) and the runner's readers stream
-/// whole chunks; the chunk index still gives every chunk's time range.
-pub const DEFAULT_MESSAGE_INDEXES: bool = false;
+/// Whether each chunk is followed by its message index: yes. The indexed reader of `@mcap/core`,
+/// which Foxglove opens a file with, refuses a file whose chunk indexes list no message index
+/// ("a chunk index without message indexes and non-zero start and end times"); the stage
+/// scripts/test.d/42-foxglove.sh reads every kind of file the runner writes with it. The index
+/// costs 16 bytes a message (README, "Performance").
+pub const DEFAULT_MESSAGE_INDEXES: bool = true;
 
 /// The chunk size of the runner's files, bytes (the mcap library's own default: 64 KiB chunks
 /// cost more a message, 4 MiB ones no less).
