@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{d9d8ab2d-7779-89e1-1136-32d6e78dcab1}" description="The glider's autopilot (CGSM, HGSM, steady glide; docs/physics.md section 8) for the plant in guided mode: reads the plant at each communication point, gives the commands of its phase" author="glider-suite" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-suite fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{29845384-d3df-aacb-7147-e5e1c2720577}" description="The glider's autopilot (CGSM, HGSM, steady glide; docs/physics.md section 8) for the plant in guided mode: reads the plant at each communication point, gives the commands of its phase" author="glider-suite" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-suite fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Autopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -93,18 +93,30 @@
     <!-- 16 -->
     <ScalarVariable name="cycle.range" valueReference="23" description="Range (signed) of the last completed cycle, between the interpolated crossings" causality="output" variability="discrete" initial="calculated">
       <Real unit="m"/>
+      <Annotations>
+        <Tool name="fmu-runner"><DefinedWhen variable="cycle.count"/></Tool>
+      </Annotations>
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="cycle.energy" valueReference="24" description="Energy of the last completed cycle (the plant's energy.total between the crossings)" causality="output" variability="discrete" initial="calculated">
       <Real unit="J"/>
+      <Annotations>
+        <Tool name="fmu-runner"><DefinedWhen variable="cycle.count"/></Tool>
+      </Annotations>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="cycle.time" valueReference="25" description="Duration of the last completed cycle" causality="output" variability="discrete" initial="calculated">
       <Real unit="s"/>
+      <Annotations>
+        <Tool name="fmu-runner"><DefinedWhen variable="cycle.count"/></Tool>
+      </Annotations>
     </ScalarVariable>
     <!-- 19 -->
     <ScalarVariable name="stalled" valueReference="26" description="A stall (no vertical progress) has been detected" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
+      <Annotations>
+        <Tool name="fmu-runner"><FailsCase/></Tool>
+      </Annotations>
     </ScalarVariable>
     <!-- 20 -->
     <ScalarVariable name="vehicle.preset" valueReference="100" description="Vehicle preset, as the plant's (0 Petrel-L, 1 KMOU, 2 SJTU lab glider, 3 UTP, 4 Leonard-Graver reference): the autopilot resolves its trims, targets and pitch loop from the preset's vehicle model" causality="parameter" variability="fixed" initial="exact">

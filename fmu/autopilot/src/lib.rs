@@ -563,6 +563,17 @@ fn variables() -> Vec<Variable<S>> {
             ),
         ),
     ];
+    // What a master may not read as a number (docs/fmu/README.md, "Undefined outputs and failed
+    // missions"): the cycle outputs before the first cycle, and a stall.
+    for x in v.iter_mut() {
+        match x.name.as_str() {
+            "cycle.range" | "cycle.energy" | "cycle.time" => {
+                x.annotations.push(("fmu-runner", r#"<DefinedWhen variable="cycle.count"/>"#.into()))
+            }
+            "stalled" => x.annotations.push(("fmu-runner", "<FailsCase/>".into())),
+            _ => {}
+        }
+    }
     // name, description, unit, range, getter, setter
     type Row = (&'static str, &'static str, &'static str, (Option<f64>, Option<f64>), fn(&S) -> f64, fn(&mut S, f64));
     let reals: [Row; 9] = [
