@@ -380,12 +380,14 @@ impl ModelDescription {
                                 v.defined_when = Some(by);
                             }
                             b"FailsCase" => v.fails_case = true,
-                            other => return Err(invalid(format!(
+                            other => {
+                                return Err(invalid(format!(
                                 "variable {:?}: the {RUNNER_TOOL} annotation <{}> is unknown; allowed: DefinedWhen, \
                                      FailsCase",
                                 v.name,
                                 String::from_utf8_lossy(other)
-                            ))),
+                            )))
+                            }
                         }
                     }
                 }
@@ -512,5 +514,48 @@ mod tests {
         assert!(e.to_string().contains("Co-Simulation"), "{e}");
         let e = ModelDescription::parse("<fmiModelDescription fmiVersion=\"2.0\"><a></b>", Path::new("t")).unwrap_err();
         assert!(matches!(e, DescriptionError::Xml { .. }), "{e}");
+    }
+    /// The runner's annotations (docs/fmu/README.md, "Undefined outputs and failed missions"):
+    /// read from a variable's `fmu-runner` Tool only, after its type element, and checked.
+    #[test]
+    fn reads_and_checks_the_runners_annotations() {
+        let annotate = |x: &str, n: &str| {
+            XML.replace(
+                r#"<Real declaredType="Length"/></ScalarVariable>"#,
+                &format!(r#"<Real declaredType="Length"/><Annotations>{x}</Annotations></ScalarVariable>"#),
+            )
+            .replace(
+                r#"<Integer start="2"/></ScalarVariable>"#,
+                &format!(r#"<Integer start="2"/></ScalarVariable>{n}"#),
+            )
+        };
+        let flag = r#"<ScalarVariable name="bad" valueReference="4" causality="output"><Boolean/><Annotations><Tool name="fmu-runner"><FailsCase/></Tool></Annotations></ScalarVariable>"#;
+        let ok = annotate(
+            r#"<Tool name="other"><DefinedWhen variable="nope"/></Tool><Tool name="fmu-runner"><DefinedWhen variable="n"/></Tool>"#,
+            flag,
+        );
+        let md = ModelDescription::parse(&ok, Path::new("t")).unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(
+            md.variable("x").unwrap().defined_when.as_deref(),
+            Some("n"),
+            "another tool's annotation is ignored"
+        );
+        assert!(md.variable("bad").unwrap().fails_case && !md.variable("x").unwrap().fails_case);
+        assert_eq!(md.variable("k").unwrap().defined_when, None);
+
+        let err = |xml: String| ModelDescription::parse(&xml, Path::new("t")).unwrap_err().to_string();
+        let e = err(annotate(r#"<Tool name="fmu-runner"><DefinedWhen variable="nope"/></Tool>"#, ""));
+        assert!(e.contains(r#"variable "x": <DefinedWhen variable="nope"/> names no variable"#), "{e}");
+        let e = err(annotate(r#"<Tool name="fmu-runner"><DefinedWhen variable="k"/></Tool>"#, ""));
+        assert!(e.contains("names a Real variable; allowed: Integer, Enumeration or Boolean"), "{e}");
+        let e = err(annotate(r#"<Tool name="fmu-runner"><FailsCase/></Tool>"#, ""));
+        assert!(
+            e.contains(r#"variable "x": <FailsCase/> is allowed on a Boolean output only, not on a Real output"#),
+            "{e}"
+        );
+        let e = err(annotate(r#"<Tool name="fmu-runner"><DefinedWhen/></Tool>"#, ""));
+        assert!(e.contains("DefinedWhen has no variable attribute"), "{e}");
+        let e = err(annotate(r#"<Tool name="fmu-runner"><Mystery/></Tool>"#, ""));
+        assert!(e.contains("the fmu-runner annotation <Mystery> is unknown; allowed: DefinedWhen, FailsCase"), "{e}");
     }
 }

@@ -758,3 +758,37 @@ fn write_record(result: &mut CaseResult, path: &Path) {
         result.output_full |= storage_full(&e);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A metric reduces only the samples where its output is defined: `final` is the last
+    /// sample's value or none, the others need one defined sample, the integral spans only
+    /// intervals with both ends defined.
+    #[test]
+    fn a_metric_reduces_only_its_defined_samples() {
+        let kinds = [MetricKind::Final, MetricKind::Min, MetricKind::Max, MetricKind::Mean, MetricKind::Integral];
+        let mut never = Acc::new();
+        for t in 0..5 {
+            never.push(t as f64, 0.0, false);
+        }
+        assert!(kinds.iter().all(|&k| never.get(k).is_none()), "a never defined output has no metric at all");
+
+        let mut a = Acc::new();
+        for (t, v, defined) in
+            [(0.0, 0.0, false), (1.0, 2.0, true), (2.0, 4.0, true), (3.0, 0.0, false), (4.0, 6.0, true)]
+        {
+            a.push(t, v, defined);
+        }
+        assert_eq!(a.get(MetricKind::Final), Some(6.0));
+        assert_eq!(
+            (a.get(MetricKind::Min), a.get(MetricKind::Max), a.get(MetricKind::Mean)),
+            (Some(2.0), Some(6.0), Some(4.0))
+        );
+        assert_eq!(a.get(MetricKind::Integral), Some(3.0), "only [1, 2] has both ends defined");
+        a.push(5.0, 0.0, false);
+        assert_eq!(a.get(MetricKind::Final), None, "undefined at the end: no final value");
+        assert_eq!(a.get(MetricKind::Max), Some(6.0));
+    }
+}
