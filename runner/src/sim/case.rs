@@ -295,7 +295,7 @@ impl Metrics {
     }
     fn push(&mut self, plan: &Plan, readers: &Readers, t: f64, sample: &Sample) {
         for ((acc, m), by) in self.acc.iter_mut().zip(&plan.metrics).zip(&self.defined_by) {
-            let defined = by.map_or(true, |b| readers.numeric(sample, b) != 0.0);
+            let defined = !matches!(by, Some(b) if readers.numeric(sample, *b) == 0.0);
             acc.push(t, readers.numeric(sample, m.recorded), defined);
         }
     }
