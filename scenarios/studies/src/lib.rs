@@ -5,6 +5,7 @@
 pub mod docs;
 pub mod plots;
 pub mod report;
+pub mod results;
 pub mod seeds;
 pub mod studies;
 

@@ -3,18 +3,22 @@
 //!
 //!   glider-studies gen [--check]            write (or check) scenarios/wing-cases.yaml
 //!   glider-studies run [--smoke] [--docs | --check-docs] [-o DIR] [-j N] [--only-combined]
+//!   glider-studies check [-o DIR] [-j N]
 //!
 //! `--smoke` runs a reduced version of every study and checks its key numbers (exit 1 if one
 //! fails); `--docs` writes docs/studies.md, docs/plots/ and the README's trade-study section from
 //! the run; `--check-docs` checks the key numbers of a full run and compares docs/studies.md and
-//! the README's section with it (exit 1 on a difference).
+//! the README's section with it (exit 1 on a difference). `--docs` also writes the committed
+//! result rows, `scenarios/studies/results/`, which `check` tests the current model against in
+//! seconds: docs/studies.md and the README from the committed report, and the cases re-run (every
+//! case of the batch studies, one case of each optimisation) row for row, byte for byte.
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{anyhow, Context, Result};
 use glider_studies::optimize::{Optimization, OptimizeObserver};
 use glider_studies::studies::{self, PowerRow};
-use glider_studies::{repo_root, report, run_scenario, Run};
+use glider_studies::{repo_root, report, run_scenario};
 
 struct Args {
     cmd: String,
@@ -31,18 +35,19 @@ fn parse() -> Result<Args> {
     let mut it = std::env::args().skip(1);
     let cmd = it.next().ok_or_else(|| {
         anyhow!(
-            "usage: glider-studies gen [--check] | run [--smoke] [--docs | --check-docs] [--only-combined] [-o DIR] [-j N]"
+            "usage: glider-studies gen [--check] | run [--smoke] [--docs | --check-docs] [--only-combined] [-o DIR] [-j N] | check [-o DIR] [-j N]"
         )
     })?;
     let mut a = Args {
-        cmd,
         smoke: false,
         docs: false,
         check_docs: false,
         check: false,
         only_combined: false,
-        out: repo_root().join("target/studies"),
+        // the check's re-runs go beside a full run's folder, not into it
+        out: repo_root().join(if cmd == "check" { "target/studies-check" } else { "target/studies" }),
         threads: 0,
+        cmd,
     };
     while let Some(x) = it.next() {
         match x.as_str() {
@@ -58,6 +63,9 @@ fn parse() -> Result<Args> {
             }
             other => return Err(anyhow!("unknown argument '{other}'")),
         }
+    }
+    if a.docs && a.smoke {
+        return Err(anyhow!("--docs writes the committed result rows of a full run: it goes without --smoke"));
     }
     if a.check_docs && (a.smoke || a.docs || a.only_combined) {
         return Err(anyhow!("--check-docs compares a full run: it goes without --smoke, --docs and --only-combined"));
@@ -151,7 +159,8 @@ fn real_main() -> Result<bool> {
             Ok(true)
         }
         "run" => run(&a, &sc),
-        other => Err(anyhow!("unknown command '{other}' (gen, run)")),
+        "check" => check(&a, &sc),
+        other => Err(anyhow!("unknown command '{other}' (gen, run, check)")),
     }
 }
 
@@ -254,20 +263,9 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
     studies::power_plots(&prow, &optima_pts, &env, &sp, &plots)?;
 
     // Seed 000's choices one at a time, at each strategy's best known settings at the lowest power.
-    let best_x = |m: i32| -> Option<(f64, [f64; 4])> {
-        let e = *r.envelope(m).first()?;
-        let o = r.optima.iter().find(|o| o.mode == m && o.power_w == e.2)?;
-        Some((e.0, [o.x[0], o.x[1], o.x[2], o.x[3]]))
-    };
-    if let (Some((p, xc)), Some((_, xh))) = (best_x(1), best_x(2)) {
+    if let Some((p, xc, xh)) = seed_difference_settings(&r) {
         let dir = out.join("seed-differences");
-        std::fs::create_dir_all(&dir)?;
-        let yaml = dir.join("scenario.yaml");
-        let fmu = repo_root().join("target/fmu/Glider.fmu");
-        let settings = [("best", xc, xh), ("group-1", studies::GROUP1_X, studies::GROUP1_X)];
-        let (eps, db) = studies::seed_sign_eps_p()?;
-        std::fs::write(&yaml, studies::seed_difference_yaml(&fmu, &settings, p, eps))?;
-        r.seed_sign = (eps, db);
+        let yaml = write_seed_difference_scenario(&dir, p, xc, xh, &mut r)?;
         let sd = run_scenario(&yaml, &dir.join("out"), a.threads, None, "seed 000 differences")?;
         r.seed_diff = studies::seed_difference_rows(&sd);
         r.seed_diff_power_w = p;
@@ -307,7 +305,11 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
         let updated = glider_studies::docs::readme_with_section(&std::fs::read_to_string(&readme)?, &readme_section)
             .map_err(|e| anyhow!(e))?;
         std::fs::write(&readme, updated)?;
-        eprintln!("wrote docs/studies.md, docs/plots/ and the README's trade-study section");
+        commit_results(&r, out)?;
+        eprintln!(
+            "wrote docs/studies.md, docs/plots/, the README's trade-study section and the result rows in {}",
+            glider_studies::results::RESULTS_DIR
+        );
     }
     eprintln!("{}", r.combined.as_ref().map(|c| c.line.clone()).unwrap_or_default());
     eprintln!("studies written to {} (report studies.md, plots in {})", out.display(), plots.display());
@@ -334,5 +336,140 @@ fn committed_docs_differences(report: &str, readme_section: &str) -> Result<Vec<
     Ok(out)
 }
 
-#[allow(dead_code)]
-fn unused(_: &Run) {}
+/// Each strategy's best known settings at the lowest power (the envelope's first point and the
+/// optimum it was priced from): the settings seed 000's choices are flown at, one at a time.
+fn seed_difference_settings(r: &report::Report) -> Option<(f64, [f64; 4], [f64; 4])> {
+    let best_x = |m: i32| -> Option<(f64, [f64; 4])> {
+        let e = *r.envelope(m).first()?;
+        let o = r.optima.iter().find(|o| o.mode == m && o.power_w == e.2)?;
+        Some((e.0, [o.x[0], o.x[1], o.x[2], o.x[3]]))
+    };
+    let ((p, xc), (_, xh)) = (best_x(1)?, best_x(2)?);
+    Some((p, xc, xh))
+}
+
+/// Writes the seed-difference scenario into `dir` (at the best settings and at group 1) and
+/// keeps the mirrored-sign compressibility in `r`; returns the scenario's path.
+fn write_seed_difference_scenario(
+    dir: &Path,
+    power_w: f64,
+    xc: [f64; 4],
+    xh: [f64; 4],
+    r: &mut report::Report,
+) -> Result<PathBuf> {
+    std::fs::create_dir_all(dir)?;
+    let yaml = dir.join("scenario.yaml");
+    let fmu = repo_root().join("target/fmu/Glider.fmu");
+    let settings = [("best", xc, xh), ("group-1", studies::GROUP1_X, studies::GROUP1_X)];
+    let (eps, db) = studies::seed_sign_eps_p()?;
+    std::fs::write(&yaml, studies::seed_difference_yaml(&fmu, &settings, power_w, eps))?;
+    r.seed_sign = (eps, db);
+    Ok(yaml)
+}
+
+/// Writes the committed result rows of a full run in `out`: every study's summary.csv, each
+/// optimisation's optimum.csv and summary.csv, and the report (see `glider_studies::results`).
+fn commit_results(r: &report::Report, out: &Path) -> Result<()> {
+    use glider_studies::results::*;
+    if r.smoke {
+        return Err(anyhow!("the committed result rows come from a full run: --docs goes without --smoke"));
+    }
+    let dir = results_dir();
+    std::fs::create_dir_all(&dir).with_context(|| format!("{}", dir.display()))?;
+    for (stem, _, _) in BATCH_STUDIES {
+        commit_table(&out.join(stem).join("summary.csv"), &dir.join(format!("{stem}.csv")))?;
+    }
+    commit_table(&out.join("seed-differences/out/summary.csv"), &dir.join(format!("{SEED_DIFFERENCES}.csv")))?;
+    for (name, _) in OPTIMISATIONS {
+        for table in ["optimum", "summary"] {
+            commit_table(
+                &out.join(format!("optimize-{name}")).join(format!("{table}.csv")),
+                &dir.join(format!("optimize-{name}.{table}.csv")),
+            )?;
+        }
+    }
+    write_atomic(&dir.join(REPORT_FILE), report_to_yaml(r)?.as_bytes())
+}
+
+/// `glider-studies check`: the studies checked from the committed result rows. (a) The committed
+/// report's key numbers (`Report::checks`) and docs/studies.md (its speed section aside) and the
+/// README's section regenerated from it; (b) every case of the batch studies and of the
+/// seed-difference runs re-run with the current FMU, and one case of each optimisation optimised
+/// again in full, each fresh row compared byte for byte with its committed row.
+fn check(a: &Args, sc: &Path) -> Result<bool> {
+    use glider_studies::results::*;
+    let t0 = std::time::Instant::now();
+    let dir = results_dir();
+    let mut committed = load_report(&dir.join(REPORT_FILE))?;
+    let mut failures = committed.checks();
+    failures.extend(committed_docs_differences(&committed.markdown(), &committed.readme_section())?);
+    let out = &a.out;
+    std::fs::create_dir_all(out)?;
+    let mut cases = 0;
+    // The optimisations are sequential searches, one per case: each gets a thread of its own
+    // while the batch studies run beside them.
+    let optimised = std::thread::scope(|s| -> Result<Vec<(String, usize)>> {
+        let jobs: Vec<_> = OPTIMISATIONS
+            .iter()
+            .map(|&(name, spec)| {
+                let (spec, out) = (sc.join(spec), out.join(format!("optimize-{name}")));
+                s.spawn(move || -> Result<(String, usize)> {
+                    let opt = Optimization::from_yaml_file(&spec).map_err(|e| anyhow!("{e}"))?;
+                    let optima = opt
+                        .run(&out, 1, Some(&OPTIMISATION_SAMPLE[..]), &OptProgress { bar: None })
+                        .map_err(|e| anyhow!("{}: {e}", spec.display()))?;
+                    Ok((name.to_string(), optima.iter().map(|o| o.evaluations).sum()))
+                })
+            })
+            .collect();
+        for (stem, yaml, label) in BATCH_STUDIES {
+            let run = run_scenario(&sc.join(yaml), &out.join(stem), a.threads, None, label)?;
+            cases += run.results.len();
+            failures.extend(file_differences(
+                &format!("{RESULTS_DIR}/{stem}.csv"),
+                &dir.join(format!("{stem}.csv")),
+                &run.out.join("summary.csv"),
+            )?);
+        }
+        if let Some((p, xc, xh)) = seed_difference_settings(&committed) {
+            let sd_dir = out.join("seed-differences");
+            let yaml = write_seed_difference_scenario(&sd_dir, p, xc, xh, &mut committed)?;
+            let run = run_scenario(&yaml, &sd_dir.join("out"), a.threads, None, "seed 000 differences")?;
+            cases += run.results.len();
+            failures.extend(file_differences(
+                &format!("{RESULTS_DIR}/{SEED_DIFFERENCES}.csv"),
+                &dir.join(format!("{SEED_DIFFERENCES}.csv")),
+                &run.out.join("summary.csv"),
+            )?);
+        } else {
+            failures.push(format!("{RESULTS_DIR}/{REPORT_FILE}: no optima to fly the seed-difference runs at"));
+        }
+        jobs.into_iter().map(|j| j.join().map_err(|_| anyhow!("an optimisation thread panicked"))?).collect()
+    })?;
+    let mut evaluations = 0;
+    for (name, n) in &optimised {
+        evaluations += n;
+        for table in ["optimum", "summary"] {
+            failures.extend(file_differences(
+                &format!("{RESULTS_DIR}/optimize-{name}.{table}.csv"),
+                &dir.join(format!("optimize-{name}.{table}.csv")),
+                &out.join(format!("optimize-{name}")).join(format!("{table}.csv")),
+            )?);
+        }
+    }
+    for f in &failures {
+        eprintln!("CHECK FAILED: {f}");
+    }
+    eprintln!(
+        "studies checked from {RESULTS_DIR}: {cases} case(s) re-run, {} optimisation(s) with {evaluations} evaluations, in {:.1} s; {} check(s) failed",
+        optimised.len(),
+        t0.elapsed().as_secs_f64(),
+        failures.len()
+    );
+    if !failures.is_empty() {
+        eprintln!(
+            "if the model was changed on purpose, regenerate the rows and documents: `cargo run --release -p glider-studies -- run --docs`"
+        );
+    }
+    Ok(failures.is_empty())
+}

@@ -1,17 +1,23 @@
 //! The findings report (docs/studies.md) written from a run, and the checks of the smoke run.
 use std::fmt::Write as _;
 
+use serde::{Deserialize, Serialize};
+
 use crate::seeds::*;
 use crate::studies::{crossings, crossover, peak_angle, CurrentRow, DiffRow, PowerRow, WingRow, SEED_VARIANTS};
 use crate::Run;
 
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct CombinedSummary {
     pub cases: usize,
     pub passed: usize,
+    /// Machine-dependent: not kept in the committed results (read back as 0).
+    #[serde(skip)]
     pub wall_s: f64,
     pub failed_wing_cases: Vec<i32>,
     pub first_error: Option<String>,
+    /// The run's one-line account (its wall time, its folder): not kept in the committed results.
+    #[serde(skip)]
     pub line: String,
     /// (wing case, mean range per energy over powers, no current) for passed cases.
     pub by_wing: Vec<(i32, f64, usize)>,
@@ -92,7 +98,7 @@ pub fn combined_summary(run: &Run) -> CombinedSummary {
     }
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct OptRow {
     pub mode: i32,
     pub power_w: f64,
@@ -111,7 +117,7 @@ pub struct OptRow {
     pub at_bounds: Vec<String>,
 }
 
-#[derive(Debug, Default)]
+#[derive(Debug, Default, Serialize, Deserialize)]
 pub struct Report {
     pub smoke: bool,
     /// Seed 000's choices one at a time, at each strategy's best known settings, at `seed_diff_power_w`.
@@ -130,7 +136,7 @@ pub struct Report {
 }
 
 /// The model's cycle for one Table 3 group.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Table3Model {
     pub group: String,
     pub cycle_time_s: f64,
@@ -140,19 +146,23 @@ pub struct Table3Model {
 }
 
 /// How long one strategy's optimisations took.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct OptimizerSpeed {
     pub strategy: String,
     pub optimisations: usize,
     pub evaluations: usize,
+    /// Machine-dependent: not kept in the committed results (read back as 0).
+    #[serde(skip)]
     pub wall_s: f64,
 }
 
 /// How long one study's batch took.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct StudyWall {
     pub study: String,
     pub cases: usize,
+    /// Machine-dependent: not kept in the committed results (read back as 0).
+    #[serde(skip)]
     pub wall_s: f64,
 }
 
@@ -254,6 +264,17 @@ impl Report {
              Plots are in `docs/plots/` (PNG and SVG).{}\n",
             if self.smoke { " --smoke" } else { " --docs" },
             if self.smoke { " **This is a smoke run: reduced matrices and optimiser budgets.**" } else { "" }
+        );
+        let _ = writeln!(
+            s,
+            "The same run writes the result rows this report is made from to `scenarios/studies/results/`: each study's \
+             `summary.csv` (no wall times), each optimisation's optima and the runs at them, and the derived report \
+             (`report.yaml`, every number as the run gave it). The test command checks them in seconds with \
+             `glider-studies check` (stage `scripts/test.d/50-studies.sh`): this report's sections 1–6 and the README's \
+             trade-study section must be what the committed report gives, its key-number checks must pass, and the \
+             current FMU, flying every case of the batch studies and of the seed-difference runs again and optimising \
+             the lowest-power case of each strategy again in full, must give every committed row byte for byte. The \
+             full run is the studies campaign (`scripts/campaign.d/studies.sh`), recorded in `docs/campaigns/studies.md`.\n"
         );
 
         self.wing_cases_section(&mut s);

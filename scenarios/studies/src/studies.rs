@@ -119,7 +119,7 @@ pub fn wing_yaml() -> Result<String> {
 }
 
 /// One row of the wing study.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct WingRow {
     pub case: u8,
     pub dive_d_p1: f64,
@@ -257,7 +257,7 @@ pub fn wing_plots(rows: &[WingRow], run: &Run, dir: &Path) -> Result<()> {
 // ---------------------------------------------------------------------------------------------
 
 /// Per-cycle figures of one strategy at one sensor power.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct PowerRow {
     pub mode: i32,
     pub power_w: f64,
@@ -392,7 +392,7 @@ pub fn power_plots(
 // Currents (seed 004)
 // ---------------------------------------------------------------------------------------------
 
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct CurrentRow {
     pub profile: String,
     pub glide_deg: f64,
@@ -703,7 +703,7 @@ pub fn seed_difference_yaml(
 
 /// One strategy under one variant: range per energy of the measured cycle over its whole track,
 /// and counting only the range flown between 50 and 950 m depth (seed 000 eq. 34).
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct DiffRow {
     /// The settings' label ("best", "group-1").
     pub settings: String,

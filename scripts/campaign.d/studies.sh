@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# The studies campaign: every trade study of scenarios/*.yaml at full size (the combined matrix,
+# the wing cases, seed-000 Table 3, the sensor-power sweep, both optimisations of every sensor
+# power, the seed-000 differences, the currents), run by `glider-studies run --docs`, which
+# regenerates docs/studies.md, docs/plots/, the README's trade-study section and the committed
+# result rows scenarios/studies/results/ that the test command's stage 50 (`glider-studies
+# check`) compares a sample against. Then it says what differs from the commit and appends a
+# row to docs/campaigns/studies.md: commit, date, duration, cases run, result. "no diff" means
+# the committed rows and documents are what the model gives; a diff names the files (the speed
+# section of docs/studies.md, wall times of this machine, is not counted).
+#   bash scripts/campaign.d/studies.sh        (JOBS=N for N threads; 2 by default)
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+OUT=target/studies-campaign
+RECORD=docs/campaigns/studies.md
+RESULTS=scenarios/studies/results
+start=$(date +%s)
+date_utc=$(date -u +%Y-%m-%dT%H:%MZ)
+commit=$(git rev-parse --short=12 HEAD)
+# uncommitted changes outside what this campaign writes make the commit not the tree that ran
+if [ -n "$(git status --porcelain --untracked-files=no -- . ':!docs/studies.md' ':!docs/plots' ':!README.md' ":!$RESULTS" ":!$RECORD")" ]; then
+  commit="$commit + uncommitted changes"
+fi
+
+cargo build --release -j "${JOBS:-2}" -p glider-studies -p fmu-runner
+cargo run --release -j "${JOBS:-2}" -p glider --bin pack-fmu -- target/fmu/Glider.fmu   # the current plant
+target/release/glider-studies gen --check
+rm -rf "$OUT"
+status=0
+target/release/glider-studies run --docs -o "$OUT" -j "${JOBS:-2}" || status=$?
+
+# What the run changed against the commit. docs/studies.md counts without its speed section
+# (the heading is glider_studies::docs::SPEED_HEADING).
+without_speed() { sed '/^## 7\. Speed of this run/,$d'; }
+changed=()
+while IFS= read -r line; do
+  f=${line:3}
+  if [ "$f" = docs/studies.md ] && git cat-file -e HEAD:docs/studies.md 2>/dev/null &&
+     cmp -s <(git show HEAD:docs/studies.md | without_speed) <(without_speed < docs/studies.md); then
+    continue
+  fi
+  changed+=("$f")
+done < <(git status --porcelain --untracked-files=all -- docs/studies.md docs/plots "$RESULTS" README.md)
+
+# Cases run: every row of the batch and seed-difference summaries, every optimiser evaluation.
+cases=$(python3 - "$RESULTS" <<'PY'
+import csv, glob, os, sys
+d = sys.argv[1]
+n = 0
+for f in glob.glob(os.path.join(d, "*.csv")):
+    rows = list(csv.DictReader(open(f, newline="")))
+    if f.endswith(".optimum.csv"):
+        n += sum(int(r["evaluations"]) for r in rows)
+    elif not f.endswith(".summary.csv"):  # the runs at the optima are evaluations already counted
+        n += len(rows)
+print(n)
+PY
+)
+duration=$(( $(date +%s) - start ))
+if [ "$status" -ne 0 ]; then
+  result="failed (glider-studies exit $status)"
+elif [ ${#changed[@]} -eq 0 ]; then
+  result="no diff"
+else
+  result="differs: $(printf '%s, ' "${changed[@]}" | sed 's/, $//')"
+fi
+
+mkdir -p "$(dirname "$RECORD")"
+if [ ! -s "$RECORD" ]; then
+  cat > "$RECORD" <<'MD'
+# Studies campaign: the results
+
+`bash scripts/campaign.d/studies.sh` runs every trade study at full size, regenerates
+docs/studies.md, docs/plots/, the README's trade-study section and the committed result rows
+(`scenarios/studies/results/`), and appends a row here. "no diff" means the committed rows and
+documents were what the model gave at that commit (the wall times of docs/studies.md §7 aside);
+otherwise the files that differ are named. Cases run counts every case of the batch studies and of
+the seed-difference runs and every optimiser evaluation.
+
+| commit | date (UTC) | duration (s) | cases run | result |
+|---|---|---|---|---|
+MD
+fi
+echo "| $commit | $date_utc | $duration | $cases | $result |" >> "$RECORD"
+echo "studies campaign: $result ($cases cases in $duration s); recorded in $RECORD"
+[ "$result" = "no diff" ]   # a diff is a changed model: commit the regenerated files or find why
