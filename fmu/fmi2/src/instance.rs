@@ -80,6 +80,12 @@ type CheckValue<S, T> = fn(&Variable<S>, T) -> Result<fn(&mut S, T), Fail>;
 /// Relative tolerance for "the communication point continues the last one".
 pub const TIME_TOLERANCE: f64 = 1e-9;
 
+/// The spacing of doubles at `t`: the smallest step that advances time from `t`, about.
+pub fn resolution_at(t: f64) -> f64 {
+    let next = f64::from_bits(t.abs().to_bits() + 1);
+    next - t.abs()
+}
+
 fn fmt_real(v: f64) -> String {
     format!("{v:?}")
 }
@@ -353,6 +359,26 @@ impl<S: Fmi2Slave> Instance<S> {
         }
         if !(h.is_finite() && h > 0.0) {
             return Err(Fail::error(format!("communicationStepSize = {} must be a finite number > 0", fmt_real(h))));
+        }
+        // t + h must be a later double than t: a step below the resolution of time there would
+        // not advance the slave's clock (and a host counting steps would believe it had)
+        if t + h <= t {
+            return Err(Fail::error(format!(
+                "communicationStepSize = {} does not advance time from currentCommunicationPoint = {} in double \
+                 precision (t + h == t; the resolution there is {})",
+                fmt_real(h),
+                fmt_real(t),
+                fmt_real(resolution_at(t))
+            )));
+        }
+        let max_h = self.core.slave.max_step_s();
+        if h > max_h {
+            return Err(Fail::error(format!(
+                "communicationStepSize = {} is longer than this FMU's longest step {} s (docs/fmu/README.md, \
+                 \"Step limits\"); split it into shorter steps",
+                fmt_real(h),
+                fmt_real(max_h)
+            )));
         }
         let tol = TIME_TOLERANCE * self.core.time.abs().max(1.0);
         if (t - self.core.time).abs() > tol {

@@ -55,6 +55,12 @@ pub trait Fmi2Slave: Clone + Send + Sized + 'static {
     /// Integrate exactly `h_s` from `t_s`. The layer takes no copy before the step (that would
     /// cost a clone per step): a slave returns `StepError::Discard` only if it changed nothing.
     fn do_step(&mut self, t_s: f64, h_s: f64) -> Result<StepOutcome, StepError>;
+    /// The longest communication step `h` fmi2DoStep accepts now, s: the layer refuses a longer
+    /// one (fmi2Error, the step and this limit logged) before the slave sees it. A slave whose
+    /// step costs work in proportion to `h` bounds it here; the default is no bound.
+    fn max_step_s(&self) -> f64 {
+        f64::INFINITY
+    }
     /// The plant's internal state as bytes (pointer-free, versioned by the implementor).
     fn save_state(&self) -> Vec<u8>;
     /// Restores `save_state` bytes; host-set variables have already been restored.

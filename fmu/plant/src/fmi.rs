@@ -163,6 +163,11 @@ impl Fmi2Slave for GliderSlave {
         })
     }
 
+    /// The plant's longest step ([`Glider::max_step_s`]); before initialisation, the absolute one.
+    fn max_step_s(&self) -> f64 {
+        self.glider.as_ref().map_or(crate::model::MAX_STEP_S, Glider::max_step_s)
+    }
+
     fn host_set(&mut self, t: BaseType, vr: u32) {
         self.explicit.insert(t, vr);
     }
@@ -229,6 +234,12 @@ fn on_fmi_clock(e: SimError, start_time_s: f64) -> SimError {
         SimError::StepTooSmall { time_s, phase, h_s, min_step_s, tolerance } => {
             SimError::StepTooSmall { time_s: start_time_s + time_s, phase, h_s, min_step_s, tolerance }
         }
+        SimError::TooManySolverSteps { time_s, end_s, phase, tolerance } => SimError::TooManySolverSteps {
+            time_s: start_time_s + time_s,
+            end_s: start_time_s + end_s,
+            phase,
+            tolerance,
+        },
         other => other,
     }
 }

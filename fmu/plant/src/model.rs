@@ -169,6 +169,20 @@ pub struct StepReport {
 pub enum SimError {
     #[error("step size dt = {dt_s} s is invalid: allowed a finite value > 0")]
     BadStep { dt_s: f64 },
+    /// A step longer than [`Glider::max_step_s`]: refused before any work, the state unchanged.
+    #[error(
+        "step size dt = {dt_s} s is longer than the longest step {max_s} s (at most {MAX_STEP_S} s, and at most \
+         {MAX_SOLVER_STEPS_PER_STEP} solver steps of {solver_step_s} s): split it into shorter steps"
+    )]
+    StepTooLong { dt_s: f64, max_s: f64, solver_step_s: f64 },
+    /// The error-controlled integrator took [`MAX_SOLVER_STEPS_PER_STEP`] steps without reaching
+    /// the end of the step.
+    #[error(
+        "the error-controlled integrator took {MAX_SOLVER_STEPS_PER_STEP} steps from t = {time_s} s (phase {phase}) \
+         without reaching the end of the step at t = {end_s} s: raise solver.tolerance (now {tolerance:e}) or take \
+         shorter steps"
+    )]
+    TooManySolverSteps { time_s: f64, end_s: f64, phase: i32, tolerance: f64 },
     #[error("state became non-finite at t = {time_s} s (phase {phase}): {what}")]
     NonFinite { time_s: f64, phase: i32, what: String },
     /// The error control needs a step below `solver.min_step` at `time_s`.
@@ -183,6 +197,13 @@ pub enum SimError {
     #[error("{}", envelope::message(*quantity, *value, *limit, *time_s, *phase))]
     Envelope { quantity: EnvelopeQuantity, value: f64, limit: f64, time_s: f64, phase: i32 },
 }
+
+/// The longest step [`Glider::step`] takes, s (11.6 days; a CGSM cycle to 1000 m takes about
+/// 4 h). Longer steps are refused: the work of a step grows with its length.
+pub const MAX_STEP_S: f64 = 1e6;
+/// The most solver steps one [`Glider::step`] may take (RK4 substeps, or the error-controlled
+/// integrator's steps): 1e7 RK4 substeps take about 4 s.
+pub const MAX_SOLVER_STEPS_PER_STEP: u64 = 10_000_000;
 
 /// A failure restoring a saved state.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -316,7 +337,7 @@ impl Glider {
         let Resolution { plant, mission, op, flight_envelope } = resolve(cfg)?;
         let a = &cfg.autopilot;
         let pitch_loop = config::autopilot::pitch_loop(cfg, &plant, &op.t_dive, &op.t_climb, &op.first)?;
-        let step_s = config::solver::substep_s(&cfg.solver, &plant, &op, &pitch_loop);
+        let step_s = config::solver::substep_s(&cfg.solver, &plant, &op, &pitch_loop)?;
         let ap = config::autopilot::build(a, &cfg.energy, &mission, &op, &pitch_loop, &plant.engine);
         let (s, aps) = config::init::initial_state(&cfg.init, a.mode, &mission, &op);
         let first = op.first;
@@ -393,6 +414,20 @@ impl Glider {
     pub fn solver_counts(&self) -> crate::solver::adaptive::Counts {
         self.adaptive.counts
     }
+    /// The longest step [`Glider::step`] takes, s: [`MAX_STEP_S`], and at most
+    /// [`MAX_SOLVER_STEPS_PER_STEP`] times RK4's substep (the error-controlled integrator's
+    /// `solver.max_step`), so that a step's work is bounded.
+    pub fn max_step_s(&self) -> f64 {
+        MAX_STEP_S.min(MAX_SOLVER_STEPS_PER_STEP as f64 * self.solver_step_bound_s())
+    }
+    /// The longest solver step: RK4's substep, or the error-controlled integrator's
+    /// `solver.max_step`, s.
+    fn solver_step_bound_s(&self) -> f64 {
+        match self.cfg.solver.kind {
+            SolverKind::Rk4 => self.step_s,
+            SolverKind::Rosenbrock => self.cfg.solver.max_step_s,
+        }
+    }
     /// The current phase.
     pub fn phase(&self) -> Phase {
         self.aps.phase
@@ -412,6 +447,10 @@ impl Glider {
     pub fn step(&mut self, dt_s: f64, inputs: &Inputs) -> Result<StepReport, SimError> {
         if !(dt_s.is_finite() && dt_s > 0.0) {
             return Err(SimError::BadStep { dt_s });
+        }
+        let max_s = self.max_step_s();
+        if dt_s > max_s {
+            return Err(SimError::StepTooLong { dt_s, max_s, solver_step_s: self.solver_step_bound_s() });
         }
         if self.aps.phase == Phase::External {
             self.apply_holds(inputs);

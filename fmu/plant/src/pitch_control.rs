@@ -107,19 +107,28 @@ pub fn closed_loop_jacobian(p: &Plant, t: &Trim, g: &PidGains) -> Matrix6<f64> {
 
 /// Eigenvalues of the closed loop at trim `t`. Without integral action (`ki = 0`) the integral
 /// state feeds nothing back (its column of the Jacobian is zero): it is left out, so its
-/// eigenvalue 0 is not mistaken for a marginally stable loop.
-fn eigenvalues(p: &Plant, t: &Trim, g: &PidGains) -> Vec<nalgebra::Complex<f64>> {
+/// eigenvalue 0 is not mistaken for a marginally stable loop. None when the linearisation is not
+/// finite or its eigenvalues do not converge ([`crate::physics::linearisation::eigenvalues`]).
+fn eigenvalues(p: &Plant, t: &Trim, g: &PidGains) -> Option<Vec<nalgebra::Complex<f64>>> {
     let j = closed_loop_jacobian(p, t, g);
     if g.ki_m_rad_s == 0.0 {
-        j.fixed_view::<5, 5>(0, 0).into_owned().complex_eigenvalues().iter().copied().collect()
+        crate::physics::linearisation::eigenvalues(j.fixed_view::<5, 5>(0, 0).into_owned())
     } else {
-        j.complex_eigenvalues().iter().copied().collect()
+        crate::physics::linearisation::eigenvalues(j)
     }
 }
 
-/// Poles of the closed loop at trim `t` with gains `g`.
+/// The poles of a loop whose linearisation has no finite eigenvalues: unstable, so no flight
+/// test flies it.
+const NOT_LINEARISABLE: LoopPoles =
+    LoopPoles { max_real_1_s: f64::INFINITY, max_abs_1_s: f64::INFINITY, min_damping: 0.0 };
+
+/// Poles of the closed loop at trim `t` with gains `g` ([`NOT_LINEARISABLE`] without finite
+/// eigenvalues).
 pub fn loop_poles(p: &Plant, t: &Trim, g: &PidGains) -> LoopPoles {
-    let ev = eigenvalues(p, t, g);
+    let Some(ev) = eigenvalues(p, t, g) else {
+        return NOT_LINEARISABLE;
+    };
     let mut lp = LoopPoles { max_real_1_s: f64::NEG_INFINITY, max_abs_1_s: 0.0, min_damping: f64::INFINITY };
     for c in ev.iter() {
         lp.max_real_1_s = lp.max_real_1_s.max(c.re);
@@ -137,7 +146,10 @@ pub fn loop_poles(p: &Plant, t: &Trim, g: &PidGains) -> LoopPoles {
 fn cost(p: &Plant, trims: &[Trim], g: &PidGains, b: &GainBounds) -> f64 {
     let mut worst = f64::NEG_INFINITY;
     for t in trims {
-        for c in eigenvalues(p, t, g).iter() {
+        let Some(ev) = eigenvalues(p, t, g) else {
+            return f64::INFINITY;
+        };
+        for c in ev.iter() {
             let sector = (c.re + ZETA_MIN * c.norm()).max(0.0);
             worst = worst.max(c.re.max(-b.sigma_target_1_s) + sector);
         }
@@ -207,10 +219,22 @@ pub fn design_candidates(p: &Plant, trims: &[Trim], n: usize) -> Vec<Design> {
     out
 }
 
-/// Compass search in the unit box from `x` (cost `c0`): the best point and its cost.
+/// The most rounds of the compass search (each improves the cost or halves the step, from 0.25
+/// down to 1e-3; a design takes a few dozen).
+pub const COMPASS_MAX_ROUNDS: usize = 500;
+
+/// Compass search in the unit box from `x` (cost `c0`): the best point and its cost, after at
+/// most [`COMPASS_MAX_ROUNDS`] rounds.
 fn compass(p: &Plant, trims: &[Trim], b: &GainBounds, mut c0: f64, mut x: [f64; 3]) -> (f64, [f64; 3]) {
+    if !c0.is_finite() {
+        // no grid point has a finite linearisation: there is nothing to refine
+        return (c0, x);
+    }
     let mut step = 0.25;
-    while step > 1e-3 {
+    for _ in 0..COMPASS_MAX_ROUNDS {
+        if step <= 1e-3 {
+            break;
+        }
         let mut improved = false;
         for k in 0..3 {
             for dir in [-1.0, 1.0] {
@@ -232,13 +256,92 @@ fn compass(p: &Plant, trims: &[Trim], b: &GainBounds, mut c0: f64, mut x: [f64; 
     (c0, x)
 }
 
+/// The most RK4 substeps the flight tests of one initialisation may take in all (over every
+/// candidate design): a shipped vehicle's take a few thousand.
+pub const FLIGHT_TEST_MAX_SUBSTEPS: u64 = 2_000_000;
+/// The most wall-clock time the flight tests of one initialisation may take, s: they take a few
+/// tens of milliseconds at the presets' substeps and up to 1.3 s at a 5 ms one on a loaded
+/// machine (the substep budget bounds them first); a backstop for substeps
+/// far costlier than usual (a state in subnormal numbers) or a machine far slower than the
+/// substep budget assumes.
+pub const FLIGHT_TEST_MAX_TIME_S: f64 = 10.0;
+
+/// What the flight tests of one initialisation may still spend: RK4 substeps and time.
+#[derive(Clone, Copy, Debug)]
+pub struct FlightBudget {
+    pub substeps_left: u64,
+    pub deadline: std::time::Instant,
+}
+
+impl Default for FlightBudget {
+    fn default() -> Self {
+        FlightBudget {
+            substeps_left: FLIGHT_TEST_MAX_SUBSTEPS,
+            deadline: std::time::Instant::now() + std::time::Duration::from_secs_f64(FLIGHT_TEST_MAX_TIME_S),
+        }
+    }
+}
+
+/// How the flight tests ran out of their [`FlightBudget`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum OverBudget {
+    /// A flight of `duration_s` in substeps of `step_s` needs `needed` substeps, `left` remained.
+    Substeps { needed: u64, left: u64, duration_s: f64, step_s: f64 },
+    /// The tests took longer than [`FLIGHT_TEST_MAX_TIME_S`].
+    Time,
+}
+
+impl std::fmt::Display for OverBudget {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            OverBudget::Substeps { needed, left, duration_s, step_s } => write!(
+                f,
+                "a flight test of {duration_s:.4e} s in RK4 substeps of {step_s:.4e} s needs {needed} substeps, more \
+                 than the {left} left of the {FLIGHT_TEST_MAX_SUBSTEPS} allowed"
+            ),
+            OverBudget::Time => write!(f, "the flight tests took longer than {FLIGHT_TEST_MAX_TIME_S} s"),
+        }
+    }
+}
+
+impl FlightBudget {
+    /// The substeps of a flight of `duration_s` in substeps of at most `step_s`, if that many are
+    /// left (a non-finite count is more than any budget).
+    fn plan(&self, duration_s: f64, step_s: f64) -> Result<u64, OverBudget> {
+        let n = duration_s / step_s;
+        let needed = crate::solver::substeps(duration_s, step_s);
+        if !(n.is_finite() && needed <= self.substeps_left) {
+            return Err(OverBudget::Substeps { needed, left: self.substeps_left, duration_s, step_s });
+        }
+        self.check_time()?;
+        Ok(needed)
+    }
+    /// `flown` substeps were taken (at most the planned count).
+    fn spend(&mut self, flown: u64) {
+        self.substeps_left = self.substeps_left.saturating_sub(flown);
+    }
+    fn check_time(&self) -> Result<(), OverBudget> {
+        if std::time::Instant::now() > self.deadline {
+            Err(OverBudget::Time)
+        } else {
+            Ok(())
+        }
+    }
+}
+
+/// How often (in substeps) a flight looks at the clock.
+const CLOCK_EVERY_SUBSTEPS: u64 = 4096;
+
 /// Why a loop cannot fly the vehicle.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum FlightFailure {
-    /// Unstable in the linearisation (its largest real part, 1/s).
+    /// Unstable in the linearisation (its largest real part, 1/s; +inf without a finite one).
     Unstable(f64),
     NoRecovery(NoRecovery),
     BadTurn(BadTurn),
+    /// The tests would exceed their budget: not a verdict on the loop, and no other candidate is
+    /// tried.
+    OverBudget(OverBudget),
 }
 
 impl std::fmt::Display for FlightFailure {
@@ -266,22 +369,31 @@ impl std::fmt::Display for FlightFailure {
                 n.final_error_rad.to_degrees(),
                 n.duration_s
             ),
+            FlightFailure::OverBudget(o) => write!(f, "its flight tests were not completed: {o}"),
         }
     }
 }
 
 /// The flight tests of a loop at the dive and climb trims: stable in the linearisation,
 /// recovers a disturbance at each trim ([`recovers`]), flies the turn both ways ([`turns`]);
-/// substeps of at most `step_s`.
-pub fn flight_check(p: &Plant, dive: &Trim, climb: &Trim, d: &Design, step_s: f64) -> Result<(), FlightFailure> {
-    if d.poles.max_real_1_s >= 0.0 {
+/// substeps of at most `step_s`, within `budget`.
+pub fn flight_check(
+    p: &Plant,
+    dive: &Trim,
+    climb: &Trim,
+    d: &Design,
+    step_s: f64,
+    budget: &mut FlightBudget,
+) -> Result<(), FlightFailure> {
+    // not `>= 0`: a NaN pole is no stable loop
+    if !(d.poles.max_real_1_s < 0.0) {
         return Err(FlightFailure::Unstable(d.poles.max_real_1_s));
     }
     for t in [dive, climb] {
-        recovers(p, t, &d.gains, step_s).map_err(FlightFailure::NoRecovery)?;
+        recovers(p, t, &d.gains, step_s, budget)?;
     }
     for (from, to) in [(dive, climb), (climb, dive)] {
-        turns(p, from, to, &d.gains, step_s).map_err(FlightFailure::BadTurn)?;
+        turns(p, from, to, &d.gains, step_s, budget)?;
     }
     Ok(())
 }
@@ -313,17 +425,28 @@ pub struct BadTurn {
 /// of `to`, the engine moving at its own rate) through the nonlinear plant, for `20 / sigma*`
 /// (at least 600 s) plus the engine's travel time, the depth held at the trims', or until it has
 /// settled on the new trim. Flown: |pitch| stays below
-/// [`TURN_PITCH_LIMIT_RAD`] and ends within 2° of the new trim.
-pub fn turns(p: &Plant, from: &Trim, to: &Trim, g: &PidGains, step_s: f64) -> Result<(), BadTurn> {
+/// [`TURN_PITCH_LIMIT_RAD`] and ends within 2° of the new trim. Its substeps come out of `budget`.
+pub fn turns(
+    p: &Plant,
+    from: &Trim,
+    to: &Trim,
+    g: &PidGains,
+    step_s: f64,
+    budget: &mut FlightBudget,
+) -> Result<(), FlightFailure> {
     let b = gain_bounds(&p.shifter);
     let engine_time = p.engine.travel_time_s(from.engine_state, to.engine_state);
     let duration = (20.0 / b.sigma_target_1_s).max(600.0) + engine_time;
-    let n = crate::solver::substeps(duration, step_s);
+    let n = budget.plan(duration, step_s).map_err(FlightFailure::OverBudget)?;
     let h = duration / n as f64;
     let cmd = Commands::held(pid(to, g), to.engine_state);
     let mut s = from.state();
     let mut max_abs: f64 = from.theta_rad.abs();
-    for _ in 0..n {
+    for i in 0..n {
+        budget.spend(1);
+        if i % CLOCK_EVERY_SUBSTEPS == CLOCK_EVERY_SUBSTEPS - 1 {
+            budget.check_time().map_err(FlightFailure::OverBudget)?;
+        }
         s = rk4_step(p, &s, &cmd, h);
         s.z_m = from.depth_m; // the trims' depth: the loop's attitude, not the water's gradient
         let a = s.theta_rad.abs();
@@ -334,13 +457,13 @@ pub fn turns(p: &Plant, from: &Trim, to: &Trim, g: &PidGains, step_s: f64) -> Re
     }
     let fin = (s.theta_rad - to.theta_rad).abs();
     if max_abs > TURN_PITCH_LIMIT_RAD || fin.is_nan() || fin > 2f64.to_radians() {
-        return Err(BadTurn {
+        return Err(FlightFailure::BadTurn(BadTurn {
             from_theta_rad: from.theta_rad,
             to_theta_rad: to.theta_rad,
             max_abs_pitch_rad: max_abs,
             final_error_rad: fin,
             duration_s: duration,
-        });
+        }));
     }
     Ok(())
 }
@@ -372,20 +495,31 @@ pub struct NoRecovery {
 /// `±RECOVERY_TEST_RAD`, engine held, for `10 / sigma*` (at least 60 s) in steps of at most
 /// `step_s`, the depth held at the trim's (so the test sees the loop, not the trim drifting with
 /// the density gradient the glider sinks through). Recovered: the error never exceeds ten times the disturbance (nor 30°) and ends
-/// below half of it.
-pub fn recovers(p: &Plant, t: &Trim, g: &PidGains, step_s: f64) -> Result<(), NoRecovery> {
+/// below half of it. Its substeps come out of `budget`.
+pub fn recovers(
+    p: &Plant,
+    t: &Trim,
+    g: &PidGains,
+    step_s: f64,
+    budget: &mut FlightBudget,
+) -> Result<(), FlightFailure> {
     let b = gain_bounds(&p.shifter);
     let duration = (10.0 / b.sigma_target_1_s).max(60.0);
-    let n = crate::solver::substeps(duration, step_s);
+    let n = budget.plan(duration, step_s).map_err(FlightFailure::OverBudget)?;
     let h = duration / n as f64;
     let cmd = Commands::held(pid(t, g), t.engine_state);
     for d0 in [RECOVERY_TEST_RAD, -RECOVERY_TEST_RAD] {
+        budget.plan(duration, step_s).map_err(FlightFailure::OverBudget)?;
         let mut s = t.state();
         s.theta_rad += d0;
         let mut max_err: f64 = d0.abs();
         let bound = (10.0 * d0.abs()).min(30f64.to_radians());
         let mut ok = true;
-        for _ in 0..n {
+        for i in 0..n {
+            budget.spend(1);
+            if i % CLOCK_EVERY_SUBSTEPS == CLOCK_EVERY_SUBSTEPS - 1 {
+                budget.check_time().map_err(FlightFailure::OverBudget)?;
+            }
             s = rk4_step(p, &s, &cmd, h);
             s.z_m = t.depth_m; // the trim's depth: the loop's attitude, not the water's gradient
             let e = (s.theta_rad - t.theta_rad).abs();
@@ -400,13 +534,13 @@ pub fn recovers(p: &Plant, t: &Trim, g: &PidGains, step_s: f64) -> Result<(), No
         }
         let fin = (s.theta_rad - t.theta_rad).abs();
         if !ok || fin.is_nan() || fin > 0.5 * d0.abs() {
-            return Err(NoRecovery {
+            return Err(FlightFailure::NoRecovery(NoRecovery {
                 trim_theta_rad: t.theta_rad,
                 disturbance_rad: d0,
                 max_error_rad: max_err,
                 final_error_rad: fin,
                 duration_s: duration,
-            });
+            }));
         }
     }
     Ok(())

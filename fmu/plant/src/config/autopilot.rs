@@ -122,6 +122,11 @@ impl Default for AutopilotConfig {
     }
 }
 
+/// The finest substep the pitch loop's flight tests take where RK4's stability allows a longer
+/// one, s: a host's finer `solver.step` (down to 1e-4 s) would make them take up to 50 times
+/// as long for the same verdict.
+pub const FLIGHT_TEST_MIN_STEP_S: f64 = 0.005;
+
 /// How many of the best linear pitch designs the flight tests try before the vehicle is refused.
 pub const DESIGN_CANDIDATES: usize = 16;
 
@@ -299,11 +304,30 @@ pub fn pitch_loop(
     if !flies_pid {
         return Ok(candidates[0]);
     }
-    let step_for = |d: &Design| cfg.solver.step_s.min(RK4_STABLE_STEP_TIMES_RATE / d.poles.max_abs_1_s);
+    // the plant's own substep, but no finer than FLIGHT_TEST_MIN_STEP_S unless RK4's stability
+    // needs it (a finer step changes nothing in a test of a minute or more)
+    let step_for = |d: &Design| {
+        cfg.solver.step_s.max(FLIGHT_TEST_MIN_STEP_S).min(RK4_STABLE_STEP_TIMES_RATE / d.poles.max_abs_1_s)
+    };
     let mut first_failure = None;
+    // the flight tests of all candidates share one budget of substeps and time
+    let mut budget = pitch_control::FlightBudget::default();
     for d in &candidates {
-        match pitch_control::flight_check(plant, t_dive, t_climb, d, step_for(d)) {
+        match pitch_control::flight_check(plant, t_dive, t_climb, d, step_for(d), &mut budget) {
             Ok(()) => return Ok(*d),
+            Err(pitch_control::FlightFailure::OverBudget(o)) => {
+                return Err(ConfigError::Unattainable {
+                    name: who.0,
+                    value: who.1,
+                    reason: format!(
+                        "{name}: the flight tests of the pitch loop (docs/physics.md §11) did not finish: {o} (the \
+                         shifter's {shifter}, autopilot.gains = {gains}, solver.step = {} s); {escape}",
+                        cfg.solver.step_s,
+                        shifter = format_args!("travel ±{} m, speed {} m/s", sh.travel_m, sh.speed_m_s),
+                        gains = if designed { 0 } else { 1 },
+                    ),
+                });
+            }
             Err(f) => {
                 first_failure.get_or_insert((*d, f));
             }

@@ -36,6 +36,25 @@ pub(crate) fn finite(name: &'static str, v: f64) -> Result<f64, ConfigError> {
     }
 }
 
+/// `|v| <= max` and finite: a coefficient that may have either sign, bounded where the model
+/// stops computing (`allowed` names the unit and the reason).
+pub(crate) fn magnitude(name: &'static str, v: f64, max: f64, allowed: &str) -> Result<f64, ConfigError> {
+    if v.is_finite() && v.abs() <= max {
+        Ok(v)
+    } else {
+        Err(ConfigError::OutOfRange { name, value: v, allowed: format!("|x| <= {max:e} {allowed}") })
+    }
+}
+
+/// `0 < v <= max` and finite.
+pub(crate) fn positive_at_most(name: &'static str, v: f64, max: f64, allowed: &str) -> Result<f64, ConfigError> {
+    if v.is_finite() && v > 0.0 && v <= max {
+        Ok(v)
+    } else {
+        Err(ConfigError::OutOfRange { name, value: v, allowed: format!("0 < x <= {max:e} {allowed}") })
+    }
+}
+
 /// The override if given, else the default.
 pub(crate) fn ov(o: Option<f64>, d: f64) -> f64 {
     o.unwrap_or(d)

@@ -60,20 +60,40 @@ pub fn validate(s: &SolverConfig) -> Result<(), ConfigError> {
     Ok(())
 }
 
+/// The shortest RK4 substep the plant takes, s: the shortest `solver.step` allowed. A vehicle
+/// whose fastest mode needs a shorter one is refused with RK4 (the error-controlled integrator,
+/// implicit, takes it, its steps bounded by `solver.min_step`).
+pub const RK4_MIN_SUBSTEP_S: f64 = 1e-4;
+
 /// The substep (docs/physics.md §13): explicit RK4 is stable for `step · |λ| ≲ 2.78`, so the
 /// substep is at most [`RK4_STABLE_STEP_TIMES_RATE`] over the fastest mode of the trims, the
 /// pitch loop and the actuator laws (rate ≈ err/tau near the target); `solver.step_s` is the
-/// largest substep the host allows.
-pub fn substep_s(s: &SolverConfig, plant: &Plant, op: &Operating, pitch_loop: &Design) -> f64 {
-    let fastest = [
-        op.t_dive.max_abs_eigenvalue,
-        op.t_climb.max_abs_eigenvalue,
-        op.first.max_abs_eigenvalue,
-        pitch_loop.poles.max_abs_1_s,
-        1.0 / plant.shifter.tau_s,
-        1.0 / plant.engine.tau_s(),
-    ]
-    .into_iter()
-    .fold(0.0, f64::max);
-    s.step_s.min(RK4_STABLE_STEP_TIMES_RATE / fastest)
+/// largest substep the host allows. With RK4 a substep below [`RK4_MIN_SUBSTEP_S`] is refused,
+/// naming the mode that needs it (a step of a second would otherwise take millions of substeps);
+/// the error-controlled integrator starts from it, or from `solver.min_step` if that is longer.
+pub fn substep_s(s: &SolverConfig, plant: &Plant, op: &Operating, pitch_loop: &Design) -> Result<f64, ConfigError> {
+    let modes: [(&'static str, f64); 6] = [
+        ("the dive trim's fastest mode (autopilot.dive_pitch)", op.t_dive.max_abs_eigenvalue),
+        ("the climb trim's fastest mode (autopilot.climb_pitch)", op.t_climb.max_abs_eigenvalue),
+        ("the first glide's fastest mode (init.depth)", op.first.max_abs_eigenvalue),
+        ("the pitch loop's fastest pole (autopilot.gains)", pitch_loop.poles.max_abs_1_s),
+        ("the shifter's smoothing (vehicle.shifter_tau)", 1.0 / plant.shifter.tau_s),
+        ("the buoyancy engine's time constant (engine.tau)", 1.0 / plant.engine.tau_s()),
+    ];
+    let (what, fastest) = modes.into_iter().fold(("", 0.0), |a, m| if m.1 > a.1 || m.1.is_nan() { m } else { a });
+    let substep = s.step_s.min(RK4_STABLE_STEP_TIMES_RATE / fastest);
+    if fastest.is_finite() && substep >= RK4_MIN_SUBSTEP_S {
+        return Ok(substep);
+    }
+    if s.kind == SolverKind::Rosenbrock {
+        return Ok(s.min_step_s.max(substep));
+    }
+    Err(ConfigError::Unattainable {
+        name: "solver.kind",
+        value: s.kind.code() as f64,
+        reason: format!(
+            "RK4 (solver.kind = 0) needs a substep of {substep:.3e} s for {what} at {fastest:.4e} 1/s, below the \
+             shortest substep {RK4_MIN_SUBSTEP_S:e} s; use the error-controlled integrator (solver.kind = 1)"
+        ),
+    })
 }

@@ -38,7 +38,8 @@ impl Glider {
         let t_end = self.time_s + dt_s;
         let mut report = StepReport::default();
         let mut mode = self.ap.mode(&self.aps, &self.plant, &self.state, inputs);
-        loop {
+        let t_start = self.time_s;
+        for _ in 0..super::MAX_SOLVER_STEPS_PER_STEP {
             let remaining = t_end - self.time_s;
             let switch = self.ap.time_to_switch_s(&self.aps).filter(|t| *t > 1e-9);
             let h_max = remaining.min(switch.unwrap_or(f64::INFINITY));
@@ -62,6 +63,12 @@ impl Glider {
                 return Ok(report);
             }
         }
+        Err(SimError::TooManySolverSteps {
+            time_s: t_start,
+            end_s: t_end,
+            phase: self.aps.phase.code(),
+            tolerance: self.limits.tolerance,
+        })
     }
 
     /// The state `s` after a step of `h_s` from `old` ends in another mode than `mode` (or out

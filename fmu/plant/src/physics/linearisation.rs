@@ -2,7 +2,8 @@
 //! the pitch loop's design): the Jacobian of [`Plant::derivative`] itself, by central
 //! differences, in the state coordinates a caller names, with the commands held.
 
-use nalgebra::SMatrix;
+use nalgebra::allocator::Allocator;
+use nalgebra::{Complex, DefaultAllocator, DimDiff, DimSub, OMatrix, SMatrix, Schur, U1};
 
 use super::dynamics::{Commands, Plant, State};
 
@@ -62,4 +63,54 @@ pub fn jacobian<const N: usize>(
         }
     }
     jac
+}
+
+/// The most iterations the eigenvalue decomposition may take per row of the matrix (nalgebra's
+/// QR iteration on the Schur form; LAPACK's bound, 30 per eigenvalue). A linearisation here
+/// converges in a few per eigenvalue; a matrix with entries near the limits of a double
+/// (vehicle constants at 1e200, say) may never converge, and nalgebra's own
+/// `complex_eigenvalues` would iterate for ever on it.
+pub const EIGEN_MAX_ITERATIONS_PER_ROW: usize = 30;
+
+/// The eigenvalues of `m`, or None when `m` has a non-finite entry, the decomposition does not
+/// converge within [`EIGEN_MAX_ITERATIONS_PER_ROW`] per row or an eigenvalue is not finite. The same Schur
+/// iteration (and tolerance) as nalgebra's `complex_eigenvalues`, bounded.
+pub fn eigenvalues<D>(m: OMatrix<f64, D, D>) -> Option<Vec<Complex<f64>>>
+where
+    D: DimSub<U1>,
+    DefaultAllocator: Allocator<D, DimDiff<D, U1>> + Allocator<DimDiff<D, U1>> + Allocator<D, D> + Allocator<D>,
+{
+    if m.iter().any(|x| !x.is_finite()) {
+        return None;
+    }
+    let max_iterations = EIGEN_MAX_ITERATIONS_PER_ROW * m.nrows();
+    let ev: Vec<Complex<f64>> =
+        Schur::try_new(m, f64::EPSILON, max_iterations)?.complex_eigenvalues().iter().copied().collect();
+    ev.iter().all(|c| c.re.is_finite() && c.im.is_finite()).then_some(ev)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Matrix4;
+
+    /// A matrix with non-finite or huge entries gives None within the bound (nalgebra's
+    /// unbounded iteration hangs on the first); an ordinary one its eigenvalues, as nalgebra's
+    /// own decomposition gives them.
+    #[test]
+    fn eigenvalues_are_bounded_and_agree_with_nalgebra() {
+        let m = Matrix4::new(-0.5, 1.0, 0.0, 0.2, -2.0, -0.3, 0.1, 0.0, 0.0, 0.4, -1.0, 0.5, 0.3, 0.0, -0.2, -0.7);
+        let ours = eigenvalues(m).unwrap();
+        let theirs: Vec<_> = m.complex_eigenvalues().iter().copied().collect();
+        assert_eq!(ours, theirs);
+        let mut bad = m;
+        bad[(1, 2)] = f64::NAN;
+        assert_eq!(eigenvalues(bad), None);
+        bad[(1, 2)] = f64::INFINITY;
+        assert_eq!(eigenvalues(bad), None);
+        let huge = m * 1e300;
+        let t0 = std::time::Instant::now();
+        let _ = eigenvalues(huge);
+        assert!(t0.elapsed().as_secs_f64() < 1.0);
+    }
 }

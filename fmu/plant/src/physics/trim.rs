@@ -25,6 +25,9 @@ pub enum TrimError {
     Pitch { theta_rad: f64, min_abs_rad: f64 },
     /// Net mass sign does not match the glide direction (e.g. buoyant on a dive).
     NetMassSign { m0_kg: f64, theta_rad: f64 },
+    /// The glide at this pitch has no finite state or no finite linearisation (its eigenvalues
+    /// do not converge): constants at the limits of a double.
+    NotFinite { theta_rad: f64, what: &'static str },
 }
 
 impl std::fmt::Display for TrimError {
@@ -45,6 +48,11 @@ impl std::fmt::Display for TrimError {
             TrimError::NetMassSign { m0_kg, theta_rad } => write!(
                 f,
                 "net mass {m0_kg:.4} kg cannot glide at pitch {:.3}° (a dive needs m0 > 0, a climb m0 < 0)",
+                theta_rad.to_degrees()
+            ),
+            TrimError::NotFinite { theta_rad, what } => write!(
+                f,
+                "the steady glide at pitch {:.3}° has {what} (the vehicle constants are beyond what the model computes)",
                 theta_rad.to_degrees()
             ),
         }
@@ -169,7 +177,15 @@ pub fn movable_mass_position_m(p: &Plant, theta: f64, alpha: f64, speed: f64, z_
     -p.r_p3_m * theta.tan() + ((p.m_f3_kg - p.m_f1_kg) * v1 * v3 + m_dl - g * sigma) / (p.m_mm_kg * g * ct)
 }
 
-fn finish(p: &Plant, theta: f64, alpha: f64, speed: f64, m0: f64, engine_state: f64, z_m: f64) -> Trim {
+fn finish(
+    p: &Plant,
+    theta: f64,
+    alpha: f64,
+    speed: f64,
+    m0: f64,
+    engine_state: f64,
+    z_m: f64,
+) -> Result<Trim, TrimError> {
     let r_p1 = movable_mass_position_m(p, theta, alpha, speed, z_m, engine_state);
     let mut t = Trim {
         theta_rad: theta,
@@ -186,9 +202,15 @@ fn finish(p: &Plant, theta: f64, alpha: f64, speed: f64, m0: f64, engine_state: 
         max_abs_eigenvalue: 0.0,
         stable: false,
     };
-    (t.max_real_eigenvalue, t.max_abs_eigenvalue) = eigenvalue_bounds(p, &t);
+    if ![t.alpha_rad, t.speed_m_s, t.m0_kg, t.r_p1_m, t.engine_state].iter().all(|x| x.is_finite()) {
+        return Err(TrimError::NotFinite { theta_rad: theta, what: "no finite state" });
+    }
+    (t.max_real_eigenvalue, t.max_abs_eigenvalue) = eigenvalue_bounds(p, &t).ok_or(TrimError::NotFinite {
+        theta_rad: theta,
+        what: "no finite linearisation (its eigenvalues do not converge)",
+    })?;
     t.stable = t.max_real_eigenvalue < 0.0;
-    t
+    Ok(t)
 }
 
 /// Trim for glide-path angle `xi_rad` at speed `speed_m_s` and depth `z_m` (the Leonard–Graver
@@ -199,7 +221,7 @@ pub fn trim_for_glide(p: &Plant, xi_rad: f64, speed_m_s: f64, z_m: f64) -> Resul
         .ok_or(TrimError::GlideAngle { xi_rad, min_abs_rad: min_glide_angle_rad(h, xi_rad < 0.0) })?;
     let m0 = net_mass_for_speed(h, alpha, speed_m_s, p.g_m_s2, xi_rad < 0.0);
     let es = p.engine_state_for_net_mass(z_m, m0);
-    Ok(finish(p, xi_rad + alpha, alpha, speed_m_s, m0, es, z_m))
+    finish(p, xi_rad + alpha, alpha, speed_m_s, m0, es, z_m)
 }
 
 /// Trim for pitch `theta_rad` with the engine at `engine_state`, at depth `z_m` (the autopilot's
@@ -213,12 +235,14 @@ pub fn trim_for_pitch(p: &Plant, theta_rad: f64, engine_state: f64, z_m: f64) ->
     }
     let speed = speed_for_net_mass(h, alpha, m0, p.g_m_s2);
     let _ = xi;
-    Ok(finish(p, theta_rad, alpha, speed, m0, engine_state, z_m))
+    finish(p, theta_rad, alpha, speed, m0, engine_state, z_m)
 }
 
 /// Largest real part and largest modulus of the eigenvalues of the linearised dynamics about
-/// the trim, with the actuators held at the trim (numerical Jacobian in `theta, q, v1, v3`).
-pub fn eigenvalue_bounds(p: &Plant, t: &Trim) -> (f64, f64) {
+/// the trim, with the actuators held at the trim (numerical Jacobian in `theta, q, v1, v3`); None
+/// when the linearisation is not finite or its eigenvalues do not converge
+/// ([`super::linearisation::eigenvalues`]).
+pub fn eigenvalue_bounds(p: &Plant, t: &Trim) -> Option<(f64, f64)> {
     let cmd = Commands::held(ShifterCommand::Fixed(t.r_p1_m), t.engine_state);
     let speed_scale = t.speed_m_s.max(1e-3);
     let jac = jacobian(
@@ -228,8 +252,8 @@ pub fn eigenvalue_bounds(p: &Plant, t: &Trim) -> (f64, f64) {
         &[Coordinate::Pitch, Coordinate::PitchRate, Coordinate::V1, Coordinate::V3],
         &[1e-6 * 1.0, 1e-6 * 1.0, 1e-6 * speed_scale, 1e-6 * speed_scale],
     );
-    let ev = jac.complex_eigenvalues();
-    (ev.iter().map(|c| c.re).fold(f64::NEG_INFINITY, f64::max), ev.iter().map(|c| c.norm()).fold(0.0, f64::max))
+    let ev = super::linearisation::eigenvalues(jac)?;
+    Some((ev.iter().map(|c| c.re).fold(f64::NEG_INFINITY, f64::max), ev.iter().map(|c| c.norm()).fold(0.0, f64::max)))
 }
 
 #[cfg(test)]

@@ -1,0 +1,40 @@
+//! Every parameter of the Ocean FMU at extreme values (±1e300, ±1e200, ±1e100, ±1e30, its
+//! declared bounds), one at a time, through the C ABI: each initialisation and the first step
+//! return within a few seconds, either OK or with a logged error; and a step that does not
+//! advance time in doubles is refused (docs/fmu/README.md, "Step limits").
+
+#[path = "../../tests/fmi_common/extreme.rs"]
+mod extreme;
+
+use ocean::*;
+
+fn abi() -> extreme::Abi {
+    extreme::Abi {
+        instantiate: fmi2Instantiate,
+        free_instance: fmi2FreeInstance,
+        setup_experiment: fmi2SetupExperiment,
+        enter_initialization_mode: fmi2EnterInitializationMode,
+        exit_initialization_mode: fmi2ExitInitializationMode,
+        set_real: fmi2SetReal,
+        set_integer: fmi2SetInteger,
+        do_step: fmi2DoStep,
+    }
+}
+
+fn resource_uri() -> String {
+    let d = std::env::temp_dir().join("ocean-extreme-values-resources");
+    std::fs::create_dir_all(&d).unwrap();
+    format!("file://{}", d.display())
+}
+
+#[test]
+fn every_parameter_at_extreme_values_initialises_or_fails_within_seconds() {
+    let reports = extreme::check_every_parameter::<OceanSlave>(abi(), &resource_uri(), 1.0);
+    assert!(reports.iter().any(|r| r.outcome == extreme::Outcome::Stepped));
+}
+
+#[test]
+fn a_step_that_does_not_advance_time_is_refused_with_the_resolution() {
+    let r = extreme::step_below_resolution::<OceanSlave>(abi(), &resource_uri());
+    assert!(r.contains("does not advance time") && r.contains("0.0001220703125"), "{r}");
+}
