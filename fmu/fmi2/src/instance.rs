@@ -362,6 +362,13 @@ impl<S: Fmi2Slave> Instance<S> {
         }
         // t + h must be a later double than t: a step below the resolution of time there would
         // not advance the slave's clock (and a host counting steps would believe it had)
+        if !(t + h).is_finite() {
+            return Err(Fail::error(format!(
+                "currentCommunicationPoint + communicationStepSize = {} + {} is not a finite time",
+                fmt_real(t),
+                fmt_real(h)
+            )));
+        }
         if t + h <= t {
             return Err(Fail::error(format!(
                 "communicationStepSize = {} does not advance time from currentCommunicationPoint = {} in double \

@@ -38,3 +38,14 @@ fn a_step_that_does_not_advance_time_is_refused_with_the_resolution() {
     let r = extreme::step_below_resolution::<OceanSlave>(abi(), &resource_uri());
     assert!(r.contains("does not advance time") && r.contains("0.0001220703125"), "{r}");
 }
+
+/// The Ocean FMU has no longest step (its work per step is fixed), but a step whose end is not a
+/// finite time is refused, not stored as the clock.
+#[test]
+fn a_step_whose_end_overflows_is_refused() {
+    let (s, _, msg) = extreme::step_once::<OceanSlave>(abi(), &resource_uri(), &[], 1e308, 1e308);
+    assert_eq!(s, fmi2_export::types::fmi2Error, "{msg}");
+    assert!(msg.contains("1e308 + 1e308 is not a finite time"), "{msg}");
+    let (s, _, msg) = extreme::step_once::<OceanSlave>(abi(), &resource_uri(), &[], 0.0, 1e300);
+    assert_eq!(s, fmi2_export::types::fmi2OK, "{msg}");
+}

@@ -272,6 +272,25 @@ mod tests {
         assert_eq!(s.out.time_s, t);
     }
 
+    /// The plant refuses a step over its longest itself (for callers outside the FMI layer, which
+    /// refuses it first), before any work: the state stays where it was.
+    #[test]
+    fn the_plant_refuses_a_step_over_its_longest_unchanged() {
+        let mut g = Glider::new(&Config::default()).unwrap();
+        assert_eq!(g.max_step_s(), crate::model::MAX_STEP_S);
+        let before = *g.state();
+        let e = g.step(1e308, &Inputs::default()).unwrap_err();
+        assert!(matches!(e, SimError::StepTooLong { dt_s, max_s, .. } if dt_s == 1e308 && max_s == 1e6), "{e}");
+        assert!(e.to_string().contains("step size dt = 1e308 s is longer than the longest step 1e6 s"), "{e}");
+        assert_eq!((g.time_s(), *g.state()), (0.0, before));
+        // RK4 at 1e-3 s: 1e7 substeps are 1e4 s
+        let mut cfg = Config::default();
+        cfg.solver.kind = crate::model::SolverKind::Rk4;
+        cfg.solver.step_s = 1e-3;
+        let g = Glider::new(&cfg).unwrap();
+        assert!((g.max_step_s() - 1e4).abs() < 1e-9, "{}", g.max_step_s());
+    }
+
     /// Leaving the flight envelope fails the step (fmi2Error) with the breach as its message;
     /// the outputs stay at the last communication point.
     #[test]

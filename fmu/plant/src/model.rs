@@ -171,8 +171,8 @@ pub enum SimError {
     BadStep { dt_s: f64 },
     /// A step longer than [`Glider::max_step_s`]: refused before any work, the state unchanged.
     #[error(
-        "step size dt = {dt_s} s is longer than the longest step {max_s} s (at most {MAX_STEP_S} s, and at most \
-         {MAX_SOLVER_STEPS_PER_STEP} solver steps of {solver_step_s} s): split it into shorter steps"
+        "step size dt = {dt_s:e} s is longer than the longest step {max_s:e} s (at most {MAX_STEP_S:e} s, and at \
+         most {MAX_SOLVER_STEPS_PER_STEP} solver steps of {solver_step_s:e} s): split it into shorter steps"
     )]
     StepTooLong { dt_s: f64, max_s: f64, solver_step_s: f64 },
     /// The error-controlled integrator took [`MAX_SOLVER_STEPS_PER_STEP`] steps without reaching

@@ -385,8 +385,8 @@ pub fn flight_check(
     step_s: f64,
     budget: &mut FlightBudget,
 ) -> Result<(), FlightFailure> {
-    // not `>= 0`: a NaN pole is no stable loop
-    if !(d.poles.max_real_1_s < 0.0) {
+    // a NaN pole is no stable loop either
+    if d.poles.max_real_1_s >= 0.0 || d.poles.max_real_1_s.is_nan() {
         return Err(FlightFailure::Unstable(d.poles.max_real_1_s));
     }
     for t in [dive, climb] {

@@ -195,6 +195,9 @@ pub fn run_case(abi: &Abi, guid: &str, resource_uri: &str, case: &Case, step_s: 
     report
 }
 
+/// What a worker runs now (the case's index) and since when.
+type Running = Option<(usize, Instant)>;
+
 /// Runs every case of `S`'s table on `threads` threads; fails naming the case when any call
 /// takes longer than [`CALL_LIMIT_S`] (the watchdog ends the test then), when a status is
 /// neither OK nor a logged error, or when a case is slower than the limit. Returns the reports.
@@ -205,7 +208,7 @@ pub fn check_every_parameter<S: Fmi2Slave>(abi: Abi, resource_uri: &str, step_s:
     let threads = std::thread::available_parallelism().map_or(2, |n| n.get()).clamp(2, 8);
     let next = Arc::new(AtomicUsize::new(0));
     // what each worker runs now, and since when: the watchdog's view
-    let running: Arc<Mutex<Vec<Option<(usize, Instant)>>>> = Arc::new(Mutex::new(vec![None; threads]));
+    let running: Arc<Mutex<Vec<Running>>> = Arc::new(Mutex::new(vec![None; threads]));
     let (tx, rx) = mpsc::channel();
     for w in 0..threads {
         let (cases, next, running, tx) = (cases.clone(), next.clone(), running.clone(), tx.clone());

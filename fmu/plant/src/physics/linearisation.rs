@@ -94,9 +94,9 @@ mod tests {
     use super::*;
     use nalgebra::Matrix4;
 
-    /// A matrix with non-finite or huge entries gives None within the bound (nalgebra's
-    /// unbounded iteration hangs on the first); an ordinary one its eigenvalues, as nalgebra's
-    /// own decomposition gives them.
+    /// A matrix with non-finite entries gives None (nalgebra's unbounded iteration hangs on it),
+    /// and so does one with entries near the largest double (nalgebra's eigenvalues are NaN);
+    /// an ordinary one its eigenvalues, as nalgebra's own decomposition gives them.
     #[test]
     fn eigenvalues_are_bounded_and_agree_with_nalgebra() {
         let m = Matrix4::new(-0.5, 1.0, 0.0, 0.2, -2.0, -0.3, 0.1, 0.0, 0.0, 0.4, -1.0, 0.5, 0.3, 0.0, -0.2, -0.7);
@@ -108,9 +108,10 @@ mod tests {
         assert_eq!(eigenvalues(bad), None);
         bad[(1, 2)] = f64::INFINITY;
         assert_eq!(eigenvalues(bad), None);
-        let huge = m * 1e300;
-        let t0 = std::time::Instant::now();
-        let _ = eigenvalues(huge);
-        assert!(t0.elapsed().as_secs_f64() < 1.0);
+        // finite entries near the largest double: nalgebra's iteration returns NaN eigenvalues
+        let huge = m * 1e307;
+        assert!(huge.iter().all(|x| x.is_finite()));
+        assert!(huge.complex_eigenvalues().iter().any(|c| c.im.is_nan()));
+        assert_eq!(eigenvalues(huge), None);
     }
 }
