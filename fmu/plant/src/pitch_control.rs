@@ -220,8 +220,8 @@ pub fn design_candidates(p: &Plant, trims: &[Trim], n: usize) -> Vec<Design> {
 }
 
 /// The most rounds of the compass search (each improves the cost or halves the step, from 0.25
-/// down to 1e-3; a design takes a few dozen).
-pub const COMPASS_MAX_ROUNDS: usize = 500;
+/// down to 1e-3): the presets' designs take 83 to 229.
+pub const COMPASS_MAX_ROUNDS: usize = 2000;
 
 /// Compass search in the unit box from `x` (cost `c0`): the best point and its cost, after at
 /// most [`COMPASS_MAX_ROUNDS`] rounds.
