@@ -40,6 +40,12 @@ impl ArchiveLimits {
 pub enum ArchiveError {
     #[error("FMU file {path} not found")]
     Missing { path: PathBuf },
+    #[error("FMU {path} is a folder, not an .fmu file (a zip archive); give the path of the .fmu file")]
+    Folder { path: PathBuf },
+    #[error("FMU {path} is a {kind}, not an .fmu file (a zip archive)")]
+    NotAFile { path: PathBuf, kind: &'static str },
+    #[error("FMU {path} cannot exist: {file} is a file, not a folder")]
+    UnderAFile { path: PathBuf, file: PathBuf },
     #[error("cannot read FMU {path}: {source}")]
     Io { path: PathBuf, source: io::Error },
     #[error("FMU {path} is not a valid zip archive: {source}")]
@@ -81,10 +87,43 @@ fn is_symlink_mode(mode: Option<u32>) -> bool {
     mode.is_some_and(|m| m & 0o170000 == 0o120000)
 }
 
+/// Is `fmu` a regular file (after symbolic links)? A folder, a device, a pipe or a socket is
+/// refused by what it is (a pipe is never opened: that could block), a path under a file by the
+/// file.
+fn check_regular_file(fmu: &Path) -> Result<(), ArchiveError> {
+    use std::os::unix::fs::FileTypeExt;
+    let path = fmu.to_path_buf();
+    let meta = match fs::metadata(fmu) {
+        Ok(m) => m,
+        Err(e) if e.kind() == io::ErrorKind::NotFound => return Err(ArchiveError::Missing { path }),
+        Err(e) if e.kind() == io::ErrorKind::NotADirectory => {
+            let file = fmu.ancestors().skip(1).find(|a| a.is_file()).unwrap_or(fmu).to_path_buf();
+            return Err(ArchiveError::UnderAFile { path, file });
+        }
+        Err(source) => return Err(ArchiveError::Io { path, source }),
+    };
+    let t = meta.file_type();
+    let kind = if t.is_file() {
+        return Ok(());
+    } else if t.is_dir() {
+        return Err(ArchiveError::Folder { path });
+    } else if t.is_block_device() || t.is_char_device() {
+        "device"
+    } else if t.is_fifo() {
+        "named pipe"
+    } else if t.is_socket() {
+        "socket"
+    } else {
+        "special file"
+    };
+    Err(ArchiveError::NotAFile { path, kind })
+}
+
 /// Extracts `fmu` into `dest` (created if missing). On error, what was extracted stays in `dest`
 /// (the caller owns that folder and removes it).
 pub fn extract(fmu: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), ArchiveError> {
     let io_err = |source| ArchiveError::Io { path: fmu.to_path_buf(), source };
+    check_regular_file(fmu)?;
     let file = match fs::File::open(fmu) {
         Ok(f) => f,
         Err(e) if e.kind() == io::ErrorKind::NotFound => return Err(ArchiveError::Missing { path: fmu.to_path_buf() }),
