@@ -64,7 +64,7 @@ fn workers_write_what_an_in_process_run_writes() {
         assert!(x == y, "{name} differs between an in-process and an isolated run");
     }
     let summary = String::from_utf8_lossy(&fb.iter().find(|f| f.0 == "summary.csv").unwrap().1).into_owned();
-    assert!(summary.lines().skip(1).all(|l| l.contains(",stop_time,0.6000000000000001,6,")), "{summary}");
+    assert!(summary.lines().skip(1).all(|l| l.contains(",stop_time,0.6,6,")), "{summary}");
 }
 
 const FAULTS: [(i64, &str); 6] = [

@@ -88,6 +88,12 @@ pub struct ScalarVariable {
     pub unit: Option<String>,
     pub display_unit: Option<String>,
     pub start: Option<String>,
+    /// Declared `min` and `max` (the variable's own, or its declared type's), for Real, Integer
+    /// and Enumeration variables.
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// The items (name, value) of an Enumeration variable's declared type; empty otherwise.
+    pub items: Vec<(String, i64)>,
 }
 
 impl ScalarVariable {
@@ -126,6 +132,10 @@ pub struct SimpleType {
     pub base: VarType,
     pub unit: Option<String>,
     pub display_unit: Option<String>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// An Enumeration type's items: (name, value).
+    pub items: Vec<(String, i64)>,
 }
 
 #[derive(Debug, Clone)]
@@ -178,6 +188,8 @@ impl ModelDescription {
         let mut units = Vec::new();
         let mut types = BTreeMap::new();
         let mut pending_type: Option<String> = None;
+        // The Enumeration type whose items are being read.
+        let mut enumeration: Option<String> = None;
         let mut default_experiment = DefaultExperiment::default();
         let mut variables: Vec<ScalarVariable> = Vec::new();
         let mut pending_var: Option<BTreeMap<String, String>> = None;
@@ -245,12 +257,26 @@ impl ModelDescription {
                         types.insert(
                             n.clone(),
                             SimpleType {
-                                name: n,
+                                name: n.clone(),
                                 base,
                                 unit: a.get("unit").cloned(),
                                 display_unit: a.get("displayUnit").cloned(),
+                                min: num("min")?,
+                                max: num("max")?,
+                                items: Vec::new(),
                             },
                         );
+                        enumeration = (base == VarType::Enumeration).then_some(n);
+                    }
+                }
+                (Some(b"Enumeration"), b"Item") if stack.len() >= 2 && stack[stack.len() - 2] == b"SimpleType" => {
+                    let item = a.get("name").cloned().unwrap_or_default();
+                    let value = a
+                        .get("value")
+                        .and_then(|v| v.trim().parse::<i64>().ok())
+                        .ok_or_else(|| invalid(format!("enumeration item {item:?} has no integer value")))?;
+                    if let Some(t) = enumeration.as_ref().and_then(|n| types.get_mut(n)) {
+                        t.items.push((item, value));
                     }
                 }
                 (Some(b"fmiModelDescription"), b"DefaultExperiment") => {
@@ -306,6 +332,12 @@ impl ModelDescription {
                                 .get("displayUnit")
                                 .cloned()
                                 .or_else(|| dt.and_then(|t| t.display_unit.clone())),
+                            min: num("min")?.or_else(|| dt.and_then(|t| t.min)),
+                            max: num("max")?.or_else(|| dt.and_then(|t| t.max)),
+                            items: match (var_type, dt) {
+                                (VarType::Enumeration, Some(t)) => t.items.clone(),
+                                _ => Vec::new(),
+                            },
                             declared_type,
                             start: a.get("start").cloned(),
                         });

@@ -2,12 +2,13 @@
 //! zipped rows (innermost). Deterministic: only Vecs, in file order. Stable case ids.
 use super::model::Value;
 
-/// One assignment of the matrix, still by name (validated later).
-pub type Row = Vec<(String, Value)>;
+/// One assignment of the matrix, still by name (validated later); `V` is the value (with what
+/// the caller keeps of it, e.g. its place in the file).
+pub type Row<V = Value> = Vec<(String, V)>;
 
 /// Cartesian product of `axes`, the first axis varying slowest.
-pub fn product(axes: &[(String, Vec<Value>)]) -> Vec<Row> {
-    let mut rows: Vec<Row> = vec![Vec::new()];
+pub fn product<V: Clone>(axes: &[(String, Vec<V>)]) -> Vec<Row<V>> {
+    let mut rows: Vec<Row<V>> = vec![Vec::new()];
     for (name, values) in axes {
         let mut next = Vec::with_capacity(rows.len() * values.len());
         for r in &rows {
@@ -23,7 +24,7 @@ pub fn product(axes: &[(String, Vec<Value>)]) -> Vec<Row> {
 }
 
 /// Rows of equal-length axes taken together; `None` if the lengths differ.
-pub fn zip(axes: &[(String, Vec<Value>)]) -> Option<Vec<Row>> {
+pub fn zip<V: Clone>(axes: &[(String, Vec<V>)]) -> Option<Vec<Row<V>>> {
     let Some(n) = axes.first().map(|a| a.1.len()) else {
         return Some(vec![Vec::new()]);
     };

@@ -5,6 +5,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord, clippy::result_large_err)]
 
 pub mod expand;
+pub mod grid;
 pub mod model;
 pub mod validate;
 
@@ -340,6 +341,58 @@ pub const MAX_TIMEOUT_S: f64 = 1e9;
 /// runner's own process cannot start; above 2^40 MiB (1 EiB) is no limit at all.
 pub const MEMORY_LIMIT_MB: (f64, f64) = (16.0, 1_099_511_627_776.0);
 
+/// The most cases a plan may have unless the scenario's `max_cases` says otherwise: a plan of
+/// 100,000 cases takes about 0.12 GB and 5 s to make, one of a million 1.4 GB and 47 s, in the
+/// runner and again in each case worker (docs/reliability.md, "Plans and time grids").
+pub const DEFAULT_MAX_CASES: u64 = 100_000;
+/// The highest `max_cases` a scenario may set.
+pub const MAX_CASES_CEILING: u64 = 1 << 32;
+/// The most communication steps per case unless the scenario's `max_steps` says otherwise.
+pub const DEFAULT_MAX_STEPS: u64 = 1_000_000_000;
+/// The highest `max_steps` a scenario may set (2^53: `k step` stays exact in `k`).
+pub const MAX_STEPS_CEILING: u64 = 1 << 53;
+
+/// A limit the scenario may set (`max_cases`, `max_steps`): its value, or `default`; a value
+/// outside 1 ..= the ceiling is an issue (and the default is used).
+fn limit(given: &Option<serde_saphyr::Spanned<i64>>, key: &str, default: u64, issues: &mut Vec<Issue>) -> u64 {
+    let ceiling = if key == "max_cases" { MAX_CASES_CEILING } else { MAX_STEPS_CEILING };
+    match given {
+        None => default,
+        Some(v) if v.value >= 1 && v.value as u64 <= ceiling => v.value as u64,
+        Some(v) => {
+            issues.push(issue_at(v, format!("{key} must be a whole number from 1 to {ceiling}, got {}", v.value)));
+            default
+        }
+    }
+}
+
+/// The number of cases of a matrix: named cases x the product axes' lengths x zipped rows, or
+/// `None` if it does not fit in 64 bits.
+fn case_count<V>(named: usize, product: &[(String, Vec<V>)], zipped: usize) -> Option<u64> {
+    let mut n = (named as u64).checked_mul(zipped as u64)?;
+    for (_, values) in product {
+        n = n.checked_mul(values.len() as u64)?;
+    }
+    Some(n)
+}
+
+/// Where a value of the scenario came from: line and column, and the part (`parameters`,
+/// `matrix.product`, ...).
+struct Place {
+    line: u64,
+    column: u64,
+    role: String,
+}
+
+/// A value outside its variable's declared range, at `place` (in `places`): the first case that
+/// has it, how many cases do, and what is wrong.
+struct OutOfRange {
+    place: usize,
+    case: String,
+    cases: usize,
+    message: String,
+}
+
 fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Plan, PlanError> {
     let md = model.description();
     let mut issues: Vec<Issue> = Vec::new();
@@ -376,21 +429,37 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
             1.0
         }
     };
-    if !(stop_time > start_time) || !start_time.is_finite() || !stop_time.is_finite() {
-        issues.push(no_loc(format!("stop_time ({stop_time}) must be after start_time ({start_time})")));
-    }
-    let n_steps = (stop_time - start_time) / step;
-    if !md.co_simulation.can_handle_variable_communication_step_size
-        && (n_steps - n_steps.round()).abs() > 1e-9 * n_steps.max(1.0)
-    {
-        let m = format!(
+    let step_issue = |m: String| match &file.step {
+        Some(sp) => issue_at(sp, m),
+        None => no_loc(m),
+    };
+    let max_steps = limit(&file.max_steps, "max_steps", DEFAULT_MAX_STEPS, &mut issues);
+    // The grid every case walks (and its step count), planned once; `None` if it cannot be.
+    let time_grid = match grid::Grid::new(start_time, stop_time, step) {
+        Ok(g) if g.steps > max_steps => {
+            issues.push(step_issue(format!(
+                "(stop_time - start_time) / step = ({stop_time} - {start_time}) / {step} is {} communication steps, \
+                 more than max_steps ({max_steps}); set max_steps (up to {MAX_STEPS_CEILING}) to plan more",
+                g.steps
+            )));
+            None
+        }
+        Ok(g) => Some(g),
+        Err(grid::GridError::Bounds { .. }) => {
+            issues.push(no_loc(format!("stop_time ({stop_time}) must be after start_time ({start_time})")));
+            None
+        }
+        Err(e) => {
+            issues.push(step_issue(e.to_string()));
+            None
+        }
+    };
+    let n_steps = time_grid.map_or(0, |g| g.steps);
+    if !md.co_simulation.can_handle_variable_communication_step_size && time_grid.is_some_and(|g| !g.whole) {
+        issues.push(step_issue(format!(
             "the FMU cannot handle variable communication step sizes (canHandleVariableCommunicationStepSize is false), so stop_time - start_time ({}) must be a whole multiple of step ({step})",
             stop_time - start_time
-        );
-        issues.push(match &file.step {
-            Some(sp) => issue_at(sp, m),
-            None => no_loc(m),
-        });
+        )));
     }
     let output_every = match &file.output_interval {
         None => 1,
@@ -490,8 +559,17 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
         }
     }
 
-    // Values before initialisation.
-    let resolve_set = |map: &model::SpannedMap<Value>, role: &str, issues: &mut Vec<Issue>| -> Vec<(String, Value)> {
+    // Values before initialisation, each with the place it came from (an index into `places`).
+    let mut places: Vec<Place> = Vec::new();
+    let mut place = |line: u64, column: u64, role: &str| -> usize {
+        places.push(Place { line, column, role: role.to_string() });
+        places.len() - 1
+    };
+    let resolve_set = |map: &model::SpannedMap<Value>,
+                       role: &str,
+                       issues: &mut Vec<Issue>,
+                       place: &mut dyn FnMut(u64, u64, &str) -> usize|
+     -> Vec<(String, (Value, usize))> {
         let mut out = Vec::new();
         for (n, v) in &map.0 {
             match lookup(md, n, role) {
@@ -503,7 +581,9 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
                     } else if let Err(m) = validate::typed(var, v) {
                         issues.push(issue_at(n, format!("in {role}: {m}")));
                     } else {
-                        out.push((n.value.clone(), v.clone()));
+                        // A scalar value is on its key's line.
+                        let at = place(n.referenced.line(), n.referenced.column(), role);
+                        out.push((n.value.clone(), (v.clone(), at)));
                     }
                 }
                 Err(i) => issues.push(i),
@@ -511,44 +591,51 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
         }
         out
     };
-    let base = resolve_set(&file.parameters, "parameters", &mut issues);
-    let axes =
-        |map: &model::SpannedMap<Vec<Value>>, role: &str, issues: &mut Vec<Issue>| -> Vec<(String, Vec<Value>)> {
-            let mut out = Vec::new();
-            for (n, values) in &map.0 {
-                match lookup(md, n, role) {
-                    Ok((i, var)) => {
-                        if let Some(m) = driven(i, role) {
-                            issues.push(issue_at(n, m));
-                            continue;
-                        }
-                        if let Err(m) = validate::check_settable_at_start(var) {
-                            issues.push(issue_at(n, format!("in {role}: {m}")));
-                            continue;
-                        }
-                        if values.is_empty() {
-                            issues.push(issue_at(n, format!("in {role}: axis '{}' has no values", n.value)));
-                            continue;
-                        }
-                        let mut ok = true;
-                        for v in values {
-                            if let Err(m) = validate::typed(var, v) {
-                                issues.push(issue_at(n, format!("in {role}: {m}")));
-                                ok = false;
-                                break;
-                            }
-                        }
-                        if ok {
-                            out.push((n.value.clone(), values.clone()));
+    let base = resolve_set(&file.parameters, "parameters", &mut issues, &mut place);
+    let axes = |map: &model::SpannedMap<Vec<serde_saphyr::Spanned<Value>>>,
+                role: &str,
+                issues: &mut Vec<Issue>,
+                place: &mut dyn FnMut(u64, u64, &str) -> usize|
+     -> Vec<(String, Vec<(Value, usize)>)> {
+        let mut out = Vec::new();
+        for (n, values) in &map.0 {
+            match lookup(md, n, role) {
+                Ok((i, var)) => {
+                    if let Some(m) = driven(i, role) {
+                        issues.push(issue_at(n, m));
+                        continue;
+                    }
+                    if let Err(m) = validate::check_settable_at_start(var) {
+                        issues.push(issue_at(n, format!("in {role}: {m}")));
+                        continue;
+                    }
+                    if values.is_empty() {
+                        issues.push(issue_at(n, format!("in {role}: axis '{}' has no values", n.value)));
+                        continue;
+                    }
+                    let mut ok = true;
+                    for v in values {
+                        if let Err(m) = validate::typed(var, &v.value) {
+                            issues.push(issue_at(v, format!("in {role}: {m}")));
+                            ok = false;
+                            break;
                         }
                     }
-                    Err(i) => issues.push(i),
+                    if ok {
+                        let values = values
+                            .iter()
+                            .map(|v| (v.value.clone(), place(v.referenced.line(), v.referenced.column(), role)))
+                            .collect();
+                        out.push((n.value.clone(), values));
+                    }
                 }
+                Err(i) => issues.push(i),
             }
-            out
-        };
-    let product_axes = axes(&file.matrix.product, "matrix.product", &mut issues);
-    let zip_axes = axes(&file.matrix.zip, "matrix.zip", &mut issues);
+        }
+        out
+    };
+    let product_axes = axes(&file.matrix.product, "matrix.product", &mut issues, &mut place);
+    let zip_axes = axes(&file.matrix.zip, "matrix.zip", &mut issues, &mut place);
     for (n, _) in &file.matrix.zip.0 {
         if file.matrix.product.0.iter().any(|(p, _)| p.value == n.value) {
             issues.push(issue_at(n, format!("'{}' is both a product axis and a zip axis", n.value)));
@@ -563,17 +650,37 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
         }
     };
     // (case name, its assignments)
-    type Named = (Option<String>, Vec<(String, Value)>);
+    type Named = (Option<String>, Vec<(String, (Value, usize))>);
     let mut named: Vec<Named> = Vec::new();
     for c in &file.matrix.cases {
         if named.iter().any(|(n, _)| n.as_deref() == Some(c.name.value.as_str())) {
             issues.push(issue_at(&c.name, format!("duplicate case name '{}'", c.name.value)));
         }
-        let set = resolve_set(&c.set, &format!("matrix.cases '{}'", c.name.value), &mut issues);
+        let set = resolve_set(&c.set, &format!("matrix.cases '{}'", c.name.value), &mut issues, &mut place);
         named.push((Some(c.name.value.clone()), set));
     }
     if named.is_empty() {
         named.push((None, Vec::new()));
+    }
+    // The case count, before a case is made (a matrix of a few lines can describe more cases
+    // than memory holds).
+    let max_cases = limit(&file.max_cases, "max_cases", DEFAULT_MAX_CASES, &mut issues);
+    let count = case_count(named.len(), &product_axes, zipped.len());
+    if count.is_none_or(|n| n > max_cases) {
+        let mut factors: Vec<String> =
+            product_axes.iter().map(|(n, v)| format!("matrix.product '{n}' ({} values)", v.len())).collect();
+        if !zip_axes.is_empty() {
+            factors.push(format!("matrix.zip ({} rows)", zipped.len()));
+        }
+        if !file.matrix.cases.is_empty() {
+            factors.push(format!("matrix.cases ({} named cases)", named.len()));
+        }
+        let product = count.map_or_else(|| format!("more than {}", u64::MAX), |n| n.to_string());
+        issues.push(no_loc(format!(
+            "the matrix has {product} cases ({}), more than max_cases ({max_cases}); set max_cases (up to \
+             {MAX_CASES_CEILING}) to plan more, or shard the study into several scenarios",
+            factors.join(" x ")
+        )));
     }
 
     // Events and inputs.
@@ -590,7 +697,10 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
                     issues.push(issue_at(n, driven(i, "events").unwrap_or_default()))
                 }
                 Ok((i, var)) => match validate::check_settable_in_run(var).and_then(|_| validate::typed(var, v)) {
-                    Ok(value) => set.push(Assignment { var: i, name: var.name.clone(), value }),
+                    Ok(value) => match validate::check_range(var, &value) {
+                        Ok(()) => set.push(Assignment { var: i, name: var.name.clone(), value }),
+                        Err(m) => issues.push(issue_at(n, format!("in events (t = {t} s): every case: {m}"))),
+                    },
                     Err(m) => issues.push(issue_at(n, format!("in events: {m}"))),
                 },
                 Err(i) => issues.push(i),
@@ -622,6 +732,10 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
                             var.name
                         ),
                     ));
+                } else if let Some((m, p)) =
+                    points.iter().find_map(|p| validate::check_range(var, &Typed::Real(p[1])).err().map(|m| (m, p)))
+                {
+                    issues.push(issue_at(n, format!("in inputs (the point at t = {} s): every case: {m}", p[0])));
                 } else {
                     inputs.push(InputTable {
                         var: i,
@@ -638,12 +752,8 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
     if let Some(w) = &model.wiring {
         // An instance that steps every d-th point ends its last macro step at the stop time.
         for (spec, m) in w.instances.iter().zip(&model.members) {
-            let d = spec.step_multiple as f64;
             let fixed = !m.fmu.description.co_simulation.can_handle_variable_communication_step_size;
-            if fixed
-                && spec.step_multiple > 1
-                && ((n_steps / d) - (n_steps / d).round()).abs() > 1e-9 * n_steps.max(1.0)
-            {
+            if fixed && spec.step_multiple > 1 && n_steps > 0 && !n_steps.is_multiple_of(spec.step_multiple) {
                 issues.push(no_loc(format!(
                     "instance '{}' cannot handle variable communication step sizes, so the {n_steps} communication \
                      steps must be a whole multiple of its step_multiple {}",
@@ -657,19 +767,25 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
         return Err(PlanError::Invalid { path: path.to_path_buf(), issues });
     }
 
-    // Expansion: named cases x product x zip; base < axes < named overrides.
+    // Expansion: named cases x product x zip; base < axes < named overrides. Each value is
+    // checked against the variable's declared range once it is a case's: one message per place
+    // in the file, naming the first case that has it.
     let rows = expand::product(&product_axes);
     let mut cases = Vec::new();
     let mut parameter_columns: Vec<String> = Vec::new();
+    let mut out_of_range: Vec<OutOfRange> = Vec::new();
     for (name, overrides) in &named {
         for prow in &rows {
             for zrow in &zipped {
                 let mut a: Vec<(String, Value)> = Vec::new();
-                for (k, v) in base.iter().chain(prow).chain(zrow).chain(overrides) {
-                    if let Some(slot) = a.iter_mut().find(|(n, _)| n == k) {
-                        slot.1 = v.clone();
+                let mut from: Vec<usize> = Vec::new();
+                for (k, (v, at)) in base.iter().chain(prow).chain(zrow).chain(overrides) {
+                    if let Some(j) = a.iter().position(|(n, _)| n == k) {
+                        a[j].1 = v.clone();
+                        from[j] = *at;
                     } else {
                         a.push((k.clone(), v.clone()));
+                        from.push(*at);
                     }
                 }
                 for (k, _) in &a {
@@ -679,20 +795,40 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
                 }
                 let index = cases.len();
                 let id = expand::case_id(index, name.as_deref(), &a);
-                let assignments = a
-                    .iter()
-                    .map(|(k, v)| {
-                        let var = md.variables.iter().position(|x| &x.name == k).expect("validated");
-                        Assignment {
-                            var,
-                            name: k.clone(),
-                            value: validate::typed(&md.variables[var], v).expect("validated"),
+                let mut assignments = Vec::with_capacity(a.len());
+                for ((k, v), at) in a.iter().zip(from) {
+                    let var = md.variables.iter().position(|x| &x.name == k).expect("validated");
+                    let value = validate::typed(&md.variables[var], v).expect("validated");
+                    if let Err(message) = validate::check_range(&md.variables[var], &value) {
+                        match out_of_range.iter_mut().find(|o| o.place == at) {
+                            Some(o) => o.cases += 1,
+                            None => out_of_range.push(OutOfRange { place: at, case: id.clone(), cases: 1, message }),
                         }
-                    })
-                    .collect();
+                    }
+                    assignments.push(Assignment { var, name: k.clone(), value });
+                }
                 cases.push(Case { index, id, name: name.clone(), assignments });
             }
         }
+    }
+    if !out_of_range.is_empty() {
+        let total = cases.len();
+        let issues = out_of_range
+            .into_iter()
+            .map(|o| {
+                let p = &places[o.place];
+                let more = match o.cases {
+                    1 => String::new(),
+                    n => format!(" and {} more of the {total} cases", n - 1),
+                };
+                Issue {
+                    line: p.line,
+                    column: p.column,
+                    message: format!("in {}: case {}{more}: {}", p.role, o.case, o.message),
+                }
+            })
+            .collect();
+        return Err(PlanError::Invalid { path: path.to_path_buf(), issues });
     }
     let fingerprint =
         format!("{:016x}", expand::fnv1a64(format!("{}\n{}\n{}", text, md.guid, env!("CARGO_PKG_VERSION")).as_bytes()));

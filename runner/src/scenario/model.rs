@@ -132,12 +132,13 @@ pub struct NamedCase {
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Matrix {
-    /// Cartesian product of these axes, the first one varying slowest.
+    /// Cartesian product of these axes, the first one varying slowest (each value keeps its
+    /// place in the file, for a message about it).
     #[serde(default)]
-    pub product: SpannedMap<Vec<Value>>,
+    pub product: SpannedMap<Vec<Spanned<Value>>>,
     /// Axes of equal length taken together, row by row (innermost).
     #[serde(default)]
-    pub zip: SpannedMap<Vec<Value>>,
+    pub zip: SpannedMap<Vec<Spanned<Value>>>,
     /// Named cases, each with its own overrides (outermost).
     #[serde(default)]
     pub cases: Vec<NamedCase>,
@@ -213,6 +214,12 @@ pub struct ScenarioFile {
     pub stop_time: Option<f64>,
     /// Communication step, s (default: the FMU's DefaultExperiment stepSize).
     pub step: Option<Spanned<f64>>,
+    /// The most communication steps a case may take, (stop_time - start_time) / step (default
+    /// 1e9; at most 2^53): a plan above it is refused.
+    pub max_steps: Option<Spanned<i64>>,
+    /// The most cases the matrix may expand to (default 100,000; at most 2^32): a plan above it
+    /// is refused before a case is made.
+    pub max_cases: Option<Spanned<i64>>,
     /// Output interval, s: a multiple of `step` (default: `step`).
     pub output_interval: Option<Spanned<f64>>,
     /// Variables recorded (default: every causality="output" variable).

@@ -116,3 +116,36 @@ fn settable(var: &ScalarVariable, state: fmi2::MachineState, what: &str) -> Resu
         Some(why) => Err(format!("'{}' cannot {what}: {why}", var.name)),
     }
 }
+
+/// Is `value` inside what the model description declares for `var`: its `min` and `max`, and
+/// for an Enumeration the values of its type's items?
+pub fn check_range(var: &ScalarVariable, value: &Typed) -> Result<(), String> {
+    let x = match value {
+        Typed::Real(r) => *r,
+        Typed::Integer(i) => *i as f64,
+        Typed::Boolean(_) | Typed::String(_) => return Ok(()),
+    };
+    let shown = crate::sim::case::value_text(value);
+    if !var.items.is_empty() && !var.items.iter().any(|(_, v)| *v as f64 == x) {
+        let items: Vec<String> = var.items.iter().map(|(n, v)| format!("{v} ({n})")).collect();
+        return Err(format!(
+            "'{}' = {shown} is not a value of its enumeration type '{}'; allowed: {}",
+            var.name,
+            var.declared_type.as_deref().unwrap_or(""),
+            items.join(", ")
+        ));
+    }
+    // Written so that a NaN is outside any declared bound.
+    let below = var.min.is_some_and(|m| !(x >= m));
+    let above = var.max.is_some_and(|m| !(x <= m));
+    if below || above {
+        let bound = |b: Option<f64>| b.map_or_else(|| "none".to_string(), |b| format!("{b}"));
+        return Err(format!(
+            "'{}' = {shown} is outside its declared range: min {}, max {} (the model description's)",
+            var.name,
+            bound(var.min),
+            bound(var.max)
+        ));
+    }
+    Ok(())
+}

@@ -11,6 +11,7 @@ use std::time::Instant;
 use super::mcap_out::McapRecorder;
 use super::record::{slots, storage_full, Outcome, Point, RecordError, Recorder, Sample, Slot};
 use crate::fmu::{FmiError, Instance, Simulator, VarType};
+use crate::scenario::grid::{Grid, GridError};
 use crate::scenario::{Assignment, Case, MetricKind, Plan, Typed};
 use crate::system::master::Master;
 use crate::system::Loaded;
@@ -287,8 +288,29 @@ impl End {
 #[derive(Debug)]
 enum Failure {
     Fmi(FmiError),
-    Nan { variable: String, time: f64 },
-    Timeout { limit_s: f64, time: f64 },
+    NonFinite {
+        variable: String,
+        time: f64,
+        value: f64,
+    },
+    Grid(GridError),
+    /// The step from point `step` at `time` would not advance time (to `next`).
+    Stalled {
+        step: u64,
+        time: f64,
+        next: f64,
+    },
+    /// The loop ended before the grid's end.
+    Short {
+        steps: u64,
+        planned: u64,
+        time: f64,
+        stop: f64,
+    },
+    Timeout {
+        limit_s: f64,
+        time: f64,
+    },
     Io(RecordError),
     Cancelled,
 }
@@ -297,7 +319,19 @@ impl std::fmt::Display for Failure {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Failure::Fmi(e) => write!(f, "{e}"),
-            Failure::Nan { variable, time } => write!(f, "output '{variable}' is NaN at t = {time} s"),
+            Failure::NonFinite { variable, time, value } => {
+                write!(f, "output '{variable}' is {value} at t = {time} s (outputs must be finite numbers)")
+            }
+            Failure::Grid(e) => write!(f, "{e}"),
+            Failure::Stalled { step, time, next } => write!(
+                f,
+                "step {step} from t = {time} s to {next} s does not advance time in doubles; the case cannot reach \
+                 its stop time"
+            ),
+            Failure::Short { steps, planned, time, stop } => write!(
+                f,
+                "the run ended after {steps} of its {planned} steps at t = {time} s, not at stop_time {stop} s"
+            ),
             Failure::Timeout { limit_s, time } => {
                 write!(f, "timeout: the case took longer than {limit_s} s of wall clock (reached t = {time} s)")
             }
@@ -325,7 +359,8 @@ struct Progress {
     metrics: Metrics,
 }
 
-/// One communication point: NaN check, metrics, then the recorder.
+/// One communication point: every Real output read must be finite (NaN and ±inf fail the case,
+/// with the variable, the time and the value), then metrics, then the recorder.
 fn record(
     plan: &Plan,
     readers: &Readers,
@@ -336,8 +371,9 @@ fn record(
 ) -> Result<(), Failure> {
     for (i, r) in plan.recorded.iter().enumerate() {
         if let Slot::Real(j) = readers.slots[i] {
-            if sample.reals[j].is_nan() {
-                return Err(Failure::Nan { variable: r.name.clone(), time: at.time });
+            let value = sample.reals[j];
+            if !value.is_finite() {
+                return Err(Failure::NonFinite { variable: r.name.clone(), time: at.time, value });
             }
         }
     }
@@ -347,10 +383,12 @@ fn record(
 }
 
 /// The step loop. Mirrors fmpy's Co-Simulation master: communication points
-/// `t_k = start + k*step` (computed, not accumulated), step sizes `t_{k+1} - t_k`, a last short
-/// step to stop_time if the FMU accepts variable steps, end when `t >= stop` (or within 1e-9
-/// relative of it). An FMU that ends the simulation itself (fmi2Discard with fmi2Terminated)
-/// is sampled once more at fmi2LastSuccessfulTime if that is past the step's start.
+/// `t_k = start + k*step` (computed, not accumulated) of the plan's [`Grid`], step sizes
+/// `t_{k+1} - t_k`, the last one ending at the stop time (a short one if the FMU accepts
+/// variable steps). It ends after the grid's step count, at the stop time; a step that would
+/// not advance time fails the case. An FMU that ends the simulation itself (fmi2Discard with
+/// fmi2Terminated) is sampled once more at fmi2LastSuccessfulTime if that is past the step's
+/// start.
 fn simulate(
     inst: &mut impl Simulator,
     plan: &Plan,
@@ -359,15 +397,13 @@ fn simulate(
     cancel: &AtomicBool,
     p: &mut Progress,
 ) -> Result<End, Failure> {
-    let t0 = plan.start_time;
-    let stop = plan.stop_time;
-    let h = plan.step;
+    let grid = Grid::new(plan.start_time, plan.stop_time, plan.step).map_err(Failure::Grid)?;
+    let (t0, stop) = (grid.start_s, grid.stop_s);
     let wall = Instant::now();
     let readers = Readers::new(plan);
     let mut sample = readers.sample();
     let input_vrs: Vec<u32> = plan.inputs.iter().map(|i| i.value_reference).collect();
     let mut input_vals = vec![0.0; input_vrs.len()];
-    let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs());
 
     inst.setup_experiment(None, t0, Some(stop))?;
     set_values(inst, plan, &case.assignments)?;
@@ -379,12 +415,8 @@ fn simulate(
     readers.read(inst, &mut sample)?;
     record(plan, &readers, Point { time: t0, step: 0, edge: true }, &sample, recorder, &mut p.metrics)?;
     p.time = t0;
-    let mut t = t0;
-    let mut k: u64 = 0;
-    loop {
-        if t > stop || close(t, stop) {
-            return Ok(End::Stop);
-        }
+    for k in 0..grid.steps {
+        let t = grid.time(k);
         if cancel.load(Ordering::Relaxed) {
             return Err(Failure::Cancelled);
         }
@@ -393,19 +425,16 @@ fn simulate(
                 return Err(Failure::Timeout { limit_s: limit.as_secs_f64(), time: t });
             }
         }
-        while next_event < plan.events.len()
-            && (plan.events[next_event].time <= t || close(plan.events[next_event].time, t))
-        {
+        while next_event < plan.events.len() && grid.at_or_before(plan.events[next_event].time, t) {
             set_values(inst, plan, &plan.events[next_event].set)?;
             next_event += 1;
         }
         if !plan.inputs.is_empty() {
             apply_inputs(inst, plan, t, &input_vrs, &mut input_vals)?;
         }
-        let mut next = t0 + (k + 1) as f64 * h;
-        let last = next > stop && !close(next, stop);
-        if last {
-            next = stop; // validation refused this case for fixed-step FMUs
+        let next = grid.time(k + 1);
+        if !(next > t) {
+            return Err(Failure::Stalled { step: k, time: t, next });
         }
         match inst.do_step(t, next - t) {
             Ok(()) => {}
@@ -414,26 +443,29 @@ fn simulate(
                 // fmpy does, the outputs at fmi2LastSuccessfulTime are the last sample, when the
                 // FMU got past t (one that refused the step is still at t, sampled already).
                 let reached = inst.last_successful_time()?;
-                if reached > t && (reached <= next || close(reached, next)) {
-                    k += 1;
+                if reached > t && grid.at_or_before(reached, next) {
                     p.time = reached;
-                    p.steps = k;
+                    p.steps = k + 1;
                     readers.read(inst, &mut sample)?;
-                    let at = Point { time: reached, step: k, edge: true };
+                    let at = Point { time: reached, step: k + 1, edge: true };
                     record(plan, &readers, at, &sample, recorder, &mut p.metrics)?;
                 }
                 return Ok(End::Terminated);
             }
             Err(e) => return Err(e.into()),
         }
-        k += 1;
-        t = next;
-        p.time = t;
-        p.steps = k;
+        p.time = next;
+        p.steps = k + 1;
         readers.read(inst, &mut sample)?;
-        let at = Point { time: t, step: k, edge: last || close(t, stop) || t > stop };
+        let at = Point { time: next, step: k + 1, edge: k + 1 == grid.steps };
         record(plan, &readers, at, &sample, recorder, &mut p.metrics)?;
     }
+    // The loop's own count and the last point of the grid: a run that did not get there is
+    // not at its stop time, whatever its time says.
+    if p.steps != grid.steps || p.time != stop {
+        return Err(Failure::Short { steps: p.steps, planned: grid.steps, time: p.time, stop });
+    }
+    Ok(End::Stop)
 }
 
 /// What [`run`] reached: how the run ended, how far it got (`None`: it never started stepping)
@@ -456,7 +488,11 @@ fn run(
     let unstarted = |e: FmiError| Ran { end: Err(e.into()), progress: None, recorded: false };
     match (plan.model.composite(), &plan.model.wiring) {
         (Some(composite), Some(wiring)) => {
-            match Master::new(composite, wiring, lib, plan.step, &recorded_types(plan)) {
+            let grid = match Grid::new(plan.start_time, plan.stop_time, plan.step) {
+                Ok(g) => g,
+                Err(e) => return Ran { end: Err(Failure::Grid(e)), progress: None, recorded: false },
+            };
+            match Master::new(composite, wiring, lib, grid, &recorded_types(plan)) {
                 Ok(m) => {
                     log.extend(wiring.warnings.iter().map(|w| format!("[fmurunner] warning: {w}")));
                     run_on(m, plan, "system", case, recorder, cancel, log)

@@ -25,6 +25,7 @@ use rayon::prelude::*;
 
 use super::{Composite, Connection, Loaded, Wiring};
 use crate::fmu::{FmiError, Instance, Simulator, VarType};
+use crate::scenario::grid::Grid;
 
 /// A system's instances and the state of the exchange.
 pub struct Master<'p> {
@@ -171,35 +172,20 @@ struct Link {
     batch: Batch,
 }
 
-/// The communication grid: `t_k = start + k step`, up to the stop time.
-#[derive(Clone, Copy)]
-struct Grid {
-    start_s: f64,
-    step_s: f64,
-    stop_s: Option<f64>,
-}
-
-impl Grid {
-    /// The step of an instance with step multiple `d` due at point `k` (start `t_s`): `h_s`, the
-    /// case's own step, for `d = 1`; else up to `t_{k+d}`, or to the stop time if that is nearer.
-    fn macro_step(&self, d: u64, k: u64, t_s: f64, h_s: f64) -> f64 {
-        if d == 1 {
-            return h_s;
-        }
-        let mut end = self.start_s + (k + d) as f64 * self.step_s;
-        if let Some(stop) = self.stop_s {
-            if end > stop || (end - stop).abs() <= 1e-9 * end.abs().max(stop.abs()) {
-                end = stop;
-            }
-        }
-        end - t_s
+/// The step of an instance with step multiple `d` due at point `k` of `grid` (at `t_s`): `h_s`,
+/// the case's own step, for `d = 1`; else up to `t_{k+d}`, or to the stop time if that is
+/// nearer (the grid's last point).
+fn macro_step(grid: &Grid, d: u64, k: u64, t_s: f64, h_s: f64) -> f64 {
+    if d == 1 {
+        return h_s;
     }
+    grid.time(k.saturating_add(d)) - t_s
 }
 
 /// Steps `inst` (of step multiple `d`) over its macro step from the point `k` at `t_s`; its
 /// failure is tagged with its name.
 fn step_instance(inst: &mut Instance, d: u64, grid: &Grid, k: u64, t_s: f64, h_s: f64) -> Result<(), FmiError> {
-    inst.do_step(t_s, grid.macro_step(d, k, t_s, h_s)).map_err(|e| on(inst, e))
+    inst.do_step(t_s, macro_step(grid, d, k, t_s, h_s)).map_err(|e| on(inst, e))
 }
 
 /// Tags an instance's failure with its name.
@@ -208,14 +194,14 @@ fn on(instance: &Instance, e: FmiError) -> FmiError {
 }
 
 impl<'p> Master<'p> {
-    /// Instantiates every member (instance names are the members' names); `step_s` is the
-    /// communication step the case's loop uses, `recorded` the composite value references (with
+    /// Instantiates every member (instance names are the members' names); `grid` is the
+    /// communication grid the case's loop walks, `recorded` the composite value references (with
     /// their types) the case records.
     pub fn new(
         composite: &'p Composite,
         wiring: &'p Wiring,
         loaded: &Loaded,
-        step_s: f64,
+        grid: Grid,
         recorded: &[(u32, VarType)],
     ) -> Result<Self, FmiError> {
         let mut instances = Vec::with_capacity(wiring.instances.len());
@@ -261,7 +247,7 @@ impl<'p> Master<'p> {
             outgoing,
             links,
             values: vec![0.0; wiring.connections.len()],
-            grid: Grid { start_s: 0.0, step_s, stop_s: None },
+            grid,
             k: 0,
             discarded: None,
             scratch: Vec::new(),
@@ -441,8 +427,6 @@ impl<'p> Master<'p> {
 
 impl Simulator for Master<'_> {
     fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), FmiError> {
-        self.grid.start_s = start;
-        self.grid.stop_s = stop;
         self.each(|i| i.setup_experiment(tolerance, start, stop))
     }
     fn enter_initialization_mode(&mut self) -> Result<(), FmiError> {
@@ -454,8 +438,8 @@ impl Simulator for Master<'_> {
         self.propagate()
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmiError> {
-        // The last step (to the stop time) ends every macro step.
-        let at_stop = self.grid.stop_s.is_some_and(|s| t + h >= s || (t + h - s).abs() <= 1e-9 * s.abs().max(t.abs()));
+        // The grid's last step (to the stop time) ends every macro step.
+        let at_stop = self.k + 1 >= self.grid.steps;
         for (i, spec) in self.wiring.instances.iter().enumerate() {
             let d = spec.step_multiple;
             self.due[i] = self.k.is_multiple_of(d);
@@ -538,14 +522,20 @@ impl Simulator for Master<'_> {
 
 #[cfg(test)]
 mod tests {
-    use super::Grid;
+    use super::{macro_step, Grid};
 
     #[test]
     fn a_macro_step_spans_its_multiple_and_stops_at_the_stop_time() {
-        let grid = |stop| Grid { start_s: 0.0, step_s: 0.5, stop_s: Some(stop) };
-        assert_eq!(grid(1.75).macro_step(1, 3, 1.5, 0.25), 0.25);
-        assert_eq!(grid(10.0).macro_step(3, 3, 1.5, 0.5), 1.5);
+        let grid = |stop| Grid::new(0.0, stop, 0.5).unwrap();
+        assert_eq!(macro_step(&grid(1.75), 1, 3, 1.5, 0.25), 0.25);
+        assert_eq!(macro_step(&grid(10.0), 3, 3, 1.5, 0.5), 1.5);
         // t_{3+3} = 3.0 is past the stop 2.2: the step ends at the stop.
-        assert!((grid(2.2).macro_step(3, 3, 1.5, 0.5) - 0.7).abs() < 1e-15);
+        assert!((macro_step(&grid(2.2), 3, 3, 1.5, 0.5) - 0.7).abs() < 1e-15);
+        // At epoch times the grid's tolerance is a fraction of the step, not of |t|: a macro
+        // step of 3 x 0.5 s from 3 s before the stop is 1.5 s, not stretched to the stop (1.5 s
+        // from it, which 1e-9 |t| = 1.7 s once counted as "at the stop").
+        let epoch = Grid::new(1.7e9, 1.7e9 + 10.0, 0.5).unwrap();
+        assert_eq!(macro_step(&epoch, 3, 14, epoch.time(14), 0.5), 1.5);
+        assert_eq!(macro_step(&epoch, 3, 18, epoch.time(18), 0.5), 1.0);
     }
 }
