@@ -1,8 +1,10 @@
 //! The communication grid of a case: `t_k = start + k step` for `k < N`, and `t_N = stop`, with
 //! the step count `N` decided once, when the plan is made, in floating point and checked
-//! (docs/reliability.md, "Time grid"). The step loop of one FMU and the master of a system both
+//! (docs/reliability.md, "Plans and time grids"). The step loop of one FMU and the master of a system both
 //! walk this grid, so a run ends after exactly `N` steps at exactly the stop time, and a step
 //! that would not advance time in doubles is refused before any case runs.
+// The checks are written `!(x >= y)` on purpose: a NaN must fail them.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 /// A step must span at least this many times the spacing of doubles (the time resolution) at
 /// the grid's largest |t|: then every step is represented to within 0.1 % of its length.
@@ -69,8 +71,8 @@ impl Grid {
     /// Plans the grid from `start_s` to `stop_s` in steps of `step_s`.
     pub fn new(start_s: f64, stop_s: f64, step_s: f64) -> Result<Grid, GridError> {
         // Written so that a NaN fails it.
-        let ordered = start_s.is_finite() && stop_s.is_finite() && stop_s > start_s;
-        if !ordered || !(step_s > 0.0 && step_s.is_finite()) {
+        let valid = start_s.is_finite() && stop_s.is_finite() && stop_s > start_s && step_s > 0.0 && step_s.is_finite();
+        if !valid {
             return Err(GridError::Bounds { start_s, stop_s, step_s });
         }
         let at_s = start_s.abs().max(stop_s.abs());

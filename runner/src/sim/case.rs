@@ -433,7 +433,7 @@ fn simulate(
             apply_inputs(inst, plan, t, &input_vrs, &mut input_vals)?;
         }
         let next = grid.time(k + 1);
-        if !(next > t) {
+        if next.partial_cmp(&t) != Some(std::cmp::Ordering::Greater) {
             return Err(Failure::Stalled { step: k, time: t, next });
         }
         match inst.do_step(t, next - t) {
