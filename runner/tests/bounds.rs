@@ -344,16 +344,34 @@ fn declared_ranges_are_checked_at_plan_with_the_case_and_the_values_place() {
 
 #[test]
 fn an_integer_parameter_outside_its_range_fails_at_plan_not_in_every_case() {
-    // Faulty's fault is an Integer in [0, 5]: 7 once passed `plan` and failed every case (exit 1).
+    // Faulty's fault is an Integer in [0, 10]: 12 once passed `plan` and failed every case (exit 1).
     let d = tempfile::tempdir().unwrap();
     let s = write_scenario(
         d.path(),
-        "fmu: '{faulty}'\nstop_time: 1\nstep: 0.5\nparameters:\n  fault: 7\nmatrix:\n  product:\n    fault: [0, 7]\n",
+        "fmu: '{faulty}'\nstop_time: 1\nstep: 0.5\nparameters:\n  fault: 12\nmatrix:\n  product:\n    fault: [0, 12]\n",
     );
     let (code, err) = run_refused(d.path(), &s);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("line 8, column 16: in matrix.product: case c0001-"), "{err}");
-    assert!(err.contains("'fault' = 7 is outside its declared range: min 0, max 5"), "{err}");
-    // The parameters' 7 is overridden by the axis in every case: no case has it.
+    assert!(err.contains("'fault' = 12 is outside its declared range: min 0, max 10"), "{err}");
+    // The parameters' 12 is overridden by the axis in every case: no case has it.
     assert!(!err.contains("in parameters"), "{err}");
+}
+
+#[test]
+fn an_output_folder_under_a_file_is_refused_naming_the_file() {
+    let d = tempfile::tempdir().unwrap();
+    let s = write_scenario(d.path(), "fmu: {gain}\nstop_time: 1\nstep: 1\n");
+    std::fs::write(d.path().join("notes.txt"), "text").unwrap();
+    for cmd in ["run", "merge"] {
+        let out = d.path().join("notes.txt/out");
+        let o = runner(&[cmd, s.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(4), "{cmd}: {err}");
+        assert!(
+            err.contains("notes.txt/out is under") && err.contains("notes.txt, which is a file, not a folder"),
+            "{cmd}: {err}"
+        );
+    }
+    assert_eq!(std::fs::read_to_string(d.path().join("notes.txt")).unwrap(), "text");
 }

@@ -146,6 +146,14 @@ pub enum StudyError {
     Io { path: PathBuf, source: std::io::Error },
     #[error("output folder {path} is a file, not a folder; give --out a folder (it is created if missing)")]
     NotAFolder { path: PathBuf },
+    #[error("output folder {path} is under {file}, which is a file, not a folder; give --out a folder (it is created if missing)")]
+    UnderAFile { path: PathBuf, file: PathBuf },
+}
+
+/// The nearest existing ancestor of `out` when it is not a folder (a path under a file), if any.
+fn file_above(out: &Path) -> Option<PathBuf> {
+    let existing = out.ancestors().skip(1).find(|a| !a.as_os_str().is_empty() && a.exists())?;
+    (!existing.is_dir()).then(|| existing.to_path_buf())
 }
 
 fn list(files: &[String]) -> String {
@@ -212,6 +220,9 @@ pub fn foreign_files(plan: &Plan, out: &Path) -> Vec<String> {
 /// `Ok(false)` if the folder is missing, empty or holds only this study's files without a
 /// plan.json. With `replace`, another study's folder is no error (the caller takes it over).
 pub fn check_folder(plan: &Plan, out: &Path, replace: bool) -> Result<bool, StudyError> {
+    if let Some(file) = file_above(out) {
+        return Err(StudyError::UnderAFile { path: out.to_path_buf(), file });
+    }
     let want = StudyId::of(plan);
     match read_study(out) {
         Ok(Some(found)) if found == want => Ok(true),
@@ -237,6 +248,9 @@ pub fn check_folder(plan: &Plan, out: &Path, replace: bool) -> Result<bool, Stud
 /// Checks `out` as [`check_folder`] does, then creates it (with `cases/`) and writes plan.json if
 /// it is not this study's yet. Nothing is written when the check fails.
 pub fn claim_folder(plan: &Plan, out: &Path, replace: bool) -> Result<(), StudyError> {
+    if let Some(file) = file_above(out) {
+        return Err(StudyError::UnderAFile { path: out.to_path_buf(), file });
+    }
     if out.exists() && !out.is_dir() {
         return Err(StudyError::NotAFolder { path: out.to_path_buf() });
     }
@@ -296,6 +310,9 @@ impl MergeReport {
 /// row, and nothing at all if the folder is not this plan's study.
 pub fn merge(plan: &Plan, out: &Path) -> Result<MergeReport, StudyError> {
     let nothing = |reason: String| StudyError::NothingToMerge { dir: out.to_path_buf(), reason };
+    if let Some(file) = file_above(out) {
+        return Err(StudyError::UnderAFile { path: out.to_path_buf(), file });
+    }
     if !out.is_dir() {
         return Err(nothing(
             "the folder does not exist; run the study (or its shards) with --out pointing there first".into(),
