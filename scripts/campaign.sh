@@ -9,7 +9,7 @@
 # other line goes to its log, target/campaigns/NAME.log). When it ends, one row is appended to the
 # campaign's record docs/campaigns/NAME.md: the commit (with `+` if the tree had changes), the date
 # (UTC), the duration, the arguments, the result (passed, or failed with the exit status) and the
-# figures. The records are committed, so the docs can cite what was measured, on which commit.
+# figures (a `+` after the commit: the tree had changes other than the records). The records are committed, so the docs can cite what was measured, on which commit.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ALL=(fuzz mutants memcheck studies slurm load)
@@ -34,7 +34,8 @@ export GLIDER_PYTHON="$PWD/target/venv/bin/python"
 mkdir -p target/campaigns docs/campaigns
 log=target/campaigns/$name.log
 commit=$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
-[ -z "$(git status --porcelain 2>/dev/null)" ] || commit="$commit+"
+# `+`: the tree that ran had changes beyond the campaigns' own records.
+[ -z "$(git status --porcelain -- . ':!docs/campaigns' 2>/dev/null)" ] || commit="$commit+"
 date_utc=$(date -u +%Y-%m-%dT%H:%MZ)
 t0=$(date +%s)
 rc=0

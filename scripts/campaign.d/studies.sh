@@ -4,24 +4,16 @@
 # power, the seed-000 differences, the currents), run by `glider-studies run --docs`, which
 # regenerates docs/studies.md, docs/plots/, the README's trade-study section and the committed
 # result rows scenarios/studies/results/ that the test command's stage 50 (`glider-studies
-# check`) compares a sample against. Then it says what differs from the commit and appends a
-# row to docs/campaigns/studies.md: commit, date, duration, cases run, result. "no diff" means
-# the committed rows and documents are what the model gives; a diff names the files (the speed
-# section of docs/studies.md, wall times of this machine, is not counted).
-#   bash scripts/campaign.d/studies.sh        (JOBS=N for N threads; 2 by default)
+# check`) compares its re-run rows against. Then it says what differs from the commit: "no diff"
+# means the committed rows and documents are what the model gives; a diff names the files (the
+# speed section of docs/studies.md, wall times of this machine, is not counted). Its figures go
+# to docs/campaigns/studies.md.
+#   bash scripts/campaign.sh studies        (JOBS=N for N threads; 2 by default)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 OUT=target/studies-campaign
-RECORD=docs/campaigns/studies.md
 RESULTS=scenarios/studies/results
 start=$(date +%s)
-date_utc=$(date -u +%Y-%m-%dT%H:%MZ)
-commit=$(git rev-parse --short=12 HEAD)
-# uncommitted changes outside what this campaign writes make the commit not the tree that ran
-if [ -n "$(git status --porcelain --untracked-files=no -- . ':!docs/studies.md' ':!docs/plots' ':!README.md' ":!$RESULTS" ":!$RECORD")" ]; then
-  commit="$commit + uncommitted changes"
-fi
-
 cargo build --release -j "${JOBS:-2}" -p glider-studies -p fmu-runner
 cargo run --release -j "${JOBS:-2}" -p glider --bin pack-fmu -- target/fmu/Glider.fmu   # the current plant
 target/release/glider-studies gen --check
@@ -65,22 +57,7 @@ else
   result="differs: $(printf '%s, ' "${changed[@]}" | sed 's/, $//')"
 fi
 
-mkdir -p "$(dirname "$RECORD")"
-if [ ! -s "$RECORD" ]; then
-  cat > "$RECORD" <<'MD'
-# Studies campaign: the results
-
-`bash scripts/campaign.d/studies.sh` runs every trade study at full size, regenerates
-docs/studies.md, docs/plots/, the README's trade-study section and the committed result rows
-(`scenarios/studies/results/`), and appends a row here. "no diff" means the committed rows and
-documents were what the model gave at that commit (the wall times of docs/studies.md §7 aside);
-otherwise the files that differ are named. Cases run counts every case of the batch studies and of
-the seed-difference runs and every optimiser evaluation.
-
-| commit | date (UTC) | duration (s) | cases run | result |
-|---|---|---|---|---|
-MD
-fi
-echo "| $commit | $date_utc | $duration | $cases | $result |" >> "$RECORD"
-echo "studies campaign: $result ($cases cases in $duration s); recorded in $RECORD"
+# scripts/campaign.sh appends these figures to the record, docs/campaigns/studies.md.
+echo "figure: $cases cases run (every case of the batch studies and the seed-difference runs, every optimiser evaluation)"
+echo "figure: $result"
 [ "$result" = "no diff" ]   # a diff is a changed model: commit the regenerated files or find why
