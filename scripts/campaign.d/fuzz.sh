@@ -3,8 +3,8 @@
 #   bash scripts/campaign.sh fuzz [SECONDS_PER_TARGET [TARGET...]]   (default 300 s each, every target)
 # Builds the targets (cargo fuzz, sanitizer flags), replays each target's committed seeds and
 # regressions, fuzzes for SECONDS from a copy of the corpus (scripts/fuzz.sh), then merges the new
-# inputs into fuzz/corpus/<target> with libFuzzer's -merge=1, which keeps only the inputs that add
-# coverage: the committed corpus grows by what is new and stays minimal. A crash fails the campaign
+# inputs into fuzz/corpus/<target> with libFuzzer's -merge=1: the committed inputs stay as they
+# are, and of the new ones only those that add coverage are added. A crash fails the campaign
 # and leaves its input in target/fuzz/artifacts/<target>/ (add it to fuzz/regressions/ once fixed:
 # the test command replays it from then on, tests/fuzz_replay.rs).
 set -euo pipefail
@@ -23,8 +23,10 @@ for t in "${TARGETS[@]}"; do
   merged=$FUZZ_OUT/merged/$t
   rm -rf "$merged"
   mkdir -p "$merged"
-  # Minimise: the committed seeds first, then the campaign's corpus; only coverage-adding inputs stay.
-  ASAN_OPTIONS=detect_leaks=0 "$bin" -merge=1 -timeout=60 -rss_limit_mb=2048 "$merged" fuzz/corpus/"$t" "$FUZZ_OUT/corpus/$t" \
+  # Minimise: the committed inputs stay, under their names; of the campaign's corpus only the
+  # inputs that add coverage to them are kept (libFuzzer names those by their SHA-1).
+  cp fuzz/corpus/"$t"/* "$merged"/
+  ASAN_OPTIONS=detect_leaks=0 "$bin" -merge=1 -timeout=60 -rss_limit_mb=2048 "$merged" "$FUZZ_OUT/corpus/$t" \
     >"$FUZZ_OUT/$t-merge.log" 2>&1 || { tail -n 20 "$FUZZ_OUT/$t-merge.log" >&2; exit 1; }
   rm -rf fuzz/corpus/"$t"
   mkdir -p fuzz/corpus/"$t"
