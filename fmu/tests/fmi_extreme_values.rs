@@ -3,6 +3,7 @@
 //! return within a few seconds, either OK or with a logged error (docs/fmu/README.md,
 //! "Parameter limits"; docs/reliability.md).
 
+#[macro_use]
 #[path = "fmi_common/extreme.rs"]
 mod extreme;
 mod fmi_common;
@@ -10,16 +11,7 @@ mod fmi_common;
 use glider::fmi::*;
 
 fn abi() -> extreme::Abi {
-    extreme::Abi {
-        instantiate: fmi2Instantiate,
-        free_instance: fmi2FreeInstance,
-        setup_experiment: fmi2SetupExperiment,
-        enter_initialization_mode: fmi2EnterInitializationMode,
-        exit_initialization_mode: fmi2ExitInitializationMode,
-        set_real: fmi2SetReal,
-        set_integer: fmi2SetInteger,
-        do_step: fmi2DoStep,
-    }
+    abi_in_scope!()
 }
 
 #[test]

@@ -3,28 +3,18 @@
 //! return within a few seconds, either OK or with a logged error; and a step that does not
 //! advance time in doubles is refused (docs/fmu/README.md, "Step limits").
 
+#[macro_use]
 #[path = "../../tests/fmi_common/extreme.rs"]
 mod extreme;
 
 use autopilot::*;
 
 fn abi() -> extreme::Abi {
-    extreme::Abi {
-        instantiate: fmi2Instantiate,
-        free_instance: fmi2FreeInstance,
-        setup_experiment: fmi2SetupExperiment,
-        enter_initialization_mode: fmi2EnterInitializationMode,
-        exit_initialization_mode: fmi2ExitInitializationMode,
-        set_real: fmi2SetReal,
-        set_integer: fmi2SetInteger,
-        do_step: fmi2DoStep,
-    }
+    abi_in_scope!()
 }
 
 fn resource_uri() -> String {
-    let d = std::env::temp_dir().join("autopilot-extreme-values-resources");
-    std::fs::create_dir_all(&d).unwrap();
-    format!("file://{}", d.display())
+    extreme::temp_resource_uri("autopilot")
 }
 
 #[test]

@@ -40,6 +40,30 @@ pub struct Abi {
     pub do_step: fmi2DoStepTYPE,
 }
 
+/// The [`Abi`] of the FMU whose exported `fmi2*` functions are in scope where it is invoked
+/// (`#[macro_use]` on the `mod` that includes this file).
+macro_rules! abi_in_scope {
+    () => {
+        extreme::Abi {
+            instantiate: fmi2Instantiate,
+            free_instance: fmi2FreeInstance,
+            setup_experiment: fmi2SetupExperiment,
+            enter_initialization_mode: fmi2EnterInitializationMode,
+            exit_initialization_mode: fmi2ExitInitializationMode,
+            set_real: fmi2SetReal,
+            set_integer: fmi2SetInteger,
+            do_step: fmi2DoStep,
+        }
+    };
+}
+
+/// A `file://` resource location for `fmu`'s instances: a folder of its own in the temp dir.
+pub fn temp_resource_uri(fmu: &str) -> String {
+    let d = std::env::temp_dir().join(format!("{fmu}-extreme-values-resources"));
+    std::fs::create_dir_all(&d).unwrap();
+    format!("file://{}", d.display())
+}
+
 /// One value of one parameter.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Value {
