@@ -50,8 +50,12 @@ def check_mcap(path):
     return n
 
 
-def check_folder(out):
-    """(files checked, temporaries) of a study folder; raises on a torn file."""
+def check_folder(out, seen=None):
+    """(files checked, temporaries) of a study folder; raises on a torn file.
+
+    With `seen` (a dict), a file whose inode, size and modification time are those recorded there
+    by an earlier call is not read again (it was whole then and has not changed); every file read
+    is recorded."""
     checked = temps = 0
     for root, _, names in os.walk(out):
         for name in names:
@@ -59,6 +63,12 @@ def check_folder(out):
             if ".tmp-" in name:
                 temps += 1
                 continue
+            if seen is not None:
+                st = os.stat(path)
+                key = (st.st_ino, st.st_size, st.st_mtime_ns)
+                if seen.get(path) == key:
+                    continue
+                seen[path] = key
             try:
                 if name.endswith(".mcap"):
                     check_mcap(path)
@@ -133,7 +143,8 @@ def kill_campaign(a, command):
         p.send_signal(signal.SIGKILL)
         p.wait()
         counts["kills"] += 1
-        checked, temps = check_folder(out)
+        seen = {}
+        checked, temps = check_folder(out, seen)
         counts["files_checked"] += checked
         counts["temporaries_after_kill"] += temps
         records = os.path.join(out, "cases")
@@ -145,7 +156,9 @@ def kill_campaign(a, command):
         left = leftovers(out)
         if left:
             raise SystemExit(f"kill {i}: the rerun left {left}")
-        checked, _ = check_folder(out)
+        # What the kill left whole and the rerun did not touch was read above: only the rerun's
+        # new and rewritten files are read again.
+        checked, _ = check_folder(out, seen)
         counts["files_checked"] += checked
         with open(os.path.join(out, "summary.csv"), "rb") as f:
             if f.read() != reference:

@@ -1,4 +1,4 @@
-# The Slurm test's study (scripts/test.d/60-slurm.sh, slurm_runner_study): one simulated day
+# The Slurm test's study (scripts/test.d/25-slurm.sh, slurm_runner_study): one simulated day
 # of the default CGSM mission per case, 8 dive pitch setpoints x 4 target depths = 32 cases, so
 # shard 1 of 4 has 8 cases of about 0.3 s each (release build): long enough to be killed mid-run.
 # Outputs are logged once a minute to keep the case files small (about 0.3 MB each).

@@ -4,7 +4,7 @@
 # and stops every daemon it started (EXIT trap, also on failure). Run as root.
 #
 #   bash tests/slurm/harness.sh            # the trivial job
-#   source tests/slurm/harness.sh          # only defines the study functions (used by 60-slurm.sh)
+#   source tests/slurm/harness.sh          # only defines the study functions (used by 25-slurm.sh)
 set -euo pipefail
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 # shellcheck source=tests/slurm/lib.sh

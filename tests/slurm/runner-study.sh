@@ -1,5 +1,5 @@
 # shellcheck shell=bash
-# The real runner on the private Slurm cluster, sourced by scripts/test.d/60-slurm.sh
+# The real runner on the private Slurm cluster, sourced by scripts/test.d/25-slurm.sh
 # after slurm_up. It uses exactly the interface of scripts/slurm/ (run SCENARIO --out DIR --shard
 # auto --shard-count N; merge SCENARIO --out DIR) and the runner's folder layout: per case
 # <id>.mcap, <id>.log, cases/<id>.json; per shard timing-<i>of<N>.csv; plan.json; and, written

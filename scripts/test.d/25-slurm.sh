@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# test-all: background
 # A real Slurm on this machine: installs Debian's slurm-wlm and munge (root, apt-get,
 # once), starts a private one-node cluster (munged, slurmctld, slurmd; tests/slurm/lib.sh), and runs
 #   1. a trivial 4-task array job plus an afterok-dependent job (the array contract --shard auto
