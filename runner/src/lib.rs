@@ -6,6 +6,7 @@
 //! in parallel (one FMU instance each) and writes one MCAP file per case plus a summary table.
 //! [`optimize`] searches continuous parameters of each case for the best value of a metric.
 //! Nothing here knows which model the FMU carries.
+pub mod export;
 pub mod fmu;
 pub mod optimize;
 pub mod scenario;

@@ -8,7 +8,9 @@
 //! read-only file system, `merge` finds nothing to merge, or the storage filled up during the
 //! run: the batch stops, complete cases kept); 5 the case worker processes cannot start
 //! (`--isolation process`); 130 interrupted (Ctrl-C or SIGTERM). `merge`: 0 every case present
-//! and passed; 1 some case missing (then no summary.csv is written) or failed.
+//! and passed; 1 some case missing (then no summary.csv is written) or failed. `export`: 0 the
+//! tables written; 4 the study folder has no case files, a case file cannot be read, or a table
+//! cannot be written (no partial table is left).
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -108,6 +110,29 @@ enum Command {
         #[arg(long, value_delimiter = ',')]
         cases: Option<Vec<usize>>,
     },
+    /// Write a study's outputs as CSV tables that pandas, R or a spreadsheet read directly: one
+    /// table per case (<export>/cases/<id>.csv) or, with --long, one for the study
+    /// (<export>/outputs.csv, the case id first); `time [s]` first, then each recorded variable
+    /// by its FMI name with its unit in brackets (`depth [m]`); and summary.csv with the units of
+    /// its parameter and metric columns in the same form.
+    Export {
+        /// The study's output folder (the --out of `run` or `merge`).
+        study: PathBuf,
+        /// Where the tables go (created if missing).
+        #[arg(short, long)]
+        out: PathBuf,
+        /// One table for the whole study instead of one per case.
+        #[arg(long)]
+        long: bool,
+        /// The table format; CSV is the one written (see docs/scale-out.md, "Reading the results").
+        #[arg(long, value_enum, default_value_t = ExportFormat::Csv)]
+        format: ExportFormat,
+    },
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum ExportFormat {
+    Csv,
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -452,6 +477,25 @@ fn main() -> ExitCode {
             }
         }
         Command::Merge { scenario, out } => merge_command(&scenario, &out),
+        Command::Export { study, out, long, format: ExportFormat::Csv } => {
+            let layout = if long { fmu_runner::export::Layout::Long } else { fmu_runner::export::Layout::PerCase };
+            match fmu_runner::export::export_study(&study, &out, layout) {
+                Ok(r) => {
+                    eprintln!(
+                        "{} case(s), {} samples: {} table(s) in {}",
+                        r.cases,
+                        r.rows,
+                        r.tables.len(),
+                        out.display()
+                    );
+                    ExitCode::SUCCESS
+                }
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    ExitCode::from(4)
+                }
+            }
+        }
     }
 }
 

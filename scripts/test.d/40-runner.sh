@@ -66,6 +66,15 @@ cmp "$OUT/smoke-j1/summary.csv" "$OUT/smoke-j2/summary.csv"
 echo "1 and 2 threads: $(ls "$OUT"/smoke-j1/*.mcap | wc -l) byte-identical MCAP files, byte-identical summary.csv"
 "$PY" tests/fixtures/check_mcap.py "$OUT/smoke-j1"
 "$PY" tests/fixtures/fmpy_parity.py target/fmu/Glider.fmu "$OUT/smoke-j1" 1e-12
+# `export`: the tables pandas reads equal the case files the PyPI reader decodes (CDR and JSON,
+# Real/Integer/Boolean/String columns, a failed or refused case's header alone), per case and long,
+# and summary.csv with its units (tests/fixtures/check_export.py).
+for study in fixture-ros2 fixture-json smoke-j1; do
+  "$R" export "$OUT/$study" -o "$OUT/export-$study"
+  "$PY" tests/fixtures/check_export.py "$OUT/$study" "$OUT/export-$study"
+  "$R" export "$OUT/$study" -o "$OUT/export-$study-long" --long
+  "$PY" tests/fixtures/check_export.py "$OUT/$study" "$OUT/export-$study-long" --long
+done
 "$R" run scenarios/smoke-events.yaml -o "$OUT/smoke-events" -j 2
 "$PY" tests/fixtures/check_mcap.py "$OUT/smoke-events"
 # Both integrators through the runner and through fmpy (bit for bit), and the error-controlled
