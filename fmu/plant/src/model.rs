@@ -455,6 +455,10 @@ impl Glider {
     pub fn envelope(&self) -> &Envelope {
         &self.envelope
     }
+    /// The error-controlled integrator's tolerance and step bounds as it uses them.
+    pub fn solver_limits(&self) -> &Limits {
+        &self.limits
+    }
 
     /// Advance time by exactly `dt_s`: in `n = ceil(dt / step_s)` equal RK4 substeps, or in the
     /// error-controlled integrator's steps with the events located ([`SolverKind`]).
