@@ -184,6 +184,9 @@ pub fn deserialize<S: Fmi2Slave>(bytes: &[u8], base: &Core<S>) -> Result<Core<S>
     if r.at != body.len() {
         return Err(format!("{} unexpected bytes after the plant state", body.len() - r.at));
     }
-    core.dirty = false;
+    // In initialization mode the plant is (re)built from the restored parameters before the
+    // next get, as after fmi2EnterInitializationMode: a state saved there before any get holds
+    // no plant, and a restored plant is rebuilt at the exit anyway.
+    core.dirty = core.state == MachineState::InitializationMode;
     Ok(core)
 }

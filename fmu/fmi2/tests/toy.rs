@@ -167,6 +167,37 @@ fn a_get_in_initialization_mode_sees_the_values_set_there() {
 }
 
 #[test]
+fn a_state_saved_in_initialization_mode_restores_with_the_values_set_there() {
+    // x0 set in initialization mode and the state saved before any get: restored into a fresh
+    // instance, the get of x reads the new value there too, as in the instance it was saved from.
+    let h = instantiate(None, None, fmi2CoSimulation);
+    let mut st: fmi2FMUstate = std::ptr::null_mut();
+    let mut n = 0usize;
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(h.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(h.c), fmi2OK);
+        let vr = 2u32;
+        assert_eq!(fmi2SetReal(h.c, &vr, 1, &5.0), fmi2OK);
+        assert_eq!(fmi2GetFMUstate(h.c, &mut st), fmi2OK);
+        assert_eq!(fmi2SerializedFMUstateSize(h.c, st, &mut n), fmi2OK);
+    }
+    let mut buf = vec![0 as fmi2Byte; n];
+    assert_eq!(unsafe { fmi2SerializeFMUstate(h.c, st, buf.as_mut_ptr(), n) }, fmi2OK);
+    let h2 = instantiate(None, None, fmi2CoSimulation);
+    let mut st2: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2DeSerializeFMUstate(h2.c, buf.as_ptr(), n, &mut st2) }, fmi2OK);
+    assert_eq!(unsafe { fmi2SetFMUstate(h2.c, st2) }, fmi2OK);
+    assert_eq!(get(&h2, 4), (fmi2OK, 5.0), "x after x0 = 5, restored in initialization mode");
+    assert_eq!(get(&h, 4), (fmi2OK, 5.0));
+    assert_eq!(unsafe { fmi2ExitInitializationMode(h2.c) }, fmi2OK);
+    assert_eq!(get(&h2, 4), (fmi2OK, 5.0));
+    unsafe {
+        fmi2FreeFMUstate(h.c, &mut st);
+        fmi2FreeFMUstate(h2.c, &mut st2);
+    }
+}
+
+#[test]
 fn instantiate_checks_type_guid_and_resources() {
     let h = instantiate(Some("{wrong}"), None, fmi2CoSimulation);
     assert!(h.c.is_null());
