@@ -150,14 +150,14 @@ fn shallow(params: &mut Vec<Par>) -> Config {
 fn missions() -> Vec<Mission> {
     let mut v = Vec::new();
 
-    // CGSM (the default mode): one surface-to-surface cycle; the run ends at the mission's end.
+    // CGSM (the default mode): two surface-to-surface cycles; the run ends at the mission's end.
     let mut p = vec![Par::I("autopilot.max_cycles", 2)];
     let mut c = shallow(&mut p);
     c.autopilot.max_cycles = 2;
     v.push(Mission { name: "cgsm", params: p, config: c, inputs: no_inputs, dt_s: 5.0, end_s: 20_000.0 });
 
-    // HGSM: a descent leg, a yo-yo and a surfacing leg between 40 m (turning at 50 m) and 150 m;
-    // one yo-yo a deployment, so the deployment completes.
+    // HGSM: a descent leg, two yo-yos and a surfacing leg between 40 m (turning at 50 m) and
+    // 150 m, to the end of the surfacing; one yo-yo a deployment, so the deployment completes.
     let mut p = vec![
         Par::I("autopilot.mode", 2),
         Par::R("autopilot.hgsm_top_depth", 40.0),
