@@ -207,3 +207,28 @@ fn an_output_path_that_is_a_file() {
     assert!(err.contains("is a file, not a folder"), "{err}");
     assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep me");
 }
+
+#[test]
+fn a_variable_set_in_parameters_and_in_the_matrix_is_refused_naming_both_places() {
+    // Once the matrix's values overrode the constant without a word: a sweep over `gain` with
+    // `gain: 9` left in parameters ran the sweep, and a reader of the file believed 9.
+    let d = tempfile::tempdir().unwrap();
+    for (role, matrix, line) in [
+        ("matrix.product", "  product:\n    gain: [1.0, 3.0]\n", "line 9, column 5"),
+        ("matrix.zip", "  zip:\n    gain: [1.0, 3.0]\n", "line 9, column 5"),
+        ("matrix.cases 'strong'", "  cases:\n    - name: strong\n      set: {gain: 3.0}\n", "line 10, column 13"),
+    ] {
+        let body =
+            format!("fmu: {{fmu}}\nstop_time: 0.5\nstep: 0.1\nparameters:\n  k: 2.0\n  gain: 9.0\nmatrix:\n{matrix}");
+        let s = scenario(d.path(), "mixed", &body);
+        let (code, err) = run_bad(d.path(), &s);
+        assert_eq!(code, 2, "{role}: {err}");
+        assert!(
+            err.contains("'gain' is set twice: in parameters (line 6, column 3) and in ")
+                && err.contains(role)
+                && err.contains(line),
+            "{role}: {err}"
+        );
+        assert!(!err.contains("'k'"), "{role}: k is set once: {err}");
+    }
+}

@@ -168,6 +168,10 @@ impl Plan {
             })
         };
         let invalid = |issues| PlanError::Invalid { path: path.to_path_buf(), issues };
+        let twice = set_twice(&file);
+        if !twice.is_empty() {
+            return Err(invalid(twice));
+        }
         let mut file = file;
         let model = match (&file.fmu, &file.system) {
             (Some(f), None) => Model::single(open(f)?),
@@ -364,6 +368,40 @@ fn limit(given: &Option<serde_saphyr::Spanned<i64>>, key: &str, default: u64, is
             default
         }
     }
+}
+
+/// A variable given a value both in `parameters` and in the matrix (an axis or a named case):
+/// one issue per such name, at the matrix's entry, naming both places. (Without it the matrix
+/// would override the constant without a word.) An SSP archive's bindings are defaults, merged
+/// into `parameters` later, so the matrix may override those.
+fn set_twice(file: &ScenarioFile) -> Vec<Issue> {
+    let mut out = Vec::new();
+    let mut check = |n: &serde_saphyr::Spanned<String>, role: &str| {
+        if let Some((p, _)) = file.parameters.0.iter().find(|(p, _)| p.value == n.value) {
+            out.push(Issue {
+                line: n.referenced.line(),
+                column: n.referenced.column(),
+                message: format!(
+                    "'{}' is set twice: in parameters (line {}, column {}) and in {role}; give it in one place (a value in parameters is the same for every case, the matrix varies it)",
+                    n.value,
+                    p.referenced.line(),
+                    p.referenced.column()
+                ),
+            });
+        }
+    };
+    for (n, _) in &file.matrix.product.0 {
+        check(n, "matrix.product");
+    }
+    for (n, _) in &file.matrix.zip.0 {
+        check(n, "matrix.zip");
+    }
+    for c in &file.matrix.cases {
+        for (n, _) in &c.set.0 {
+            check(n, &format!("matrix.cases '{}'", c.name.value));
+        }
+    }
+    out
 }
 
 /// The number of cases of a matrix: named cases x the product axes' lengths x zipped rows, or
