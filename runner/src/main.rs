@@ -292,16 +292,36 @@ fn print_plan(plan: &Plan, json: bool) {
             println!("#   connection {}", c.label());
         }
     }
-    for c in &plan.cases {
-        let params: Vec<String> = c
-            .assignments
-            .iter()
-            .map(|a| format!("{}={}", a.name, fmu_runner::sim::case::value_text(&a.value)))
-            .collect();
+    let texts: Vec<Vec<String>> = plan
+        .cases
+        .iter()
+        .map(|c| {
+            c.assignments
+                .iter()
+                .map(|a| format!("{}={}", a.name, fmu_runner::sim::case::value_text(&a.value)))
+                .collect()
+        })
+        .collect();
+    let constant = common_items(&texts);
+    if !constant.is_empty() && plan.cases.len() > 1 {
+        println!("# in every case: {}", constant.join(" "));
+    }
+    for (c, all) in plan.cases.iter().zip(&texts) {
+        let params: Vec<&String> = all.iter().filter(|t| plan.cases.len() == 1 || !constant.contains(t)).collect();
+        let params: Vec<&str> = params.iter().map(|s| s.as_str()).collect();
         match &c.name {
             Some(n) => println!("{}  [{n}]  {}", c.id, params.join(" ")),
             None => println!("{}  {}", c.id, params.join(" ")),
         }
+    }
+}
+
+/// The items every list has, in the first list's order (the assignments of a plan that are the
+/// same in every case, so `plan` prints them once).
+fn common_items(lists: &[Vec<String>]) -> Vec<String> {
+    match lists.split_first() {
+        Some((first, rest)) => first.iter().filter(|t| rest.iter().all(|l| l.contains(t))).cloned().collect(),
+        None => Vec::new(),
     }
 }
 

@@ -232,3 +232,22 @@ fn a_variable_set_in_parameters_and_in_the_matrix_is_refused_naming_both_places(
         assert!(!err.contains("'k'"), "{role}: k is set once: {err}");
     }
 }
+
+#[test]
+fn plan_prints_the_constants_once_and_each_case_with_what_varies() {
+    let d = tempfile::tempdir().unwrap();
+    let s = scenario(
+        d.path(),
+        "mixed",
+        "fmu: {fmu}\nstop_time: 1\nstep: 0.1\nparameters:\n  gain: 4.0\nmatrix:\n  product:\n    k: [1, 2]\n",
+    );
+    let o = runner(&["plan", s.to_str().unwrap()]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(lines.contains(&"# in every case: gain=4.0"), "{text}");
+    let cases: Vec<&str> = lines.iter().copied().filter(|l| l.starts_with('c')).collect();
+    assert_eq!(cases.len(), 2, "{text}");
+    assert!(cases[0].ends_with("  k=1.0") && cases[1].ends_with("  k=2.0"), "{text}");
+    assert!(cases.iter().all(|l| !l.contains("gain")), "the constant is not repeated: {text}");
+}
