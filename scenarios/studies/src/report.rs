@@ -78,9 +78,9 @@ pub fn combined_summary(run: &Run) -> CombinedSummary {
         .filter(|v| v.is_finite())
         .fold(f64::NAN, |a, v| a.max(v.abs().to_degrees()));
     let line = format!(
-        "combined matrix: {} case(s), {passed} passed, {} failed, wall {:.2} s, {:.1} cases/s; MCAP files and summary.csv in {}",
+        "combined matrix: {} case(s), {passed} passed, {}; wall {:.2} s, {:.1} cases/s; MCAP files and summary.csv in {}",
         run.results.len(),
-        run.results.len() - passed,
+        not_passed_account(&run.results),
         run.wall_s,
         run.results.len() as f64 / run.wall_s.max(1e-9),
         run.out.display()
@@ -96,6 +96,59 @@ pub fn combined_summary(run: &Run) -> CombinedSummary {
         current_dv,
         max_abs_pitch_deg,
     }
+}
+
+/// What the FMU says when it refuses a case at initialisation: the reason after "is not
+/// attainable: " (or after the function's name), up to the first ": " that follows, so the
+/// cases of one wing share one line.
+fn refusal_reason(error: &str) -> Option<String> {
+    let after = error.split_once("fmi2ExitInitializationMode: ")?.1;
+    let after = after.split_once("is not attainable: ").map(|(_, r)| r).unwrap_or(after);
+    let mut reason = after.split(": ").next().unwrap_or(after);
+    // The runner's "(last FMU message: ...)" closes after a reason that ends the message.
+    if reason.ends_with(')') && reason.matches(')').count() > reason.matches('(').count() {
+        reason = &reason[..reason.len() - 1];
+    }
+    Some(reason.chars().take(160).collect())
+}
+
+/// The not-passed cases, said for what they are: refused by the FMU at initialisation (a
+/// vehicle it cannot fly, with its reason and the wing cases, which the study expects), or
+/// failed in flight (which it does not).
+pub fn not_passed_account(results: &[fmu_runner::sim::CaseResult]) -> String {
+    let mut refused: Vec<(String, Vec<i32>, usize)> = Vec::new();
+    let mut failed = 0;
+    for r in results.iter().filter(|r| r.status != fmu_runner::sim::CaseStatus::Passed) {
+        match r.error.as_deref().filter(|_| r.steps == 0).and_then(refusal_reason) {
+            Some(reason) => {
+                let wing = Run::param(r, "vehicle.wing_case") as i32;
+                match refused.iter_mut().find(|(why, _, _)| *why == reason) {
+                    Some((_, wings, n)) => {
+                        *n += 1;
+                        if !wings.contains(&wing) {
+                            wings.push(wing);
+                        }
+                    }
+                    None => refused.push((reason, vec![wing], 1)),
+                }
+            }
+            None => failed += 1,
+        }
+    }
+    let total: usize = refused.iter().map(|r| r.2).sum();
+    let mut s = format!("{total} refused by the FMU at initialisation");
+    if total > 0 {
+        let why: Vec<String> = refused
+            .iter()
+            .map(|(why, wings, n)| {
+                let w: Vec<String> = wings.iter().map(|w| format!("{w:02}")).collect();
+                format!("{n} of wing case {}: {why}", w.join(", "))
+            })
+            .collect();
+        s.push_str(&format!(" (by design: it refuses a vehicle its autopilot cannot fly; {})", why.join("; ")));
+    }
+    s.push_str(&format!(", {failed} failed in flight"));
+    s
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -1225,5 +1278,53 @@ impl Report {
             }
         }
         bad
+    }
+}
+
+#[cfg(test)]
+mod account_tests {
+    use super::*;
+    use fmu_runner::sim::{CaseResult, CaseStatus};
+
+    fn row(wing: i32, status: CaseStatus, steps: u64, error: Option<&str>) -> CaseResult {
+        CaseResult {
+            index: 0,
+            id: String::new(),
+            name: None,
+            parameters: vec![("vehicle.wing_case".into(), wing.to_string())],
+            status,
+            error: error.map(String::from),
+            end: String::new(),
+            final_time_s: 0.0,
+            steps,
+            wall_time_s: 0.0,
+            metrics: Vec::new(),
+            fingerprint: String::new(),
+            reused: false,
+            output_full: false,
+        }
+    }
+
+    #[test]
+    fn refusals_are_told_apart_from_failures_in_flight_with_their_reason_and_wing_cases() {
+        let refusal = |w: i32| {
+            format!("fmi2ExitInitializationMode returned fmi2Error (last FMU message: [c] [Error] [logStatusError] fmi2ExitInitializationMode: the parameters do not give a valid model: parameter `vehicle.wing_case` = {w} is not attainable: KMOU wing case 0{w} cannot be flown by the pitch autopilot (travel ±0.08 m): its trim at -35.0° has the eigenvalue +0.46 1/s)")
+        };
+        let rows = vec![
+            row(1, CaseStatus::Passed, 100, None),
+            row(3, CaseStatus::Failed, 0, Some(&refusal(3))),
+            row(3, CaseStatus::Failed, 0, Some(&refusal(3))),
+            row(4, CaseStatus::Failed, 0, Some(&refusal(4))),
+            row(2, CaseStatus::Failed, 812, Some("fmi2DoStep returned fmi2Error at t = 812 s")),
+        ];
+        assert_eq!(
+            not_passed_account(&rows),
+            "3 refused by the FMU at initialisation (by design: it refuses a vehicle its autopilot cannot fly; \
+             2 of wing case 03: KMOU wing case 03 cannot be flown by the pitch autopilot (travel ±0.08 m); \
+             1 of wing case 04: KMOU wing case 04 cannot be flown by the pitch autopilot (travel ±0.08 m)), 1 failed in flight"
+        );
+        assert_eq!(not_passed_account(&rows[..1]), "0 refused by the FMU at initialisation, 0 failed in flight");
+        let unclosed = "x (last FMU message: fmi2ExitInitializationMode: bad value (3))";
+        assert_eq!(refusal_reason(unclosed).as_deref(), Some("bad value (3)"));
     }
 }
