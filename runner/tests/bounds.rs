@@ -346,16 +346,17 @@ fn declared_ranges_are_checked_at_plan_with_the_case_and_the_values_place() {
 fn an_integer_parameter_outside_its_range_fails_at_plan_not_in_every_case() {
     // Faulty's fault is an Integer in [0, 10]: 12 once passed `plan` and failed every case (exit 1).
     let d = tempfile::tempdir().unwrap();
-    let s = write_scenario(
-        d.path(),
-        "fmu: '{faulty}'\nstop_time: 1\nstep: 0.5\nparameters:\n  fault: 12\nmatrix:\n  product:\n    fault: [0, 12]\n",
-    );
+    let s =
+        write_scenario(d.path(), "fmu: '{faulty}'\nstop_time: 1\nstep: 0.5\nmatrix:\n  product:\n    fault: [0, 12]\n");
     let (code, err) = run_refused(d.path(), &s);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("line 8, column 16: in matrix.product: case c0001-"), "{err}");
+    assert!(err.contains("line 6, column 16: in matrix.product: case c0001-"), "{err}");
     assert!(err.contains("'fault' = 12 is outside its declared range: min 0, max 10"), "{err}");
-    // The parameters' 12 is overridden by the axis in every case: no case has it.
-    assert!(!err.contains("in parameters"), "{err}");
+    // In parameters, the same value fails at plan too, for every case.
+    let s = write_scenario(d.path(), "fmu: '{faulty}'\nstop_time: 1\nstep: 0.5\nparameters:\n  fault: 12\n");
+    let (code, err) = run_refused(d.path(), &s);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("line 5, column 3") && err.contains("'fault' = 12 is outside its declared range"), "{err}");
 }
 
 #[test]

@@ -322,7 +322,9 @@ fn a_failing_instance_fails_its_case_with_its_name_and_the_batch_goes_on() {
 #[test]
 fn a_system_study_resumes_and_its_shards_merge_into_the_whole_run() {
     let d = tempfile::tempdir().unwrap();
-    let body = chain(4.0, 0.5, "  algorithm: gauss-seidel\n", 1) + "matrix:\n  product:\n    a.u: [1.0, 2.0, 3.0]\n";
+    // The axis replaces the chain's constant a.u (a name is given in one place only).
+    let body = chain(4.0, 0.5, "  algorithm: gauss-seidel\n", 1).replace("parameters:\n  a.u: 1.0\n", "")
+        + "matrix:\n  product:\n    a.u: [1.0, 2.0, 3.0]\n";
     let p = system_scenario(d.path(), &body);
     let s = p.to_str().unwrap();
     let whole = d.path().join("whole");
