@@ -415,3 +415,69 @@ fn a_uniform_current_adds_to_the_ground_velocity_only() {
         }
     }
 }
+
+/// In a current sheared in depth (docs/physics.md §5) the water's acceleration `a_w = c_z ∂c/∂z`
+/// acts on the net mass as extra gravity, and the rigid mass carried into water that moves
+/// differently meets `−m_v (∂c/∂z) z_r'`, `z_r' = z' − c_z`: both are inertial vectors, whatever
+/// the pitch. So the linear impulse changes at the rate of the still water's external force plus
+/// `−m0 a_w − m_v (∂c/∂z) z_r'` (the hydrodynamic force depends on the motion through the water
+/// only). Both components of the current are sheared, so that each term of the body-frame shear
+/// `s = Rᵀ ∂c/∂z` counts.
+#[test]
+fn a_sheared_current_adds_its_inertial_forces_to_the_impulse_rate() {
+    use glider_plant::physics::currents::{Current, PROFILE_MAX};
+    let (shear_x, shear_z, w0) = (2e-3, 4e-4, 0.05);
+    let mut depth_m = [0.0; PROFILE_MAX];
+    let (mut cx_m_s, mut cz_m_s) = ([0.0; PROFILE_MAX], [0.0; PROFILE_MAX]);
+    depth_m[..2].copy_from_slice(&[0.0, 500.0]);
+    cx_m_s[..2].copy_from_slice(&[0.1, 0.1 + shear_x * 500.0]);
+    cz_m_s[..2].copy_from_slice(&[w0, w0 + shear_z * 500.0]);
+    for (name, still) in plants(false) {
+        let mut p = still.clone();
+        p.current = Current::Profile { n: 2, depth_m, cx_m_s, cz_m_s };
+        for (k, (s, cmd)) in off_trim_states(&p).into_iter().enumerate() {
+            let (rate, load) = (impulse_rate(&p, &s, &cmd), external_load(&p, &s));
+            let (d, _) = p.derivative(&s, &cmd);
+            let cz = w0 + shear_z * s.z_m;
+            let zr_dot = d.z_m - cz;
+            let rho = p.water.density_kg_m3(s.z_m);
+            let mp = p.mass_props(s.z_m, rho, p.water.gauge_pressure_pa(s.z_m), p.water.temperature_c(s.z_m), s.engine);
+            let (m_v, m0) = (mp.m_v_kg, mp.m0_kg);
+            let extra = [-m0 * cz * shear_x - m_v * shear_x * zr_dot, -m0 * cz * shear_z - m_v * shear_z * zr_dot];
+            for i in 0..2 {
+                let want = load[i] + extra[i];
+                assert!(
+                    (rate[i] - want).abs() < 1e-7 * (load[0].abs() + load[1].abs() + 1.0),
+                    "{name}, state {k}, component {i} (x, z): impulse rate {} vs {want} (still-water load {}, current {})",
+                    rate[i],
+                    load[i],
+                    extra[i]
+                );
+                assert!(
+                    extra[i].abs() > 1e-4,
+                    "{name}, state {k}: the current's force {} is too small to see",
+                    extra[i]
+                );
+            }
+        }
+    }
+}
+
+/// Seed 003's reshaped hulls have 6.8 % and 7.2 % less hull-alone drag at 1 m/s
+/// (docs/physics.md §4): `hull.shape` lowers the hull's share of `K_D0` by that much.
+#[test]
+fn the_reshaped_hulls_lower_the_zero_lift_drag_by_the_published_ratios() {
+    let k_d0 = |shape: u8, share: f64| {
+        let mut cfg = Config::for_preset(Preset::PetrelL);
+        cfg.hull.shape = shape;
+        cfg.hull.hull_drag_share = share;
+        autopilot_of(&cfg).unwrap().1.hydro.k_d0
+    };
+    let base = k_d0(0, 0.5);
+    for (shape, lower) in [(1u8, 0.068), (2, 0.072)] {
+        for share in [0.5, 1.0, 0.2] {
+            let got = k_d0(shape, share) / base;
+            assert!((got - (1.0 - share * lower)).abs() < 1e-12, "shape {shape}, share {share}: K_D0 × {got}");
+        }
+    }
+}
