@@ -113,6 +113,32 @@ fn a_step_ending_within_the_time_tolerance_of_the_stop_time_is_allowed() {
 }
 
 #[test]
+fn a_defined_stop_time_must_not_be_before_the_start_time() {
+    // stopTime >= startTime: an experiment of no length is allowed (and then every step goes
+    // beyond it), one that ends before it starts, or at a non-finite time, is refused.
+    let start = 2.0f64;
+    let before = f64::from_bits(start.to_bits() - 1);
+    for (stop, want) in
+        [(start, fmi2OK), (2.5, fmi2OK), (before, fmi2Error), (1.0, fmi2Error), (f64::INFINITY, fmi2Error)]
+    {
+        let h = instantiate(None, None, fmi2CoSimulation);
+        assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, start, 1, stop) }, want, "stopTime {stop:?}");
+        if want == fmi2Error {
+            h.log.assert_has(&["fmi2SetupExperiment", "stopTime", "must be finite and >= startTime = 2.0"]);
+        }
+    }
+    // the experiment of no length: its first step is beyond its stop time
+    let h = instantiate(None, None, fmi2CoSimulation);
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(h.c, 0, 0.0, start, 1, start), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(h.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(h.c), fmi2OK);
+        assert_eq!(fmi2DoStep(h.c, start, 0.1, 1), fmi2Error);
+    }
+    h.log.assert_has(&["fmi2DoStep", "beyond stopTime = 2.0"]);
+}
+
+#[test]
 fn a_defined_tolerance_must_be_finite_and_positive() {
     for (tol, want) in
         [(1e-6, fmi2OK), (0.0, fmi2Error), (-1e-6, fmi2Error), (f64::INFINITY, fmi2Error), (f64::NAN, fmi2Error)]

@@ -481,3 +481,31 @@ fn the_reshaped_hulls_lower_the_zero_lift_drag_by_the_published_ratios() {
         }
     }
 }
+
+/// The pitch of a steady glide is found on the branch from the shallowest attainable glide to
+/// the vertical (docs/physics.md §6). With a weak wing (`K_L = K_D = K_D0 = 10`) the shallowest
+/// glide is `atan(2 sqrt(K_D K_D0) / K_L) = atan 2 = 63.4°`, steeper than a radian, at an
+/// angle of attack of 57° (pitch 6.1°): pitches beyond it are found, dives and climbs, on glides
+/// steeper than it that satisfy `tan(xi) = −D/L`; a shallower pitch is refused.
+#[test]
+fn a_steep_shallowest_glide_still_bounds_the_attainable_pitches() {
+    let h =
+        HydroCoeffs { k_l: 10.0, k_d0: 10.0, k_d: 10.0, ..HydroCoeffs::from_per_degree(0.0, 0.0, 0.0, 0.0, 0.0, 0.0) };
+    let xi_min = trim::min_glide_angle_rad(&h, true);
+    assert!((xi_min - 2f64.atan()).abs() < 1e-12, "{}", xi_min.to_degrees());
+    for theta_deg in [-10.0f64, -75.0, 10.0, 75.0] {
+        let (xi, alpha) =
+            trim::glide_for_pitch(&h, theta_deg.to_radians()).unwrap_or_else(|e| panic!("pitch {theta_deg}°: {e}"));
+        assert!(xi.abs() > xi_min && (xi + alpha - theta_deg.to_radians()).abs() < 1e-9, "pitch {theta_deg}°: xi {xi}");
+        let (l, d) = (h.lift_coeff(alpha), h.drag_coeff(alpha));
+        assert!(
+            (xi.tan() + d / l).abs() < 1e-6 * xi.tan().abs(),
+            "pitch {theta_deg}°: tan(xi) {} vs −D/L {}",
+            xi.tan(),
+            -d / l
+        );
+    }
+    for theta_deg in [-3.0f64, 3.0] {
+        assert!(trim::glide_for_pitch(&h, theta_deg.to_radians()).is_err(), "pitch {theta_deg}°");
+    }
+}
