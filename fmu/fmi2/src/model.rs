@@ -556,6 +556,47 @@ mod tests {
         }
     }
 
+    /// ModelStructure refers to variables by their 1-based index in ModelVariables (FMI 2.0
+    /// §2.2.8): an output that depends on the second and fourth variables lists "2 4", in order,
+    /// whatever order its table gives them in.
+    #[test]
+    fn output_dependencies_are_the_one_based_indices_of_the_knowns() {
+        let var = |name: &str, vr: u32, causality: Causality, deps: Deps| Variable {
+            name: name.into(),
+            value_reference: vr,
+            dependencies: deps,
+            initial: (causality == Causality::Output).then_some(Initial::Calculated),
+            ..real(causality, matches!(causality, Causality::Input | Causality::Parameter))
+        };
+        let mut p = var("p", 4, Causality::Parameter, Deps::All);
+        p.variability = Variability::Fixed;
+        p.initial = Some(Initial::Exact);
+        let vars = vec![
+            var("y", 1, Causality::Output, Deps::On(vec!["b".into(), "a".into()])),
+            var("a", 2, Causality::Input, Deps::All),
+            p,
+            var("b", 3, Causality::Input, Deps::All),
+        ];
+        let info = ModelInfo {
+            model_name: "Deps",
+            model_identifier: "Deps",
+            description: "",
+            author: "",
+            version: "1",
+            license: "",
+            generation_tool: "test",
+            units: vec![],
+            log_categories: vec![],
+            default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, tolerance: None, step_size: 0.1 },
+        };
+        let m = Model::new(info, vars, &0.0).unwrap();
+        assert_eq!(
+            (m.index_of("y"), m.index_of("a"), m.index_of("b"), m.index_of("zz")),
+            (Some(1), Some(2), Some(4), None)
+        );
+        assert!(m.xml().contains(r#"<Unknown index="1" dependencies="2 4"/>"#), "{}", m.xml());
+    }
+
     #[test]
     fn the_host_sets_parameters_and_inputs_that_have_a_setter_only() {
         use Causality as C;
