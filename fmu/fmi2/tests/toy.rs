@@ -305,6 +305,28 @@ fn fmu_state_rolls_back_and_serialisation_round_trips() {
 }
 
 #[test]
+fn with_logging_off_only_the_status_categories_reach_the_host() {
+    // fmi2Instantiate(loggingOn = false): the calls are not logged, an error still is; once
+    // fmi2SetDebugLogging enables logCalls, they are, under that category.
+    let h = instantiate(None, None, fmi2CoSimulation);
+    init(&h);
+    assert_eq!(unsafe { fmi2DoStep(h.c, 0.0, 0.5, 1) }, fmi2OK);
+    let quiet = h.log.take();
+    assert!(quiet.iter().all(|l| l.category.starts_with("logStatus")), "{quiet:?}");
+    assert_eq!(unsafe { fmi2DoStep(h.c, 0.0, 0.5, 1) }, fmi2Error);
+    let line = h.log.assert_has(&["fmi2DoStep", "does not continue"]);
+    assert_eq!(line.category, "logStatusError");
+    let cat = CString::new("logCalls").unwrap();
+    let p = cat.as_ptr();
+    unsafe { fmi2Reset(h.c) };
+    assert_eq!(unsafe { fmi2SetDebugLogging(h.c, 1, 1, &p) }, fmi2OK);
+    init(&h);
+    h.log.take();
+    assert_eq!(unsafe { fmi2DoStep(h.c, 0.0, 0.5, 1) }, fmi2OK);
+    assert!(h.log.take().iter().any(|l| l.category == "logCalls" && l.message.contains("fmi2DoStep")));
+}
+
+#[test]
 fn debug_logging_categories_and_unsupported_functions() {
     let h = instantiate(None, None, fmi2CoSimulation);
     let cat = CString::new("logCalls").unwrap();
