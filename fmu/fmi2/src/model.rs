@@ -595,6 +595,12 @@ mod tests {
             (Some(1), Some(2), Some(4), None)
         );
         assert!(m.xml().contains(r#"<Unknown index="1" dependencies="2 4"/>"#), "{}", m.xml());
+        // the calculated output is an initial unknown, by the same index
+        assert!(
+            m.xml().contains("<InitialUnknowns>\n      <Unknown index=\"1\"/>\n    </InitialUnknowns>"),
+            "{}",
+            m.xml()
+        );
     }
 
     #[test]

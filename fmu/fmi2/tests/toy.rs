@@ -305,6 +305,20 @@ fn fmu_state_rolls_back_and_serialisation_round_trips() {
 }
 
 #[test]
+fn a_slave_without_a_step_limit_takes_steps_of_any_length() {
+    // Fmi2Slave::max_step_s defaults to no bound: the toy (x' = u − x, u = 0) steps 1.5 s and
+    // then 1e6 s, each exactly.
+    let h = instantiate(None, None, fmi2CoSimulation);
+    init(&h);
+    assert_eq!(unsafe { fmi2DoStep(h.c, 0.0, 1.5, 1) }, fmi2OK);
+    let (s, x) = get(&h, 4);
+    assert!(s == fmi2OK && (x - 2.0 * (-1.5f64).exp()).abs() < 1e-14, "{x}");
+    assert_eq!(unsafe { fmi2DoStep(h.c, 1.5, 1e6, 1) }, fmi2OK);
+    assert_eq!(get(&h, 4), (fmi2OK, 0.0));
+    assert_eq!(unsafe { fmi2DoStep(h.c, 1.5 + 1e6, 0.1, 1) }, fmi2OK);
+}
+
+#[test]
 fn with_logging_off_only_the_status_categories_reach_the_host() {
     // fmi2Instantiate(loggingOn = false): the calls are not logged, an error still is; once
     // fmi2SetDebugLogging enables logCalls, they are, under that category.
