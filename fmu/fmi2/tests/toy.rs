@@ -113,6 +113,32 @@ fn a_step_ending_within_the_time_tolerance_of_the_stop_time_is_allowed() {
 }
 
 #[test]
+fn a_defined_stop_time_must_not_be_before_the_start_time() {
+    // stopTime >= startTime: an experiment of no length is allowed (and then every step goes
+    // beyond it), one that ends before it starts, or at a non-finite time, is refused.
+    let start = 2.0f64;
+    let before = f64::from_bits(start.to_bits() - 1);
+    for (stop, want) in
+        [(start, fmi2OK), (2.5, fmi2OK), (before, fmi2Error), (1.0, fmi2Error), (f64::INFINITY, fmi2Error)]
+    {
+        let h = instantiate(None, None, fmi2CoSimulation);
+        assert_eq!(unsafe { fmi2SetupExperiment(h.c, 0, 0.0, start, 1, stop) }, want, "stopTime {stop:?}");
+        if want == fmi2Error {
+            h.log.assert_has(&["fmi2SetupExperiment", "stopTime", "must be finite and >= startTime = 2.0"]);
+        }
+    }
+    // the experiment of no length: its first step is beyond its stop time
+    let h = instantiate(None, None, fmi2CoSimulation);
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(h.c, 0, 0.0, start, 1, start), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(h.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(h.c), fmi2OK);
+        assert_eq!(fmi2DoStep(h.c, start, 0.1, 1), fmi2Error);
+    }
+    h.log.assert_has(&["fmi2DoStep", "beyond stopTime = 2.0"]);
+}
+
+#[test]
 fn a_defined_tolerance_must_be_finite_and_positive() {
     for (tol, want) in
         [(1e-6, fmi2OK), (0.0, fmi2Error), (-1e-6, fmi2Error), (f64::INFINITY, fmi2Error), (f64::NAN, fmi2Error)]
@@ -307,6 +333,42 @@ fn fmu_state_rolls_back_and_serialisation_round_trips() {
         fmi2FreeFMUstate(h.c, &mut st);
         fmi2FreeFMUstate(h2.c, &mut st2);
     }
+}
+
+#[test]
+fn a_slave_without_a_step_limit_takes_steps_of_any_length() {
+    // Fmi2Slave::max_step_s defaults to no bound: the toy (x' = u − x, u = 0) steps 1.5 s and
+    // then 1e6 s, each exactly.
+    let h = instantiate(None, None, fmi2CoSimulation);
+    init(&h);
+    assert_eq!(unsafe { fmi2DoStep(h.c, 0.0, 1.5, 1) }, fmi2OK);
+    let (s, x) = get(&h, 4);
+    assert!(s == fmi2OK && (x - 2.0 * (-1.5f64).exp()).abs() < 1e-14, "{x}");
+    assert_eq!(unsafe { fmi2DoStep(h.c, 1.5, 1e6, 1) }, fmi2OK);
+    assert_eq!(get(&h, 4), (fmi2OK, 0.0));
+    assert_eq!(unsafe { fmi2DoStep(h.c, 1.5 + 1e6, 0.1, 1) }, fmi2OK);
+}
+
+#[test]
+fn with_logging_off_only_the_status_categories_reach_the_host() {
+    // fmi2Instantiate(loggingOn = false): the calls are not logged, an error still is; once
+    // fmi2SetDebugLogging enables logCalls, they are, under that category.
+    let h = instantiate(None, None, fmi2CoSimulation);
+    init(&h);
+    assert_eq!(unsafe { fmi2DoStep(h.c, 0.0, 0.5, 1) }, fmi2OK);
+    let quiet = h.log.take();
+    assert!(quiet.iter().all(|l| l.category.starts_with("logStatus")), "{quiet:?}");
+    assert_eq!(unsafe { fmi2DoStep(h.c, 0.0, 0.5, 1) }, fmi2Error);
+    let line = h.log.assert_has(&["fmi2DoStep", "does not continue"]);
+    assert_eq!(line.category, "logStatusError");
+    let cat = CString::new("logCalls").unwrap();
+    let p = cat.as_ptr();
+    unsafe { fmi2Reset(h.c) };
+    assert_eq!(unsafe { fmi2SetDebugLogging(h.c, 1, 1, &p) }, fmi2OK);
+    init(&h);
+    h.log.take();
+    assert_eq!(unsafe { fmi2DoStep(h.c, 0.0, 0.5, 1) }, fmi2OK);
+    assert!(h.log.take().iter().any(|l| l.category == "logCalls" && l.message.contains("fmi2DoStep")));
 }
 
 #[test]
