@@ -3,10 +3,12 @@
 //! target functions the libFuzzer binaries call (`fuzz/src/targets.rs`), without a sanitizer. An
 //! input that makes a target panic fails the test with its file named. The coverage-guided
 //! fuzzing itself, with AddressSanitizer and LeakSanitizer, is the fuzzing campaign
-//! (docs/testing.md). Needs target/fmu/Glider.fmu (the scenario target's FMU) or GLIDER_FMU.
+//! (docs/testing.md). Needs target/fmu/Glider.fmu packed from the current source (the scenario
+//! target's FMU; a stale one is refused, tests/packed) or GLIDER_FMU.
 #[path = "../fuzz/src/lib.rs"]
 #[allow(dead_code)]
 mod glider_fuzz;
+mod packed;
 
 use glider_fuzz::targets;
 use std::path::{Path, PathBuf};
@@ -84,8 +86,7 @@ fn fmu_archive_inputs_replay() {
 
 #[test]
 fn scenario_inputs_replay() {
-    let fmu = std::env::var_os("GLIDER_FMU").map(PathBuf::from).unwrap_or(root().join("target/fmu/Glider.fmu"));
-    assert!(fmu.is_file(), "{} is missing: pack it with `cargo run --release -p glider --bin pack-fmu`", fmu.display());
+    let fmu = packed::glider_fmu();
     let folder = targets::scenario_folder(&fmu);
     replay("scenario", |d| targets::scenario(d, &folder));
     let _ = std::fs::remove_dir_all(&folder);

@@ -1,22 +1,14 @@
 //! The packed glider FMU through the generic runner (library API): the smoke scenario passes,
 //! 1 and 2 threads give byte-identical MCAP files and the same summary rows, and a rerun
-//! reuses every case. Needs target/fmu/Glider.fmu (scripts/test.d/10-pack-fmu.sh, which the
-//! test command runs first) or GLIDER_FMU pointing at a packed FMU.
+//! reuses every case. Needs target/fmu/Glider.fmu packed from the current source
+//! (scripts/test.d/10-pack-fmu.sh, which the test command runs first; a stale one is refused,
+//! tests/packed) or GLIDER_FMU pointing at a packed FMU.
+mod packed;
+use packed::glider_fmu;
 use std::path::{Path, PathBuf};
 
 use fmu_runner::scenario::Plan;
 use fmu_runner::sim::{run_plan, CaseStatus, Quiet, RunOptions};
-
-fn glider_fmu() -> PathBuf {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let p = std::env::var_os("GLIDER_FMU").map(PathBuf::from).unwrap_or_else(|| root.join("target/fmu/Glider.fmu"));
-    assert!(
-        p.is_file(),
-        "{} is missing: pack it first with `cargo run --release -p glider --bin pack-fmu` (scripts/test.d/10-pack-fmu.sh) or set GLIDER_FMU",
-        p.display()
-    );
-    std::fs::canonicalize(p).unwrap()
-}
 
 /// scenarios/smoke.yaml with its FMU path pointing at the packed FMU.
 fn smoke_plan(dir: &Path) -> Plan {

@@ -1,5 +1,6 @@
 //! The glider, the Autopilot and the Ocean FMU as systems through the runner. Needs
-//! target/fmu/{Glider,Autopilot,Ocean}.fmu (scripts/test.d/10-pack-fmu.sh packs them).
+//! target/fmu/{Glider,Autopilot,Ocean}.fmu packed from the current source
+//! (scripts/test.d/10-pack-fmu.sh packs them; a stale one is refused, tests/packed).
 //! - The plant driven by the ocean (Gauss-Seidel, the plant first) flies bit for bit the mission
 //!   of the plant alone with the same tide set by an event at every communication point: the
 //!   ocean's current at the step's start is what the plant holds over the step either way.
@@ -10,17 +11,13 @@
 //! - scenarios/system-tide.yaml (the three FMUs) passes every case and each one is physical: the
 //!   glider dives to its target, keeps its pitch inside ±60°, and a tide along the track
 //!   lengthens the cycle's range, one against it shortens it, compared at the same wing case.
+mod packed;
+use packed::packed;
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
 use fmu_runner::scenario::Plan;
 use fmu_runner::sim::{run_plan, CaseStatus, Quiet, RunOptions};
-
-fn packed(name: &str) -> PathBuf {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu").join(name);
-    assert!(p.is_file(), "{} is missing: pack it with scripts/test.d/10-pack-fmu.sh", p.display());
-    std::fs::canonicalize(p).unwrap()
-}
 
 fn plan(dir: &Path, name: &str, text: &str) -> Plan {
     let text = text
