@@ -4,6 +4,7 @@
 #   bash scripts/mutants.sh fmi2          # the FMI definitions, with the export layer's and the glider's tests
 #   bash scripts/mutants.sh fmi2-export   # the export layer, with the glider's tests (its C-ABI tests)
 #   bash scripts/mutants.sh glider [FILE_GLOB...]   # the plant (crate glider-plant), e.g. 'fmu/plant/src/physics/*.rs'
+#   bash scripts/mutants.sh runner [FILE_GLOB...]   # the runner (crate fmu-runner), with its own tests
 #   SHARD=0/20 bash scripts/mutants.sh glider 'fmu/plant/src/physics/*.rs'   # a fixed sample: every 20th
 #   JOBS=2 ...                            # two mutants at a time
 #
@@ -14,7 +15,7 @@
 # (fmi2) to hours (glider) on two cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-pkg=${1:?package: fmi2, fmi2-export or glider}
+pkg=${1:?package: fmi2, fmi2-export, glider or runner}
 shift
 command -v cargo-mutants >/dev/null || cargo install cargo-mutants --locked --quiet
 # The FMI crates are tested through their callers too: the glider's C-ABI tests exercise the
@@ -25,6 +26,8 @@ case "$pkg" in
   fmi2-export) tests=(--test-package fmi2-export --test-package glider --timeout 300) ;;
   # the plant lives in glider-plant; the glider crate (its FMU) holds most of its tests
   glider) pkg=glider-plant; tests=(--test-package glider-plant --test-package glider) ;;
+  # the runner's tests run the C fixture FMUs (tests/fixtures, built by each test binary)
+  runner) pkg=fmu-runner; tests=(--test-package fmu-runner --timeout 300) ;;
   *) echo "unknown package $pkg" >&2; exit 2 ;;
 esac
 files=()

@@ -127,3 +127,32 @@ fn the_optimiser_writes_no_file_per_evaluation() {
     let rows = std::fs::read_to_string(out.join("evaluations.csv")).unwrap().lines().count();
     assert_eq!(rows, o.evaluations + 1);
 }
+
+/// The MCAP recorder on a full storage and on a folder that does not exist: both fail the case
+/// with the file's path and the operating system's words; only the full one says so in
+/// `output_full` (the batch then stops: no later case could be kept either).
+#[test]
+fn a_full_storage_is_told_apart_from_other_write_errors() {
+    let d = tempfile::tempdir().unwrap();
+    let plan = Plan::from_yaml_file(&scenario(d.path(), "mixed", THINNED)).unwrap();
+    let lib = plan.model.load().unwrap();
+    let never = AtomicBool::new(false);
+    let case = &plan.cases[0];
+    // /dev/full takes the file but refuses every write with ENOSPC.
+    let mut full = fmu_runner::sim::McapRecorder::new("/dev/full", Some(1));
+    let run = execute(&plan, &lib, case, &mut full, &never);
+    assert!(!run.recorded);
+    let r = run.result;
+    assert_eq!(r.status, fmu_runner::sim::CaseStatus::Failed);
+    let e = r.error.clone().unwrap();
+    assert!(e.starts_with("cannot write output: /dev/full: No space left on device"), "{e}");
+    assert!(r.output_full, "ENOSPC is a full storage: {e}");
+    assert!(r.metrics.is_empty(), "a failed case reports no metric: {:?}", r.metrics);
+
+    let missing = d.path().join("no-such-folder").join("case.mcap");
+    let mut lost = fmu_runner::sim::McapRecorder::new(&missing, Some(1));
+    let r = execute(&plan, &lib, case, &mut lost, &never).result;
+    let e = r.error.clone().unwrap();
+    assert!(e.starts_with(&format!("cannot write output: {}: No such file or directory", missing.display())), "{e}");
+    assert!(!r.output_full, "a missing folder is not a full storage: {e}");
+}
