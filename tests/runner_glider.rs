@@ -5,7 +5,7 @@
 //! tests/packed) or GLIDER_FMU pointing at a packed FMU.
 mod packed;
 use packed::glider_fmu;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use fmu_runner::scenario::Plan;
 use fmu_runner::sim::{run_plan, CaseStatus, Quiet, RunOptions};

@@ -14,7 +14,7 @@
 mod packed;
 use packed::packed;
 use std::f64::consts::PI;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use fmu_runner::scenario::Plan;
 use fmu_runner::sim::{run_plan, CaseStatus, Quiet, RunOptions};
