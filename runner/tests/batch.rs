@@ -305,3 +305,46 @@ fn a_report_of_failures_only_counts_every_case_and_writes_the_same_tables() {
     assert_eq!((again.counts.reused, again.counts.ran, again.counts.passed), (2, 1, 2));
     assert_eq!(read(&slim), read(&all));
 }
+
+/// A case's record is its row only for the plan that wrote it, under its own name, and for a
+/// passed case only beside its MCAP file: a record of another plan (here another stop time), a
+/// record copied to another case's name or a passed case whose MCAP was lost is no row (the case
+/// runs again); a failed case keeps its row without an MCAP.
+#[test]
+fn a_record_is_a_row_only_of_its_own_plan_and_case() {
+    use fmu_runner::sim::summary::case_row;
+    let d = tempfile::tempdir().unwrap();
+    let text = "fmu: {fmu}\nstop_time: 1.0\nstep: 0.1\nmatrix:\n  cases:\n    - name: error\n      set: {fail_time: 0.3}\n    - name: fine\n";
+    let plan = Plan::from_yaml_file(&scenario(d.path(), "failer", text)).unwrap();
+    let out = d.path().join("out");
+    let rep = run(&plan, &out, 1);
+    let statuses: Vec<CaseStatus> = rep.results.iter().map(|r| r.status).collect();
+    assert_eq!(statuses, [CaseStatus::Failed, CaseStatus::Passed]);
+    let (failed, passed) = (&plan.cases[0], &plan.cases[1]);
+    for c in [failed, passed] {
+        let row = case_row(&plan, c, &out).unwrap_or_else(|| panic!("{}: no row", c.id));
+        assert_eq!((row.id.as_str(), row.index), (c.id.as_str(), c.index));
+    }
+    // Another plan in the same folder: the same case names and indices, another fingerprint.
+    let other_dir = d.path().join("other");
+    std::fs::create_dir(&other_dir).unwrap();
+    let other =
+        Plan::from_yaml_file(&scenario(&other_dir, "failer", &text.replace("stop_time: 1.0", "stop_time: 2.0")))
+            .unwrap();
+    assert_ne!(other.fingerprint, plan.fingerprint);
+    for c in &other.cases {
+        assert!(case_row(&other, c, &out).is_none(), "{}: a record of another plan was taken as a row", c.id);
+    }
+    // The failed case's record under the passed case's name.
+    let records = out.join("cases");
+    let passed_record = records.join(format!("{}.json", passed.id));
+    let kept = std::fs::read(&passed_record).unwrap();
+    std::fs::copy(records.join(format!("{}.json", failed.id)), &passed_record).unwrap();
+    assert!(case_row(&plan, passed, &out).is_none(), "a record under another case's name was taken as its row");
+    std::fs::write(&passed_record, kept).unwrap();
+    // Both MCAP files lost: the passed case has no row; a failed case's row needs no MCAP.
+    std::fs::remove_file(out.join(format!("{}.mcap", passed.id))).unwrap();
+    let _ = std::fs::remove_file(out.join(format!("{}.mcap", failed.id)));
+    assert!(case_row(&plan, passed, &out).is_none(), "a passed record without its MCAP was taken as a row");
+    assert!(case_row(&plan, failed, &out).is_some(), "a failed case's row needs no MCAP");
+}
