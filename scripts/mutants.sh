@@ -5,6 +5,7 @@
 #   bash scripts/mutants.sh fmi2-export   # the export layer, with the glider's tests (its C-ABI tests)
 #   bash scripts/mutants.sh glider [FILE_GLOB...]   # the plant (crate glider-plant), e.g. 'fmu/plant/src/physics/*.rs'
 #   bash scripts/mutants.sh glider-plant [FILE_GLOB...]   # the plant with its own tests only
+#   bash scripts/mutants.sh runner [FILE_GLOB...]   # the runner (crate fmu-runner), with its own tests
 #   SHARD=0/20 bash scripts/mutants.sh glider 'fmu/plant/src/physics/*.rs'   # a fixed sample: every 20th
 #   JOBS=2 ...                            # two mutants at a time
 #
@@ -15,7 +16,7 @@
 # (fmi2) to hours (glider) on two cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-name=${1:?package: fmi2, fmi2-export, glider or glider-plant}
+name=${1:?package: fmi2, fmi2-export, glider, glider-plant or runner}
 pkg=$name
 shift
 command -v cargo-mutants >/dev/null || cargo install cargo-mutants --locked --quiet
@@ -29,6 +30,8 @@ case "$pkg" in
   glider) pkg=glider-plant; tests=(--test-package glider-plant --test-package glider) ;;
   # the plant crate's own tests alone: what `cargo test -p glider-plant` catches
   glider-plant) tests=(--test-package glider-plant) ;;
+  # the runner's tests run the C fixture FMUs (tests/fixtures, built by each test binary)
+  runner) pkg=fmu-runner; tests=(--test-package fmu-runner --timeout 300) ;;
   *) echo "unknown package $pkg" >&2; exit 2 ;;
 esac
 files=()
