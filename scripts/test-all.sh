@@ -7,7 +7,7 @@
 # than the CPU (the Slurm scheduler): it starts at its place in the order but runs beside the
 # stages after it, its output kept in target/test-logs/ and printed whole when it ends; the run
 # waits for it at the end, and its failure fails the run. If a stage fails meanwhile, the
-# background stage is stopped (SIGTERM: its own traps clean up).
+# background stage is stopped (SIGTERM: its own traps clean up) and the end of its output shown.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TERM_COLOR=never
@@ -25,9 +25,13 @@ bg_t0=()
 mkdir -p target/test-logs
 
 stop_background() {
-  local pid
-  for pid in "${bg_pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
-  for pid in "${bg_pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+  local i
+  for i in "${!bg_pids[@]}"; do kill -TERM "${bg_pids[$i]}" 2>/dev/null || true; done
+  for i in "${!bg_pids[@]}"; do
+    wait "${bg_pids[$i]}" 2>/dev/null || true
+    printf '\n=== %s stopped (another stage failed); the end of its output: ===\n' "${bg_names[$i]}"
+    tail -n 40 "target/test-logs/$(basename "${bg_names[$i]}" .sh).log"
+  done
 }
 
 # Records how stage $1 (started at $2) ended with status $3; exits on a failure.
