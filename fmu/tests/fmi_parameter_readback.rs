@@ -242,33 +242,7 @@ fn engine_value(e: &Engine, name: &str) -> Option<Held> {
     if !CONSTANTS.contains(&name) {
         return None;
     }
-    Some(Value(match (e, name) {
-        (Engine::OilBladder(o), "engine.state_min") => o.min_m3,
-        (Engine::OilBladder(o), "engine.state_max") => o.max_m3,
-        (Engine::OilBladder(o), "engine.valve_flow") => o.valve_flow_m3_s,
-        (Engine::OilBladder(o), "engine.valve_power") => o.valve_power_w,
-        (Engine::OilBladder(o), "engine.tau") => o.tau_s,
-        (Engine::Piston(p), "engine.state_min") => -p.stroke_m,
-        (Engine::Piston(p), "engine.state_max") => p.stroke_m,
-        (Engine::Piston(p), "engine.piston_mass_per_stroke") => p.mass_per_stroke_kg_m,
-        (Engine::Piston(p), "engine.piston_mass") => p.m_p_kg,
-        (Engine::Piston(p), "engine.piston_r1") => p.r_pi1_m,
-        (Engine::Piston(p), "engine.piston_speed") => p.speed_m_s,
-        (Engine::Piston(p), "engine.pump_power") => p.motor_power_w,
-        (Engine::Piston(p), "engine.piston_efficiency") => p.efficiency,
-        (Engine::Piston(p), "engine.ballast_r1") => p.r_bi1_m,
-        (Engine::Piston(p), "engine.ballast_r3") => p.r_b3_m,
-        (Engine::Piston(p), "engine.tau") => p.tau_s,
-        (Engine::WaterPump(w), "engine.state_min") => w.min_kg,
-        (Engine::WaterPump(w), "engine.state_max") => w.max_kg,
-        (Engine::WaterPump(w), "engine.pump_flow") => w.flow_m3_s,
-        (Engine::WaterPump(w), "engine.pump_power") => w.power_w,
-        (Engine::WaterPump(w), "engine.pump_efficiency") => w.efficiency,
-        (Engine::WaterPump(w), "engine.ballast_r1") => w.r_b1_m,
-        (Engine::WaterPump(w), "engine.ballast_r3") => w.r_b3_m,
-        (Engine::WaterPump(w), "engine.tau") => w.tau_s,
-        _ => return Some(Unused),
-    }))
+    Some(engine_plant_value(e, name).map_or(Unused, Value))
 }
 
 /// `("env.table.depth", 2)` for `env.table.depth[3]`.

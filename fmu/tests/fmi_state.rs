@@ -103,17 +103,7 @@ fn continues_in_a_fresh_process(solver_kind: i32) {
     let expected = h.run(AFTER, 1.0);
     unsafe { fmi2FreeFMUstate(h.c, &mut st) };
 
-    let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "child_continue_from_state", "--nocapture", "--test-threads=1"])
-        .env(CHILD_ENV, &dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "child failed: {}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    run_child_test("child_continue_from_state", CHILD_ENV, &dir);
     let child = std::fs::read(dir.join("child.bin")).expect("the child wrote its run");
     assert_eq!(child.len(), flat(&expected).len());
     assert!(child == flat(&expected), "solver.kind {solver_kind}: the fresh process continued differently");

@@ -835,17 +835,7 @@ fn a_restored_state_in_a_fresh_process_continues_as_the_uninterrupted_run() {
         std::fs::write(file(&dir, sc.name, "state"), &bytes).unwrap();
         expected.push((sc.name, after));
     }
-    let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "child_runs_the_restored_states", "--nocapture", "--test-threads=1"])
-        .env(CHILD_ENV, &dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "child failed: {}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
+    run_child_test("child_runs_the_restored_states", CHILD_ENV, &dir);
     let mut wrong = Vec::new();
     for (name, after) in expected {
         let child = std::fs::read(file(&dir, name, "run")).expect("the child wrote its run");

@@ -162,3 +162,54 @@ pub fn first_real_input() -> String {
         .name
         .clone()
 }
+
+/// The plant's value of an engine parameter, where the plant's engine has that constant
+/// (independent of the variable table).
+pub fn engine_plant_value(e: &glider::physics::buoyancy_engine::Engine, name: &str) -> Option<f64> {
+    Some(match (e, name) {
+        (glider::physics::buoyancy_engine::Engine::OilBladder(o), "engine.state_min") => o.min_m3,
+        (glider::physics::buoyancy_engine::Engine::OilBladder(o), "engine.state_max") => o.max_m3,
+        (glider::physics::buoyancy_engine::Engine::OilBladder(o), "engine.valve_flow") => o.valve_flow_m3_s,
+        (glider::physics::buoyancy_engine::Engine::OilBladder(o), "engine.valve_power") => o.valve_power_w,
+        (glider::physics::buoyancy_engine::Engine::OilBladder(o), "engine.tau") => o.tau_s,
+        (glider::physics::buoyancy_engine::Engine::Piston(p), "engine.state_min") => -p.stroke_m,
+        (glider::physics::buoyancy_engine::Engine::Piston(p), "engine.state_max") => p.stroke_m,
+        (glider::physics::buoyancy_engine::Engine::Piston(p), "engine.piston_mass_per_stroke") => {
+            p.mass_per_stroke_kg_m
+        }
+        (glider::physics::buoyancy_engine::Engine::Piston(p), "engine.piston_mass") => p.m_p_kg,
+        (glider::physics::buoyancy_engine::Engine::Piston(p), "engine.piston_r1") => p.r_pi1_m,
+        (glider::physics::buoyancy_engine::Engine::Piston(p), "engine.piston_speed") => p.speed_m_s,
+        (glider::physics::buoyancy_engine::Engine::Piston(p), "engine.pump_power") => p.motor_power_w,
+        (glider::physics::buoyancy_engine::Engine::Piston(p), "engine.piston_efficiency") => p.efficiency,
+        (glider::physics::buoyancy_engine::Engine::Piston(p), "engine.ballast_r1") => p.r_bi1_m,
+        (glider::physics::buoyancy_engine::Engine::Piston(p), "engine.ballast_r3") => p.r_b3_m,
+        (glider::physics::buoyancy_engine::Engine::Piston(p), "engine.tau") => p.tau_s,
+        (glider::physics::buoyancy_engine::Engine::WaterPump(w), "engine.state_min") => w.min_kg,
+        (glider::physics::buoyancy_engine::Engine::WaterPump(w), "engine.state_max") => w.max_kg,
+        (glider::physics::buoyancy_engine::Engine::WaterPump(w), "engine.pump_flow") => w.flow_m3_s,
+        (glider::physics::buoyancy_engine::Engine::WaterPump(w), "engine.pump_power") => w.power_w,
+        (glider::physics::buoyancy_engine::Engine::WaterPump(w), "engine.pump_efficiency") => w.efficiency,
+        (glider::physics::buoyancy_engine::Engine::WaterPump(w), "engine.ballast_r1") => w.r_b1_m,
+        (glider::physics::buoyancy_engine::Engine::WaterPump(w), "engine.ballast_r3") => w.r_b3_m,
+        (glider::physics::buoyancy_engine::Engine::WaterPump(w), "engine.tau") => w.tau_s,
+        _ => return None,
+    })
+}
+
+/// Runs this test binary again as a child process running only the test `test`, with `env` set to
+/// `dir` (the tests that restore a state in a fresh process); fails with the child's output if it
+/// fails.
+pub fn run_child_test(test: &str, env: &str, dir: &std::path::Path) {
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", test, "--nocapture", "--test-threads=1"])
+        .env(env, dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "child failed: {}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
