@@ -37,6 +37,7 @@ fn commands(g: &Glider) -> Commands {
         roll_cmd: 0.0,
         rudder_cmd_rad: 0.0,
         heading: None,
+        current_estimate_m_s: [0.0; 2],
     }
 }
 

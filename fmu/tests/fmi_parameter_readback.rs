@@ -231,6 +231,11 @@ fn plant_value(g: &Glider, s: &GliderSlave, name: &str, set: &dyn Fn(&str) -> f6
         "nav.acceptance_radius" => Value(g.autopilot().route.acceptance_radius_m),
         "nav.lookahead" => Value(g.autopilot().route.lookahead_m),
         "nav.patience" => Value(g.autopilot().route.patience_s),
+        "nav.current_correction" => b(g.autopilot().route.current_correction),
+        "gps.fix_error" => Value(g.autopilot().route.gps.fix_error_m),
+        "gps.acquisition_time" => Value(g.autopilot().route.gps.acquisition_time_s),
+        "gps.power" => Value(g.autopilot().route.gps.power_w),
+        "gps.seed" => Value(g.autopilot().route.gps.seed as f64),
         // the integrator
         "solver.kind" => Value(g.config().solver.kind.code() as f64),
         "solver.step" => Value(g.step_s()),
@@ -435,15 +440,19 @@ fn discrete_value(name: &str, preset: Preset, variant: Variant) -> Option<f64> {
         "control.surface_hold" => pick(1.0, 1.0),
         "control.heading_hold" => pick(1.0, 1.0),
         "nav.count" => pick(glider::navigation::WAYPOINT_MAX as f64, 3.0),
+        "nav.current_correction" => pick(0.0, 0.0),
+        "gps.seed" => pick(7.0, 12345.0),
         _ => None,
     }
 }
 
-/// A Real parameter's value: its default moved by `(k + 1)·10⁻⁵` of itself (of its scale for a
+/// A Real parameter's value: its default moved by about `(k + 1)·10⁻⁵` of itself (of its scale for a
 /// default of 0), `k` its index in the table, inwards where that leaves the declared range: no
 /// two parameters share a value and none keeps its default, and the configuration stays valid.
 fn real_value(k: usize, default: f64, min: Option<f64>, max: Option<f64>) -> f64 {
-    let eps = (k as f64 + 1.0) * 1e-5;
+    // not proportional to k: two defaults of 0 with scales in a ratio of small integers would
+    // otherwise meet at some pair of indices
+    let eps = (k as f64 + 1.0) * 1e-5 * (1.0 + (k as f64 + 1.0) * 1e-4);
     let (lo, hi) = (min.unwrap_or(f64::NEG_INFINITY), max.unwrap_or(f64::INFINITY));
     let scale = if default != 0.0 { default.abs() } else { hi.abs().min(lo.abs()).min(1.0).max(hi.min(1.0)) };
     let up = default + eps * scale;

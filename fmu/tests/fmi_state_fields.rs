@@ -660,6 +660,9 @@ const PLANT: &[Field] = &[
     f("r", F64, Acts("turning", Real(bump))),
     f("roll actuator", F64, Acts("turning", Real(|a| a + 0.05))),
     f("rudder", F64, Acts("turning", Real(|d| d + 0.05))),
+    // the dead-reckoned position: the line of sight is steered from it
+    f("dead-reckoned north", F64, Acts("route", Real(|x| x + 300.0))),
+    f("dead-reckoned east", F64, Acts("route", Real(|y| y + 300.0))),
     // the autopilot's reals (autopilot::AutopilotState::reals)
     f("phase time", F64, Acts("hgsm surfacing", Real(|t| t + 30.0))),
     f("cycle start x", F64, Acts("cgsm", Real(|x| x + 10.0))),
@@ -678,6 +681,11 @@ const PLANT: &[Field] = &[
     f("waypoint closest", F64, Acts("route", Real(|_| 0.0))),
     // the time of the closest approach moved back past the patience: the next step fails
     f("waypoint closest time", F64, Acts("route", Real(|t| t - 20_000.0))),
+    // a current estimate the dead reckoning adds and the ferry angle corrects for
+    f("current estimate north", F64, Acts("route", Real(|c| c + 0.05))),
+    f("current estimate east", F64, Acts("route", Real(|c| c + 0.05))),
+    f("last fix time", F64, Acts("route", Real(|t| t - 100.0))),
+    f("worst miss", F64, Acts("route", Real(|m| m + 10.0))),
     // the last inputs the plant stepped with
     f("input movable mass", F64, Acts("guided dive", Real(|v| v + 0.01))),
     f("input buoyancy", F64, Acts("guided dive", Real(bump))),
@@ -738,6 +746,9 @@ const PLANT: &[Field] = &[
     f("yo-yo kind count", I32, Acts("hgsm yo-yo", Int(plus_one))),
     f("surfacing count", I32, Acts("hgsm surfacing", Int(plus_one))),
     f("active waypoint", I32, Acts("route", Int(plus_one))),
+    f("fix count", I32, Acts("route", Int(plus_one))),
+    // marked: the next step fails, the current cannot be stemmed
+    f("current unstemmable", I32, Acts("route", Int(flip))),
     // the integrator's Jacobian flag and age, the inputs' Booleans
     f("Jacobian present", I32, Acts("error-controlled solver", Int(flip))),
     f("Jacobian age", I32, Acts("error-controlled solver", Int(|a| a + 50))),

@@ -45,6 +45,8 @@ pub enum Phase {
     /// Mission complete, held at the surface.
     Finished = 6,
     SteadyGlide = 7,
+    /// At the surface of a route mission, waiting for the GPS fix (before the communication).
+    Fix = 8,
 }
 
 impl Phase {
@@ -53,7 +55,9 @@ impl Phase {
     }
     pub fn from_code(c: i32) -> Option<Phase> {
         use Phase::*;
-        [External, Communication, Vent, Dive, Pump, Climb, Finished, SteadyGlide].get(usize::try_from(c).ok()?).copied()
+        [External, Communication, Vent, Dive, Pump, Climb, Finished, SteadyGlide, Fix]
+            .get(usize::try_from(c).ok()?)
+            .copied()
     }
 }
 
@@ -101,6 +105,10 @@ pub struct Autopilot {
     pub heading: crate::heading_control::HeadingLoop,
     /// The waypoint route the mission steers along (empty: none).
     pub route: crate::navigation::Route,
+    /// The horizontal speeds through the water at the dive and climb trims, m/s: what the ferry
+    /// angle and the check of a current that cannot be stemmed take the vehicle to make.
+    pub nav_speed_dive_m_s: f64,
+    pub nav_speed_climb_m_s: f64,
     pub mode: AutopilotMode,
     pub dive_pitch_rad: f64,
     pub climb_pitch_rad: f64,
@@ -185,14 +193,25 @@ pub struct AutopilotState {
     /// step toward it), m, and when, s.
     pub waypoint_best_m: f64,
     pub waypoint_best_time_s: f64,
+    /// The depth-averaged current estimated at the last GPS fix (north, east; zero before the
+    /// first), m/s, and when the position was last known (the last fix, or the start), s.
+    pub current_estimate_m_s: [f64; 2],
+    pub last_fix_time_s: f64,
+    /// GPS fixes taken; the largest true distance of a waypoint when the vehicle judged it
+    /// reached by its own position, m.
+    pub fix_count: u32,
+    pub worst_miss_m: f64,
+    /// The last fix showed a current the vehicle cannot make headway against toward the active
+    /// waypoint (with the current correction on).
+    pub current_unstemmable: bool,
 }
 
 /// Reals of [`AutopilotState::reals`].
-pub const STATE_REALS: usize = 15;
+pub const STATE_REALS: usize = 19;
 /// Reals of [`AutopilotState::leg_reals`].
 pub const STATE_LEG_REALS: usize = 3 * CYCLE_KINDS;
 /// Integers of [`AutopilotState::integers`].
-pub const STATE_INTEGERS: usize = 8 + CYCLE_KINDS;
+pub const STATE_INTEGERS: usize = 10 + CYCLE_KINDS;
 
 impl AutopilotState {
     /// The last completed cycle of kind `k` (zero if none yet).
@@ -218,6 +237,10 @@ impl AutopilotState {
             self.cycle_heading_rad,
             self.waypoint_best_m,
             self.waypoint_best_time_s,
+            self.current_estimate_m_s[0],
+            self.current_estimate_m_s[1],
+            self.last_fix_time_s,
+            self.worst_miss_m,
         ]
     }
 
@@ -246,6 +269,8 @@ impl AutopilotState {
             *d = *c as i32;
         }
         i[7 + CYCLE_KINDS] = self.waypoint as i32;
+        i[8 + CYCLE_KINDS] = self.fix_count as i32;
+        i[9 + CYCLE_KINDS] = self.current_unstemmable as i32;
         i
     }
 
@@ -290,6 +315,11 @@ impl AutopilotState {
             cycle_heading_rad: r[12],
             waypoint_best_m: r[13],
             waypoint_best_time_s: r[14],
+            current_estimate_m_s: [r[15], r[16]],
+            last_fix_time_s: r[17],
+            worst_miss_m: r[18],
+            fix_count: u32::try_from(iv[8 + CYCLE_KINDS]).ok()?,
+            current_unstemmable: iv[9 + CYCLE_KINDS] != 0,
         })
     }
 }
@@ -372,6 +402,9 @@ impl Autopilot {
         } else if self.navigates() && (aps.waypoint as usize) < self.route.n {
             Some(crate::physics::dynamics::HeadingHold {
                 leg: Some(self.route.leg(aps.waypoint as usize)),
+                ferry_current_m_s: self.current_used_m_s(aps),
+                ferry_speed_dive_m_s: self.nav_speed_dive_m_s,
+                ferry_speed_climb_m_s: self.nav_speed_climb_m_s,
                 ..self.heading.hold(0.0)
             })
         } else {
@@ -388,6 +421,50 @@ impl Autopilot {
             aps.waypoint_best_m,
             since,
         ))
+    }
+
+    /// The current the vehicle's dead reckoning and heading account for: its estimate along a
+    /// route with the current correction on, else none (north, east), m/s.
+    pub fn current_used_m_s(&self, aps: &AutopilotState) -> [f64; 2] {
+        if self.navigates() && self.route.current_correction {
+            aps.current_estimate_m_s
+        } else {
+            [0.0; 2]
+        }
+    }
+
+    /// The speed the vehicle makes toward the active waypoint from its own position `p` through
+    /// the estimated current, steering the ferry heading (at the mean of the dive's and climb's
+    /// horizontal speeds), m/s; the course to it, rad.
+    pub fn progress_toward_waypoint(&self, aps: &AutopilotState, p: [f64; 2]) -> (f64, f64) {
+        let course = self.route.guidance(aps.waypoint as usize, p).bearing_rad;
+        let speed = 0.5 * (self.nav_speed_dive_m_s + self.nav_speed_climb_m_s);
+        (crate::navigation::progress_speed_m_s(course, aps.current_estimate_m_s, speed), course)
+    }
+
+    /// The GPS fix at the end of the acquisition (docs/physics.md §18): the true position off by
+    /// the fix's error; the current estimate from how far the dead reckoning was from it; the
+    /// dead-reckoned position reset to it. With the current correction on, a current the vehicle
+    /// cannot make headway against toward the active waypoint is marked.
+    fn take_fix(&self, aps: &mut AutopilotState, s: &mut State, time_s: f64) {
+        let e = crate::navigation::fix_error_m(&self.route.gps, aps.fix_count);
+        let fix = [s.x_m + e[0], s.y_m + e[1]];
+        let interval_s = time_s - aps.last_fix_time_s;
+        if interval_s > 0.0 {
+            aps.current_estimate_m_s = crate::navigation::current_estimate_m_s(
+                self.current_used_m_s(aps),
+                fix,
+                [s.dr_north_m, s.dr_east_m],
+                interval_s,
+            );
+        }
+        s.dr_north_m = fix[0];
+        s.dr_east_m = fix[1];
+        aps.last_fix_time_s = time_s;
+        aps.fix_count += 1;
+        if self.route.current_correction && (aps.waypoint as usize) < self.route.n {
+            aps.current_unstemmable = self.progress_toward_waypoint(aps, fix).0 <= 0.0;
+        }
     }
 
     /// The mission steers along a route (CGSM or HGSM with waypoints).
@@ -409,6 +486,7 @@ impl Autopilot {
             roll_cmd: inputs.roll_cmd,
             rudder_cmd_rad: inputs.rudder_cmd_rad,
             heading: self.heading_hold(aps, inputs),
+            current_estimate_m_s: self.current_used_m_s(aps),
         };
         let turning_at_depth = self.mode == AutopilotMode::Hgsm && aps.yoyo_count > 0;
         match aps.phase {
@@ -430,6 +508,11 @@ impl Autopilot {
                 c.hold = true;
                 c.shifter = ShifterCommand::Fixed(self.ff_dive_m);
                 c.communication_power_w = self.communication_energy_j / self.communication_time_s;
+            }
+            Phase::Fix => {
+                c.hold = true;
+                c.shifter = ShifterCommand::Fixed(self.ff_dive_m);
+                c.communication_power_w = self.route.gps.power_w;
             }
             Phase::Vent => {
                 c.engine_target = self.dive_target;
@@ -483,9 +566,15 @@ impl Autopilot {
         }
     }
 
-    /// Time left until a switch the phase's clock decides (the end of the communication), s.
+    /// Time left until a switch the phase's clock decides (the end of the communication or of
+    /// the GPS acquisition), s.
     pub fn time_to_switch_s(&self, aps: &AutopilotState) -> Option<f64> {
-        (aps.phase == Phase::Communication).then(|| (self.communication_time_s - aps.phase_time_s).max(0.0))
+        let end = match aps.phase {
+            Phase::Communication => self.communication_time_s,
+            Phase::Fix => self.route.gps.acquisition_time_s,
+            _ => return None,
+        };
+        Some((end - aps.phase_time_s).max(0.0))
     }
 
     fn enter(&self, aps: &mut AutopilotState, phase: Phase) {
@@ -575,8 +664,11 @@ impl Autopilot {
     ) -> u32 {
         aps.phase_time_s += h_s;
         if self.navigates() && (aps.waypoint as usize) < self.route.n {
-            let p = [s.x_m, s.y_m];
-            if self.route.reached(aps.waypoint as usize, p) {
+            // the vehicle judges by its own position; the run's progress is judged by the true one
+            let (own, p) = ([s.dr_north_m, s.dr_east_m], [s.x_m, s.y_m]);
+            if self.route.reached(aps.waypoint as usize, own) {
+                let miss = crate::navigation::distance(p, self.route.waypoint(aps.waypoint as usize));
+                aps.worst_miss_m = aps.worst_miss_m.max(miss);
                 aps.waypoint += 1;
                 aps.waypoint_best_m = f64::INFINITY;
                 aps.waypoint_best_time_s = time_s;
@@ -600,6 +692,12 @@ impl Autopilot {
         let hgsm = self.mode == AutopilotMode::Hgsm;
         match aps.phase {
             Phase::External | Phase::SteadyGlide | Phase::Finished => {}
+            Phase::Fix => {
+                if aps.phase_time_s >= self.route.gps.acquisition_time_s - 1e-9 {
+                    self.take_fix(aps, s, time_s);
+                    self.enter(aps, Phase::Communication);
+                }
+            }
             Phase::Communication => {
                 if aps.phase_time_s >= self.communication_time_s - 1e-9 {
                     if aps.surfacing_pending {
@@ -654,7 +752,7 @@ impl Autopilot {
                     Self::surface_hold(s);
                     if surfacing_leg {
                         aps.surfacing_pending = true;
-                        self.enter(aps, Phase::Communication);
+                        self.enter(aps, self.at_surface());
                     } else {
                         self.complete_cycle(
                             aps,
@@ -668,7 +766,7 @@ impl Autopilot {
                         if self.mission_complete(aps) {
                             self.finish(aps, s);
                         } else {
-                            self.enter(aps, Phase::Communication);
+                            self.enter(aps, self.at_surface());
                         }
                     }
                 } else {
@@ -677,6 +775,15 @@ impl Autopilot {
             }
         }
         aps.cycle_count - before
+    }
+
+    /// The first phase at the surface: the GPS fix along a route, else the communication.
+    fn at_surface(&self) -> Phase {
+        if self.navigates() {
+            Phase::Fix
+        } else {
+            Phase::Communication
+        }
     }
 
     fn track_stall(&self, aps: &mut AutopilotState, progress_m_s: f64, h_s: f64) {
@@ -729,6 +836,11 @@ mod tests {
             waypoint: 21,
             waypoint_best_m: 22.0,
             waypoint_best_time_s: 23.0,
+            current_estimate_m_s: [24.0, 25.0],
+            last_fix_time_s: 26.0,
+            fix_count: 27,
+            worst_miss_m: 29.0,
+            current_unstemmable: true,
         };
         assert_eq!(AutopilotState::from_parts(&s.reals(), &s.leg_reals(), &s.integers()), Some(s));
         let mut bad = s.integers();

@@ -59,6 +59,9 @@ impl HeadingLoop {
             k_climb: self.k_climb,
             a_max_dive: self.a_max_dive,
             a_max_climb: self.a_max_climb,
+            ferry_current_m_s: [0.0; 2],
+            ferry_speed_dive_m_s: 0.0,
+            ferry_speed_climb_m_s: 0.0,
         }
     }
 }
@@ -131,6 +134,9 @@ fn closed_loop(p: &Plant, trim: &Trim, k: f64) -> Option<(f64, f64)> {
         k_climb: k,
         a_max_dive: f64::INFINITY,
         a_max_climb: f64::INFINITY,
+        ferry_current_m_s: [0.0; 2],
+        ferry_speed_dive_m_s: 0.0,
+        ferry_speed_climb_m_s: 0.0,
     };
     // the law acts inside the derivative, so the commands are held as for any linearisation
     let cmd = Commands { heading: Some(hold), ..Commands::held(ShifterCommand::Fixed(trim.r_p1_m), trim.engine_state) };

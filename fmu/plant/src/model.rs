@@ -179,6 +179,22 @@ pub struct Outputs {
     pub nav_active: i32,
     pub nav_distance_m: f64,
     pub nav_cross_track_m: f64,
+    /// The vehicle's own position (dead-reckoned under water, the fix after one), north and
+    /// east, m; the depth-averaged current it estimated at its last GPS fix, m/s (zero before
+    /// the first); fixes taken; the largest true distance of a waypoint when the vehicle judged
+    /// it reached, m (the acceptance radius with exact navigation).
+    pub nav_dr_north_m: f64,
+    pub nav_dr_east_m: f64,
+    pub nav_current_north_m_s: f64,
+    pub nav_current_east_m_s: f64,
+    pub nav_fix_count: i32,
+    /// When the position was last known: the last GPS fix, or the start, s.
+    pub nav_fix_time_s: f64,
+    pub nav_worst_miss_m: f64,
+    /// The course the line of sight asks for from the vehicle's own position and the heading
+    /// steered to make it good (the course less the ferry angle), rad; both 0 without a route.
+    pub nav_course_rad: f64,
+    pub nav_ferry_angle_rad: f64,
     /// The solver step: RK4's substep, or the error-controlled integrator's last accepted step, s.
     pub solver_step_s: f64,
     pub stalled: bool,
@@ -255,6 +271,15 @@ pub enum SimError {
          {radius_m} m): a current the vehicle cannot stem, or a turn it cannot make (docs/physics.md §18)"
     )]
     RouteStalled { time_s: f64, waypoint: u32, closest_m: f64, since_s: f64, patience_s: f64, radius_m: f64 },
+    /// A GPS fix showed a depth-averaged current the vehicle cannot make headway against toward
+    /// the active waypoint (with `nav.current_correction`).
+    #[error(
+        "the route cannot be flown at t = {time_s:.0} s: the current estimated at the GPS fix (north {north_m_s:+.3}, \
+         east {east_m_s:+.3} m/s) leaves no headway toward waypoint {waypoint} (counted from 0; course \
+         {course_deg:.0}°) at the vehicle's horizontal speed through the water of {speed_m_s:.3} m/s (docs/physics.md \
+         §18)"
+    )]
+    CurrentTooStrong { time_s: f64, waypoint: u32, north_m_s: f64, east_m_s: f64, course_deg: f64, speed_m_s: f64 },
     /// `control.heading_hold` on a vehicle for which no heading loop could be designed.
     #[error("the heading hold is not available at t = {time_s} s: {reason}; steer with control.roll instead")]
     NoHeadingLoop { time_s: f64, reason: String },
@@ -337,7 +362,7 @@ enum HeadingDesign {
 /// Magic of the saved-state layout.
 pub const STATE_MAGIC: [u8; 8] = *b"GLIDERST";
 /// Version of the saved-state layout.
-pub const STATE_VERSION: u32 = 5;
+pub const STATE_VERSION: u32 = 6;
 /// The error-controlled integrator's part: next and last step, the Jacobian.
 const N_SOLVER_F64: usize = 2 + STATE_LEN * crate::solver::rosenbrock::CORE;
 const N_F64: usize = 1 + STATE_LEN + STATE_REALS + N_INPUT_F64 + STATE_LEG_REALS + N_SOLVER_F64;
@@ -576,6 +601,14 @@ impl Glider {
         let (r, i) = (&self.ap.route, self.aps.waypoint as usize);
         (self.ap.navigates() && i < r.n).then(|| r.guidance(i, [self.state.x_m, self.state.y_m]))
     }
+    /// The route's course from the vehicle's own position and the heading it steers for it
+    /// (rad; None without a route or once it is done).
+    pub fn nav_steering(&self) -> Option<(f64, f64)> {
+        let hold = self.ap.heading_hold(&self.aps, &Inputs { heading_hold: false, ..self.inputs })?;
+        let leg = hold.leg?;
+        let s = &self.state;
+        Some((leg.bearing_rad([s.dr_north_m, s.dr_east_m]), hold.route_heading_rad(&leg, s)))
+    }
     /// RK4's substep for a step with `inputs`: the vertical plane's, or the shorter one the
     /// lateral modes need while the flight is three-dimensional, s.
     pub fn rk4_substep_s(&self, inputs: &Inputs) -> f64 {
@@ -737,6 +770,15 @@ impl Glider {
             nav_active: aps.waypoint as i32,
             nav_distance_m: self.nav_guidance().map_or(0.0, |g| g.distance_m),
             nav_cross_track_m: self.nav_guidance().map_or(0.0, |g| g.cross_track_m),
+            nav_dr_north_m: s.dr_north_m,
+            nav_dr_east_m: s.dr_east_m,
+            nav_current_north_m_s: aps.current_estimate_m_s[0],
+            nav_current_east_m_s: aps.current_estimate_m_s[1],
+            nav_fix_count: aps.fix_count as i32,
+            nav_fix_time_s: aps.last_fix_time_s,
+            nav_worst_miss_m: aps.worst_miss_m,
+            nav_course_rad: self.nav_steering().map_or(0.0, |(course, _)| course),
+            nav_ferry_angle_rad: self.nav_steering().map_or(0.0, |(course, heading)| course - heading),
             heading_gain: if s.theta_rad < 0.0 { self.ap.heading.k_dive } else { self.ap.heading.k_climb },
             heading_turn_gain: if s.theta_rad < 0.0 {
                 self.ap.heading.turn_gain_dive

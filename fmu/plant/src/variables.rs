@@ -641,6 +641,50 @@ pub fn variables() -> Vec<Variable<S>> {
         u("s"),
         |s| s.out.heading_time_constant_s,
     );
+    t.out(
+        "nav.dr_north",
+        "Route: the vehicle's own position north (dead-reckoned under water from its velocity through the water and its current estimate; the GPS fix after a surfacing), docs/physics.md §18",
+        u("m"),
+        |s| s.out.nav_dr_north_m,
+    );
+    t.out("nav.dr_east", "Route: the vehicle's own position east (see nav.dr_north)", u("m"), |s| s.out.nav_dr_east_m);
+    t.out(
+        "nav.current_north",
+        "Route: the depth-averaged current north estimated at the last GPS fix, from how far the fix was from the dead reckoning; 0 before the first fix",
+        u("m/s"),
+        |s| s.out.nav_current_north_m_s,
+    );
+    t.out(
+        "nav.current_east",
+        "Route: the estimated depth-averaged current east (see nav.current_north)",
+        u("m/s"),
+        |s| s.out.nav_current_east_m_s,
+    );
+    t.iout("nav.fix_count", "Route: GPS fixes taken (one at each surfacing, after gps.acquisition_time)", |s| {
+        s.out.nav_fix_count
+    });
+    t.out("nav.fix_time", "Route: when the position was last known (the last GPS fix, or the start)", u("s"), |s| {
+        s.out.nav_fix_time_s
+    });
+    t.out(
+        "nav.worst_miss",
+        "Route: the largest true horizontal distance from a waypoint at the moment the vehicle judged it reached by its own position (defined once nav.active > 0): the acceptance radius with exact navigation, more by the navigation's error",
+        u("m"),
+        |s| s.out.nav_worst_miss_m,
+    );
+    t.defined_when("nav.active");
+    t.out(
+        "nav.course",
+        "Route: the course the line of sight asks for from the vehicle's own position (clockwise from north); 0 without a route or once it is done",
+        u("rad").disp("deg"),
+        |s| s.out.nav_course_rad,
+    );
+    t.out(
+        "nav.ferry_angle",
+        "Route: the course less the heading steered, the correction for the estimated current (0 with nav.current_correction false)",
+        u("rad").disp("deg"),
+        |s| s.out.nav_ferry_angle_rad,
+    );
 
     // ---- inputs
     t.input(
@@ -1554,6 +1598,41 @@ pub fn variables() -> Vec<Variable<S>> {
         u("rad").disp("deg").range(-std::f64::consts::TAU, std::f64::consts::TAU),
         |s| s.config.init.heading_rad,
         |s, v| s.config.init.heading_rad = v,
+    );
+    t.par(
+        "gps.fix_error",
+        "Route: the largest horizontal error of a GPS fix; each fix is off the true position by a point drawn uniformly from the disc of this radius (0: exact fixes), docs/physics.md §18",
+        u("m").range(0.0, crate::navigation::MAX_FIX_ERROR_M),
+        |s| s.config.nav.gps.fix_error_m,
+        |s, v| s.config.nav.gps.fix_error_m = v,
+    );
+    t.par(
+        "gps.acquisition_time",
+        "Route: the time from surfacing to the GPS fix, held at the surface and drifting, before the communication",
+        u("s").range(0.0, crate::navigation::MAX_ACQUISITION_S),
+        |s| s.config.nav.gps.acquisition_time_s,
+        |s, v| s.config.nav.gps.acquisition_time_s = v,
+    );
+    t.par(
+        "gps.power",
+        "Route: the GPS receiver's power while acquiring a fix (booked as communication energy)",
+        u("W").range(0.0, 100.0),
+        |s| s.config.nav.gps.power_w,
+        |s, v| s.config.nav.gps.power_w = v,
+    );
+    t.ipar(
+        "gps.seed",
+        "Route: the seed of the GPS fix errors (the same seed, the same errors)",
+        0,
+        i32::MAX,
+        |s| s.config.nav.gps.seed as i32,
+        |s, v| s.config.nav.gps.seed = v.max(0) as u64,
+    );
+    t.bpar(
+        "nav.current_correction",
+        "Route: dead-reckon and steer with the current estimated at each GPS fix (the heading corrected by the ferry angle); false: as if there were no current",
+        |s| s.config.nav.current_correction,
+        |s, v| s.config.nav.current_correction = v,
     );
 
     // ---- calculated parameters: the trim of the first glide

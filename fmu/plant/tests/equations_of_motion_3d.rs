@@ -759,6 +759,7 @@ fn mirrored(o: &Outputs) -> Outputs {
         rudder_cmd_rad: -o.rudder_cmd_rad,
         current_y_m_s: -o.current_y_m_s,
         side_force_n: -o.side_force_n,
+        nav_dr_east_m: -o.nav_dr_east_m,
         ..*o
     }
 }
@@ -806,8 +807,9 @@ fn mirrored_commands_and_current_fly_the_mirrored_mission() {
         for (k, ((sp, op), (sm, om))) in plus.iter().zip(&minus).enumerate() {
             let (a, b) = (sp.to_array(), sm.to_array());
             for i in 0..STATE_LEN {
-                // the lateral components are the last eight (y, phi, psi, v2, p, r, roll actuator, rudder)
-                let want = if i >= 14 { -a[i] } else { a[i] };
+                // the lateral components are 14..22 (y, phi, psi, v2, p, r, roll actuator, rudder);
+                // of the dead-reckoned position that follows, the east one
+                let want = if (14..22).contains(&i) || i == 23 { -a[i] } else { a[i] };
                 assert!(b[i] == want, "{preset}, step {k}, state component {i}: {} mirrored is {want}", b[i]);
             }
             assert_eq!(*om, mirrored(op), "{preset}, step {k}: the outputs are not mirrored");
@@ -830,7 +832,8 @@ fn with_nothing_lateral_the_lateral_states_stay_exactly_zero() {
         assert!(end.is_none(), "{preset:?}: {end:?}");
         assert!(run.len() > 10, "{preset:?}: the mission ended after {} steps", run.len());
         for (k, (s, o)) in run.iter().enumerate() {
-            let lateral = &s.to_array()[14..];
+            let a = s.to_array();
+            let lateral = [&a[14..22], &a[23..]].concat();
             assert!(lateral.iter().all(|x| *x == 0.0), "{preset:?}, step {k}: lateral states {lateral:?}");
             let outputs = [o.sideslip_rad, o.turn_rate_rad_s, o.side_force_n, o.current_y_m_s];
             assert!(outputs.iter().all(|x| *x == 0.0), "{preset:?}, step {k}: lateral outputs {outputs:?}");

@@ -105,3 +105,164 @@ fn an_rk4_route_started_at_depth_takes_the_lateral_substep_from_the_first_step()
     let o = g.outputs();
     assert_eq!(o.nav_active, 1, "the waypoint 3 km east was not reached by t = {}: y = {}", o.time_s, o.y_m);
 }
+
+/// Fly `cfg` until `done` says so (or the mission ends), stepping 30 s; the outputs after each step.
+fn fly(
+    cfg: &Config,
+    until_s: f64,
+    mut done: impl FnMut(&glider_plant::model::Outputs) -> bool,
+) -> Vec<glider_plant::model::Outputs> {
+    let mut g = Glider::new(cfg).unwrap();
+    let mut log = vec![];
+    while g.time_s() < until_s {
+        let r = g.step(30.0, &Inputs::default()).unwrap_or_else(|e| panic!("t = {}: {e}", g.time_s()));
+        log.push(g.outputs());
+        if r.finished || done(log.last().unwrap()) {
+            break;
+        }
+    }
+    log
+}
+
+/// A cross current: `east_m_s` everywhere, the route due north.
+fn cross_current_route(east_m_s: f64, correction: bool) -> Config {
+    use glider_plant::config::current::CurrentKind;
+    let mut cfg = route_mission(Preset::PetrelL, &[(3000.0, 0.0), (6000.0, 0.0)], 150.0);
+    cfg.current.kind = CurrentKind::Uniform;
+    cfg.current.uniform_y_m_s = east_m_s;
+    cfg.nav.current_correction = correction;
+    cfg
+}
+
+/// The current estimate after a fix is the true depth-averaged current off by exactly the fixes'
+/// errors over the interval: the dead reckoning and the true position integrate the same
+/// velocity through the water, so with a uniform current `c` they part at `c − c_used`, exactly,
+/// and the fix `x + e_k` gives `c_used + (x + e_k − x_dr)/T = c + (e_k − e_{k−1})/T` (the start
+/// being known, `e_{−1} = 0`). The bound is then `2 gps.fix_error / T` (`gps.fix_error / T` for the
+/// first); the test checks the exact value, which lies inside it.
+#[test]
+fn the_current_estimate_at_each_fix_is_the_true_current_within_the_fix_error() {
+    use glider_plant::navigation::{fix_error_m, GpsConfig};
+    let c_true = [0.0, 0.1];
+    let cfg = cross_current_route(c_true[1], true);
+    let gps = GpsConfig { ..cfg.nav.gps };
+    let log = fly(&cfg, 40_000.0, |o| o.nav_fix_count >= 2);
+    let fix_at = |k: i32| log.iter().find(|o| o.nav_fix_count == k).unwrap_or_else(|| panic!("no fix {k}"));
+    let (f1, f2) = (fix_at(1), fix_at(2));
+    let (t1, t2) = (f1.nav_fix_time_s, f2.nav_fix_time_s);
+    let (e0, e1) = (fix_error_m(&gps, 0), fix_error_m(&gps, 1));
+    for (o, t, de, bound) in [
+        (f1, t1, e0, gps.fix_error_m / t1),
+        (f2, t2 - t1, [e1[0] - e0[0], e1[1] - e0[1]], 2.0 * gps.fix_error_m / (t2 - t1)),
+    ] {
+        let est = [o.nav_current_north_m_s, o.nav_current_east_m_s];
+        let err = [est[0] - c_true[0], est[1] - c_true[1]];
+        let want = [de[0] / t, de[1] / t];
+        assert!((err[0] - want[0]).abs() < 1e-9 && (err[1] - want[1]).abs() < 1e-9, "{err:?} vs {want:?} at {t} s");
+        assert!(err[0].hypot(err[1]) <= bound && err[0].hypot(err[1]) > 0.0, "{err:?}, bound {bound}");
+        eprintln!(
+            "fix after {t:.0} s: estimate {est:?} m/s, error {:.2e} m/s, bound {bound:.2e} m/s",
+            err[0].hypot(err[1])
+        );
+    }
+    // an exact fix gives the current itself
+    let mut exact = cfg.clone();
+    exact.nav.gps.fix_error_m = 0.0;
+    let o = fly(&exact, 40_000.0, |o| o.nav_fix_count >= 1).pop().unwrap();
+    assert!((o.nav_current_east_m_s - c_true[1]).abs() < 1e-9 && o.nav_current_north_m_s.abs() < 1e-9, "{o:?}");
+}
+
+/// In a 0.1 m/s current across the route the vehicle reaches every waypoint with the current
+/// correction, and misses them without it.
+///
+/// The vehicle judges a waypoint reached when its own position is within the acceptance radius,
+/// so the true distance then is at most the radius plus its navigation error. With the
+/// correction and a uniform current that error is, after fix `k`, the fix's own error plus what
+/// the estimate's error `(e_k − e_{k−1})/T_k` adds until the next fix: at most
+/// `E (1 + 2 T_max / T_min)` over the intervals `T` between fixes (`E` = `gps.fix_error`).
+/// Without it, the vehicle does not know it is set downstream, `c` times the time since the last
+/// fix, and passes its waypoints farther off than that bound.
+#[test]
+fn a_cross_current_is_corrected_for_and_missed_without_the_correction() {
+    let mut worst = vec![];
+    for correction in [true, false] {
+        let cfg = cross_current_route(0.1, correction);
+        let log = fly(&cfg, 100_000.0, |_| false);
+        let o = log.last().unwrap();
+        assert_eq!(
+            (o.nav_active, o.phase),
+            (2, 6),
+            "correction {correction}: the mission did not end at its last waypoint"
+        );
+        // the fixes' times and the intervals between them (the start counts as known)
+        let mut times = vec![0.0];
+        for w in log.windows(2) {
+            if w[1].nav_fix_count > w[0].nav_fix_count {
+                times.push(w[1].nav_fix_time_s);
+            }
+        }
+        let intervals: Vec<f64> = times.windows(2).map(|t| t[1] - t[0]).collect();
+        let (t_min, t_max) = intervals.iter().fold((f64::INFINITY, 0.0f64), |(a, b), t| (a.min(*t), b.max(*t)));
+        let first_reached = log.iter().find(|o| o.nav_active > 0).unwrap().time_s;
+        assert!(first_reached > times[1], "the first waypoint was reached before the first fix");
+        let e = cfg.nav.gps.fix_error_m;
+        let bound = cfg.nav.acceptance_radius_m + e * (1.0 + 2.0 * t_max / t_min);
+        let ferry = log
+            .iter()
+            .filter(|o| o.nav_fix_count > 0 && o.depth_m > 50.0)
+            .map(|o| o.nav_ferry_angle_rad.to_degrees())
+            .fold(0.0f64, |a, b| a.max(b.abs()));
+        let cross = log.iter().filter(|o| o.nav_fix_count > 0).map(|o| o.nav_cross_track_m.abs()).fold(0.0, f64::max);
+        eprintln!(
+            "correction {correction}: waypoints passed at most {:.0} m off (bound with the correction {bound:.0} m), \
+             {:.0} s, {:.1} kJ, largest cross-track after the first fix {cross:.0} m, ferry angle up to {ferry:.1}°, \
+             {} fixes {intervals:.0?} s apart",
+            o.nav_worst_miss_m,
+            o.time_s,
+            o.energy_total_j / 1e3,
+            o.nav_fix_count
+        );
+        if correction {
+            assert!(o.nav_worst_miss_m <= bound, "{} m > {bound} m", o.nav_worst_miss_m);
+            assert!(ferry > 5.0, "no ferry angle: {ferry}°");
+        } else {
+            assert!(o.nav_worst_miss_m > bound, "{} m <= {bound} m", o.nav_worst_miss_m);
+            assert_eq!(ferry, 0.0);
+        }
+        worst.push(o.nav_worst_miss_m);
+    }
+}
+
+/// A current the vehicle cannot make headway against ends the run at the first fix that shows
+/// it, naming the current and the speed; without the correction (the vehicle does not know),
+/// the route's patience ends it.
+#[test]
+fn a_current_faster_than_the_vehicle_fails_the_route_with_that_reason() {
+    use glider_plant::config::current::CurrentKind;
+    let mut cfg = route_mission(Preset::PetrelL, &[(0.0, 5000.0)], 150.0);
+    cfg.current.kind = CurrentKind::Uniform;
+    cfg.current.uniform_y_m_s = -0.6;
+    let mut g = Glider::new(&cfg).unwrap();
+    let err = loop {
+        match g.step(30.0, &Inputs::default()) {
+            Ok(_) if g.time_s() < 50_000.0 => {}
+            Ok(_) => panic!("no failure by t = {}", g.time_s()),
+            Err(e) => break e.to_string(),
+        }
+    };
+    eprintln!("{err}");
+    assert!(err.contains("cannot be flown") && err.contains("east -0.6"), "{err}");
+    assert_eq!(g.outputs().nav_fix_count, 1, "{err}");
+}
+
+#[test]
+fn a_bad_gps_configuration_is_refused_at_initialisation() {
+    let mut cfg = route_mission(Preset::PetrelL, &[(1000.0, 0.0)], 100.0);
+    cfg.nav.gps.acquisition_time_s = 0.0;
+    let e = Glider::new(&cfg).map(|_| ()).unwrap_err().to_string();
+    assert!(e.contains("gps.acquisition_time") && e.contains("0"), "{e}");
+    let mut cfg = route_mission(Preset::PetrelL, &[(1000.0, 0.0)], 100.0);
+    cfg.nav.gps.fix_error_m = -3.0;
+    let e = Glider::new(&cfg).map(|_| ()).unwrap_err().to_string();
+    assert!(e.contains("gps.fix_error") && e.contains("-3"), "{e}");
+}

@@ -247,6 +247,8 @@ pub fn build(
         // designed when first needed (crate::model::Glider)
         heading: Default::default(),
         route: *route,
+        nav_speed_dive_m_s: op.t_dive.speed_m_s * op.t_dive.xi_rad.cos(),
+        nav_speed_climb_m_s: op.t_climb.speed_m_s * op.t_climb.xi_rad.cos(),
     }
 }
 

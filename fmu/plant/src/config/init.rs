@@ -42,7 +42,14 @@ pub fn validate(ini: &InitConfig) -> Result<(), ConfigError> {
 pub fn initial_state(ini: &InitConfig, mode: AutopilotMode, m: &Mission, op: &Operating) -> (State, AutopilotState) {
     let first = &op.first;
     let start_z = ini.start_depth_m;
-    let mut s = State { x_m: ini.start_x_m, z_m: start_z, psi_rad: ini.heading_rad, ..Default::default() };
+    // the start position is known: the dead reckoning starts from it
+    let mut s = State {
+        x_m: ini.start_x_m,
+        z_m: start_z,
+        psi_rad: ini.heading_rad,
+        dr_north_m: ini.start_x_m,
+        ..Default::default()
+    };
     let at_surface = start_z <= m.surface_depth_m;
     let phase = match mode {
         AutopilotMode::External | AutopilotMode::Guided => Phase::External,

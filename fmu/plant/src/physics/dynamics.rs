@@ -89,10 +89,18 @@ pub struct State {
     pub roll_actuator: f64,
     /// Rudder angle (> 0 turns the nose to starboard), rad.
     pub rudder_rad: f64,
+    /// The vehicle's dead-reckoned position (north, east), m: its own estimate, integrated from
+    /// its velocity through the water and the current it estimates (docs/physics.md §18).
+    pub dr_north_m: f64,
+    pub dr_east_m: f64,
 }
 
 /// Number of f64 values in a [`State`].
-pub const STATE_LEN: usize = 22;
+pub const STATE_LEN: usize = 24;
+/// The components the step-size control measures: all but the dead-reckoned position, the
+/// vehicle's estimate of what `x, y` integrate, which nothing of the motion depends on but the
+/// route's guidance ([`crate::solver::control::error_norm`]).
+pub const CONTROLLED_LEN: usize = 22;
 /// The vertical-plane components come first; the error norm is normalised by their number, so
 /// that lateral components at zero leave the step-size control as it was
 /// ([`crate::solver::control::error_norm`]).
@@ -105,7 +113,7 @@ pub const PLANAR_LEN: usize = 14;
 pub const RHS_READS: [usize; 15] = [1, 2, 3, 4, 5, 6, 7, 8, 15, 16, 17, 18, 19, 20, 21];
 /// The other components: pure integrals of the motion (the horizontal position and the energy
 /// accumulators), which grow along a mission while their rates stay bounded.
-pub const ACCUMULATORS: [usize; STATE_LEN - RHS_READS.len()] = [0, 9, 10, 11, 12, 13, 14];
+pub const ACCUMULATORS: [usize; STATE_LEN - RHS_READS.len()] = [0, 9, 10, 11, 12, 13, 14, 22, 23];
 
 impl State {
     pub fn to_array(&self) -> [f64; STATE_LEN] {
@@ -132,6 +140,8 @@ impl State {
             self.r_rad_s,
             self.roll_actuator,
             self.rudder_rad,
+            self.dr_north_m,
+            self.dr_east_m,
         ]
     }
     pub fn from_array(a: &[f64; STATE_LEN]) -> State {
@@ -158,6 +168,8 @@ impl State {
             r_rad_s: a[19],
             roll_actuator: a[20],
             rudder_rad: a[21],
+            dr_north_m: a[22],
+            dr_east_m: a[23],
         }
     }
     /// `self + h * d` field by field.
@@ -306,6 +318,9 @@ pub struct Commands {
     /// Heading hold: the roll actuator steered toward a heading, in place of `roll_cmd`
     /// ([`crate::heading_control`]).
     pub heading: Option<HeadingHold>,
+    /// The depth-averaged current the vehicle's dead reckoning adds (north, east), m/s: its
+    /// estimate from the last GPS fix, or zero (docs/physics.md §18).
+    pub current_estimate_m_s: [f64; 2],
 }
 
 /// The heading loop's law inside the derivative, so that it acts continuously: the roll command
@@ -320,6 +335,12 @@ pub struct HeadingHold {
     /// The largest command in the dive and the climb (actuator unit).
     pub a_max_dive: f64,
     pub a_max_climb: f64,
+    /// Along a route: the current to correct the heading for (zero: steer the line of sight
+    /// itself) and the horizontal speeds through the water in the dive and the climb, m/s
+    /// ([`crate::navigation::ferry_heading_rad`]).
+    pub ferry_current_m_s: [f64; 2],
+    pub ferry_speed_dive_m_s: f64,
+    pub ferry_speed_climb_m_s: f64,
 }
 
 impl HeadingHold {
@@ -337,7 +358,7 @@ impl HeadingHold {
     pub fn command_and_slope(&self, s: &State) -> (f64, f64) {
         let (k, a_max) = self.gain(s);
         let setpoint = match &self.leg {
-            Some(leg) => leg.bearing_rad([s.x_m, s.y_m]),
+            Some(leg) => self.route_heading_rad(leg, s),
             None => self.setpoint_rad,
         };
         let a = k * wrap_angle_rad(setpoint - s.psi_rad);
@@ -346,6 +367,14 @@ impl HeadingHold {
         } else {
             (a_max.copysign(a), 0.0)
         }
+    }
+    /// Along a route, the heading to steer at `s`: the line of sight from the dead-reckoned
+    /// position, corrected for the current ([`crate::navigation::ferry_heading_rad`]).
+    #[inline]
+    pub fn route_heading_rad(&self, leg: &crate::navigation::Leg, s: &State) -> f64 {
+        let course = leg.bearing_rad([s.dr_north_m, s.dr_east_m]);
+        let speed = if s.theta_rad < 0.0 { self.ferry_speed_dive_m_s } else { self.ferry_speed_climb_m_s };
+        crate::navigation::ferry_heading_rad(course, self.ferry_current_m_s, speed)
     }
     /// The roll command at `s`.
     #[inline]
@@ -380,6 +409,7 @@ impl Commands {
             roll_cmd: 0.0,
             rudder_cmd_rad: 0.0,
             heading: None,
+            current_estimate_m_s: [0.0; 2],
         }
     }
 }
@@ -679,6 +709,8 @@ impl Plant {
             d.x_m = ground[0] + c.cx_m_s;
             d.y_m = ground[1] + c.cy_m_s;
             d.z_m = ground[2] + c.cz_m_s;
+            d.dr_north_m = ground[0] + cmd.current_estimate_m_s[0];
+            d.dr_east_m = ground[1] + cmd.current_estimate_m_s[1];
             d.theta_rad = euler[1];
             d.phi_rad = euler[0];
             d.psi_rad = euler[2];
@@ -692,6 +724,8 @@ impl Plant {
             let drift = surface_drift_m_s(&self.current, cmd);
             d.x_m = drift[0];
             d.y_m = drift[1];
+            d.dr_north_m = cmd.current_estimate_m_s[0];
+            d.dr_east_m = cmd.current_estimate_m_s[1];
         }
         d.r_p1_m = sh.rate_m_s;
         d.roll_actuator = roll.rate_m_s;

@@ -2,7 +2,7 @@
 //! norm of the local error estimate and the step-size update of an embedded pair
 //! (Hairer, Nørsett & Wanner, Solving ODEs I, §II.4).
 
-use crate::physics::dynamics::{State, ACCUMULATORS, PLANAR_LEN, STATE_LEN};
+use crate::physics::dynamics::{State, ACCUMULATORS, CONTROLLED_LEN, PLANAR_LEN, STATE_LEN};
 
 /// Safety factor on the step the error estimate predicts.
 pub const SAFETY: f64 = 0.9;
@@ -40,6 +40,8 @@ pub fn component_scales(engine_range: f64, roll_range: f64) -> [f64; STATE_LEN] 
         r_rad_s: 0.1,
         roll_actuator: roll_range,
         rudder_rad: 0.1,
+        dr_north_m: 1.0,
+        dr_east_m: 1.0,
     };
     s.to_array()
 }
@@ -49,14 +51,15 @@ pub fn component_scales(engine_range: f64, roll_range: f64) -> [f64; STATE_LEN] 
 /// (in units of the scale) for small ones. `size_i` is `max(|y0_i|, |y1_i|)`, except for the
 /// accumulators ([`ACCUMULATORS`]: position and energies), where it is what the step adds,
 /// `|y1_i − y0_i|`: measured against their running totals, a mission's later steps could each
-/// err by `tol` of everything spent so far. A step is accepted when the norm is ≤ 1.
+/// err by `tol` of everything spent so far. The dead-reckoned position is not measured
+/// ([`CONTROLLED_LEN`]). A step is accepted when the norm is ≤ 1.
 pub fn error_norm(err: &[f64], y0: &State, y1: &State, tol: f64, scale: &[f64; STATE_LEN]) -> f64 {
     let (a, b) = (y0.to_array(), y1.to_array());
     let mut size: [f64; STATE_LEN] = std::array::from_fn(|i| a[i].abs().max(b[i].abs()));
     for i in ACCUMULATORS {
         size[i] = (b[i] - a[i]).abs();
     }
-    let sum: f64 = (0..STATE_LEN).map(|i| (err[i] / (tol * (scale[i] + size[i]))).powi(2)).sum();
+    let sum: f64 = (0..CONTROLLED_LEN).map(|i| (err[i] / (tol * (scale[i] + size[i]))).powi(2)).sum();
     (sum / PLANAR_LEN as f64).sqrt()
 }
 
