@@ -288,3 +288,156 @@ fn the_autopilot_fmu_flies_the_built_in_hgsm_legs_converging_with_the_step() {
     assert!(differences[1][4] < 0.7 * differences[0][4], "leg energy: {differences:?}");
     assert!(differences[0][4] < 0.01 * bm("cycle.energy.final"));
 }
+
+/// The route of scenarios/system-waypoints.yaml (Petrel-L's CGSM to 200 m, waypoints 3 km and
+/// 6 km north, 150 m acceptance radius) in a steady 0.1 m/s current across it, with the
+/// navigation's outputs as metrics; `prefix` is `autopilot.` for the system, empty for the plant.
+fn route_metrics(prefix: &str) -> String {
+    ["nav.active", "nav.worst_miss", "nav.current_north", "nav.current_east", "nav.fix_count"]
+        .iter()
+        .map(|m| format!("  {prefix}{m}: [final]\n"))
+        .collect()
+}
+
+/// The three FMUs of scenarios/system-waypoints.yaml, Jacobi at step `h`, the route on the
+/// Autopilot FMU, a steady current of `east_m_s` across the route from the Ocean FMU.
+fn route_system(h: f64, east_m_s: f64) -> String {
+    let study =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/system-waypoints.yaml")).unwrap();
+    let system = &study[study.find("system:").unwrap()..study.find("stop_time:").unwrap()];
+    format!(
+        "{system}stop_time: 40000.0\nstep: {h:?}\noutputs: [plant.depth]\nparameters:\n  plant.vehicle.preset: 0\n  \
+         plant.autopilot.mode: 4\n  plant.autopilot.dive_depth: 200.0\n  autopilot.vehicle.preset: 0\n  \
+         autopilot.autopilot.mode: 1\n  autopilot.autopilot.dive_depth: 200.0\n  autopilot.autopilot.max_cycles: 0\n  \
+         autopilot.nav.count: 2\n  autopilot.nav.north[1]: 3000.0\n  autopilot.nav.north[2]: 6000.0\n  \
+         autopilot.nav.acceptance_radius: 150.0\n  ocean.current.mean_y: {east_m_s:?}\nmetrics:\n{}  \
+         plant.energy.total: [final]\n  plant.position.x: [final]\n  plant.attitude.pitch: [min, max]\n  \
+         autopilot.phase: [final]\n",
+        route_metrics("autopilot.")
+    )
+}
+
+/// The Autopilot FMU flies the built-in autopilot's route (docs/physics.md §18, docs/systems.md
+/// "A route flown by the Autopilot FMU"): the same waypoints reached after the same number of
+/// GPS fixes, the same current estimate, the mission's end and energy within the delay of the
+/// exchange, and the differences halve with the step. The autopilot FMU dead-reckons from the
+/// plant's sampled velocity through the water; its estimate is within the fixes' error of the true
+/// current, as the built-in one is.
+#[test]
+fn the_autopilot_fmu_flies_the_built_in_route_within_the_delay_of_the_exchange() {
+    let d = tempfile::tempdir().unwrap();
+    let c = 0.1;
+    let single = format!(
+        "fmu: ../target/fmu/Glider.fmu\nstop_time: 40000.0\nstep: 1.0\noutputs: [depth]\nparameters:\n  \
+         vehicle.preset: 0\n  autopilot.mode: 1\n  autopilot.dive_depth: 200.0\n  nav.count: 2\n  \
+         nav.north[1]: 3000.0\n  nav.north[2]: 6000.0\n  nav.acceptance_radius: 150.0\n  current.kind: 1\n  \
+         current.uniform_y: {c:?}\nmetrics:\n{}  energy.total: [final]\n  energy.hotel: [final]\n  energy.pump: [final]\n  \
+         velocity.vertical: [min, max]\n  position.x: [final]\n  attitude.pitch: [min, max]\n",
+        route_metrics("")
+    );
+    let b = run(&plan(d.path(), "single.yaml", &single), &d.path().join("single"));
+    let b = &b.results[0];
+    assert_eq!(b.status, CaseStatus::Passed, "{:?}", b.error);
+    let bm = |k: &str| b.metric(k).unwrap_or_else(|| panic!("built-in: no {k}"));
+    let fixes = bm("nav.fix_count.final");
+    assert_eq!((bm("nav.active.final"), fixes), (2.0, 6.0), "the built-in route");
+    let (w_dive, w_climb) = (bm("velocity.vertical.max"), -bm("velocity.vertical.min"));
+    let hotel_w = bm("energy.hotel.final") / b.final_time_s;
+    // Petrel-L pumps from 50 m above the 200 m target
+    let (pump_j, pump_start_m) = (bm("energy.pump.final"), 150.0);
+    let mut differences = vec![];
+    for h in [1.0, 0.5] {
+        let a = run(&plan(d.path(), &format!("route-{h}.yaml"), &route_system(h, c)), &d.path().join(format!("r{h}")));
+        let a = &a.results[0];
+        assert_eq!(a.status, CaseStatus::Passed, "h = {h}: {:?}", a.error);
+        assert_eq!(a.end, "terminated by the FMU", "h = {h}: the autopilot ends the mission");
+        let am = |k: &str| a.metric(k).unwrap_or_else(|| panic!("system: no {k}"));
+        assert_eq!(am("autopilot.phase.final"), 6.0, "h = {h}: the mission ends finished");
+        assert_eq!((am("autopilot.nav.active.final"), am("autopilot.nav.fix_count.final")), (2.0, fixes), "h = {h}");
+        assert!(am("plant.attitude.pitch.min") > bm("attitude.pitch.min") - 0.02, "h = {h}");
+        assert!(am("plant.attitude.pitch.max") < bm("attitude.pitch.max") + 0.02, "h = {h}");
+        // the last fix's estimate: the true current within 2 gps.fix_error over the interval
+        // (10 m over some 2800 s), in both
+        for (who, n, e) in [
+            ("built-in", bm("nav.current_north.final"), bm("nav.current_east.final")),
+            ("system", am("autopilot.nav.current_north.final"), am("autopilot.nav.current_east.final")),
+        ] {
+            assert!(n.hypot(e - c) <= 2.0 * 10.0 / 2700.0, "h = {h}, {who}: estimate ({n}, {e}) m/s");
+        }
+        // Each of a cycle's switches acts up to 2h late (docs/systems.md, "The Autopilot FMU
+        // against the built-in autopilot"), the end of the GPS acquisition too; the route's
+        // cycles are the fixes and the last one.
+        let delay = 2.0 * h;
+        let at_depth = delay * (1.0 + w_dive / w_climb);
+        let at_surfacing = delay * (1.0 + w_climb / w_dive);
+        let bound_cycle = at_surfacing + 3.0 * delay + 2.0 * at_depth;
+        let bound_mission = (fixes + 1.0) * bound_cycle;
+        let diff = [
+            a.final_time_s - b.final_time_s,
+            am("plant.energy.total.final") - bm("energy.total.final"),
+            am("plant.position.x.final") - bm("position.x.final"),
+        ];
+        for (what, d, bound) in [
+            ("mission time (s)", diff[0], bound_mission),
+            // the hotel load over the longer mission, and the pump's work at most deeper by
+            // 2 delays of the dive at every turn (pressure grows with depth)
+            ("mission energy (J)", diff[1], hotel_w * bound_mission + pump_j * 2.0 * delay * w_dive / pump_start_m),
+        ] {
+            eprintln!("h = {h}: {what}: built-in and system differ by {d:+.3}, bound {bound:.3}");
+            assert!(d.abs() <= bound, "h = {h}: {what} differs by {d}, more than the delay allows ({bound})");
+        }
+        eprintln!(
+            "h = {h}: end position north differs by {:+.2} m, worst miss {:.1} m vs {:.1} m",
+            diff[2],
+            am("autopilot.nav.worst_miss.final"),
+            bm("nav.worst_miss.final")
+        );
+        differences.push(diff);
+    }
+    for (i, what) in ["mission time", "mission energy", "end position"].iter().enumerate() {
+        let ratio = differences[0][i] / differences[1][i];
+        assert!((1.5..2.7).contains(&ratio), "{what}: {} at 1 s, {} at 0.5 s", differences[0][i], differences[1][i]);
+    }
+}
+
+/// scenarios/system-waypoints.yaml: the three FMUs fly the route across a 0.1 m/s current with a
+/// tide on both components, with the current correction on and off. Both reach their waypoints
+/// by the autopilot's own position, diving to the target and keeping a sane attitude; with the
+/// correction the true distance at each is within the navigation error the fixes allow — the
+/// radius, the fix's error plus the estimate's error over an interval, `E (1 + 2·1.1)` for
+/// intervals within 10 % of each other, and what the tide's change over an interval (at most
+/// `A 2π T / period`, 0.012 m/s) adds in half an interval (17 m) — and without it the vehicle
+/// passes its waypoints farther off than that.
+#[test]
+fn the_waypoint_system_reaches_its_waypoints_and_the_correction_keeps_it_on_them() {
+    let d = tempfile::tempdir().unwrap();
+    let text =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/system-waypoints.yaml")).unwrap();
+    let plan = plan(d.path(), "system-waypoints.yaml", &text);
+    assert_eq!(plan.cases.len(), 2);
+    let report = run(&plan, &d.path().join("out"));
+    let (radius, fix_error, interval_s, tide, period) = (150.0, 10.0, 2800.0, 0.03, 44_712.0);
+    let tide_m = 0.5 * interval_s * tide * std::f64::consts::TAU * interval_s / period;
+    let bound = radius + fix_error * (1.0 + 2.0 * 1.1) + tide_m;
+    let mut miss = std::collections::BTreeMap::new();
+    for r in &report.results {
+        assert_eq!(r.status, CaseStatus::Passed, "{}: {:?}", r.id, r.error);
+        assert_eq!(r.end, "terminated by the FMU", "{}: the route ends the mission", r.id);
+        let m = |k: &str| r.metric(k).unwrap_or_else(|| panic!("{}: no {k}", r.id));
+        assert_eq!(m("autopilot.nav.active.final"), 2.0, "{}", r.id);
+        assert!((150.0..205.0).contains(&m("plant.depth.max")), "{}: depth {}", r.id, m("plant.depth.max"));
+        let pitch = m("plant.attitude.pitch.min").abs().max(m("plant.attitude.pitch.max").abs());
+        let roll = m("plant.attitude.roll.min").abs().max(m("plant.attitude.roll.max").abs());
+        assert!(pitch < 60f64.to_radians() && roll < 45f64.to_radians(), "{}: pitch {pitch}, roll {roll} rad", r.id);
+        // the estimate of the 0.1 m/s across: within the fixes' error and the tide's amplitude
+        let (n, e) = (m("autopilot.nav.current_north.final"), m("autopilot.nav.current_east.final"));
+        assert!(n.hypot(e - 0.1) <= tide + 2.0 * fix_error / interval_s, "{}: estimate ({n}, {e})", r.id);
+        let p = |n: &str| r.parameters.iter().find(|(k, _)| k == n).map(|(_, v)| v.clone()).unwrap();
+        miss.insert(p("autopilot.nav.current_correction"), m("autopilot.nav.worst_miss.final"));
+    }
+    eprintln!(
+        "worst miss with the correction {:.0} m, without {:.0} m, bound {bound:.0} m",
+        miss["true"], miss["false"]
+    );
+    assert!(miss["true"] <= bound && miss["false"] > bound, "{miss:?}, bound {bound}");
+}

@@ -131,6 +131,8 @@ fn meaning() -> Vec<(&'static str, Quantity)> {
         ("nav.worst_miss", R(|o| o.nav_worst_miss_m)),
         ("nav.course", R(|o| o.nav_course_rad)),
         ("nav.ferry_angle", R(|o| o.nav_ferry_angle_rad)),
+        ("velocity.water_north", R(|o| o.water_north_m_s)),
+        ("velocity.water_east", R(|o| o.water_east_m_s)),
         ("heading.turn_gain", R(|o| o.heading_turn_gain)),
         ("heading.time_constant", R(|o| o.heading_time_constant_s)),
         ("rudder.angle", R(|o| o.rudder_rad)),

@@ -21,6 +21,12 @@
 //! - **cycles** are closed here, at the crossing interpolated between two samples, with the
 //!   plant's `energy.total`; the plant's own cycle outputs stay 0 in guided mode.
 //!
+//! - **navigation** (docs/physics.md §18): along a route the FMU dead-reckons from the plant's
+//!   velocity through the water (sampled, the trapezoidal rule between communication points)
+//!   plus its current estimate, reads the plant's true position only at a GPS fix, and gives the
+//!   plant the heading to hold (`control.heading_hold`, `control.heading`): the plant's heading
+//!   loop closes it, as its pitch loop closes the pitch.
+//!
 //! Paper energy booking and the per-cycle attitude charge are the plant's built-in options only:
 //! the plant books what it pumps, vents and moves.
 
@@ -31,7 +37,8 @@ use fmi2_export::{
 use glider_plant::autopilot::CycleKind;
 use glider_plant::autopilot::{Autopilot, AutopilotState, STATE_INTEGERS, STATE_LEG_REALS, STATE_REALS};
 use glider_plant::config::{AutopilotMode, Config};
-use glider_plant::model::{autopilot_of, Inputs};
+use glider_plant::model::{autopilot_of, Inputs, SimError};
+use glider_plant::navigation::NavConfig;
 use glider_plant::physics::dynamics::{Plant, ShifterCommand, State};
 use glider_plant::vehicles::{Preset, Vehicle};
 
@@ -54,6 +61,8 @@ pub struct Mission {
     pub hgsm_yoyos: Option<u32>,
     pub communication_energy_j: Option<f64>,
     pub communication_time_s: Option<f64>,
+    /// The route, its GPS fixes and the current correction (the plant's `nav.*`, `gps.*`).
+    pub nav: NavConfig,
 }
 
 impl Default for Mission {
@@ -74,6 +83,7 @@ impl Default for Mission {
             hgsm_yoyos: None,
             communication_energy_j: None,
             communication_time_s: None,
+            nav: NavConfig::default(),
         }
     }
 }
@@ -107,6 +117,7 @@ impl Mission {
         e.communication_energy_j = self.communication_energy_j.unwrap_or(e.communication_energy_j);
         e.communication_time_s = self.communication_time_s.unwrap_or(e.communication_time_s);
         (c.init.start_x_m, c.init.start_depth_m) = start;
+        c.nav = self.nav;
         c
     }
 }
@@ -123,6 +134,10 @@ pub struct Observation {
     pub movable_mass_m: f64,
     /// Energy booked so far, J.
     pub energy_j: f64,
+    /// East position, m; pitch, rad; horizontal velocity through the water (north, east), m/s.
+    pub y_m: f64,
+    pub pitch_rad: f64,
+    pub water_m_s: [f64; 2],
 }
 
 /// The commands this FMU gives the plant (its `control.*` inputs).
@@ -134,6 +149,9 @@ pub struct Controls {
     pub pitch_rad: f64,
     pub surface_hold: bool,
     pub communication_power_w: f64,
+    /// Along a route: the heading the plant's heading loop holds, rad.
+    pub heading_hold: bool,
+    pub heading_rad: f64,
 }
 
 /// The autopilot resolved for a mission: its parameters and the plant model it reads the net
@@ -156,22 +174,30 @@ impl Resolved {
     }
 
     /// The plant's state as far as the autopilot's logic reads it from `o`: position, depth,
-    /// engine, movable mass, and the energy (as one booked total).
-    pub fn state(&self, o: &Observation) -> State {
+    /// pitch, engine, movable mass, and the energy (as one booked total), with the autopilot's
+    /// own dead-reckoned position `dr_m`.
+    pub fn state(&self, o: &Observation, dr_m: [f64; 2]) -> State {
         State {
             x_m: o.x_m,
+            y_m: o.y_m,
             z_m: o.depth_m,
+            theta_rad: o.pitch_rad,
             engine: self.autopilot.neutral_engine + o.engine_offset,
             r_p1_m: o.movable_mass_m,
             pump_j: o.energy_j,
+            dr_north_m: dr_m[0],
+            dr_east_m: dr_m[1],
             ..State::default()
         }
     }
 
-    /// The commands of the phase of `aps` with the plant at `o`.
-    pub fn controls(&self, aps: &AutopilotState, o: &Observation) -> Controls {
+    /// The commands of the phase of `aps` with the plant at `o` and the autopilot's own position
+    /// at `dr_m`.
+    pub fn controls(&self, aps: &AutopilotState, o: &Observation, dr_m: [f64; 2]) -> Controls {
         let ap = &self.autopilot;
-        let c = ap.commands(aps, &self.plant, &self.state(o), &Inputs::default());
+        let s = self.state(o, dr_m);
+        let c = ap.commands(aps, &self.plant, &s, &Inputs::default());
+        let heading = c.heading.and_then(|h| Some(h.route_heading_rad(&h.leg?, &s)));
         let (pitch_hold, pitch_rad, movable_mass_m) = match c.shifter {
             ShifterCommand::Fixed(r) => (false, 0.0, r),
             ShifterCommand::Pid { setpoint_rad, feedforward_m, .. } => (true, setpoint_rad, feedforward_m),
@@ -183,6 +209,8 @@ impl Resolved {
             pitch_rad,
             surface_hold: c.hold,
             communication_power_w: c.communication_power_w,
+            heading_hold: heading.is_some(),
+            heading_rad: heading.unwrap_or(0.0),
         }
     }
 }
@@ -197,6 +225,8 @@ pub struct AutopilotSlave {
     pub last: Observation,
     pub last_time_s: f64,
     pub aps: AutopilotState,
+    /// The dead-reckoned position (north, east), m (docs/physics.md §18).
+    pub dr_m: [f64; 2],
     pub controls: Controls,
     /// The resolution and the configuration it was made from (kept while that is unchanged).
     pub resolved: Option<(Config, Resolved)>,
@@ -210,6 +240,7 @@ impl AutopilotSlave {
             last: Observation::default(),
             last_time_s: 0.0,
             aps: AutopilotState::default(),
+            dr_m: [0.0; 2],
             controls: Controls::default(),
             resolved: None,
         }
@@ -229,9 +260,20 @@ impl AutopilotSlave {
         self.aps.cycle_start_energy_j = self.observed.energy_j;
         self.last = self.observed;
         self.last_time_s = start_time_s;
-        self.controls = r.controls(&self.aps, &self.observed);
+        // the start position is known
+        self.dr_m = [self.observed.x_m, self.observed.y_m];
+        self.aps.last_fix_time_s = start_time_s;
+        self.controls = r.controls(&self.aps, &self.observed, self.dr_m);
         Ok(())
     }
+}
+
+/// The dead-reckoned position `dr_m` carried from the sample `last` to `now`, `dt_s` later: the
+/// velocity through the water by the trapezoidal rule, plus the current `c_m_s` the route's
+/// correction adds (north, east), m.
+fn dead_reckon(dr_m: [f64; 2], last: &Observation, now: &Observation, c_m_s: [f64; 2], dt_s: f64) -> [f64; 2] {
+    let (w0, w1) = (last.water_m_s, now.water_m_s);
+    [0, 1].map(|i| dr_m[i] + 0.5 * (w0[i] + w1[i]) * dt_s + c_m_s[i] * dt_s)
 }
 
 impl Fmi2Slave for AutopilotSlave {
@@ -259,14 +301,20 @@ impl Fmi2Slave for AutopilotSlave {
         let ap = &r.autopilot;
         // the inputs of fmi2DoStep(t, h) are the plant at t: the sample is dated t
         let dt_s = t_s - self.last_time_s;
-        let (old, mut now) = (r.state(&self.last), r.state(&self.observed));
+        let old = r.state(&self.last, self.dr_m);
+        self.dr_m = dead_reckon(self.dr_m, &self.last, &self.observed, ap.current_used_m_s(&self.aps), dt_s);
+        let mut now = r.state(&self.observed, self.dr_m);
         let was_stalled = self.aps.stalled;
         // the state edits of the logic (the surface hold, the release) are the plant's, on the
-        // commands below
+        // commands below; a GPS fix resets the dead-reckoned position
         ap.update(&mut self.aps, &old, &mut now, self.observed.vertical_speed_m_s, dt_s, t_s);
+        self.dr_m = [now.dr_north_m, now.dr_east_m];
         self.last = self.observed;
         self.last_time_s = t_s;
-        self.controls = r.controls(&self.aps, &self.observed);
+        self.controls = r.controls(&self.aps, &self.observed, self.dr_m);
+        if let Some(e) = route_failure(ap, &self.aps, self.dr_m, t_s) {
+            return Err(StepError::Error(e.to_string()));
+        }
         if self.aps.finished {
             return Ok(StepOutcome::Finished(format!("mission complete after {} cycles", self.aps.cycle_count)));
         }
@@ -281,10 +329,26 @@ impl Fmi2Slave for AutopilotSlave {
     }
     fn save_state(&self) -> Vec<u8> {
         let mut b = Vec::new();
-        let o =
-            |o: &Observation| [o.x_m, o.depth_m, o.vertical_speed_m_s, o.engine_offset, o.movable_mass_m, o.energy_j];
-        let reals =
-            [self.last_time_s].into_iter().chain(o(&self.last)).chain(self.aps.reals()).chain(self.aps.leg_reals());
+        let o = |o: &Observation| {
+            [
+                o.x_m,
+                o.depth_m,
+                o.vertical_speed_m_s,
+                o.engine_offset,
+                o.movable_mass_m,
+                o.energy_j,
+                o.y_m,
+                o.pitch_rad,
+                o.water_m_s[0],
+                o.water_m_s[1],
+            ]
+        };
+        let reals = [self.last_time_s]
+            .into_iter()
+            .chain(o(&self.last))
+            .chain(self.dr_m)
+            .chain(self.aps.reals())
+            .chain(self.aps.leg_reals());
         for v in reals {
             b.extend_from_slice(&v.to_le_bytes());
         }
@@ -294,7 +358,8 @@ impl Fmi2Slave for AutopilotSlave {
         b
     }
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
-        const N_REALS: usize = 1 + 6 + STATE_REALS + STATE_LEG_REALS;
+        const N_OBSERVED: usize = 10;
+        const N_REALS: usize = 1 + N_OBSERVED + 2 + STATE_REALS + STATE_LEG_REALS;
         let want = 8 * N_REALS + 4 * STATE_INTEGERS;
         if bytes.len() != want {
             return Err(format!("the Autopilot state is {want} bytes, got {}", bytes.len()));
@@ -305,8 +370,9 @@ impl Fmi2Slave for AutopilotSlave {
             *v = i32::from_le_bytes(c.try_into().unwrap());
         }
         let (mut reals, mut legs) = ([0.0; STATE_REALS], [0.0; STATE_LEG_REALS]);
-        reals.copy_from_slice(&f[7..7 + STATE_REALS]);
-        legs.copy_from_slice(&f[7 + STATE_REALS..]);
+        let at = 1 + N_OBSERVED + 2;
+        reals.copy_from_slice(&f[at..at + STATE_REALS]);
+        legs.copy_from_slice(&f[at + STATE_REALS..]);
         let aps =
             AutopilotState::from_parts(&reals, &legs, &iv).ok_or("the Autopilot state has a bad phase or kind")?;
         self.last_time_s = f[0];
@@ -317,7 +383,11 @@ impl Fmi2Slave for AutopilotSlave {
             engine_offset: f[4],
             movable_mass_m: f[5],
             energy_j: f[6],
+            y_m: f[7],
+            pitch_rad: f[8],
+            water_m_s: [f[9], f[10]],
         };
+        self.dr_m = [f[11], f[12]];
         self.aps = aps;
         // parameters and inputs were restored first: a fresh instance resolves the mission now
         if self.resolved.is_none() {
@@ -325,9 +395,34 @@ impl Fmi2Slave for AutopilotSlave {
             self.resolved = Some((cfg.clone(), Resolved::new(&cfg)?));
         }
         let r = &self.resolved.as_ref().expect("resolved above").1;
-        self.controls = r.controls(&self.aps, &self.observed);
+        self.controls = r.controls(&self.aps, &self.observed, self.dr_m);
         Ok(())
     }
+}
+
+/// How the route fails at `t_s`, as the plant's built-in autopilot fails it (docs/physics.md
+/// §18): a current the last fix showed cannot be stemmed, or no progress for `nav.patience`.
+fn route_failure(ap: &Autopilot, aps: &AutopilotState, dr_m: [f64; 2], t_s: f64) -> Option<SimError> {
+    if aps.current_unstemmable {
+        let (_, course) = ap.progress_toward_waypoint(aps, dr_m);
+        return Some(SimError::CurrentTooStrong {
+            time_s: t_s,
+            waypoint: aps.waypoint,
+            north_m_s: aps.current_estimate_m_s[0],
+            east_m_s: aps.current_estimate_m_s[1],
+            course_deg: course.to_degrees(),
+            speed_m_s: 0.5 * (ap.nav_speed_dive_m_s + ap.nav_speed_climb_m_s),
+        });
+    }
+    let (waypoint, closest_m, since_s) = ap.route_stalled(aps, t_s)?;
+    Some(SimError::RouteStalled {
+        time_s: t_s,
+        waypoint,
+        closest_m,
+        since_s,
+        patience_s: ap.route.patience_s,
+        radius_m: ap.route.acceptance_radius_m,
+    })
 }
 
 fmi2_export!(AutopilotSlave);
@@ -438,6 +533,28 @@ fn variables() -> Vec<Variable<S>> {
             Input,
             real("J", |s| s.observed.energy_j, Some(|s, v| s.observed.energy_j = v), none),
         ),
+        var("position.y", 6, "The plant's position.y (read at a GPS fix only)", Input, real("m", |s| s.observed.y_m, Some(|s, v| s.observed.y_m = v), none)),
+        var(
+            "attitude.pitch",
+            7,
+            "The plant's attitude.pitch (which glide the ferry angle is for)",
+            Input,
+            real("rad", |s| s.observed.pitch_rad, Some(|s, v| s.observed.pitch_rad = v), none),
+        ),
+        var(
+            "velocity.water_north",
+            8,
+            "The plant's velocity.water_north (its velocity through the water, which the dead reckoning integrates)",
+            Input,
+            real("m/s", |s| s.observed.water_m_s[0], Some(|s, v| s.observed.water_m_s[0] = v), none),
+        ),
+        var(
+            "velocity.water_east",
+            9,
+            "The plant's velocity.water_east",
+            Input,
+            real("m/s", |s| s.observed.water_m_s[1], Some(|s, v| s.observed.water_m_s[1] = v), none),
+        ),
         // ---- outputs: the plant's control inputs
         var(
             "control.movable_mass",
@@ -469,11 +586,25 @@ fn variables() -> Vec<Variable<S>> {
             Output,
             real("W", |s| s.controls.communication_power_w, None, none),
         ),
+        var(
+            "control.heading_hold",
+            16,
+            "Along a route: the plant's heading loop holds control.heading",
+            Output,
+            Kind::Boolean { get: |s| s.controls.heading_hold, set: None },
+        ),
+        var(
+            "control.heading",
+            17,
+            "Along a route: the heading to hold, the line of sight from the dead-reckoned position corrected by the ferry angle (clockwise from north)",
+            Output,
+            real("rad", |s| s.controls.heading_rad, None, none),
+        ),
         // ---- outputs: the mission
         var(
             "phase",
             20,
-            "Phase: 1 communication, 2 vent, 3 dive, 4 pump, 5 climb, 6 finished, 7 steady glide (the plant's codes)",
+            "Phase: 1 communication, 2 vent, 3 dive, 4 pump, 5 climb, 6 finished, 7 steady glide, 8 waiting for the GPS fix at the surface of a route (the plant's codes)",
             Output,
             Kind::Integer { get: |s| s.aps.phase.code(), set: None, min: None, max: None },
         ),
@@ -489,6 +620,31 @@ fn variables() -> Vec<Variable<S>> {
         var("cycle.energy", 24, "Energy of the last completed cycle (the plant's energy.total between the crossings)", Output, real("J", |s| s.aps.last_cycle_energy_j, None, none)),
         var("cycle.time", 25, "Duration of the last completed cycle", Output, real("s", |s| s.aps.last_cycle_time_s, None, none)),
         var("stalled", 26, "A stall (no vertical progress) has been detected", Output, Kind::Boolean { get: |s| s.aps.stalled, set: None }),
+        var(
+            "nav.active",
+            27,
+            "Route: the active waypoint, counted from 0 (nav.count once every one is reached)",
+            Output,
+            Kind::Integer { get: |s| s.aps.waypoint as i32, set: None, min: None, max: None },
+        ),
+        var("nav.dr_north", 28, "Route: the dead-reckoned position north (the GPS fix after a surfacing)", Output, real("m", |s| s.dr_m[0], None, none)),
+        var("nav.dr_east", 29, "Route: the dead-reckoned position east", Output, real("m", |s| s.dr_m[1], None, none)),
+        var(
+            "nav.current_north",
+            30,
+            "Route: the depth-averaged current north estimated at the last GPS fix (0 before the first)",
+            Output,
+            real("m/s", |s| s.aps.current_estimate_m_s[0], None, none),
+        ),
+        var("nav.current_east", 31, "Route: the estimated depth-averaged current east", Output, real("m/s", |s| s.aps.current_estimate_m_s[1], None, none)),
+        var("nav.fix_count", 32, "Route: GPS fixes taken", Output, Kind::Integer { get: |s| s.aps.fix_count as i32, set: None, min: None, max: None }),
+        var(
+            "nav.worst_miss",
+            33,
+            "Route: the largest true distance from a waypoint when the autopilot judged it reached by its own position (defined once nav.active > 0)",
+            Output,
+            real("m", |s| s.aps.worst_miss_m, None, none),
+        ),
         // ---- parameters: the vehicle and the mission, the plant's names and meanings
         var(
             "vehicle.preset",
@@ -562,6 +718,27 @@ fn variables() -> Vec<Variable<S>> {
                 1000,
             ),
         ),
+        var(
+            "nav.count",
+            106,
+            "Waypoint route (the plant's nav.count, docs/physics.md §18): waypoints nav.north[i], nav.east[i] in use; 0 no route",
+            Parameter,
+            integer(|s| s.mission.nav.count as i32, |s, v| s.mission.nav.count = v.max(0) as usize, 0, glider_plant::navigation::WAYPOINT_MAX as i32),
+        ),
+        var(
+            "nav.current_correction",
+            107,
+            "Route: dead-reckon and steer with the current estimated at each GPS fix",
+            Parameter,
+            Kind::Boolean { get: |s| s.mission.nav.current_correction, set: Some(|s, v| s.mission.nav.current_correction = v) },
+        ),
+        var(
+            "gps.seed",
+            108,
+            "Route: the seed of the GPS fix errors",
+            Parameter,
+            integer(|s| s.mission.nav.gps.seed as i32, |s, v| s.mission.nav.gps.seed = v.max(0) as u64, 0, i32::MAX),
+        ),
     ];
     // What a master may not read as a number (docs/fmu/README.md, "Undefined outputs and failed
     // missions"): the cycle outputs before the first cycle, and a stall.
@@ -571,6 +748,7 @@ fn variables() -> Vec<Variable<S>> {
                 x.annotations.push(("fmu-runner", r#"<DefinedWhen variable="cycle.count"/>"#.into()))
             }
             "stalled" => x.annotations.push(("fmu-runner", "<FailsCase/>".into())),
+            "nav.worst_miss" => x.annotations.push(("fmu-runner", r#"<DefinedWhen variable="nav.active"/>"#.into())),
             _ => {}
         }
     }
@@ -653,6 +831,97 @@ fn variables() -> Vec<Variable<S>> {
     for (i, (name, description, unit, range, get, set)) in reals.into_iter().enumerate() {
         v.push(var(name, 110 + i as u32, description, Parameter, real(unit, get, Some(set), range)));
     }
+    use glider_plant::navigation::{MAX_ACQUISITION_S, MAX_DISTANCE_M, MAX_FIX_ERROR_M, WAYPOINT_MAX};
+    let nav: [Row; 6] = [
+        (
+            "nav.acceptance_radius",
+            "Route: a waypoint is reached when the dead-reckoned position is within this horizontal distance of it",
+            "m",
+            (Some(0.0), None),
+            |s| s.mission.nav.acceptance_radius_m,
+            |s, v| s.mission.nav.acceptance_radius_m = v,
+        ),
+        (
+            "nav.lookahead",
+            "Route: line-of-sight lookahead along the leg",
+            "m",
+            (Some(0.0), None),
+            |s| s.mission.nav.lookahead_m,
+            |s, v| s.mission.nav.lookahead_m = v,
+        ),
+        (
+            "nav.patience",
+            "Route: the longest without coming closer to the active waypoint; then the step fails naming it",
+            "s",
+            (Some(0.0), None),
+            |s| s.mission.nav.patience_s,
+            |s, v| s.mission.nav.patience_s = v,
+        ),
+        (
+            "gps.fix_error",
+            "Route: the largest horizontal error of a GPS fix",
+            "m",
+            (Some(0.0), Some(MAX_FIX_ERROR_M)),
+            |s| s.mission.nav.gps.fix_error_m,
+            |s, v| s.mission.nav.gps.fix_error_m = v,
+        ),
+        (
+            "gps.acquisition_time",
+            "Route: the time from surfacing to the GPS fix",
+            "s",
+            (Some(0.0), Some(MAX_ACQUISITION_S)),
+            |s| s.mission.nav.gps.acquisition_time_s,
+            |s, v| s.mission.nav.gps.acquisition_time_s = v,
+        ),
+        (
+            "gps.power",
+            "Route: the GPS receiver's power while acquiring (the communication load then)",
+            "W",
+            (Some(0.0), Some(100.0)),
+            |s| s.mission.nav.gps.power_w,
+            |s, v| s.mission.nav.gps.power_w = v,
+        ),
+    ];
+    for (i, (name, description, unit, range, get, set)) in nav.into_iter().enumerate() {
+        v.push(var(name, 120 + i as u32, description, Parameter, real(unit, get, Some(set), range)));
+    }
+    // the waypoints, as the plant's indexed parameters (FMI 2.0 has no arrays)
+    macro_rules! waypoint {
+        ($i:expr) => {{
+            let range = (Some(-MAX_DISTANCE_M), Some(MAX_DISTANCE_M));
+            v.push(var(
+                &format!("nav.north[{}]", $i + 1),
+                200 + $i as u32,
+                "Route: waypoint north of the origin of position.x",
+                Parameter,
+                real("m", |s| s.mission.nav.north_m[$i], Some(|s, x| s.mission.nav.north_m[$i] = x), range),
+            ));
+            v.push(var(
+                &format!("nav.east[{}]", $i + 1),
+                220 + $i as u32,
+                "Route: waypoint east of the origin of position.y",
+                Parameter,
+                real("m", |s| s.mission.nav.east_m[$i], Some(|s, x| s.mission.nav.east_m[$i] = x), range),
+            ));
+        }};
+    }
+    const _: () = assert!(WAYPOINT_MAX == 16);
+    waypoint!(0);
+    waypoint!(1);
+    waypoint!(2);
+    waypoint!(3);
+    waypoint!(4);
+    waypoint!(5);
+    waypoint!(6);
+    waypoint!(7);
+    waypoint!(8);
+    waypoint!(9);
+    waypoint!(10);
+    waypoint!(11);
+    waypoint!(12);
+    waypoint!(13);
+    waypoint!(14);
+    waypoint!(15);
     v
 }
 
@@ -672,6 +941,7 @@ mod tests {
             engine_offset: if t_s >= 400.0 { r.dive_target - r.neutral_engine } else { 0.0 },
             movable_mass_m: r.ff_dive_m,
             energy_j: t_s,
+            ..Observation::default()
         };
     }
 

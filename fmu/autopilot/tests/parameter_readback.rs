@@ -59,6 +59,28 @@ fn autopilot_value(s: &AutopilotSlave, name: &str, set: &dyn Fn(&str) -> f64) ->
         "engine.offset" => o.engine_offset,
         "movable_mass.position" => o.movable_mass_m,
         "energy.total" => o.energy_j,
+        "position.y" => o.y_m,
+        "attitude.pitch" => o.pitch_rad,
+        "velocity.water_north" => o.water_m_s[0],
+        "velocity.water_east" => o.water_m_s[1],
+        // the route
+        "nav.count" => ap.route.n as f64,
+        "nav.acceptance_radius" => ap.route.acceptance_radius_m,
+        "nav.lookahead" => ap.route.lookahead_m,
+        "nav.patience" => ap.route.patience_s,
+        "nav.current_correction" => ap.route.current_correction as i32 as f64,
+        "gps.fix_error" => ap.route.gps.fix_error_m,
+        "gps.acquisition_time" => ap.route.gps.acquisition_time_s,
+        "gps.power" => ap.route.gps.power_w,
+        "gps.seed" => ap.route.gps.seed as f64,
+        n if n.starts_with("nav.north[") || n.starts_with("nav.east[") => {
+            let i: usize = n[n.find('[').unwrap() + 1..n.len() - 1].parse().unwrap();
+            if n.starts_with("nav.north") {
+                ap.route.north_m[i - 1]
+            } else {
+                ap.route.east_m[i - 1]
+            }
+        }
         _ => return None,
     }))
 }
@@ -99,6 +121,8 @@ fn integer_value(name: &str, preset: Preset, mode: i32) -> f64 {
         "autopilot.max_cycles" => 7.0,
         "autopilot.cycle_kind" => 3.0,
         "autopilot.hgsm_yoyos" => 5.0,
+        "nav.count" => 3.0,
+        "gps.seed" => 42.0,
         n => panic!("{n}: no value chosen for this Integer"),
     }
 }
@@ -129,6 +153,12 @@ fn every_autopilot_parameter_reads_back_and_is_what_the_autopilot_uses() {
             let mut values: BTreeMap<&str, f64> = BTreeMap::new();
             for v in settable.iter().filter(|v| matches!(v.kind, Kind::Integer { .. })) {
                 let x = integer_value(&v.name, preset, mode);
+                put(&mut s, v, x);
+                values.insert(&v.name, x);
+            }
+            // the Booleans: each the other way from its default
+            for v in settable.iter().filter(|v| matches!(v.kind, Kind::Boolean { .. })) {
+                let x = 1.0 - get(&s, v);
                 put(&mut s, v, x);
                 values.insert(&v.name, x);
             }

@@ -195,6 +195,10 @@ pub struct Outputs {
     /// steered to make it good (the course less the ferry angle), rad; both 0 without a route.
     pub nav_course_rad: f64,
     pub nav_ferry_angle_rad: f64,
+    /// The horizontal velocity through the water, north and east (the ground velocity less the
+    /// current; zero held at the surface), m/s: what a dead reckoning integrates.
+    pub water_north_m_s: f64,
+    pub water_east_m_s: f64,
     /// The solver step: RK4's substep, or the error-controlled integrator's last accepted step, s.
     pub solver_step_s: f64,
     pub stalled: bool,
@@ -779,6 +783,8 @@ impl Glider {
             nav_worst_miss_m: aps.worst_miss_m,
             nav_course_rad: self.nav_steering().map_or(0.0, |(course, _)| course),
             nav_ferry_angle_rad: self.nav_steering().map_or(0.0, |(course, heading)| course - heading),
+            water_north_m_s: aux.water_velocity_m_s[0],
+            water_east_m_s: aux.water_velocity_m_s[1],
             heading_gain: if s.theta_rad < 0.0 { self.ap.heading.k_dive } else { self.ap.heading.k_climb },
             heading_turn_gain: if s.theta_rad < 0.0 {
                 self.ap.heading.turn_gain_dive

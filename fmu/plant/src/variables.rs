@@ -464,7 +464,7 @@ pub fn variables() -> Vec<Variable<S>> {
         |s| s.out.range_per_energy_m_j,
     );
     t.defined_when("cycle.count");
-    t.iout("phase", "Autopilot phase: 0 external, 1 communication, 2 vent, 3 dive, 4 pump, 5 climb, 6 mission complete, 7 steady glide", |s| s.out.phase);
+    t.iout("phase", "Autopilot phase: 0 external, 1 communication, 2 vent, 3 dive, 4 pump, 5 climb, 6 mission complete, 7 steady glide, 8 waiting for the GPS fix at the surface of a route", |s| s.out.phase);
     t.iout("cycle.count", "Completed cycles of every kind", |s| s.out.cycle_count);
     t.iout(
         "cycle.kind",
@@ -684,6 +684,18 @@ pub fn variables() -> Vec<Variable<S>> {
         "Route: the course less the heading steered, the correction for the estimated current (0 with nav.current_correction false)",
         u("rad").disp("deg"),
         |s| s.out.nav_ferry_angle_rad,
+    );
+    t.out(
+        "velocity.water_north",
+        "Horizontal velocity through the water, north (the ground velocity less the current; 0 held at the surface): what a dead reckoning integrates",
+        u("m/s"),
+        |s| s.out.water_north_m_s,
+    );
+    t.out(
+        "velocity.water_east",
+        "Horizontal velocity through the water, east (see velocity.water_north)",
+        u("m/s"),
+        |s| s.out.water_east_m_s,
     );
 
     // ---- inputs

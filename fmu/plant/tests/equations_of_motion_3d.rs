@@ -760,6 +760,7 @@ fn mirrored(o: &Outputs) -> Outputs {
         current_y_m_s: -o.current_y_m_s,
         side_force_n: -o.side_force_n,
         nav_dr_east_m: -o.nav_dr_east_m,
+        water_east_m_s: -o.water_east_m_s,
         ..*o
     }
 }

@@ -462,6 +462,8 @@ pub struct Aux {
     pub rudder_power_w: f64,
     /// Ground velocity (north, east, down), m/s.
     pub ground_velocity_m_s: [f64; 3],
+    /// Horizontal velocity through the water (north, east), m/s: `R v` (zero held at the surface).
+    pub water_velocity_m_s: [f64; 2],
 }
 
 /// Mass properties at one engine state and depth.
@@ -767,6 +769,7 @@ impl Plant {
             roll_power_w: roll_power,
             rudder_power_w: rudder_power,
             ground_velocity_m_s: [d.x_m, d.y_m, d.z_m],
+            water_velocity_m_s: if cmd.hold { [0.0; 2] } else { [ground[0], ground[1]] },
         };
         (d, aux)
     }
