@@ -63,6 +63,8 @@ fn every_variable_attribute_matches() {
             }
             Kind::Integer { get, .. } if v.has_start() => assert_eq!(start, Some(get(&d).to_string()), "{name}: start"),
             Kind::Boolean { get, .. } if v.has_start() => assert_eq!(start, Some(get(&d).to_string()), "{name}: start"),
+            // (the glider's String starts have no character XML escapes)
+            Kind::String { get, .. } if v.has_start() => assert_eq!(start.as_deref(), Some(get(&d)), "{name}: start"),
             _ => assert_eq!(start, None, "{name}: no start expected"),
         }
         count += 1;

@@ -366,6 +366,7 @@ fn read_all(h: &Host, outputs: &[(&str, u32, Quantity)]) -> Vec<u64> {
                 h.ok(unsafe { fmi2GetBoolean(h.c, vrs.as_ptr(), n, v.as_mut_ptr()) }, "fmi2GetBoolean");
                 v.into_iter().map(|x| x as u32 as u64).collect()
             }
+            BaseType::String => unreachable!("the loop asks for Real, Integer and Boolean outputs"),
         };
         for (i, b) in at.into_iter().zip(got) {
             bits[i] = b;

@@ -485,6 +485,7 @@ fn get_value(s: &GliderSlave, name: &str) -> f64 {
         Kind::Real { get, .. } => get(s),
         Kind::Integer { get, .. } => get(s) as f64,
         Kind::Boolean { get, .. } => get(s) as i32 as f64,
+        Kind::String { .. } => panic!("{name} is a String parameter"),
     }
 }
 

@@ -391,7 +391,7 @@ type Run = Vec<Vec<u64>>;
 fn observe(h: &Host, status: bool) -> Vec<u64> {
     let vars = &model().variables;
     let mut o = Vec::with_capacity(vars.len() + 8);
-    for t in [BaseType::Real, BaseType::Integer, BaseType::Boolean] {
+    for t in [BaseType::Real, BaseType::Integer, BaseType::Boolean, BaseType::String] {
         let vrs: Vec<u32> = vars.iter().filter(|v| v.kind.base_type() == t).map(|v| v.value_reference).collect();
         let n = vrs.len();
         let (s, bits): (fmi2Status, Vec<u64>) = match t {
@@ -406,6 +406,18 @@ fn observe(h: &Host, status: bool) -> Vec<u64> {
             BaseType::Boolean => {
                 let mut v = vec![0; n];
                 (unsafe { fmi2GetBoolean(h.c, vrs.as_ptr(), n, v.as_mut_ptr()) }, v.iter().map(|x| *x as u64).collect())
+            }
+            // each text as its FNV-1a hash
+            BaseType::String => {
+                let mut v: Vec<fmi2String> = vec![std::ptr::null(); n];
+                let s = unsafe { fmi2GetString(h.c, vrs.as_ptr(), n, v.as_mut_ptr()) };
+                let text = |p: &fmi2String| unsafe { std::ffi::CStr::from_ptr(*p) }.to_bytes();
+                let hashes = if s == fmi2OK {
+                    v.iter().map(|p| fmi2_export::model::fnv1a64(FNV_OFFSET_BASIS, text(p))).collect()
+                } else {
+                    Vec::new()
+                };
+                (s, hashes)
             }
         };
         o.push(s.0 as u64);
@@ -509,7 +521,7 @@ fn first_difference(a: &[Vec<u64>], b: &[Vec<u64>]) -> Option<String> {
 fn what(i: usize) -> String {
     let vars = &model().variables;
     let mut at = 0;
-    for t in [BaseType::Real, BaseType::Integer, BaseType::Boolean] {
+    for t in [BaseType::Real, BaseType::Integer, BaseType::Boolean, BaseType::String] {
         if i == at {
             return format!("the {} getter's status", t.as_str());
         }
@@ -627,7 +639,7 @@ const HEADER: &[Field] = &[
     f("plant state length", Format(4), NotState),
     f("slave version", Format(1), NotState),
     f("slave start time", F64, Acts("cgsm", Real(|t| t + 50.0))),
-    f("explicitly set parameters", Bytes(3 * glider::fmi::HOST_SET_WORDS * 8), Acts("initialization mode", Raw(|b| b.fill(0)))),
+    f("explicitly set parameters", Bytes(glider::fmi::HOST_SET_BYTES), Acts("initialization mode", Raw(|b| b.fill(0)))),
     f("plant flag", U8, Acts("cgsm", Byte(|b| 1 - b))),
 ];
 
@@ -802,6 +814,7 @@ fn locate(bytes: &[u8]) -> Vec<Located> {
                         0 => 8,
                         1 => 4,
                         2 => 1,
+                        3 => 4 + u32_at(at + len + 5),
                         _ => wrong(at + len),
                     };
                 }
@@ -854,6 +867,7 @@ fn changed(bytes: &[u8], loc: &Located, change: Change) -> Vec<u8> {
                 let n = match tag {
                     0 => 8,
                     1 => 4,
+                    3 => 4 + u32::from_le_bytes(s[p + 5..p + 9].try_into().unwrap()) as usize,
                     _ => 1,
                 };
                 let v = model().lookup(BaseType::Real, r).filter(|_| tag == 0);

@@ -72,6 +72,7 @@ fn get(s: &AutopilotSlave, v: &fmi2_export::Variable<AutopilotSlave>) -> f64 {
         Kind::Real { get, .. } => get(s),
         Kind::Integer { get, .. } => get(s) as f64,
         Kind::Boolean { get, .. } => get(s) as i32 as f64,
+        Kind::String { .. } => panic!("{}: the Autopilot has no String variables", v.name),
     }
 }
 

@@ -359,37 +359,31 @@ pub unsafe fn set_boolean<S: Fmi2Slave>(
     }
 }
 
-/// The model has no String variables: any reference is unknown.
-unsafe fn no_strings<S: Fmi2Slave>(
-    c: fmi2Component,
-    function: &'static str,
-    vr: *const fmi2ValueReference,
-    n: usize,
-    states: &'static [MachineState],
-) -> fmi2Status {
-    unsafe {
-        with_instance::<S>(c, function, |i| {
-            i.require(function, states)?;
-            let vrs = slice(vr, n).ok_or_else(|| null_arg("vr", n))?;
-            match vrs.first() {
-                None => Ok(fmi2OK),
-                Some(v) => Err(Fail::error(format!(
-                    "there is no String variable with value reference {v} (this FMU has none)"
-                ))),
-            }
-        })
+/// The bytes of the host's C string at `p` up to its NUL, reading at most `max + 1` of them: a
+/// string longer than `max` comes back `max + 1` bytes long (and is refused as too long) without
+/// its end being looked for.
+unsafe fn host_bytes<'a>(p: fmi2String, max: usize) -> &'a [u8] {
+    let mut n = 0;
+    // SAFETY: `p` is a NUL-terminated string (FMI 2.0 §2.1.2); no byte beyond its NUL is read.
+    while n <= max && unsafe { *p.add(n) } != 0 {
+        n += 1;
     }
+    unsafe { std::slice::from_raw_parts(p as *const u8, n) }
 }
+
 pub unsafe fn get_string<S: Fmi2Slave>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    if n > 0 && value.is_null() {
-        return unsafe { with_instance::<S>(c, "fmi2GetString", |_| Err(null_arg("value", n))) };
+    unsafe {
+        with_instance::<S>(c, "fmi2GetString", |i| {
+            let vrs = slice(vr, n).ok_or_else(|| null_arg("vr", n))?;
+            let out = slice_mut(value, n).ok_or_else(|| null_arg("value", n))?;
+            i.get_string(vrs, out)
+        })
     }
-    unsafe { no_strings::<S>(c, "fmi2GetString", vr, n, allowed::GET) }
 }
 pub unsafe fn set_string<S: Fmi2Slave>(
     c: fmi2Component,
@@ -397,10 +391,20 @@ pub unsafe fn set_string<S: Fmi2Slave>(
     n: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    if n > 0 && value.is_null() {
-        return unsafe { with_instance::<S>(c, "fmi2SetString", |_| Err(null_arg("value", n))) };
+    unsafe {
+        with_instance::<S>(c, "fmi2SetString", |i| {
+            let vrs = slice(vr, n).ok_or_else(|| null_arg("vr", n))?;
+            let ptrs = slice(value, n).ok_or_else(|| null_arg("value", n))?;
+            let mut values = Vec::with_capacity(n);
+            for (k, (p, vr)) in ptrs.iter().zip(vrs).enumerate() {
+                if p.is_null() {
+                    return Err(Fail::error(format!("value[{k}] (for value reference {vr}) is NULL")));
+                }
+                values.push(host_bytes(*p, crate::model::STRING_MAX_BYTES));
+            }
+            i.set_string(vrs, &values)
+        })
     }
-    unsafe { no_strings::<S>(c, "fmi2SetString", vr, n, allowed::SET) }
 }
 
 unsafe fn snapshot_ref<'a, S: Fmi2Slave>(p: fmi2FMUstate) -> Result<&'a mut Snapshot<S>, Fail> {

@@ -1,9 +1,10 @@
 //! One FMU instance: the FMI 2.0 CS call-state machine (standard §4.2.4) around a slave.
 
 use crate::logger::Logger;
-use crate::model::{BaseType, Kind, Model, Variable};
+use crate::model::{check_string_value, BaseType, Kind, Model, Variable};
 use crate::slave::{Fmi2Slave, InstantiateContext, StepError, StepOutcome};
 use crate::types::*;
+use std::ffi::CString;
 use std::path::PathBuf;
 
 pub use fmi2::attributes::allowed;
@@ -66,6 +67,10 @@ pub struct Instance<S: Fmi2Slave> {
     pub logger: Logger,
     pub context: InstantiateContext,
     pub core: Core<S>,
+    /// The values the last fmi2GetString returned: the host's `fmi2String` pointers point into
+    /// these, so they stay valid until the next fmi2GetString on this instance (FMI 2.0 §2.1.7)
+    /// and are freed with it.
+    strings: Vec<CString>,
 }
 
 /// The object behind an `fmi2FMUstate`.
@@ -109,6 +114,23 @@ pub fn check_real<S>(v: &Variable<S>, min: Option<f64>, max: Option<f64>, val: f
     Ok(())
 }
 
+/// The rule fmi2SetString applies to a value of `v`, as the bytes the host passed (up to its NUL):
+/// UTF-8 (the text of an FMI 2.0 description and its strings), no NUL, at most
+/// [`crate::model::STRING_MAX_BYTES`]. Deserialisation applies the same rule.
+pub fn check_string<'a, S>(v: &Variable<S>, bytes: &'a [u8]) -> Result<&'a str, Fail> {
+    let refuse = |why: String| {
+        Fail::error(format!("variable `{}` (vr {}): the value is refused: {why}", v.name, v.value_reference))
+    };
+    let text = std::str::from_utf8(bytes).map_err(|e| {
+        let at = e.valid_up_to();
+        refuse(format!("it is not UTF-8 (the byte 0x{:02x} at byte {at} starts no UTF-8 character)", bytes[at]))
+    })?;
+    match check_string_value(text) {
+        Some(why) => Err(refuse(why)),
+        None => Ok(text),
+    }
+}
+
 /// The rule fmi2SetInteger applies to a value of `v`: inside the declared range.
 pub fn check_integer<S>(v: &Variable<S>, min: Option<i32>, max: Option<i32>, val: i32) -> Result<(), Fail> {
     if min.is_some_and(|m| val < m) || max.is_some_and(|m| val > m) {
@@ -129,7 +151,7 @@ impl<S: Fmi2Slave> Instance<S> {
         let context = InstantiateContext { instance_name: logger.instance_name().to_string(), resource_dir };
         let slave =
             S::instantiate(&context).map_err(|e| Fail::error(format!("the model could not be created: {e}")))?;
-        Ok(Instance { magic: INSTANCE_MAGIC, logger, context, core: Core::fresh(slave) })
+        Ok(Instance { magic: INSTANCE_MAGIC, logger, context, core: Core::fresh(slave), strings: Vec::new() })
     }
 
     pub fn model() -> &'static Model<S> {
@@ -302,6 +324,51 @@ impl<S: Fmi2Slave> Instance<S> {
             Kind::Boolean { get, .. } => get(s),
             _ => unreachable!("looked up as Boolean"),
         })
+    }
+
+    /// fmi2GetString: copies the values of `vrs` into storage the instance owns and writes
+    /// pointers to them into `out`; the previous call's storage is freed. Nothing is written to
+    /// `out` unless every reference is a String variable.
+    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const std::ffi::c_char]) -> Result<fmi2Status, Fail> {
+        self.require("fmi2GetString", allowed::GET)?;
+        self.refresh()?;
+        let mut values = Vec::with_capacity(vrs.len());
+        for vr in vrs {
+            let v = self.lookup(BaseType::String, *vr)?;
+            let Kind::String { get, .. } = v.kind else { unreachable!("looked up as String") };
+            let value = CString::new(get(&self.core.slave)).map_err(|e| {
+                Fail::error(format!(
+                    "variable `{}` (vr {vr}) holds a NUL character at byte {}, which a C string cannot carry",
+                    v.name,
+                    e.nul_position()
+                ))
+            })?;
+            values.push(value);
+        }
+        self.strings = values;
+        for (o, s) in out.iter_mut().zip(&self.strings) {
+            *o = s.as_ptr();
+        }
+        Ok(fmi2OK)
+    }
+
+    /// fmi2SetString: `values` are the host's strings as bytes (up to their NUL). Every value is
+    /// checked first ([`check_string`]), then all are written: a rejected call changes nothing.
+    pub fn set_string(&mut self, vrs: &[u32], values: &[&[u8]]) -> Result<fmi2Status, Fail> {
+        self.require("fmi2SetString", allowed::SET)?;
+        let mut checked = Vec::with_capacity(vrs.len());
+        for (vr, val) in vrs.iter().zip(values) {
+            let v = self.lookup(BaseType::String, *vr)?;
+            self.check_settable(v)?;
+            let Kind::String { set: Some(set), .. } = v.kind else { unreachable!("checked settable") };
+            checked.push((set, check_string(v, val)?));
+        }
+        for ((set, text), vr) in checked.into_iter().zip(vrs) {
+            set(&mut self.core.slave, text);
+            self.core.slave.host_set(BaseType::String, *vr);
+        }
+        self.core.dirty = true;
+        Ok(fmi2OK)
     }
 
     /// fmi2SetXXX: validates every value first (`check` applies the value rule and gives the

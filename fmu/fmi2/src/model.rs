@@ -12,6 +12,7 @@ pub enum BaseType {
     Real,
     Integer,
     Boolean,
+    String,
 }
 
 impl BaseType {
@@ -20,6 +21,7 @@ impl BaseType {
             BaseType::Real => "Real",
             BaseType::Integer => "Integer",
             BaseType::Boolean => "Boolean",
+            BaseType::String => "String",
         }
     }
 }
@@ -45,6 +47,30 @@ pub enum Kind<S> {
         get: fn(&S) -> bool,
         set: Option<fn(&mut S, bool)>,
     },
+    /// A String variable (FMI 2.0 §2.2.7): the getter lends the slave's text; fmi2GetString
+    /// copies it into storage the instance owns. A value the host sets has passed
+    /// [`check_string_value`] (UTF-8, no NUL, at most [`STRING_MAX_BYTES`]).
+    String {
+        get: fn(&S) -> &str,
+        set: Option<fn(&mut S, &str)>,
+    },
+}
+
+/// The longest String value fmi2SetString accepts, in bytes of UTF-8 (64 KiB): a longer one is
+/// refused naming this limit, and a host's string is never read beyond it.
+pub const STRING_MAX_BYTES: usize = 64 * 1024;
+
+/// Why `value` cannot be a String variable's value, or `None` when it can: it holds a NUL (C
+/// strings end at the first), or is longer than [`STRING_MAX_BYTES`]. fmi2SetString, the
+/// deserialiser and the table's start values apply it.
+pub fn check_string_value(value: &str) -> Option<String> {
+    if let Some(at) = value.find('\0') {
+        return Some(format!("it holds a NUL character at byte {at} (a C string ends at the first NUL)"));
+    }
+    if value.len() > STRING_MAX_BYTES {
+        return Some(format!("it is longer than the limit of {STRING_MAX_BYTES} bytes of UTF-8"));
+    }
+    None
 }
 
 impl<S> Kind<S> {
@@ -53,6 +79,7 @@ impl<S> Kind<S> {
             Kind::Real { .. } => BaseType::Real,
             Kind::Integer { .. } => BaseType::Integer,
             Kind::Boolean { .. } => BaseType::Boolean,
+            Kind::String { .. } => BaseType::String,
         }
     }
     fn has_setter(&self) -> bool {
@@ -60,6 +87,7 @@ impl<S> Kind<S> {
             Kind::Real { set, .. } => set.is_some(),
             Kind::Integer { set, .. } => set.is_some(),
             Kind::Boolean { set, .. } => set.is_some(),
+            Kind::String { set, .. } => set.is_some(),
         }
     }
 }
@@ -184,6 +212,7 @@ fn base_index(t: BaseType) -> usize {
         BaseType::Real => 0,
         BaseType::Integer => 1,
         BaseType::Boolean => 2,
+        BaseType::String => 3,
     }
 }
 
@@ -193,7 +222,7 @@ pub struct Model<S> {
     pub variables: Vec<Variable<S>>,
     /// Value reference → index into `variables`, one dense table per base type (`NONE` where a
     /// reference is unused): a lookup is one bounds check, no hashing.
-    by_ref: [Vec<u32>; 3],
+    by_ref: [Vec<u32>; 4],
     by_name: HashMap<String, usize>,
     guid: String,
     xml: String,
@@ -218,12 +247,16 @@ pub enum ModelError {
     UnknownUnit(String, String),
     #[error("variable table: `{name}` start value {start} is outside [{min}, {max}]")]
     StartOutOfRange { name: String, start: String, min: String, max: String },
+    #[error("variable table: `{name}` String start value {start:?} cannot be a value: {why}")]
+    BadStartString { name: String, start: String, why: String },
+    #[error("variable table: `{0}` is a String with variability continuous (FMI 2.0 §2.2.7 allows it for Real only)")]
+    ContinuousString(String),
 }
 
 impl<S> Model<S> {
     /// Builds the model; `defaults` is a freshly instantiated slave whose getters give the start values.
     pub fn new(info: ModelInfo, variables: Vec<Variable<S>>, defaults: &S) -> Result<Model<S>, ModelError> {
-        let mut by_ref: [Vec<u32>; 3] = Default::default();
+        let mut by_ref: [Vec<u32>; 4] = Default::default();
         let mut by_name = HashMap::new();
         for (i, v) in variables.iter().enumerate() {
             if by_name.insert(v.name.clone(), i).is_some() {
@@ -288,7 +321,16 @@ impl<S> Model<S> {
                         }
                     }
                     Kind::Boolean { .. } => {}
+                    Kind::String { get, .. } => {
+                        let s = get(defaults);
+                        if let Some(why) = check_string_value(s).or_else(|| xml_unwritable(s)) {
+                            return Err(ModelError::BadStartString { name: v.name.clone(), start: s.into(), why });
+                        }
+                    }
                 }
+            }
+            if matches!(v.kind, Kind::String { .. }) && v.variability == Variability::Continuous {
+                return Err(ModelError::ContinuousString(v.name.clone()));
             }
         }
         let mut m = Model { info, variables, by_ref, by_name, guid: String::new(), xml: String::new() };
@@ -443,6 +485,12 @@ impl<S> Model<S> {
                     }
                     let _ = writeln!(x, "      <Boolean{a}/>");
                 }
+                Kind::String { get, .. } => {
+                    if v.has_start() {
+                        let _ = write!(a, r#" start="{}""#, esc(get(d)));
+                    }
+                    let _ = writeln!(x, "      <String{a}/>");
+                }
             }
             if !v.annotations.is_empty() {
                 let _ = writeln!(x, "      <Annotations>");
@@ -511,8 +559,33 @@ pub fn num(v: f64) -> String {
     }
 }
 
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+/// `s` as the text of an XML attribute value in double quotes: the markup characters as entities,
+/// and tab, line feed and carriage return as character references (a parser would normalise
+/// them to spaces otherwise, XML 1.0 §3.3.3).
+pub fn esc(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\t' => out.push_str("&#9;"),
+            '\n' => out.push_str("&#10;"),
+            '\r' => out.push_str("&#13;"),
+            c => out.push(c),
+        }
+    }
+    out
+}
+
+/// Why `s` cannot be written into modelDescription.xml, or `None`: XML 1.0 (§2.2, `Char`) has no
+/// control characters but tab, line feed and carriage return, not even as references.
+fn xml_unwritable(s: &str) -> Option<String> {
+    let bad = |c: char| (c < ' ' && !matches!(c, '\t' | '\n' | '\r')) || matches!(c, '\u{FFFE}' | '\u{FFFF}');
+    s.char_indices()
+        .find(|(_, c)| bad(*c))
+        .map(|(at, c)| format!("it holds the character U+{:04X} at byte {at}, which XML 1.0 cannot carry", c as u32))
 }
 
 pub use fmi2::fnv1a64;
@@ -601,6 +674,52 @@ mod tests {
             "{}",
             m.xml()
         );
+    }
+
+    /// A String start value that modelDescription.xml or a C string cannot carry, and a
+    /// continuous String, are refused when the table is built, naming the variable.
+    #[test]
+    fn string_starts_the_description_cannot_carry_are_refused() {
+        fn table(start: &'static str, variability: Variability) -> Result<Model<&'static str>, ModelError> {
+            let v: Variable<&'static str> = Variable {
+                name: "s".into(),
+                value_reference: 1,
+                description: String::new(),
+                causality: Causality::Parameter,
+                variability,
+                initial: Some(Initial::Exact),
+                kind: Kind::String { get: |s: &&'static str| -> &str { s }, set: Some(|_, _| {}) },
+                dependencies: Deps::All,
+                annotations: Vec::new(),
+            };
+            let info = ModelInfo {
+                model_name: "S",
+                model_identifier: "S",
+                description: "",
+                author: "",
+                version: "1",
+                license: "",
+                generation_tool: "test",
+                units: vec![],
+                log_categories: vec![],
+                default_experiment: DefaultExperiment {
+                    start_time: 0.0,
+                    stop_time: 1.0,
+                    tolerance: None,
+                    step_size: 0.1,
+                },
+            };
+            Model::new(info, vec![v], &start)
+        }
+        assert!(table("tab\tand\nline", Variability::Fixed).is_ok());
+        let e = table("a\u{1}b", Variability::Fixed).err().unwrap().to_string();
+        assert!(e.contains("`s`") && e.contains("U+0001 at byte 1"), "{e}");
+        let e = table("a\0b", Variability::Fixed).err().unwrap().to_string();
+        assert!(e.contains("`s`") && e.contains("NUL character at byte 1"), "{e}");
+        let long: &'static str = "x".repeat(STRING_MAX_BYTES + 1).leak();
+        assert!(table(long, Variability::Fixed).err().unwrap().to_string().contains("65536"));
+        let e = table("", Variability::Continuous).err().unwrap().to_string();
+        assert!(e.contains("`s`") && e.contains("continuous"), "{e}");
     }
 
     #[test]

@@ -1,26 +1,26 @@
 //! The serialised FMU state: a versioned, pointer-free, little-endian byte layout that restores
 //! in another process.
 //!
-//! Layout version 2:
+//! Layout version 3 (version 2 had no String variables):
 //! ```text
 //! magic  "FMI2SNAP"                8 bytes
-//! layout version (u32) = 2
+//! layout version (u32) = 3
 //! GUID: u32 length + UTF-8 bytes   (must match the FMU's GUID)
 //! machine state (u8), terminated (u8)
 //! time, start_time (f64); stop_time: u8 flag + f64; tolerance: u8 flag + f64
 //! host-set variables, in table order (a setter may depend on earlier ones, e.g. a preset):
-//!   u32 count, then per variable: u8 type (0 Real, 1 Integer, 2 Boolean), u32 vr,
-//!   value (f64 | i32 | u8)
+//!   u32 count, then per variable: u8 type (0 Real, 1 Integer, 2 Boolean, 3 String), u32 vr,
+//!   value (f64 | i32 | u8 | u32 length + UTF-8 bytes)
 //! plant state: u32 length + the slave's save_state bytes
 //! checksum: u64 FNV-1a of every byte before it
 //! ```
 
-use crate::instance::{check_integer, check_real, Core, MachineState};
-use crate::model::{fnv1a64, Kind};
+use crate::instance::{check_integer, check_real, check_string, Core, MachineState};
+use crate::model::{fnv1a64, Kind, STRING_MAX_BYTES};
 use crate::slave::Fmi2Slave;
 
 pub const MAGIC: &[u8; 8] = b"FMI2SNAP";
-pub const LAYOUT_VERSION: u32 = 2;
+pub const LAYOUT_VERSION: u32 = 3;
 const FNV_SEED: u64 = 0xcbf2_9ce4_8422_2325;
 
 pub fn serialize<S: Fmi2Slave>(core: &Core<S>) -> Vec<u8> {
@@ -57,6 +57,13 @@ pub fn serialize<S: Fmi2Slave>(core: &Core<S>) -> Vec<u8> {
                 b.push(2);
                 b.extend_from_slice(&v.value_reference.to_le_bytes());
                 b.push(get(&core.slave) as u8);
+            }
+            Kind::String { get, .. } => {
+                let text = get(&core.slave).as_bytes();
+                b.push(3);
+                b.extend_from_slice(&v.value_reference.to_le_bytes());
+                b.extend_from_slice(&(text.len() as u32).to_le_bytes());
+                b.extend_from_slice(text);
             }
         }
     }
@@ -154,6 +161,7 @@ pub fn deserialize<S: Fmi2Slave>(bytes: &[u8], base: &Core<S>) -> Result<Core<S>
             0 => crate::model::BaseType::Real,
             1 => crate::model::BaseType::Integer,
             2 => crate::model::BaseType::Boolean,
+            3 => crate::model::BaseType::String,
             x => return Err(format!("variable type tag {x} is unknown")),
         };
         let vr = r.u32("a value reference")?;
@@ -175,6 +183,18 @@ pub fn deserialize<S: Fmi2Slave>(bytes: &[u8], base: &Core<S>) -> Result<Core<S>
                 set(&mut core.slave, val)
             }
             Kind::Boolean { set: Some(set), .. } => set(&mut core.slave, r.u8("a Boolean value")? != 0),
+            Kind::String { set: Some(set), .. } => {
+                let n = r.u32("a String length")? as usize;
+                if n > STRING_MAX_BYTES {
+                    return Err(format!(
+                        "the String value of `{}` (vr {vr}) is {n} bytes long, more than the limit of \
+                         {STRING_MAX_BYTES} bytes",
+                        var.name
+                    ));
+                }
+                let text = check_string(var, r.take(n, "a String value")?).map_err(|f| f.message)?;
+                set(&mut core.slave, text)
+            }
             _ => unreachable!("is_host_set implies a setter"),
         }
     }

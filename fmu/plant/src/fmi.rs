@@ -31,14 +31,17 @@ pub struct GliderSlave {
 /// A set of value references per base type (a bitset over the table's references).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct HostSet {
-    bits: [[u64; HOST_SET_WORDS]; 3],
+    bits: [[u64; HOST_SET_WORDS]; HOST_SET_TYPES],
 }
 
 impl Default for HostSet {
     fn default() -> Self {
-        HostSet { bits: [[0; HOST_SET_WORDS]; 3] }
+        HostSet { bits: [[0; HOST_SET_WORDS]; HOST_SET_TYPES] }
     }
 }
+
+/// The base types of a [`HostSet`] (Real, Integer, Boolean, String).
+pub const HOST_SET_TYPES: usize = 4;
 
 /// Words of a [`HostSet`]: value references below `64 * HOST_SET_WORDS`.
 pub const HOST_SET_WORDS: usize = 64;
@@ -49,6 +52,7 @@ impl HostSet {
             BaseType::Real => 0,
             BaseType::Integer => 1,
             BaseType::Boolean => 2,
+            BaseType::String => 3,
         }
     }
     pub fn insert(&mut self, t: BaseType, vr: u32) {
@@ -65,7 +69,7 @@ impl HostSet {
         self.bits.iter().flatten().flat_map(|w| w.to_le_bytes()).collect()
     }
     fn from_bytes(b: &[u8]) -> Option<HostSet> {
-        if b.len() != 3 * HOST_SET_WORDS * 8 {
+        if b.len() != HOST_SET_BYTES {
             return None;
         }
         let mut s = HostSet::default();
@@ -109,9 +113,10 @@ impl Default for GliderSlave {
 }
 
 /// Version byte of the slave's part of the serialised state (the explicit-parameter set and
-/// the plant's bytes follow).
-const SLAVE_STATE_VERSION: u8 = 2;
-const HOST_SET_BYTES: usize = 3 * HOST_SET_WORDS * 8;
+/// the plant's bytes follow); 3 since the set has a word per String reference.
+const SLAVE_STATE_VERSION: u8 = 3;
+/// The bytes of a serialised [`HostSet`].
+pub const HOST_SET_BYTES: usize = HOST_SET_TYPES * HOST_SET_WORDS * 8;
 
 impl Fmi2Slave for GliderSlave {
     fn model_cell() -> &'static ModelCell<GliderSlave> {

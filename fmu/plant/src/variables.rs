@@ -333,6 +333,7 @@ fn set_preset(s: &mut S, code: i32) {
             Kind::Real { get, set: Some(set), .. } => set(&mut fresh, get(s)),
             Kind::Integer { get, set: Some(set), .. } => set(&mut fresh, get(s)),
             Kind::Boolean { get, set: Some(set) } => set(&mut fresh, get(s)),
+            Kind::String { get, set: Some(set) } => set(&mut fresh, get(s)),
             _ => {}
         }
     }
@@ -1641,6 +1642,7 @@ pub fn documentation_html(model: &Model<S>) -> String {
                 max.map(|x| x.to_string()),
             ),
             Kind::Boolean { get, .. } => ("Boolean", v.has_start().then(|| get(&d).to_string()), "", None, None),
+            Kind::String { get, .. } => ("String", v.has_start().then(|| format!("{:?}", get(&d))), "", None, None),
         };
         let _ = writeln!(
             h,

@@ -92,6 +92,18 @@ impl Host {
         let b: fmi2Boolean = v.into();
         unsafe { fmi2SetBoolean(self.c, &r, 1, &b) }
     }
+    pub fn set_string(&self, name: &str, v: &str) -> fmi2Status {
+        let r = vr(name);
+        let text = CString::new(v).unwrap();
+        let p = text.as_ptr();
+        unsafe { fmi2SetString(self.c, &r, 1, &p) }
+    }
+    pub fn string(&self, name: &str) -> String {
+        let r = vr(name);
+        let mut p: fmi2String = std::ptr::null();
+        self.ok(unsafe { fmi2GetString(self.c, &r, 1, &mut p) }, "fmi2GetString");
+        unsafe { std::ffi::CStr::from_ptr(p) }.to_str().unwrap().to_string()
+    }
     pub fn real(&self, name: &str) -> f64 {
         let r = vr(name);
         let mut v = f64::NAN;

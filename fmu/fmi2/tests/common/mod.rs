@@ -1,6 +1,8 @@
 //! The toy slave of the export layer's tests: a first-order plant `x' = k (u - x)` (exact
 //! exponential step) with switches that make a step fail (`mode` 1: error, 2: discard) or panic
-//! (`boom`), exported through `fmi2_export!`, and a host that instantiates it.
+//! (`boom`), exported through `fmi2_export!`, and a host that instantiates it. Its String
+//! variables: the parameter `label`, the input `note` and the output `echo` (the note as the
+//! last step or initialisation saw it, after the label).
 #![allow(dead_code)]
 
 use fmi2_export::fmi2::host::HostLog;
@@ -16,6 +18,22 @@ pub struct Toy {
     x: f64,
     boom: bool,
     mode: i32,
+    label: String,
+    note: String,
+    echo: String,
+}
+
+/// The String value references of the toy.
+pub const VR_LABEL: u32 = 1;
+pub const VR_NOTE: u32 = 2;
+pub const VR_ECHO: u32 = 3;
+/// The start value of `label`: every character XML escapes.
+pub const LABEL_START: &str = "toy <&\"> label\ttab\nline";
+
+impl Toy {
+    fn echo(&mut self) {
+        self.echo = format!("{}: {}", self.label, self.note);
+    }
 }
 
 impl Fmi2Slave for Toy {
@@ -99,6 +117,33 @@ impl Fmi2Slave for Toy {
                     Kind::Integer { get: |s| s.mode, set: Some(|s, b| s.mode = b), min: Some(0), max: Some(3) },
                     Deps::All,
                 ),
+                v(
+                    "label",
+                    VR_LABEL,
+                    Causality::Parameter,
+                    Variability::Fixed,
+                    Some(Initial::Exact),
+                    Kind::String { get: |s| &s.label, set: Some(|s, x| s.label = x.to_string()) },
+                    Deps::All,
+                ),
+                v(
+                    "note",
+                    VR_NOTE,
+                    Causality::Input,
+                    Variability::Discrete,
+                    None,
+                    Kind::String { get: |s| &s.note, set: Some(|s, x| s.note = x.to_string()) },
+                    Deps::All,
+                ),
+                v(
+                    "echo",
+                    VR_ECHO,
+                    Causality::Output,
+                    Variability::Discrete,
+                    Some(Initial::Calculated),
+                    Kind::String { get: |s| &s.echo, set: None },
+                    Deps::On(vec![]),
+                ),
             ];
             let info = ModelInfo {
                 model_name: "Toy",
@@ -126,10 +171,21 @@ impl Fmi2Slave for Toy {
         }
     }
     fn instantiate(_: &InstantiateContext) -> Result<Toy, String> {
-        Ok(Toy { k: 1.0, x0: 2.0, u: 0.0, x: 2.0, boom: false, mode: 0 })
+        Ok(Toy {
+            k: 1.0,
+            x0: 2.0,
+            u: 0.0,
+            x: 2.0,
+            boom: false,
+            mode: 0,
+            label: LABEL_START.into(),
+            note: String::new(),
+            echo: String::new(),
+        })
     }
     fn refresh(&mut self, _: f64) -> Result<(), String> {
         self.x = self.x0;
+        self.echo();
         Ok(())
     }
     fn exit_initialization(&mut self, t: f64) -> Result<(), String> {
@@ -147,16 +203,21 @@ impl Fmi2Slave for Toy {
             return Err(StepError::Discard("mode 2 always fails".into()));
         }
         self.x = self.u + (self.x - self.u) * (-self.k * h).exp();
+        self.echo();
         if self.mode == 3 {
             return Ok(StepOutcome::Warning("mode 3 warns at every step".into()));
         }
         Ok(StepOutcome::Continue)
     }
     fn save_state(&self) -> Vec<u8> {
-        self.x.to_le_bytes().to_vec()
+        let mut b = self.x.to_le_bytes().to_vec();
+        b.extend_from_slice(self.echo.as_bytes());
+        b
     }
     fn restore_state(&mut self, b: &[u8]) -> Result<(), String> {
-        self.x = f64::from_le_bytes(b.try_into().map_err(|_| "need 8 bytes".to_string())?);
+        let (x, echo) = b.split_at_checked(8).ok_or("need 8 bytes")?;
+        self.x = f64::from_le_bytes(x.try_into().unwrap());
+        self.echo = String::from_utf8(echo.to_vec()).map_err(|e| e.to_string())?;
         Ok(())
     }
 }
