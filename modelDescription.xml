@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{723dfb1a-d96c-6797-531a-9302c5ca7e71}" description="Underwater glider in three dimensions (Leonard-Graver equations with a servo-positioned movable mass that also rolls the vehicle, a rudder, lateral hydrodynamics), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{e250acf9-ef69-3b0d-eed9-dc5d84c87357}" description="Underwater glider in three dimensions (Leonard-Graver equations with a servo-positioned movable mass that also rolls the vehicle, a rudder, lateral hydrodynamics), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -104,6 +104,9 @@
     </Unit>
     <Unit name="mL/m">
       <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="deg">
+      <BaseUnit rad="1" factor="0.017453292519943295"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -1572,6 +1575,18 @@
     <!-- 351 -->
     <ScalarVariable name="solver.step_used" valueReference="3011" description="Solver step: RK4's substep (solver.step, or less where the fastest mode of the trims and the pitch loop needs it for RK4's stability); the error-controlled integrator's last step" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 352 -->
+    <ScalarVariable name="nav.waypoints" valueReference="1247" description="Waypoint route as text (docs/physics.md §18.1), in place of nav.count and nav.north[i], nav.east[i] (both at once are refused): waypoints separated by ';', each 'north,east' in metres about the origin of position.x, position.y (e.g. '2000,0; 2000,1500'), or after the prefix 'geo:' each 'latitude,longitude' in decimal degrees converted on the flat earth at nav.origin_latitude, nav.origin_longitude (e.g. 'geo: 45.01,-5; 45.01,-4.98'); whitespace allowed around numbers and separators; at most 16 waypoints; empty: no route" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 353 -->
+    <ScalarVariable name="nav.origin_latitude" valueReference="1248" description="Latitude of the origin of position.x, position.y, in degrees north, for geographic waypoints of nav.waypoints" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg" min="-90" max="90" start="0"/>
+    </ScalarVariable>
+    <!-- 354 -->
+    <ScalarVariable name="nav.origin_longitude" valueReference="1249" description="Longitude of the origin of position.x, position.y, in degrees east, for geographic waypoints of nav.waypoints" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg" min="-180" max="180" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

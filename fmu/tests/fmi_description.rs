@@ -87,6 +87,9 @@ fn start_values_are_what_the_instance_reports() {
         if let Kind::Real { get, .. } = v.kind {
             assert_eq!(h.real(&v.name).to_bits(), get(&d).to_bits(), "{}", v.name);
         }
+        if let Kind::String { get, .. } = v.kind {
+            assert_eq!(h.string(&v.name), get(&d), "{}", v.name);
+        }
     }
     h.t = 0.0;
     assert_eq!(unsafe { glider::fmi::fmi2ExitInitializationMode(h.c) }, fmi2OK);

@@ -29,11 +29,17 @@ use std::collections::BTreeMap;
 const WATER_GRID_INTERVALS: f64 = 256.0;
 
 /// Parameters the plant keeps no value of, with the reason and where they are checked instead.
-const NOT_KEPT: [(&str, &str); 3] = [
+const NOT_KEPT: [(&str, &str); 5] = [
     ("vehicle.preset", "it picks the defaults, and every one of them is set here; fmi_parameters.rs compares every default with each preset's"),
     ("vehicle.wing_case", "it picks the KMOU coefficient set, and every coefficient is set here; fmi_parameters.rs compares each case's"),
     ("autopilot.refuse_unstable", "a check at initialisation, not a value the plant keeps (set false here, so that no flight test runs); config_errors.rs checks the refusal"),
+    ("nav.origin_latitude", "the origin of nav.waypoints' geographic waypoints: the plant keeps the waypoints it converts them to, in metres; a_text_route_reads_back_and_is_the_route_the_plant_flies checks them"),
+    ("nav.origin_longitude", "as nav.origin_latitude"),
 ];
+
+/// The String parameters, read back by [`a_text_route_reads_back_and_is_the_route_the_plant_flies`]
+/// (the Real, Integer and Boolean ones by the table-wide test).
+const STRING_PARAMETERS: [&str; 1] = ["nav.waypoints"];
 
 /// What the plant holds for a parameter.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -122,6 +128,7 @@ fn plant_value(g: &Glider, s: &GliderSlave, name: &str, set: &dyn Fn(&str) -> f6
         "vehicle.rudder_tau" => Value(p.rudder.tau_s),
         "vehicle.rudder_power" => Value(p.rudder.power_w),
         "vehicle.preset" | "vehicle.wing_case" | "autopilot.refuse_unstable" => Unused,
+        "nav.origin_latitude" | "nav.origin_longitude" => Unused,
         "engine.kind" => Value(match p.engine {
             Engine::OilBladder(_) => 1.0,
             Engine::Piston(_) => 2.0,
@@ -485,7 +492,7 @@ fn get_value(s: &GliderSlave, name: &str) -> f64 {
         Kind::Real { get, .. } => get(s),
         Kind::Integer { get, .. } => get(s) as f64,
         Kind::Boolean { get, .. } => get(s) as i32 as f64,
-        Kind::String { .. } => panic!("{name} is a String parameter"),
+        Kind::String { .. } => panic!("{name} is a String parameter (see STRING_PARAMETERS)"),
     }
 }
 
@@ -683,4 +690,53 @@ fn every_parameter_reads_back_and_is_what_the_plant_uses_for_every_preset_engine
     let never: Vec<&str> =
         compared.iter().filter(|(n, c)| **c == 0 && !NOT_KEPT.iter().any(|(k, _)| k == *n)).map(|(n, _)| *n).collect();
     assert!(never.is_empty(), "never compared with the plant: {never:?}");
+}
+
+/// nav.waypoints reads back the text set, through the table, and the route the plant flies is
+/// its waypoints: in metres as written, and geographic ones converted about the origin (1111.32 m
+/// north for 0.01° of latitude at 45°N, 1576.94 m east for 0.02° of longitude there: M and N cos φ
+/// of WGS-84 at 45°, 6 367 381.8 m and 4 517 590.9 m). Every String parameter of the table is
+/// one read back here.
+#[test]
+fn a_text_route_reads_back_and_is_the_route_the_plant_flies() {
+    let strings: Vec<&str> = model()
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter && matches!(v.kind, Kind::String { .. }))
+        .map(|v| v.name.as_str())
+        .collect();
+    assert_eq!(strings, STRING_PARAMETERS, "every String parameter is read back here");
+    let var = model().by_name("nav.waypoints").unwrap();
+    let Kind::String { get, set: Some(set) } = var.kind else { panic!("nav.waypoints is a settable String") };
+    let fly = |text: &str, origin: [f64; 2]| {
+        let mut s = GliderSlave::new();
+        set(&mut s, text);
+        s.host_set(var.kind.base_type(), var.value_reference);
+        set_value(&mut s, "nav.origin_latitude", origin[0]);
+        set_value(&mut s, "nav.origin_longitude", origin[1]);
+        s.exit_initialization(0.0).unwrap_or_else(|e| panic!("{text}: {e}"));
+        assert_eq!(get(&s), text, "reads back");
+        assert_eq!(
+            (get_value(&s, "nav.origin_latitude"), get_value(&s, "nav.origin_longitude")),
+            (origin[0], origin[1])
+        );
+        let r = s.glider.as_ref().unwrap().autopilot().route;
+        (0..r.n).map(|i| r.waypoint(i)).collect::<Vec<_>>()
+    };
+    assert_eq!(
+        fly(" 1500.25,0; 1500,-1499.75 ; 3e3,2 ", [0.0, 0.0]),
+        [[1500.25, 0.0], [1500.0, -1499.75], [3000.0, 2.0]]
+    );
+    let geo = fly("geo: 45.01,-5; 45.01,-4.98", [45.0, -5.0]);
+    let want = [[1111.318, 0.0], [1111.318, 1576.937]];
+    for (g, w) in geo.iter().zip(want) {
+        assert!((g[0] - w[0]).abs() < 1e-3 && (g[1] - w[1]).abs() < 1e-3, "{geo:?}");
+    }
+    assert_eq!(geo.len(), 2);
+    // a preset chosen after the route keeps it (it was set explicitly)
+    let mut s = GliderSlave::new();
+    set(&mut s, "2000,0");
+    s.host_set(var.kind.base_type(), var.value_reference);
+    set_value(&mut s, "vehicle.preset", Preset::Kmou.code() as f64);
+    assert_eq!(get(&s), "2000,0", "kept across vehicle.preset");
 }

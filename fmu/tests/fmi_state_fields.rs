@@ -23,6 +23,8 @@ use glider::vehicles::Preset;
 use std::sync::OnceLock;
 
 const CHILD_ENV: &str = "GLIDER_FMI_STATE_FIELDS_CHILD";
+/// The route of the scenario "route" as the text of nav.waypoints.
+const TEXT_ROUTE: &str = "1500,0; 1500,1500";
 /// FNV-1a's 64-bit offset basis, the seed of the state's checksum (fmu/fmi2/src/serialize.rs).
 const FNV_OFFSET_BASIS: u64 = 0xcbf2_9ce4_8422_2325;
 
@@ -179,6 +181,21 @@ fn scenarios() -> Vec<Scenario> {
             },
             before_step: no_inputs,
             // at the surface, where the vehicle is held and makes no progress
+            save_at: |h| int(h, "phase") == 1 && h.t > 500.0,
+            step_s: 5.0,
+            after: 250,
+            in_initialization: false,
+        },
+        // The same route as the text nav.waypoints (a String parameter the state carries).
+        Scenario {
+            name: "text route",
+            start: |h| {
+                h.ok(h.set_string("nav.waypoints", TEXT_ROUTE), "nav.waypoints");
+                h.ok(h.set_real("nav.acceptance_radius", 150.0), "radius");
+                h.ok(h.set_real("nav.patience", 1000.0), "patience");
+                cgsm_start(h, None, 0)
+            },
+            before_step: no_inputs,
             save_at: |h| int(h, "phase") == 1 && h.t > 500.0,
             step_s: 5.0,
             after: 250,
@@ -1019,4 +1036,26 @@ fn every_field_of_the_state_acts_in_its_scenario() {
         }
     }
     assert!(idle.is_empty(), "fields whose change the scenario does not show:\n{}", idle.join("\n"));
+}
+
+/// String host-set variables are part of the state: the text route's state restores to the
+/// uninterrupted run (in this process; in a fresh one above), and the text changed in the saved bytes (a waypoint moved 100 m, the checksum recomputed)
+/// gives another plant, which the configuration tag refuses.
+#[test]
+fn a_text_route_is_carried_by_the_state() {
+    if std::env::var_os(CHILD_ENV).is_some() {
+        return;
+    }
+    let sc = scenario("text route");
+    let (bytes, after) = saved(&sc);
+    let here = restored(&sc, &bytes).unwrap_or_else(|e| panic!("refused: {e}"));
+    assert_eq!(first_difference(&after, &here), None);
+    let at = bytes.windows(TEXT_ROUTE.len()).position(|w| w == TEXT_ROUTE.as_bytes()).expect("the text in the state");
+    let mut moved = bytes.clone();
+    moved[at + TEXT_ROUTE.len() - 3] = b'4'; // "1500,1500" -> "1500,1400"
+    let body = moved.len() - 8;
+    let sum = fmi2_export::model::fnv1a64(FNV_OFFSET_BASIS, &moved[..body]);
+    moved[body..].copy_from_slice(&sum.to_le_bytes());
+    let e = restored(&sc, &moved).expect_err("another route, another plant");
+    assert!(e.contains("configuration"), "{e}");
 }

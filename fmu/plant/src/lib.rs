@@ -21,6 +21,7 @@ pub mod model;
 pub mod navigation;
 pub mod physics;
 pub mod pitch_control;
+pub mod route_text;
 pub mod solver;
 pub mod variables;
 pub mod vehicles;

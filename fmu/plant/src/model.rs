@@ -418,7 +418,8 @@ fn resolve(cfg: &Config) -> Result<Resolution, ConfigError> {
     let flight_envelope = config::envelope::build(&cfg.envelope, a.mode, mission.dive_depth_m)?;
     let amounts = config::engine::amounts(&cfg.engine, &vehicle)?;
     let op = config::cross::check(cfg, &plant, &mission, &amounts)?;
-    let route = crate::navigation::build(&cfg.nav, [cfg.init.start_x_m, 0.0])?;
+    let nav = crate::route_text::nav_config(&cfg.nav, &cfg.route_text)?;
+    let route = crate::navigation::build(&nav, [cfg.init.start_x_m, 0.0])?;
     Ok(Resolution { plant, mission, op, flight_envelope, route })
 }
 
@@ -505,7 +506,7 @@ impl Glider {
             g.design_heading();
             if let HeadingDesign::Failed(e) = &g.heading {
                 return Err(ConfigError::Unattainable {
-                    name: "nav.count",
+                    name: if g.cfg.route_text.is_blank() { "nav.count" } else { crate::route_text::PARAMETER },
                     value: g.ap.route.n as f64,
                     reason: format!("the route needs the heading loop, and none can be designed: {e}"),
                 });

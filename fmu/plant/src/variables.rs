@@ -68,6 +68,8 @@ fn units() -> Vec<Unit> {
         Unit::si("m.s/rad", [0, 1, 1, 0, 0, 0, 0, -1]),
         Unit::si("mL/m2", [0, -2, 0, 0, 0, 0, 0, 0]),
         Unit::si("mL/m", [0, -1, 0, 0, 0, 0, 0, 0]),
+        // geographic coordinates, in degrees (1 deg = pi/180 rad)
+        Unit { factor: 1.0 / DEG, ..Unit::si("deg", [0, 0, 0, 0, 0, 0, 0, 1]) },
     ]
 }
 
@@ -1592,6 +1594,9 @@ pub fn variables() -> Vec<Variable<S>> {
         |s| s.out.solver_step_s,
     );
 
+    // ---- appended after the table above, so that no earlier reference or index moves
+    route_text(t);
+
     std::mem::take(&mut t.vars)
 }
 
@@ -1670,4 +1675,37 @@ pub fn is_fmi_parameter(name: &str) -> bool {
         .by_name(name)
         .or_else(|| model.by_name(&format!("{name}[1]")))
         .is_some_and(|v| v.causality == Causality::Parameter)
+}
+
+/// The route as text and the origin of its geographic waypoints (docs/physics.md §18.1).
+fn route_text(t: &mut T) {
+    let vr = t.next_par;
+    t.next_par += 1;
+    t.push(
+        crate::route_text::PARAMETER,
+        vr,
+        "Waypoint route as text (docs/physics.md §18.1), in place of nav.count and nav.north[i], nav.east[i] (both at once are refused): \
+         waypoints separated by ';', each 'north,east' in metres about the origin of position.x, position.y \
+         (e.g. '2000,0; 2000,1500'), or after the prefix 'geo:' each 'latitude,longitude' in decimal degrees \
+         converted on the flat earth at nav.origin_latitude, nav.origin_longitude (e.g. 'geo: 45.01,-5; 45.01,-4.98'); \
+         whitespace allowed around numbers and separators; at most 16 waypoints; empty: no route",
+        Causality::Parameter,
+        Variability::Fixed,
+        Some(Initial::Exact),
+        Kind::String { get: |s| &s.config.route_text.waypoints, set: Some(|s, v| s.config.route_text.waypoints = v.into()) },
+    );
+    t.par(
+        "nav.origin_latitude",
+        "Latitude of the origin of position.x, position.y, in degrees north, for geographic waypoints of nav.waypoints",
+        u("deg").range(-90.0, 90.0),
+        |s| s.config.route_text.origin_latitude_deg,
+        |s, v| s.config.route_text.origin_latitude_deg = v,
+    );
+    t.par(
+        "nav.origin_longitude",
+        "Longitude of the origin of position.x, position.y, in degrees east, for geographic waypoints of nav.waypoints",
+        u("deg").range(-180.0, 180.0),
+        |s| s.config.route_text.origin_longitude_deg,
+        |s, v| s.config.route_text.origin_longitude_deg = v,
+    );
 }

@@ -105,3 +105,46 @@ fn an_rk4_route_started_at_depth_takes_the_lateral_substep_from_the_first_step()
     let o = g.outputs();
     assert_eq!(o.nav_active, 1, "the waypoint 3 km east was not reached by t = {}: y = {}", o.time_s, o.y_m);
 }
+
+/// A route given as the text `nav.waypoints` flies exactly as the same route given by the
+/// indexed parameters: the same outputs and the same saved state, bit for bit, at every
+/// communication point of the box mission to its end.
+#[test]
+fn a_text_route_flies_as_the_same_indexed_route_bit_for_bit() {
+    let box_m = [(1500.0, 0.0), (1500.0, 1500.0), (0.0, 1500.0), (0.0, 0.0)];
+    let indexed = route_mission(Preset::PetrelL, &box_m, 150.0);
+    let mut text = route_mission(Preset::PetrelL, &[], 150.0);
+    text.route_text.waypoints = " 1500,0; 1500, 1500;\n0,1.5e3 ; 0,0".into();
+    let (mut a, mut b) = (Glider::new(&indexed).unwrap(), Glider::new(&text).unwrap());
+    assert!(a.save_state() == b.save_state(), "the initial states differ");
+    let mut steps = 0;
+    loop {
+        let ra = a.step(30.0, &Inputs::default()).unwrap_or_else(|e| panic!("indexed, t = {}: {e}", a.time_s()));
+        let rb = b.step(30.0, &Inputs::default()).unwrap_or_else(|e| panic!("text, t = {}: {e}", b.time_s()));
+        steps += 1;
+        assert_eq!(format!("{:?}", a.outputs()), format!("{:?}", b.outputs()), "outputs at t = {}", a.time_s());
+        assert!(a.save_state() == b.save_state(), "the saved states differ at t = {}", a.time_s());
+        assert_eq!(ra.finished, rb.finished);
+        if ra.finished {
+            break;
+        }
+        assert!(a.time_s() < 200_000.0, "the box mission did not end");
+    }
+    assert_eq!(a.outputs().nav_active, 4, "every waypoint reached");
+    eprintln!("text and indexed box routes: {steps} steps of 30 s, the same bits to t = {} s", a.time_s());
+}
+
+/// Both ways at once are refused naming both, by the plant as at fmi2ExitInitializationMode.
+#[test]
+fn a_route_given_both_ways_is_refused_naming_both() {
+    let mut cfg = route_mission(Preset::PetrelL, &[(1000.0, 0.0)], 100.0);
+    cfg.route_text.waypoints = "1000,0".into();
+    let e = Glider::new(&cfg).map(|_| ()).unwrap_err().to_string();
+    assert!(e.contains("nav.waypoints") && e.contains("nav.count = 1"), "{e}");
+    // and a text route that needs the heading loop where none can be designed names the text
+    let mut cfg = route_mission(Preset::PetrelL, &[], 100.0);
+    cfg.route_text.waypoints = "1000,0".into();
+    cfg.vehicle.lateral.roll_travel = Some(0.0);
+    let e = Glider::new(&cfg).map(|_| ()).unwrap_err().to_string();
+    assert!(e.contains("nav.waypoints") && e.contains("heading loop"), "{e}");
+}

@@ -83,6 +83,8 @@ pub struct Config {
     pub dynamics: DynamicsKind,
     /// The waypoint route (none by default: the mission flies its heading).
     pub nav: crate::navigation::NavConfig,
+    /// The route as text (`nav.waypoints`), in place of the indexed waypoints of `nav`.
+    pub route_text: crate::route_text::RouteText,
 }
 
 impl Default for Config {
@@ -105,6 +107,7 @@ impl Default for Config {
             envelope: EnvelopeConfig::default(),
             dynamics: DynamicsKind::Full,
             nav: Default::default(),
+            route_text: Default::default(),
         }
     }
 }
