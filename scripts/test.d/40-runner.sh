@@ -96,6 +96,40 @@ for w in ["1", "5", "6"]:
     print(f"integrators, KMOU case {w}: error-controlled {err['rosenbrock']:.1e}, RK4 default {err['rk4-default']:.1e} from RK4 at 0.02 s")
 PY
 
+# The glider's String parameter nav.waypoints from YAML: the route flown (metres and geographic),
+# the text in summary.csv, in the case file's metadata and its String column; a malformed route
+# fails its case at initialisation with the position in the error (docs/physics.md §18.1).
+cat > "$OUT/route-text.yaml" <<'YAML'
+fmu: ../fmu/Glider.fmu
+stop_time: 12000.0
+step: 30.0
+output_interval: 60.0
+outputs: [position.x, position.y, nav.active, nav.waypoints]
+parameters: { autopilot.dive_depth: 200.0 }
+matrix:
+  cases:
+    - { name: metres, set: { nav.waypoints: "2000,0; 2000,800" } }
+    - { name: geo, set: { nav.waypoints: "geo: 45.018,-5; 45.018,-4.99", nav.origin_latitude: 45.0, nav.origin_longitude: -5.0 } }
+    - { name: malformed, set: { nav.waypoints: "2000,0;;" } }
+metrics: { nav.active: [final] }
+YAML
+"$R" run "$OUT/route-text.yaml" -o "$OUT/route-text" -j 2 || true   # one case fails by design
+"$PY" tests/fixtures/check_mcap.py "$OUT/route-text"
+"$PY" - "$OUT/route-text" <<'PY'
+import csv, os, sys
+from mcap.reader import make_reader
+rows = {r["name"]: r for r in csv.DictReader(open(os.path.join(sys.argv[1], "summary.csv")))}
+for name, text in [("metres", "2000,0; 2000,800"), ("geo", "geo: 45.018,-5; 45.018,-4.99")]:
+    r = rows[name]
+    assert r["status"] == "passed" and r["nav.waypoints"] == text and r["nav.active.final"] == "2.0", r
+    with open(os.path.join(sys.argv[1], r["id"] + ".mcap"), "rb") as f:
+        meta = {m.name: m.metadata for m in make_reader(f).iter_metadata()}
+    assert meta["case"]["parameter.nav.waypoints"] == text, meta["case"]
+bad = rows["malformed"]
+assert bad["status"] == "failed" and "`nav.waypoints`" in bad["error"] and "at character 8" in bad["error"], bad
+print("nav.waypoints from YAML: two routes flown to their last waypoint, the text in summary.csv and the case files; the malformed one refused at character 8")
+PY
+
 # Systems. The fixture chain (decimated source and destination, Integer and Boolean connections,
 # a feedthrough chain) written as SSP runs in libcosim (libcosimpy) and in fmu-runner with the
 # same Jacobi algorithm and step: every output equal to 1e-12 at every point, the outputs of the

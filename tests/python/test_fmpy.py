@@ -207,6 +207,48 @@ def test_errors_are_reported_and_the_host_survives():
     fmu.freeInstance()
 
 
+def test_the_route_as_a_string_parameter():
+    """fmpy reads the String parameter nav.waypoints from the description, sets it, reads it back
+    and flies it (docs/physics.md §18.1); a malformed route is refused at the exit of
+    initialization mode, the log naming the character position."""
+    v = next(v for v in MD.modelVariables if v.name == 'nav.waypoints')
+    assert (v.type, v.causality, v.variability, v.start) == ('String', 'parameter', 'fixed', ''), vars(v)
+    route = '2000,0; 2000,800'
+    # fmpy's logger proxy forwards every FMU's messages to the last Python logger registered: a
+    # live one is registered here (an earlier test's Log is gone), and it sees the mission's end
+    sim_log = Log()
+    r = simulate_fmu(FMU, stop_time=20000.0, output_interval=60.0,
+                     start_values={'nav.waypoints': route, 'autopilot.dive_depth': 200.0},
+                     output=['nav.active', 'position.x', 'position.y'])
+    active = [int(a) for a in r['nav.active']]
+    assert active[0] == 0 and active[-1] == 2 and sorted(active) == active, active
+    assert r['time'][-1] < 20000.0, "the mission ends after the last waypoint"
+    assert sim_log.has('fmi2DoStep', 'mission complete'), sim_log.lines
+    assert r['position.x'].max() > 1800.0 and r['position.y'][-1] > 500.0, (r['position.x'].max(), r['position.y'][-1])
+    d = extract(FMU)
+    fmu = slave(d)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.setString([VR['nav.waypoints']], [route])
+    assert fmu.getString([VR['nav.waypoints']]) == [route.encode()], fmu.getString([VR['nav.waypoints']])
+    fmu.exitInitializationMode()
+    fmu.terminate()
+    fmu.freeInstance()
+    log = Log()
+    fmu = slave(d, log)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.setString([VR['nav.waypoints']], ['2000,0; 2000,x'])
+    try:
+        fmu.exitInitializationMode()
+        raise AssertionError("a malformed route was accepted")
+    except FMICallException as e:
+        assert e.status == fmi2Error
+    assert log.has('fmi2ExitInitializationMode', 'nav.waypoints', 'at character 14', "found 'x'"), log.lines
+    fmu.freeInstance()
+    print(f"  nav.waypoints = {route!r}: waypoints reached {active[-1]}, mission ended at t = {r['time'][-1]:.0f} s")
+
+
 def main():
     tests = [(n, f) for n, f in sorted(globals().items()) if n.startswith('test_') and callable(f)]
     passed = failed = 0
