@@ -440,30 +440,45 @@ mod tests {
     /// bind) it misses by more than 1 m: the limit is neither loose nor much too tight.
     #[test]
     fn the_flat_earth_is_within_1_m_inside_its_limit_and_not_beyond() {
-        let mut worst_inside: f64 = 0.0;
-        for lat10 in (-895..=895).step_by(15) {
+        let mut worst_inside = (0.0, 0.0);
+        for lat10 in -895..=895 {
             let origin = [lat10 as f64 / 10.0, 12.5];
             let limit = flat_earth_limit_m(origin[0]);
             let miss = |d: f64| {
-                (0..72)
+                (0..180)
                     .map(|b| {
-                        let p = at(origin, d, b as f64 * 5f64.to_radians());
+                        let p = at(origin, d, (2 * b) as f64 * 1f64.to_radians());
                         let (f, t) = (to_north_east(origin, p), tangent_plane(origin, p));
                         (f[0] - t[0]).hypot(f[1] - t[1])
                     })
                     .fold(0.0, f64::max)
             };
             let inside = miss(limit);
-            worst_inside = worst_inside.max(inside);
+            if inside > worst_inside.0 {
+                worst_inside = (inside, origin[0]);
+            }
             assert!(inside < 1.0, "latitude {}: {inside} m at the limit {limit} m", origin[0]);
             if limit < FLAT_EARTH_CAP_M {
                 let beyond = miss(1.25 * limit);
                 assert!(beyond > 1.0, "latitude {}: only {beyond} m at 1.25 x {limit} m", origin[0]);
             }
         }
-        assert!(worst_inside > 0.85, "the budget is used: {worst_inside}");
+        eprintln!(
+            "flat earth at its limit: at most {:.3} m off the tangent plane (origin at {}°)",
+            worst_inside.0, worst_inside.1
+        );
+        assert!(worst_inside.0 > 0.85, "the budget is used: {worst_inside:?}");
         // the documented limits (docs/physics.md §18.1)
-        let documented = [(0.0, 20_000.0), (30.0, 4152.0), (45.0, 3156.0), (60.0, 2399.0), (80.0, 1326.0)];
+        let documented = [
+            (0.0, 20_000.0),
+            (1.42, 20_000.0),
+            (10.0, 7510.0),
+            (30.0, 4152.0),
+            (45.0, 3156.0),
+            (60.0, 2399.0),
+            (80.0, 1326.0),
+            (89.0, 417.0),
+        ];
         for (lat, want) in documented {
             assert!((flat_earth_limit_m(lat) - want).abs() < 1.0, "{lat}: {}", flat_earth_limit_m(lat));
             assert_eq!(flat_earth_limit_m(-lat), flat_earth_limit_m(lat));
