@@ -562,7 +562,7 @@ pub fn num(v: f64) -> String {
 /// `s` as the text of an XML attribute value in double quotes: the markup characters as entities,
 /// and tab, line feed and carriage return as character references (a parser would normalise
 /// them to spaces otherwise, XML 1.0 §3.3.3).
-pub fn esc(s: &str) -> String {
+fn esc(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
         match c {
