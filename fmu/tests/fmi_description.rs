@@ -63,6 +63,8 @@ fn every_variable_attribute_matches() {
             }
             Kind::Integer { get, .. } if v.has_start() => assert_eq!(start, Some(get(&d).to_string()), "{name}: start"),
             Kind::Boolean { get, .. } if v.has_start() => assert_eq!(start, Some(get(&d).to_string()), "{name}: start"),
+            // (the glider's String starts have no character XML escapes)
+            Kind::String { get, .. } if v.has_start() => assert_eq!(start.as_deref(), Some(get(&d)), "{name}: start"),
             _ => assert_eq!(start, None, "{name}: no start expected"),
         }
         count += 1;
@@ -84,6 +86,9 @@ fn start_values_are_what_the_instance_reports() {
     for v in model().variables.iter().filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input)) {
         if let Kind::Real { get, .. } = v.kind {
             assert_eq!(h.real(&v.name).to_bits(), get(&d).to_bits(), "{}", v.name);
+        }
+        if let Kind::String { get, .. } = v.kind {
+            assert_eq!(h.string(&v.name), get(&d), "{}", v.name);
         }
     }
     h.t = 0.0;

@@ -23,6 +23,8 @@ use glider::vehicles::Preset;
 use std::sync::OnceLock;
 
 const CHILD_ENV: &str = "GLIDER_FMI_STATE_FIELDS_CHILD";
+/// The route of the scenario "route" as the text of nav.waypoints.
+const TEXT_ROUTE: &str = "1500,0; 1500,1500";
 /// FNV-1a's 64-bit offset basis, the seed of the state's checksum (fmu/fmi2/src/serialize.rs).
 const FNV_OFFSET_BASIS: u64 = 0xcbf2_9ce4_8422_2325;
 
@@ -179,6 +181,21 @@ fn scenarios() -> Vec<Scenario> {
             },
             before_step: no_inputs,
             // at the surface, where the vehicle is held and makes no progress
+            save_at: |h| int(h, "phase") == 1 && h.t > 500.0,
+            step_s: 5.0,
+            after: 250,
+            in_initialization: false,
+        },
+        // The same route as the text nav.waypoints (a String parameter the state carries).
+        Scenario {
+            name: "text route",
+            start: |h| {
+                h.ok(h.set_string("nav.waypoints", TEXT_ROUTE), "nav.waypoints");
+                h.ok(h.set_real("nav.acceptance_radius", 150.0), "radius");
+                h.ok(h.set_real("nav.patience", 1000.0), "patience");
+                cgsm_start(h, None, 0)
+            },
+            before_step: no_inputs,
             save_at: |h| int(h, "phase") == 1 && h.t > 500.0,
             step_s: 5.0,
             after: 250,
@@ -391,7 +408,7 @@ type Run = Vec<Vec<u64>>;
 fn observe(h: &Host, status: bool) -> Vec<u64> {
     let vars = &model().variables;
     let mut o = Vec::with_capacity(vars.len() + 8);
-    for t in [BaseType::Real, BaseType::Integer, BaseType::Boolean] {
+    for t in [BaseType::Real, BaseType::Integer, BaseType::Boolean, BaseType::String] {
         let vrs: Vec<u32> = vars.iter().filter(|v| v.kind.base_type() == t).map(|v| v.value_reference).collect();
         let n = vrs.len();
         let (s, bits): (fmi2Status, Vec<u64>) = match t {
@@ -406,6 +423,18 @@ fn observe(h: &Host, status: bool) -> Vec<u64> {
             BaseType::Boolean => {
                 let mut v = vec![0; n];
                 (unsafe { fmi2GetBoolean(h.c, vrs.as_ptr(), n, v.as_mut_ptr()) }, v.iter().map(|x| *x as u64).collect())
+            }
+            // each text as its FNV-1a hash
+            BaseType::String => {
+                let mut v: Vec<fmi2String> = vec![std::ptr::null(); n];
+                let s = unsafe { fmi2GetString(h.c, vrs.as_ptr(), n, v.as_mut_ptr()) };
+                let text = |p: &fmi2String| unsafe { std::ffi::CStr::from_ptr(*p) }.to_bytes();
+                let hashes = if s == fmi2OK {
+                    v.iter().map(|p| fmi2_export::model::fnv1a64(FNV_OFFSET_BASIS, text(p))).collect()
+                } else {
+                    Vec::new()
+                };
+                (s, hashes)
             }
         };
         o.push(s.0 as u64);
@@ -509,7 +538,7 @@ fn first_difference(a: &[Vec<u64>], b: &[Vec<u64>]) -> Option<String> {
 fn what(i: usize) -> String {
     let vars = &model().variables;
     let mut at = 0;
-    for t in [BaseType::Real, BaseType::Integer, BaseType::Boolean] {
+    for t in [BaseType::Real, BaseType::Integer, BaseType::Boolean, BaseType::String] {
         if i == at {
             return format!("the {} getter's status", t.as_str());
         }
@@ -627,7 +656,7 @@ const HEADER: &[Field] = &[
     f("plant state length", Format(4), NotState),
     f("slave version", Format(1), NotState),
     f("slave start time", F64, Acts("cgsm", Real(|t| t + 50.0))),
-    f("explicitly set parameters", Bytes(3 * glider::fmi::HOST_SET_WORDS * 8), Acts("initialization mode", Raw(|b| b.fill(0)))),
+    f("explicitly set parameters", Bytes(glider::fmi::HOST_SET_BYTES), Acts("initialization mode", Raw(|b| b.fill(0)))),
     f("plant flag", U8, Acts("cgsm", Byte(|b| 1 - b))),
 ];
 
@@ -813,6 +842,7 @@ fn locate(bytes: &[u8]) -> Vec<Located> {
                         0 => 8,
                         1 => 4,
                         2 => 1,
+                        3 => 4 + u32_at(at + len + 5),
                         _ => wrong(at + len),
                     };
                 }
@@ -865,6 +895,7 @@ fn changed(bytes: &[u8], loc: &Located, change: Change) -> Vec<u8> {
                 let n = match tag {
                     0 => 8,
                     1 => 4,
+                    3 => 4 + u32::from_le_bytes(s[p + 5..p + 9].try_into().unwrap()) as usize,
                     _ => 1,
                 };
                 let v = model().lookup(BaseType::Real, r).filter(|_| tag == 0);
@@ -1016,4 +1047,26 @@ fn every_field_of_the_state_acts_in_its_scenario() {
         }
     }
     assert!(idle.is_empty(), "fields whose change the scenario does not show:\n{}", idle.join("\n"));
+}
+
+/// String host-set variables are part of the state: the text route's state restores to the
+/// uninterrupted run (in this process; in a fresh one above), and the text changed in the saved bytes (a waypoint moved 100 m, the checksum recomputed)
+/// gives another plant, which the configuration tag refuses.
+#[test]
+fn a_text_route_is_carried_by_the_state() {
+    if std::env::var_os(CHILD_ENV).is_some() {
+        return;
+    }
+    let sc = scenario("text route");
+    let (bytes, after) = saved(&sc);
+    let here = restored(&sc, &bytes).unwrap_or_else(|e| panic!("refused: {e}"));
+    assert_eq!(first_difference(&after, &here), None);
+    let at = bytes.windows(TEXT_ROUTE.len()).position(|w| w == TEXT_ROUTE.as_bytes()).expect("the text in the state");
+    let mut moved = bytes.clone();
+    moved[at + TEXT_ROUTE.len() - 3] = b'4'; // "1500,1500" -> "1500,1400"
+    let body = moved.len() - 8;
+    let sum = fmi2_export::model::fnv1a64(FNV_OFFSET_BASIS, &moved[..body]);
+    moved[body..].copy_from_slice(&sum.to_le_bytes());
+    let e = restored(&sc, &moved).expect_err("another route, another plant");
+    assert!(e.contains("configuration"), "{e}");
 }
