@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{7f850f36-4883-3895-9505-61787ca47395}" description="Underwater glider in three dimensions (Leonard-Graver equations with a servo-positioned movable mass that also rolls the vehicle, a rudder, lateral hydrodynamics), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{332c0d12-a1de-3b52-517c-f824f67a201e}" description="Underwater glider in three dimensions (Leonard-Graver equations with a servo-positioned movable mass that also rolls the vehicle, a rudder, lateral hydrodynamics), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -1596,63 +1596,75 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 356 -->
+    <ScalarVariable name="autopilot.heading_gains" valueReference="1252" description="Heading-loop gains (docs/physics.md §17): 0 designed for the vehicle when first needed (see heading.gain), 1 the given autopilot.heading_k_dive/heading_k_climb, checked at initialisation (the closed loop stable and damped at the dive and climb trims) and refused naming the gain if not" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- 357 -->
+    <ScalarVariable name="autopilot.heading_k_dive" valueReference="1253" description="Heading loop: roll-actuator command per rad of heading error in the dive (the actuator's unit per rad; used with autopilot.heading_gains = 1); its sign must be the turn gain's (heading.turn_gain)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <!-- 358 -->
+    <ScalarVariable name="autopilot.heading_k_climb" valueReference="1254" description="Heading loop: roll-actuator command per rad of heading error in the climb (used with autopilot.heading_gains = 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1000" max="1000" start="0"/>
+    </ScalarVariable>
+    <!-- 359 -->
     <ScalarVariable name="trim.movable_mass" valueReference="3000" description="Trim of the first glide: movable-mass position r_p1" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 357 -->
+    <!-- 360 -->
     <ScalarVariable name="trim.ballast" valueReference="3001" description="Trim of the first glide: engine state, engine unit" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 358 -->
+    <!-- 361 -->
     <ScalarVariable name="trim.pitch" valueReference="3002" description="Trim of the first glide: pitch theta" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 359 -->
+    <!-- 362 -->
     <ScalarVariable name="trim.angle_of_attack" valueReference="3003" description="Trim of the first glide: angle of attack alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <!-- 360 -->
+    <!-- 363 -->
     <ScalarVariable name="trim.speed" valueReference="3004" description="Trim of the first glide: speed through the water" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- 361 -->
+    <!-- 364 -->
     <ScalarVariable name="trim.max_real_eigenvalue" valueReference="3005" description="Trim of the first glide: largest real part of the linearisation's eigenvalues (&gt; 0: unstable)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 362 -->
+    <!-- 365 -->
     <ScalarVariable name="trim.stable" valueReference="3006" description="Trim of the first glide is stable (all eigenvalues in the left half-plane)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- 363 -->
+    <!-- 366 -->
     <ScalarVariable name="pitch.kp" valueReference="3007" description="Pitch PID flown: proportional gain (designed, or autopilot.kp)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/rad"/>
     </ScalarVariable>
-    <!-- 364 -->
+    <!-- 367 -->
     <ScalarVariable name="pitch.ki" valueReference="3008" description="Pitch PID flown: integral gain" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m/(rad.s)"/>
     </ScalarVariable>
-    <!-- 365 -->
+    <!-- 368 -->
     <ScalarVariable name="pitch.kd" valueReference="3009" description="Pitch PID flown: derivative gain" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m.s/rad"/>
     </ScalarVariable>
-    <!-- 366 -->
+    <!-- 369 -->
     <ScalarVariable name="pitch.loop_max_real_eigenvalue" valueReference="3010" description="Pitch loop flown: largest real part of its closed-loop eigenvalues at the dive and climb trims (&lt; 0: stable), 1/s" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 367 -->
+    <!-- 370 -->
     <ScalarVariable name="solver.step_used" valueReference="3011" description="Solver step: RK4's substep (solver.step, or less where the fastest mode of the trims and the pitch loop needs it for RK4's stability); the error-controlled integrator's last step" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <!-- 368 -->
-    <ScalarVariable name="nav.waypoints" valueReference="1252" description="Waypoint route as text (docs/physics.md §18.2), in place of nav.count and nav.north[i], nav.east[i] (both at once are refused): waypoints separated by ';', each 'north,east' in metres about the origin of position.x, position.y (e.g. '2000,0; 2000,1500'), or after the prefix 'geo:' each 'latitude,longitude' in decimal degrees converted on the flat earth at nav.origin_latitude, nav.origin_longitude (e.g. 'geo: 45.01,-5; 45.01,-4.98'); whitespace allowed around numbers and separators; at most 16 waypoints; empty: no route" causality="parameter" variability="fixed" initial="exact">
+    <!-- 371 -->
+    <ScalarVariable name="nav.waypoints" valueReference="1255" description="Waypoint route as text (docs/physics.md §18.2), in place of nav.count and nav.north[i], nav.east[i] (both at once are refused): waypoints separated by ';', each 'north,east' in metres about the origin of position.x, position.y (e.g. '2000,0; 2000,1500'), or after the prefix 'geo:' each 'latitude,longitude' in decimal degrees converted on the flat earth at nav.origin_latitude, nav.origin_longitude (e.g. 'geo: 45.01,-5; 45.01,-4.98'); whitespace allowed around numbers and separators; at most 16 waypoints; empty: no route" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <!-- 369 -->
-    <ScalarVariable name="nav.origin_latitude" valueReference="1253" description="Latitude of the origin of position.x, position.y, in degrees north, for geographic waypoints of nav.waypoints" causality="parameter" variability="fixed" initial="exact">
+    <!-- 372 -->
+    <ScalarVariable name="nav.origin_latitude" valueReference="1256" description="Latitude of the origin of position.x, position.y, in degrees north, for geographic waypoints of nav.waypoints" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg" min="-90" max="90" start="0"/>
     </ScalarVariable>
-    <!-- 370 -->
-    <ScalarVariable name="nav.origin_longitude" valueReference="1254" description="Longitude of the origin of position.x, position.y, in degrees east, for geographic waypoints of nav.waypoints" causality="parameter" variability="fixed" initial="exact">
+    <!-- 373 -->
+    <ScalarVariable name="nav.origin_longitude" valueReference="1257" description="Longitude of the origin of position.x, position.y, in degrees east, for geographic waypoints of nav.waypoints" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg" min="-180" max="180" start="0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1838,9 +1850,6 @@
       <Unknown index="88"/>
       <Unknown index="89"/>
       <Unknown index="90"/>
-      <Unknown index="356"/>
-      <Unknown index="357"/>
-      <Unknown index="358"/>
       <Unknown index="359"/>
       <Unknown index="360"/>
       <Unknown index="361"/>
@@ -1850,6 +1859,9 @@
       <Unknown index="365"/>
       <Unknown index="366"/>
       <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

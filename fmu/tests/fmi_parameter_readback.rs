@@ -212,6 +212,11 @@ fn plant_value(g: &Glider, s: &GliderSlave, name: &str, set: &dyn Fn(&str) -> f6
             == [set("autopilot.kp"), set("autopilot.ki"), set("autopilot.kd")]),
         "autopilot.kp" | "autopilot.ki" | "autopilot.kd" if set("autopilot.gains") == 0.0 => Unused,
         "autopilot.kp" => Value(ap.kp_m_rad),
+        "autopilot.heading_gains" => b([ap.heading.k_dive, ap.heading.k_climb]
+            == [set("autopilot.heading_k_dive"), set("autopilot.heading_k_climb")]),
+        "autopilot.heading_k_dive" | "autopilot.heading_k_climb" if set("autopilot.heading_gains") == 0.0 => Unused,
+        "autopilot.heading_k_dive" => Value(ap.heading.k_dive),
+        "autopilot.heading_k_climb" => Value(ap.heading.k_climb),
         "autopilot.ki" => Value(ap.ki_m_rad_s),
         "autopilot.kd" => Value(ap.kd_m_s_rad),
         "autopilot.stall_speed" => Value(ap.stall_speed_m_s),
@@ -437,6 +442,8 @@ fn discrete_value(name: &str, preset: Preset, variant: Variant) -> Option<f64> {
         "autopilot.deployment_yoyos" => pick(13.0, 17.0),
         "autopilot.max_cycles" => pick(9.0, 11.0),
         "autopilot.gains" => pick(1.0, 1.0),
+        // designed: a given gain near 0 would leave the heading neutral, and be refused
+        "autopilot.heading_gains" => pick(0.0, 0.0),
         "autopilot.refuse_unstable" => pick(0.0, 0.0),
         "autopilot.steady_glide_climb" => pick(1.0, 1.0),
         "energy.booking" => pick(1.0, 1.0),
@@ -696,6 +703,23 @@ fn every_parameter_reads_back_and_is_what_the_plant_uses_for_every_preset_engine
         }
     }
     assert_eq!(runs, 30);
+    // The given heading gains need a vehicle they fly (checked at initialisation): Petrel-L's,
+    // near its designed -1.878 and +1.594, each with its glide's sign.
+    let given =
+        [("autopilot.heading_gains", 1.0), ("autopilot.heading_k_dive", -1.7), ("autopilot.heading_k_climb", 1.5)];
+    let mut s = GliderSlave::new();
+    for (n, v) in given {
+        set_value(&mut s, n, v);
+    }
+    s.exit_initialization(0.0).unwrap_or_else(|e| panic!("given heading gains: {e}"));
+    let g = s.glider.as_ref().unwrap();
+    let set = |n: &str| given.iter().find(|(m, _)| *m == n).map_or_else(|| get_value(&s, n), |(_, v)| *v);
+    for (n, v) in given {
+        assert_eq!(get_value(&s, n), v, "{n} reads back");
+        let Some(Value(p)) = plant_value(g, &s, n, &set) else { panic!("{n}: no value the plant uses") };
+        assert!(close(p, v), "{n} set to {v}, the plant uses {p}");
+        *compared.get_mut(n).unwrap() += 1;
+    }
     let never: Vec<&str> =
         compared.iter().filter(|(n, c)| **c == 0 && !NOT_KEPT.iter().any(|(k, _)| k == *n)).map(|(n, _)| *n).collect();
     assert!(never.is_empty(), "never compared with the plant: {never:?}");

@@ -75,6 +75,15 @@ pub enum HeadingError {
     NoAuthority { glide: &'static str },
     /// No time constant gives a stable, damped loop.
     Unstable { glide: &'static str, max_real_1_s: f64, min_damping: f64 },
+    /// The host's gain in one glide does not give a stable, damped loop.
+    GivenUnstable {
+        name: &'static str,
+        k: f64,
+        max_real_1_s: f64,
+        min_damping: f64,
+        wanted_damping: f64,
+        designed: f64,
+    },
 }
 
 impl std::fmt::Display for HeadingError {
@@ -82,6 +91,12 @@ impl std::fmt::Display for HeadingError {
         match self {
             HeadingError::NoTurn { glide, why } => write!(f, "no steady turn near the {glide} trim: {why}"),
             HeadingError::NoAuthority { glide } => write!(f, "the roll actuator does not turn the vehicle in the {glide}"),
+            HeadingError::GivenUnstable { name, k, max_real_1_s, min_damping, wanted_damping, designed } => write!(
+                f,
+                "{name} = {k}: the heading loop is not stable and damped with it (largest real part {max_real_1_s:+.4} \
+                 1/s, least damping {min_damping:.2}, at least {wanted_damping:.2} wanted); the designed gain is \
+                 {designed:.4} (autopilot.heading_gains = 0 flies it)"
+            ),
             HeadingError::Unstable { glide, max_real_1_s, min_damping } => write!(
                 f,
                 "the heading loop in the {glide} is not stable and damped at any time constant tried (largest real part \
@@ -156,6 +171,46 @@ fn closed_loop(p: &Plant, trim: &Trim, k: f64) -> Option<(f64, f64)> {
     let max_real = ev.iter().map(|c| c.re).fold(f64::NEG_INFINITY, f64::max);
     let damping = ev.iter().filter(|c| c.im.abs() > 1e-9).map(|c| -c.re / c.norm()).fold(1.0, f64::min);
     Some((max_real, damping))
+}
+
+/// The heading loop with the host's gains `(k_dive, k_climb)`, checked as the design checks its
+/// own: at each glide's trim the closed loop must be stable and at least as damped as the design
+/// asks ([`MIN_DAMPING`], or half the open loop's least damped mode). The largest command and the
+/// turn gains are the design's; the time constant reported is the slower glide's `1 / (G k)`.
+pub fn given(p: &Plant, dive: &Trim, climb: &Trim, k: (f64, f64)) -> Result<HeadingLoop, HeadingError> {
+    let designed = design(p, dive, climb)?;
+    let open = [dive, climb].iter().map(|t| closed_loop(p, t, 0.0).map_or(0.0, |(_, d)| d)).fold(1.0f64, f64::min);
+    let wanted = MIN_DAMPING.min(0.5 * open);
+    let mut worst = (f64::NEG_INFINITY, 1.0f64);
+    for (name, t, k, d) in [
+        ("autopilot.heading_k_dive", dive, k.0, designed.k_dive),
+        ("autopilot.heading_k_climb", climb, k.1, designed.k_climb),
+    ] {
+        let (re, damping) = closed_loop(p, t, k).unwrap_or((f64::NAN, 0.0));
+        if !(re < 0.0 && damping >= wanted) {
+            return Err(HeadingError::GivenUnstable {
+                name,
+                k,
+                max_real_1_s: re,
+                min_damping: damping,
+                wanted_damping: wanted,
+                designed: d,
+            });
+        }
+        worst = (worst.0.max(re), worst.1.min(damping));
+    }
+    let tau = [(designed.turn_gain_dive, k.0), (designed.turn_gain_climb, k.1)]
+        .iter()
+        .map(|(g, k)| 1.0 / (g * k))
+        .fold(0.0f64, f64::max);
+    Ok(HeadingLoop {
+        k_dive: k.0,
+        k_climb: k.1,
+        time_constant_s: tau,
+        max_real_eigenvalue_1_s: worst.0,
+        min_damping: worst.1,
+        ..designed
+    })
 }
 
 /// The heading loop for the straight glides `dive` and `climb`.

@@ -531,6 +531,25 @@ impl Glider {
             heading: HeadingDesign::NotYet,
             heading_trims,
         };
+        // the host's heading gains are checked here, as its pitch gains are
+        let given = g.cfg.autopilot.heading_gains == config::autopilot::GainSource::Given;
+        if given {
+            let a = &g.cfg.autopilot;
+            config::checks::finite("autopilot.heading_k_dive", a.heading_k_dive)?;
+            config::checks::finite("autopilot.heading_k_climb", a.heading_k_climb)?;
+            g.design_heading();
+            if let HeadingDesign::Failed(e) = &g.heading {
+                let a = &g.cfg.autopilot;
+                let (name, value) =
+                    [("autopilot.heading_k_dive", a.heading_k_dive), ("autopilot.heading_k_climb", a.heading_k_climb)]
+                        .into_iter()
+                        .find(|(n, _)| e.starts_with(n))
+                        .unwrap_or(("autopilot.heading_gains", 1.0));
+                // the heading loop's message names the gain and its value first: not twice
+                let why = e.strip_prefix(name).and_then(|r| r.split_once(": ")).map_or(e.as_str(), |(_, r)| r);
+                return Err(ConfigError::Unattainable { name, value, reason: why.to_string() });
+            }
+        }
         if g.ap.navigates() {
             g.design_heading();
             if let HeadingDesign::Failed(e) = &g.heading {
@@ -940,7 +959,14 @@ impl Glider {
     fn design_heading(&mut self) {
         if self.heading == HeadingDesign::NotYet {
             let [dive, climb] = &self.heading_trims;
-            self.heading = match crate::heading_control::design(&self.plant, dive, climb) {
+            let a = &self.cfg.autopilot;
+            let loop_ = match a.heading_gains {
+                config::autopilot::GainSource::Designed => crate::heading_control::design(&self.plant, dive, climb),
+                config::autopilot::GainSource::Given => {
+                    crate::heading_control::given(&self.plant, dive, climb, (a.heading_k_dive, a.heading_k_climb))
+                }
+            };
+            self.heading = match loop_ {
                 Ok(h) => {
                     self.ap.heading = h;
                     HeadingDesign::Designed

@@ -1649,6 +1649,30 @@ pub fn variables() -> Vec<Variable<S>> {
         |s| s.config.nav.current_correction,
         |s, v| s.config.nav.current_correction = v,
     );
+    t.ipar(
+        "autopilot.heading_gains",
+        "Heading-loop gains (docs/physics.md §17): 0 designed for the vehicle when first needed (see heading.gain), 1 the given autopilot.heading_k_dive/heading_k_climb, checked at initialisation (the closed loop stable and damped at the dive and climb trims) and refused naming the gain if not",
+        0,
+        1,
+        |s| s.config.autopilot.heading_gains as i32,
+        |s, v| {
+            s.config.autopilot.heading_gains = if v == 1 { GainSource::Given } else { GainSource::Designed }
+        },
+    );
+    t.par(
+        "autopilot.heading_k_dive",
+        "Heading loop: roll-actuator command per rad of heading error in the dive (the actuator's unit per rad; used with autopilot.heading_gains = 1); its sign must be the turn gain's (heading.turn_gain)",
+        NOUNIT.range(-1e3, 1e3),
+        |s| s.config.autopilot.heading_k_dive,
+        |s, v| s.config.autopilot.heading_k_dive = v,
+    );
+    t.par(
+        "autopilot.heading_k_climb",
+        "Heading loop: roll-actuator command per rad of heading error in the climb (used with autopilot.heading_gains = 1)",
+        NOUNIT.range(-1e3, 1e3),
+        |s| s.config.autopilot.heading_k_climb,
+        |s, v| s.config.autopilot.heading_k_climb = v,
+    );
 
     // ---- calculated parameters: the trim of the first glide
     t.calc("trim.movable_mass", "Trim of the first glide: movable-mass position r_p1", u("m"), |s| s.out.trim_r_p1_m);

@@ -91,3 +91,54 @@ fn a_vehicle_without_roll_travel_refuses_the_heading_hold_naming_why() {
     // and it flies on straight without the hold
     g.step(10.0, &Inputs::default()).unwrap();
 }
+
+/// The host's heading gains are accepted and checked at initialisation, as its pitch gains are:
+/// the designed gains given back fly the same turn bit for bit; half of them is stable and
+/// damped, and closes slower (twice the time constant); a gain of the wrong sign (the roll
+/// turning the vehicle away from the setpoint) is refused at initialisation, naming the gain, its
+/// closed loop's largest real part and the designed gain.
+#[test]
+fn given_heading_gains_are_checked_and_flown() {
+    use glider_plant::config::autopilot::GainSource;
+    let preset = Preset::PetrelL;
+    let mut designed = steady(preset, false);
+    let turn = Inputs { heading_hold: true, heading_cmd_rad: FRAC_PI_2, ..Inputs::default() };
+    designed.step(1.0, &turn).unwrap();
+    let h = designed.autopilot().heading;
+    let base = designed.config().clone();
+    let with = |k: (f64, f64)| {
+        let mut cfg = base.clone();
+        cfg.autopilot.heading_gains = GainSource::Given;
+        (cfg.autopilot.heading_k_dive, cfg.autopilot.heading_k_climb) = k;
+        Glider::new(&cfg)
+    };
+    // the designed gains, given: the same flight
+    let mut same = with((h.k_dive, h.k_climb)).unwrap();
+    same.step(1.0, &turn).unwrap();
+    for _ in 0..100 {
+        designed.step(10.0, &turn).unwrap();
+        same.step(10.0, &turn).unwrap();
+        assert_eq!(designed.outputs(), same.outputs());
+    }
+    // half the gains: stable, damped, the time constant doubled
+    let half = with((0.5 * h.k_dive, 0.5 * h.k_climb)).unwrap();
+    let hh = half.autopilot().heading;
+    assert!(hh.max_real_eigenvalue_1_s < 0.0 && hh.min_damping >= 0.5f64.min(h.min_damping), "{hh:?}");
+    assert!(
+        (hh.time_constant_s / h.time_constant_s - 2.0).abs() < 1e-9,
+        "{} vs {}",
+        hh.time_constant_s,
+        h.time_constant_s
+    );
+    // the wrong sign in the dive: refused naming it
+    let e = with((-h.k_dive, h.k_climb)).map(|_| ()).unwrap_err().to_string();
+    assert!(
+        e.contains("autopilot.heading_k_dive") && e.contains("largest real part +") && e.contains("designed gain"),
+        "{e}"
+    );
+    let e = with((h.k_dive, -h.k_climb)).map(|_| ()).unwrap_err().to_string();
+    assert!(e.contains("autopilot.heading_k_climb"), "{e}");
+    let e = with((f64::NAN, h.k_climb)).map(|_| ()).unwrap_err().to_string();
+    assert!(e.contains("autopilot.heading_k_dive"), "{e}");
+    eprintln!("{e}\n{:?}", with((-h.k_dive, h.k_climb)).map(|_| ()).unwrap_err().to_string());
+}

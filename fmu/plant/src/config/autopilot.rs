@@ -77,6 +77,12 @@ pub struct AutopilotConfig {
     /// Stall: vertical progress below this speed for longer than `stall_time_s`.
     pub stall_speed_m_s: f64,
     pub stall_time_s: f64,
+    /// Where the heading loop's gains come from (default: designed for the vehicle when first
+    /// needed), and the host's, roll-actuator command per rad of heading error in the dive and in
+    /// the climb (docs/physics.md §17).
+    pub heading_gains: GainSource,
+    pub heading_k_dive: f64,
+    pub heading_k_climb: f64,
     /// SteadyGlide mode glides the climb instead of the dive.
     pub steady_glide_climb: bool,
     /// Refuse at initialisation a configuration the autopilot cannot fly: a pitch loop that is
@@ -116,6 +122,9 @@ impl Default for AutopilotConfig {
             kd_m_s_rad: 0.1,
             stall_speed_m_s: 0.01,
             stall_time_s: 600.0,
+            heading_gains: GainSource::Designed,
+            heading_k_dive: 0.0,
+            heading_k_climb: 0.0,
             steady_glide_climb: false,
             refuse_unstable: true,
         }
