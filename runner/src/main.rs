@@ -70,14 +70,23 @@ enum Command {
         #[arg(long, value_enum, default_value_t = IsolationArg::Process)]
         isolation: IsolationArg,
     },
-    /// Write a system scenario as an SSP archive (SystemStructure.ssd, the FMUs, one .ssv of
-    /// values per instance) that libcosim, OMSimulator or fmpy can run.
+    /// Write a system scenario as an SSP 1.0 archive, checked in libcosim 0.11, ecos 0.7.2 and
+    /// FMPy 0.3.32.
+    ///
+    /// The archive holds SystemStructure.ssd (typed connectors with units, parameters of kind
+    /// `parameter`), the FMUs, one case's values bound to each instance and every case's values
+    /// in resources/cases/<case id>.ssv. Run and checked against fmu-runner in libcosim 0.11
+    /// (libcosimpy 0.0.6), in ecos 0.7.2 (`ecos simulate --parameterSet <case id>`) and in FMPy
+    /// 0.3.32 (`simulate_ssp` with `parameter_set=read_ssv(ssp,
+    /// resource="resources/cases/<case id>.ssv")`: FMPy applies no binding of the SSD); see
+    /// docs/systems.md, "SSP". OMSimulator was not checked.
     Ssp {
         scenario: PathBuf,
         /// The archive to write.
         #[arg(short, long)]
         out: PathBuf,
-        /// The case whose values the archive carries (its index; default the first).
+        /// The case whose values the instances' parameter bindings carry (its index; default
+        /// the first); its id names the parameter sets.
         #[arg(long, default_value_t = 0)]
         case: usize,
     },

@@ -414,13 +414,20 @@ fn a_system_written_as_ssp_runs_from_the_archive_bit_for_bit() {
     let ssp = d.path().join("chain.ssp");
     let o = runner(&["ssp", yaml.to_str().unwrap(), "-o", ssp.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    // The archive: the description, each FMU once, the values of the instances that have some.
-    let mut zip = zip::ZipArchive::new(std::fs::File::open(&ssp).unwrap()).unwrap();
-    let mut names: Vec<String> = (0..zip.len()).map(|i| zip.by_index(i).unwrap().name().to_string()).collect();
-    names.sort();
+    // The archive: the description, each FMU once, the values of the instances that have some,
+    // the one case's values for the whole system.
+    let names = entry_names(&ssp);
+    let case = Plan::from_yaml_file(&yaml).unwrap().cases[0].id.clone();
     assert_eq!(
         names,
-        ["SystemStructure.ssd", "resources/a.ssv", "resources/b.ssv", "resources/gain.fmu", "resources/integrator.fmu"]
+        [
+            "SystemStructure.ssd".to_string(),
+            "resources/a.ssv".into(),
+            "resources/b.ssv".into(),
+            format!("resources/cases/{case}.ssv"),
+            "resources/gain.fmu".into(),
+            "resources/integrator.fmu".into()
+        ]
     );
     // Run from the archive: the same values as from the YAML system.
     let from_ssp = d.path().join("from-ssp.yaml");
@@ -453,6 +460,75 @@ fn a_system_written_as_ssp_runs_from_the_archive_bit_for_bit() {
         .unwrap();
     let (c, _) = run_in_process(&from_ssp, 0);
     assert_eq!(c.points[0].1.reals[0], 1.25);
+}
+
+/// The entries of the zip archive at `path`, sorted.
+fn entry_names(path: &Path) -> Vec<String> {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    let mut names: Vec<String> = (0..zip.len()).map(|i| zip.by_index(i).unwrap().name().to_string()).collect();
+    names.sort();
+    names
+}
+
+/// The text of entry `name` of the zip archive at `path`.
+fn entry_text(path: &Path, name: &str) -> String {
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    std::io::read_to_string(zip.by_name(name).unwrap()).unwrap()
+}
+
+#[test]
+fn an_ssp_archive_carries_every_case_and_binds_the_one_asked_for() {
+    let d = tempfile::tempdir().unwrap();
+    let yaml = system_scenario(
+        d.path(),
+        &format!("{}matrix:\n  product:\n    b.k: [2.0, 5.0, -1.5]\n", chain(3.0, 0.5, "", 1)),
+    );
+    let ids: Vec<String> = Plan::from_yaml_file(&yaml).unwrap().cases.iter().map(|c| c.id.clone()).collect();
+    let ssp = d.path().join("m.ssp");
+    let o = runner(&["ssp", yaml.to_str().unwrap(), "-o", ssp.to_str().unwrap(), "--case", "1"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let names = entry_names(&ssp);
+    for id in &ids {
+        assert!(names.contains(&format!("resources/cases/{id}.ssv")), "{id} missing from {names:?}");
+    }
+    // Every case for the whole system (hierarchical names), each named by its id; the bound
+    // case's values on the components, their sets named by its id too (ecos selects a set by
+    // name and applies it to every component).
+    for (id, k) in ids.iter().zip(["2.0", "5.0", "-1.5"]) {
+        let t = entry_text(&ssp, &format!("resources/cases/{id}.ssv"));
+        assert!(t.contains(&format!("name=\"{id}\"")), "{t}");
+        assert!(t.contains(&format!("<ssv:Parameter name=\"b.k\"><ssv:Real value=\"{k}\"/>")), "{t}");
+        assert!(t.contains("<ssv:Parameter name=\"a.u\">"), "{t}");
+    }
+    for c in ["a", "b"] {
+        let t = entry_text(&ssp, &format!("resources/{c}.ssv"));
+        assert!(t.contains(&format!("name=\"{}\"", ids[1])), "{t}");
+    }
+    assert!(entry_text(&ssp, "resources/b.ssv").contains("<ssv:Parameter name=\"k\"><ssv:Real value=\"5.0\"/>"));
+    // The parameters get connectors of kind parameter (the variables' causality), the
+    // connected variables theirs.
+    let ssd = entry_text(&ssp, "SystemStructure.ssd");
+    for want in [
+        r#"<ssd:Connector name="k" kind="parameter"><ssc:Real/></ssd:Connector>"#,
+        r#"<ssd:Connector name="u" kind="input"><ssc:Real/></ssd:Connector>"#,
+        r#"<ssd:Connector name="x" kind="output"><ssc:Real/></ssd:Connector>"#,
+    ] {
+        assert!(ssd.contains(want), "{want} missing from\n{ssd}");
+    }
+    // Run from the archive: the bound case (k = 5), bit for bit, not the first.
+    let from_ssp = d.path().join("from-ssp.yaml");
+    std::fs::write(&from_ssp, "system:\n  ssp: m.ssp\nstep: 0.5\noutputs: [a.x, b.u, b.y, c.u, c.x]\n").unwrap();
+    let (b, _) = run_in_process(&from_ssp, 0);
+    let reals = |k: &Keep| k.points.iter().map(|(_, s)| s.reals.clone()).collect::<Vec<_>>();
+    assert_eq!(reals(&b), reals(&run_in_process(&yaml, 1).0));
+    assert_ne!(reals(&b), reals(&run_in_process(&yaml, 0).0));
+    // A case the plan does not have is refused, naming the count, and no archive is left.
+    let bad = d.path().join("bad.ssp");
+    let o = runner(&["ssp", yaml.to_str().unwrap(), "-o", bad.to_str().unwrap(), "--case", "3"]);
+    assert!(!o.status.success());
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("the plan has no case 3 (3 cases)"), "{err}");
+    assert!(!bad.exists());
 }
 
 /// Archive entries: (name, bytes).
