@@ -4,7 +4,8 @@
 # written by `fmu-runner ssp --case 1` and run in FMPy's SSP runner (every case, from
 # resources/cases/), libcosim and ecos (the bound case), each compared with fmu-runner's own run
 # of the scenario by tests/fixtures/ssp_tools.py: libcosim and ecos equal to 1e-12, FMPy within a
-# step; and each tool run without the archive's values must not agree (the default vehicle).
+# step (its pitch to 1e-6 rad from the first dive on); each tool run without the archive's values
+# must not agree (the default vehicle), nor FMPy given the other case's values (12 s).
 # The whole of scenarios/system-tide.yaml is exported and its SSD and every .ssv validated
 # against the SSP 1.0 schemas (FMPy's copy). ecos needs Debian's libtbb12 (installed with
 # apt-get if missing, as root); without it ecos is not run and the stage reports itself not run
@@ -52,7 +53,7 @@ YAML
 } >"$OUT/tide.yaml"
 "$R" run "$OUT/tide.yaml" -o "$OUT/tide-runner" -j 2
 "$R" ssp "$OUT/tide.yaml" -o "$OUT/tide.ssp" --case 1
-"$PY" tests/fixtures/ssp_tools.py "$OUT/tide.ssp" "$OUT/tide-runner" --step 1 --stop 3000 --tools "$tools"
+"$PY" tests/fixtures/ssp_tools.py "$OUT/tide.ssp" "$OUT/tide-runner" --step 1 --stop 3000 --case 1 --tools "$tools"
 
 # The whole study: one .ssv per case, the SSD and every .ssv valid SSP 1.0.
 "$R" ssp scenarios/system-tide.yaml -o "$OUT/system-tide.ssp"
