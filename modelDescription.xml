@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{332c0d12-a1de-3b52-517c-f824f67a201e}" description="Underwater glider in three dimensions (Leonard-Graver equations with a servo-positioned movable mass that also rolls the vehicle, a rudder, lateral hydrodynamics), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{18287316-5d1b-6360-db6e-94ca65350676}" description="Underwater glider in three dimensions (Leonard-Graver equations with a servo-positioned movable mass that also rolls the vehicle, a rudder, lateral hydrodynamics), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -75,7 +75,7 @@
       <BaseUnit K="-1"/>
     </Unit>
     <Unit name="degC">
-      <BaseUnit K="1"/>
+      <BaseUnit K="1" offset="273.15"/>
     </Unit>
     <Unit name="W">
       <BaseUnit kg="1" m="2" s="-3"/>

@@ -58,7 +58,8 @@ fn units() -> Vec<Unit> {
         Unit::si("Pa", [1, -1, -2, 0, 0, 0, 0, 0]).with_display("MPa", 1e-6, 0.0).with_display("dbar", 1e-4, 0.0),
         Unit::si("1/Pa", [-1, 1, 2, 0, 0, 0, 0, 0]),
         Unit::si("1/K", [0, 0, 0, 0, -1, 0, 0, 0]),
-        Unit::si("degC", [0, 0, 0, 0, 1, 0, 0, 0]),
+        // kelvin = degC + 273.15, as the Ocean FMU declares it (a master converting units needs the offset)
+        Unit { name: "degC", base: [0, 0, 0, 0, 1, 0, 0, 0], factor: 1.0, offset: 273.15, display: vec![] },
         Unit::si("W", [1, 2, -3, 0, 0, 0, 0, 0]),
         Unit::si("J", [1, 2, -2, 0, 0, 0, 0, 0]).with_display("kJ", 1e-3, 0.0),
         Unit::si("m/J", [-1, -1, 2, 0, 0, 0, 0, 0]),

@@ -1249,7 +1249,7 @@ mod tests {
     fn a_unit_two_fmus_define_differently_is_declared_once_and_named() {
         let md = ModelDescription::parse(MD, Path::new("m.xml")).unwrap();
         // c records x (in m): its FMU's m must be a's. Its m/s, which nothing of c uses, may
-        // differ (the glider's and the ocean's degC do).
+        // differ (the glider's and the ocean's degC once did).
         let sources = ["s".to_string(), "s".into(), "s".into()];
         let unused = MD.replace(r#"<BaseUnit m="1" s="-1"/>"#, r#"<BaseUnit m="1"/>"#);
         let mut x = export(&md, cases(), 0);
