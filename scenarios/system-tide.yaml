@@ -20,6 +20,10 @@ system:
     - { from: plant.engine.offset, to: autopilot.engine.offset }
     - { from: plant.movable_mass.position, to: autopilot.movable_mass.position }
     - { from: plant.energy.total, to: autopilot.energy.total }
+    # the vehicle it flies: the autopilot refuses to fly another (docs/systems.md)
+    - { from: plant.vehicle.preset_flown, to: autopilot.vehicle.preset_flown }
+    - { from: plant.vehicle.wing_case_flown, to: autopilot.vehicle.wing_case_flown }
+    - { from: plant.vehicle.tag, to: autopilot.vehicle.tag }
     # its commands
     - { from: autopilot.control.movable_mass, to: plant.control.movable_mass }
     - { from: autopilot.control.buoyancy, to: plant.control.buoyancy }

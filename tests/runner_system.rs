@@ -441,3 +441,36 @@ fn the_waypoint_system_reaches_its_waypoints_and_the_correction_keeps_it_on_them
     );
     assert!(miss["true"] <= bound && miss["false"] > bound, "{miss:?}, bound {bound}");
 }
+
+/// A plant and an autopilot set for different vehicles are refused at the first step (before
+/// the glider moves), naming both: scenarios/system-tide.yaml's connections with the plant
+/// KMOU and the autopilot Petrel-L fail at once, not 433 s in with an envelope error; the plant's
+/// Petrel-L with another shifter motor than its preset's, under the autopilot's plain Petrel-L,
+/// fails naming the vehicle's tags. The same pair agreeing flies (the other tests here).
+#[test]
+fn a_plant_and_an_autopilot_set_for_different_vehicles_are_refused_at_the_first_step_naming_both() {
+    let d = tempfile::tempdir().unwrap();
+    let study =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios/system-tide.yaml")).unwrap();
+    let system = &study[study.find("system:").unwrap()..study.find("stop_time:").unwrap()];
+    for (name, plant, want) in [
+        ("preset", "plant.vehicle.preset: 1\n", ["vehicle.preset = 1 (Kmou)", "vehicle.preset = 0 (PetrelL)"]),
+        (
+            "override",
+            "plant.vehicle.preset: 0\n  plant.vehicle.shifter_power: 7.5\n",
+            ["the plant's vehicle (vehicle.tag = ", "is not the one this autopilot resolves"],
+        ),
+    ] {
+        let text = format!(
+            "{system}stop_time: 2000.0\nstep: 1.0\noutputs: [plant.depth]\nparameters:\n  {plant}  \
+             plant.autopilot.mode: 4\n  autopilot.vehicle.preset: 0\n  autopilot.autopilot.mode: 1\n"
+        );
+        let r = run(&plan(d.path(), &format!("{name}.yaml"), &text), &d.path().join(name));
+        let r = &r.results[0];
+        let e = r.error.clone().unwrap_or_default();
+        assert_ne!(r.status, CaseStatus::Passed, "{name}: a mismatched pair flew");
+        assert!(want.iter().all(|w| e.contains(w)), "{name}: {e}");
+        assert!(r.final_time_s < 1.5, "{name}: refused at t = {} s, not at the first step", r.final_time_s);
+        eprintln!("{name}: {e}");
+    }
+}

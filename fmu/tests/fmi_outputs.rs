@@ -132,6 +132,9 @@ fn meaning() -> Vec<(&'static str, Quantity)> {
         ("nav.course", R(|o| o.nav_course_rad)),
         ("nav.ferry_angle", R(|o| o.nav_ferry_angle_rad)),
         ("velocity.water_north", R(|o| o.water_north_m_s)),
+        ("vehicle.preset_flown", I(|o| o.vehicle_preset)),
+        ("vehicle.wing_case_flown", I(|o| o.vehicle_wing_case)),
+        ("vehicle.tag", I(|o| o.vehicle_tag)),
         ("velocity.water_east", R(|o| o.water_east_m_s)),
         ("heading.turn_gain", R(|o| o.heading_turn_gain)),
         ("heading.time_constant", R(|o| o.heading_time_constant_s)),
@@ -221,10 +224,11 @@ fn missions() -> Vec<Mission> {
     c.init.start_depth_m = 100.0;
     v.push(Mission { name: "steady climb", params: p, config: c, inputs: no_inputs, dt_s: 5.0, end_s: 400.0 });
 
-    // Guided (KMOU): held at the surface talking, then a dive and a climb under the pitch hold,
-    // with a current added through the inputs.
-    let p = vec![Par::I("vehicle.preset", 1), Par::I("autopilot.mode", 4)];
+    // Guided (KMOU, wing case 2): held at the surface talking, then a dive and a climb under the
+    // pitch hold, with a current added through the inputs.
+    let p = vec![Par::I("vehicle.preset", 1), Par::I("vehicle.wing_case", 2), Par::I("autopilot.mode", 4)];
     let mut c = Config::for_preset(Preset::Kmou);
+    c.vehicle.wing_case = 2;
     c.autopilot.mode = AutopilotMode::Guided;
     fn guided(t_s: f64, g: &Glider) -> Inputs {
         let ap = g.autopilot();
@@ -501,10 +505,19 @@ fn every_output_reads_the_quantity_its_name_means_on_missions_that_move_it() {
             }
         }
     }
+    // The vehicle's identity is constant over a run: it must differ between missions of
+    // different vehicles instead.
+    let constant_of_the_run = ["vehicle.preset_flown", "vehicle.wing_case_flown", "vehicle.tag"];
     let mut never = Vec::new();
     for (i, (name, _, _)) in outputs.iter().enumerate() {
         eprintln!("{name:30} moves in {:?}", movers[i]);
-        if movers[i].is_empty() {
+        if constant_of_the_run.contains(name) {
+            let seen: std::collections::BTreeSet<u64> = trace[i].iter().copied().collect();
+            assert!(movers[i].is_empty(), "`{name}` changes during a run: {:?}", movers[i]);
+            if seen.len() < 2 {
+                never.push(*name);
+            }
+        } else if movers[i].is_empty() {
             never.push(*name);
         }
     }

@@ -37,7 +37,7 @@ use fmi2_export::{
 use glider_plant::autopilot::CycleKind;
 use glider_plant::autopilot::{Autopilot, AutopilotState, STATE_INTEGERS, STATE_LEG_REALS, STATE_REALS};
 use glider_plant::config::{AutopilotMode, Config};
-use glider_plant::model::{autopilot_of, Inputs, SimError};
+use glider_plant::model::{autopilot_of, vehicle_tag, Inputs, SimError};
 use glider_plant::navigation::NavConfig;
 use glider_plant::physics::dynamics::{Plant, ShifterCommand, State};
 use glider_plant::vehicles::{Preset, Vehicle};
@@ -140,6 +140,21 @@ pub struct Observation {
     pub water_m_s: [f64; 2],
 }
 
+/// The vehicle the plant says it flies (its `vehicle.*_flown` and `vehicle.tag` outputs);
+/// negative: not connected, not checked.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlantVehicle {
+    pub preset: i32,
+    pub wing_case: i32,
+    pub tag: i32,
+}
+
+impl Default for PlantVehicle {
+    fn default() -> Self {
+        PlantVehicle { preset: -1, wing_case: -1, tag: -1 }
+    }
+}
+
 /// The commands this FMU gives the plant (its `control.*` inputs).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Controls {
@@ -162,6 +177,8 @@ pub struct Resolved {
     pub plant: Plant,
     /// The state the autopilot starts in (its phase from the start depth).
     pub start: AutopilotState,
+    /// [`vehicle_tag`] of the vehicle it resolved.
+    pub vehicle_tag: i32,
 }
 
 impl Resolved {
@@ -170,7 +187,8 @@ impl Resolved {
     /// designs and checks its own.
     pub fn new(cfg: &Config) -> Result<Resolved, String> {
         let (autopilot, plant, start) = autopilot_of(cfg).map_err(|e| e.to_string())?;
-        Ok(Resolved { autopilot, plant, start })
+        let vehicle_tag = vehicle_tag(&plant);
+        Ok(Resolved { autopilot, plant, start, vehicle_tag })
     }
 
     /// The plant's state as far as the autopilot's logic reads it from `o`: position, depth,
@@ -219,8 +237,9 @@ impl Resolved {
 #[derive(Clone, Debug)]
 pub struct AutopilotSlave {
     pub mission: Mission,
-    /// The inputs: the plant now.
+    /// The inputs: the plant now, and the vehicle it flies.
     pub observed: Observation,
+    pub plant_vehicle: PlantVehicle,
     /// The last sample the logic ran on, and its time, s.
     pub last: Observation,
     pub last_time_s: f64,
@@ -237,6 +256,7 @@ impl AutopilotSlave {
         AutopilotSlave {
             mission: Mission::default(),
             observed: Observation::default(),
+            plant_vehicle: PlantVehicle::default(),
             last: Observation::default(),
             last_time_s: 0.0,
             aps: AutopilotState::default(),
@@ -299,6 +319,9 @@ impl Fmi2Slave for AutopilotSlave {
             return Err(StepError::Error("the autopilot was not initialised".into()));
         };
         let ap = &r.autopilot;
+        if let Some(why) = vehicle_mismatch(&self.mission, r.vehicle_tag, &self.plant_vehicle) {
+            return Err(StepError::Error(why));
+        }
         // the inputs of fmi2DoStep(t, h) are the plant at t: the sample is dated t
         let dt_s = t_s - self.last_time_s;
         let old = r.state(&self.last, self.dr_m);
@@ -398,6 +421,38 @@ impl Fmi2Slave for AutopilotSlave {
         self.controls = r.controls(&self.aps, &self.observed, self.dr_m);
         Ok(())
     }
+}
+
+/// Why the plant's vehicle `plant` is not the one this autopilot resolved for `mission` (tag
+/// `own_tag`), naming both; `None` when it is, or when the plant's vehicle is not connected. A
+/// mismatched pair would otherwise fly the autopilot's trims on another vehicle, and fail in
+/// flight with no hint of the cause.
+fn vehicle_mismatch(mission: &Mission, own_tag: i32, plant: &PlantVehicle) -> Option<String> {
+    let name = |code: i32| Preset::from_code(code).map_or("no preset".to_string(), |p| format!("{p:?}"));
+    let own = mission.preset.code();
+    let kmou = own == Preset::Kmou.code();
+    let (plant_wing, own_wing) = (plant.wing_case, mission.wing_case as i32);
+    if plant.preset >= 0 && (plant.preset != own || kmou && plant_wing >= 0 && plant_wing != own_wing) {
+        return Some(format!(
+            "the plant flies vehicle.preset = {} ({}), wing case {plant_wing}; this autopilot is set for \
+             vehicle.preset = {own} ({}), wing case {own_wing}: set the same vehicle on both (docs/systems.md, \
+             \"One vehicle for plant and autopilot\")",
+            plant.preset,
+            name(plant.preset),
+            name(own)
+        ));
+    }
+    if plant.tag >= 0 && plant.tag != own_tag {
+        return Some(format!(
+            "the plant's vehicle (vehicle.tag = {}) is not the one this autopilot resolves from vehicle.preset = {own} \
+             ({}), wing case {own_wing} (tag {own_tag}): the plant's vehicle is changed from its preset (a vehicle, \
+             hull or engine parameter), and the autopilot takes the preset's trims (docs/systems.md, \"One vehicle \
+             for plant and autopilot\")",
+            plant.tag,
+            name(own)
+        ));
+    }
+    None
 }
 
 /// How the route fails at `t_s`, as the plant's built-in autopilot fails it (docs/physics.md
@@ -547,6 +602,27 @@ fn variables() -> Vec<Variable<S>> {
             "The plant's velocity.water_north (its velocity through the water, which the dead reckoning integrates)",
             Input,
             real("m/s", |s| s.observed.water_m_s[0], Some(|s, v| s.observed.water_m_s[0] = v), none),
+        ),
+        var(
+            "vehicle.preset_flown",
+            40,
+            "The plant's vehicle.preset_flown: checked against vehicle.preset at every step, a mismatch fails the step naming both (-1: not connected, not checked)",
+            Input,
+            Kind::Integer { get: |s| s.plant_vehicle.preset, set: Some(|s, v| s.plant_vehicle.preset = v), min: None, max: None },
+        ),
+        var(
+            "vehicle.wing_case_flown",
+            41,
+            "The plant's vehicle.wing_case_flown: checked against vehicle.wing_case for KMOU (-1: not connected)",
+            Input,
+            Kind::Integer { get: |s| s.plant_vehicle.wing_case, set: Some(|s, v| s.plant_vehicle.wing_case = v), min: None, max: None },
+        ),
+        var(
+            "vehicle.tag",
+            42,
+            "The plant's vehicle.tag: checked against the tag of the vehicle this autopilot resolves (-1: not connected)",
+            Input,
+            Kind::Integer { get: |s| s.plant_vehicle.tag, set: Some(|s, v| s.plant_vehicle.tag = v), min: None, max: None },
         ),
         var(
             "velocity.water_east",

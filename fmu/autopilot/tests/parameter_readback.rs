@@ -63,6 +63,9 @@ fn autopilot_value(s: &AutopilotSlave, name: &str, set: &dyn Fn(&str) -> f64) ->
         "attitude.pitch" => o.pitch_rad,
         "velocity.water_north" => o.water_m_s[0],
         "velocity.water_east" => o.water_m_s[1],
+        "vehicle.preset_flown" => s.plant_vehicle.preset as f64,
+        "vehicle.wing_case_flown" => s.plant_vehicle.wing_case as f64,
+        "vehicle.tag" => s.plant_vehicle.tag as f64,
         // the route
         "nav.count" => ap.route.n as f64,
         "nav.acceptance_radius" => ap.route.acceptance_radius_m,
@@ -123,6 +126,9 @@ fn integer_value(name: &str, preset: Preset, mode: i32) -> f64 {
         "autopilot.cycle_kind" => 3.0,
         "autopilot.hgsm_yoyos" => 5.0,
         "nav.count" => 3.0,
+        "vehicle.preset_flown" => 2.0,
+        "vehicle.wing_case_flown" => 4.0,
+        "vehicle.tag" => 123_456.0,
         "gps.seed" => 42.0,
         n => panic!("{n}: no value chosen for this Integer"),
     }

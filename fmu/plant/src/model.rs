@@ -199,6 +199,11 @@ pub struct Outputs {
     /// current; zero held at the surface), m/s: what a dead reckoning integrates.
     pub water_north_m_s: f64,
     pub water_east_m_s: f64,
+    /// The vehicle flown: its preset's code, its wing case and [`vehicle_tag`] of its resolved
+    /// constants, for a controller to check that it is configured for the same vehicle.
+    pub vehicle_preset: i32,
+    pub vehicle_wing_case: i32,
+    pub vehicle_tag: i32,
     /// The solver step: RK4's substep, or the error-controlled integrator's last accepted step, s.
     pub solver_step_s: f64,
     pub stalled: bool,
@@ -380,6 +385,19 @@ pub const STATE_BYTES: usize = 8 + 4 + 8 + 8 * N_F64 + 4 * N_I32;
 /// FNV-1a from the usual offset basis (the one of the FMI definitions crate).
 fn fnv1a(bytes: &[u8]) -> u64 {
     fmi2_export::fmi2::fnv1a64(fmi2_export::fmi2::FNV_OFFSET_BASIS, bytes)
+}
+
+/// A tag of the vehicle `p` is (31 bits of FNV-1a over its resolved constants: masses, hull,
+/// hydrodynamic and lateral coefficients, buoyancy engine, shifter, roll actuator, rudder; not
+/// the water, the current or the form of the equations, which are not the vehicle): the same
+/// vehicle, the same tag, whoever resolved it (the plant, or the Autopilot FMU from its preset).
+pub fn vehicle_tag(p: &Plant) -> i32 {
+    let vehicle = format!(
+        "{:?}{:?}",
+        (p.m_h_kg, p.m_mm_kg, &p.trim_mass, p.m_f1_kg, p.m_f3_kg, p.j2_kg_m2, p.r_p3_m),
+        (&p.hydro, &p.hull, &p.engine, &p.shifter, &p.lateral, &p.roll, &p.rudder),
+    );
+    (fnv1a(vehicle.as_bytes()) & 0x7fff_ffff) as i32
 }
 
 /// A servo's command as its rate law takes it: clamped to `±travel` ([`crate::physics::shifter`]).
@@ -803,6 +821,9 @@ impl Glider {
             nav_worst_miss_m: aps.worst_miss_m,
             nav_course_rad: self.nav_steering().map_or(0.0, |(course, _)| course),
             nav_ferry_angle_rad: self.nav_steering().map_or(0.0, |(course, heading)| course - heading),
+            vehicle_preset: self.cfg.vehicle.preset.code(),
+            vehicle_wing_case: self.cfg.vehicle.wing_case as i32,
+            vehicle_tag: vehicle_tag(&self.plant),
             water_north_m_s: aux.water_velocity_m_s[0],
             water_east_m_s: aux.water_velocity_m_s[1],
             heading_gain: if s.theta_rad < 0.0 { self.ap.heading.k_dive } else { self.ap.heading.k_climb },

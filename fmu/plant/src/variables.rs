@@ -664,6 +664,19 @@ pub fn variables() -> Vec<Variable<S>> {
         u("m/s"),
         |s| s.out.nav_current_east_m_s,
     );
+    t.iout(
+        "vehicle.preset_flown",
+        "The vehicle flown: its preset's code (vehicle.preset as resolved), for a controller to check it is configured for the same vehicle",
+        |s| s.out.vehicle_preset,
+    );
+    t.iout("vehicle.wing_case_flown", "The vehicle flown: its wing case (KMOU's seed-001 cases)", |s| {
+        s.out.vehicle_wing_case
+    });
+    t.iout(
+        "vehicle.tag",
+        "The vehicle flown: a tag of its resolved constants (31 bits of FNV-1a over masses, hull, hydrodynamic and lateral coefficients, engine, shifter, roll actuator, rudder); the same vehicle, the same tag, as the Autopilot FMU resolves it from its preset",
+        |s| s.out.vehicle_tag,
+    );
     t.iout("nav.fix_count", "Route: GPS fixes taken (one at each surfacing, after gps.acquisition_time)", |s| {
         s.out.nav_fix_count
     });
