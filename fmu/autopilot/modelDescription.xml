@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{accd78d5-242f-131a-af02-8d17e6fc95f6}" description="The glider's autopilot (CGSM, HGSM, steady glide; docs/physics.md section 8) for the plant in guided mode: reads the plant at each communication point, gives the commands of its phase" author="glider-suite" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-suite fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Autopilot" guid="{01ab30c6-baa5-d3c5-65be-acaf65712887}" description="The glider's autopilot (CGSM, HGSM, steady glide; docs/physics.md section 8) for the plant in guided mode: reads the plant at each communication point, gives the commands of its phase" author="glider-suite" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider-suite fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Autopilot" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -67,15 +67,15 @@
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- 10 -->
-    <ScalarVariable name="vehicle.preset_flown" valueReference="40" description="The plant's vehicle.preset_flown: checked against vehicle.preset at every step, a mismatch fails the step naming both (-1: not connected, not checked)" causality="input" variability="discrete">
+    <ScalarVariable name="vehicle.preset_flown" valueReference="40" description="The plant's vehicle.preset_flown, named when vehicle.tag differs from this autopilot's vehicle" causality="input" variability="discrete">
       <Integer start="-1"/>
     </ScalarVariable>
     <!-- 11 -->
-    <ScalarVariable name="vehicle.wing_case_flown" valueReference="41" description="The plant's vehicle.wing_case_flown: checked against vehicle.wing_case for KMOU (-1: not connected)" causality="input" variability="discrete">
+    <ScalarVariable name="vehicle.wing_case_flown" valueReference="41" description="The plant's vehicle.wing_case_flown, named when vehicle.tag differs" causality="input" variability="discrete">
       <Integer start="-1"/>
     </ScalarVariable>
     <!-- 12 -->
-    <ScalarVariable name="vehicle.tag" valueReference="42" description="The plant's vehicle.tag: checked against the tag of the vehicle this autopilot resolves (-1: not connected)" causality="input" variability="discrete">
+    <ScalarVariable name="vehicle.tag" valueReference="42" description="The plant's vehicle.tag: checked at every step against the tag of the vehicle this autopilot resolves, a mismatch fails the step naming both vehicles (0 or -1: not connected, not checked)" causality="input" variability="discrete">
       <Integer start="-1"/>
     </ScalarVariable>
     <!-- 13 -->

@@ -424,35 +424,37 @@ impl Fmi2Slave for AutopilotSlave {
 }
 
 /// Why the plant's vehicle `plant` is not the one this autopilot resolved for `mission` (tag
-/// `own_tag`), naming both; `None` when it is, or when the plant's vehicle is not connected. A
-/// mismatched pair would otherwise fly the autopilot's trims on another vehicle, and fail in
-/// flight with no hint of the cause.
+/// `own_tag`), naming both; `None` when it is, or when the plant's tag is not connected (a tag
+/// is positive: 0, what a master may hold in an input before its first exchange, and the
+/// default -1 are not checked). A mismatched pair would otherwise fly the autopilot's trims on
+/// another vehicle, and fail in flight with no hint of the cause.
 fn vehicle_mismatch(mission: &Mission, own_tag: i32, plant: &PlantVehicle) -> Option<String> {
+    if plant.tag <= 0 || plant.tag == own_tag {
+        return None;
+    }
     let name = |code: i32| Preset::from_code(code).map_or("no preset".to_string(), |p| format!("{p:?}"));
     let own = mission.preset.code();
-    let kmou = own == Preset::Kmou.code();
     let (plant_wing, own_wing) = (plant.wing_case, mission.wing_case as i32);
-    if plant.preset >= 0 && (plant.preset != own || kmou && plant_wing >= 0 && plant_wing != own_wing) {
-        return Some(format!(
+    let kmou = own == Preset::Kmou.code();
+    Some(if plant.preset != own || kmou && plant_wing != own_wing {
+        format!(
             "the plant flies vehicle.preset = {} ({}), wing case {plant_wing}; this autopilot is set for \
              vehicle.preset = {own} ({}), wing case {own_wing}: set the same vehicle on both (docs/systems.md, \
              \"One vehicle for plant and autopilot\")",
             plant.preset,
             name(plant.preset),
             name(own)
-        ));
-    }
-    if plant.tag >= 0 && plant.tag != own_tag {
-        return Some(format!(
+        )
+    } else {
+        format!(
             "the plant's vehicle (vehicle.tag = {}) is not the one this autopilot resolves from vehicle.preset = {own} \
              ({}), wing case {own_wing} (tag {own_tag}): the plant's vehicle is changed from its preset (a vehicle, \
              hull or engine parameter), and the autopilot takes the preset's trims (docs/systems.md, \"One vehicle \
              for plant and autopilot\")",
             plant.tag,
             name(own)
-        ));
-    }
-    None
+        )
+    })
 }
 
 /// How the route fails at `t_s`, as the plant's built-in autopilot fails it (docs/physics.md
@@ -606,21 +608,21 @@ fn variables() -> Vec<Variable<S>> {
         var(
             "vehicle.preset_flown",
             40,
-            "The plant's vehicle.preset_flown: checked against vehicle.preset at every step, a mismatch fails the step naming both (-1: not connected, not checked)",
+            "The plant's vehicle.preset_flown, named when vehicle.tag differs from this autopilot's vehicle",
             Input,
             Kind::Integer { get: |s| s.plant_vehicle.preset, set: Some(|s, v| s.plant_vehicle.preset = v), min: None, max: None },
         ),
         var(
             "vehicle.wing_case_flown",
             41,
-            "The plant's vehicle.wing_case_flown: checked against vehicle.wing_case for KMOU (-1: not connected)",
+            "The plant's vehicle.wing_case_flown, named when vehicle.tag differs",
             Input,
             Kind::Integer { get: |s| s.plant_vehicle.wing_case, set: Some(|s, v| s.plant_vehicle.wing_case = v), min: None, max: None },
         ),
         var(
             "vehicle.tag",
             42,
-            "The plant's vehicle.tag: checked against the tag of the vehicle this autopilot resolves (-1: not connected)",
+            "The plant's vehicle.tag: checked at every step against the tag of the vehicle this autopilot resolves, a mismatch fails the step naming both vehicles (0 or -1: not connected, not checked)",
             Input,
             Kind::Integer { get: |s| s.plant_vehicle.tag, set: Some(|s, v| s.plant_vehicle.tag = v), min: None, max: None },
         ),
@@ -1064,6 +1066,27 @@ mod tests {
         assert_eq!(f.aps, s.aps);
         assert_eq!(f.controls, s.controls);
         assert!(f.restore_state(&bytes[1..]).is_err());
+    }
+
+    /// The plant's vehicle is checked by its tag: another preset is named with both presets,
+    /// a changed vehicle of the same preset with both tags; an input never exchanged (0, -1) is
+    /// not checked; the same vehicle passes.
+    #[test]
+    fn a_plant_flying_another_vehicle_is_named_and_an_unconnected_one_is_not_checked() {
+        let s = kmou();
+        let own = s.resolved.as_ref().unwrap().1.vehicle_tag;
+        assert!(own > 0);
+        let m = &s.mission;
+        assert_eq!(vehicle_mismatch(m, own, &PlantVehicle { preset: 1, wing_case: 1, tag: own }), None);
+        for unconnected in [0, -1] {
+            assert_eq!(vehicle_mismatch(m, own, &PlantVehicle { preset: 0, wing_case: 0, tag: unconnected }), None);
+        }
+        let e = vehicle_mismatch(m, own, &PlantVehicle { preset: 0, wing_case: 1, tag: own ^ 1 }).unwrap();
+        assert!(e.contains("vehicle.preset = 0 (PetrelL)") && e.contains("vehicle.preset = 1 (Kmou)"), "{e}");
+        let e = vehicle_mismatch(m, own, &PlantVehicle { preset: 1, wing_case: 5, tag: own ^ 1 }).unwrap();
+        assert!(e.contains("wing case 5") && e.contains("wing case 1"), "{e}");
+        let e = vehicle_mismatch(m, own, &PlantVehicle { preset: 1, wing_case: 1, tag: own ^ 1 }).unwrap();
+        assert!(e.contains(&format!("vehicle.tag = {}", own ^ 1)) && e.contains(&format!("tag {own}")), "{e}");
     }
 
     #[test]
