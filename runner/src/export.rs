@@ -203,12 +203,22 @@ fn open_channel(ch: &mcap::Channel, first: &[u8]) -> Result<(Table, Decoder), St
     Ok((Table { topic: ch.topic.clone(), columns, rows: Vec::new() }, decoder))
 }
 
-/// Every topic of one case file as a table, in the order of the channels' ids.
+/// A channel of Foxglove's schemas (`/tf`, `/track`: the pose, for the 3-D panel): drawn from
+/// recorded outputs that have their own table, so not a table itself.
+fn is_view(ch: &mcap::Channel) -> bool {
+    ch.schema.as_ref().is_some_and(|s| s.name.starts_with("foxglove."))
+}
+
+/// Every topic of one case file as a table, in the order of the channels' ids (a pose's
+/// Foxglove channels left out).
 pub fn read_case(bytes: &[u8]) -> Result<Vec<Table>, String> {
     let mut tables: BTreeMap<u16, (Table, Decoder)> = BTreeMap::new();
     for m in mcap::MessageStream::new(bytes).map_err(|e| e.to_string())? {
         let m = m.map_err(|e| e.to_string())?;
         let ch = &m.channel;
+        if is_view(ch) {
+            continue;
+        }
         let (table, decoder) = match tables.entry(ch.id) {
             std::collections::btree_map::Entry::Occupied(o) => o.into_mut(),
             std::collections::btree_map::Entry::Vacant(v) => v.insert(open_channel(ch, &m.data)?),
@@ -234,7 +244,8 @@ pub fn read_case(bytes: &[u8]) -> Result<Vec<Table>, String> {
     // A channel without a message (a case refused at initialisation) still gets its table: the
     // header alone, its columns from the schema (CDR) or the field metadata (JSON: `time` first).
     if let Some(summary) = mcap::Summary::read(bytes).map_err(|e| e.to_string())? {
-        let silent: Vec<_> = summary.channels.values().filter(|c| !tables.contains_key(&c.id)).cloned().collect();
+        let silent: Vec<_> =
+            summary.channels.values().filter(|c| !tables.contains_key(&c.id) && !is_view(c)).cloned().collect();
         for ch in silent {
             let keys: Vec<String> = match ch.message_encoding.as_str() {
                 "cdr" => {

@@ -7,6 +7,7 @@
 pub mod expand;
 pub mod grid;
 pub mod model;
+pub mod pose;
 pub mod validate;
 
 use std::path::{Path, PathBuf};
@@ -138,6 +139,9 @@ pub struct Plan {
     /// Hash of the scenario text, FMU GUID and runner version: a rerun skips a case only if its
     /// record carries the same fingerprint.
     pub fingerprint: String,
+    /// The vehicle's pose (`pose:`), its variables among `recorded`: the case files get the
+    /// Foxglove channels `/tf` and `/track`.
+    pub pose: Option<pose::PoseSpec>,
 }
 
 impl Plan {
@@ -604,6 +608,26 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
     for v in md.output_variables().filter(|v| v.fails_case) {
         push_rec(v, &mut recorded);
     }
+    // The pose's variables are recorded too (after every other, so the channels of a scenario
+    // that records them already keep their fields and order).
+    let pose = match &file.pose {
+        None => None,
+        Some(p) => match pose::check(p, md) {
+            Ok((frame, vars, track_every)) => {
+                let at: Vec<usize> = vars.iter().map(|v| push_rec(v, &mut recorded)).collect();
+                Some(pose::PoseSpec {
+                    frame,
+                    recorded: [at[0], at[1], at[2], at[3], at[4], at[5]],
+                    variables: std::array::from_fn(|k| vars[k].name.clone()),
+                    track_every,
+                })
+            }
+            Err(mut found) => {
+                issues.append(&mut found);
+                None
+            }
+        },
+    };
 
     // Values before initialisation, each with the place it came from (an index into `places`).
     let mut places: Vec<Place> = Vec::new();
@@ -902,5 +926,6 @@ fn build(file: ScenarioFile, text: &str, path: &Path, model: Model) -> Result<Pl
         parameter_columns,
         cases,
         fingerprint,
+        pose,
     })
 }

@@ -253,4 +253,27 @@ pub struct ScenarioFile {
     /// Reductions: variable -> [final, min, max, mean, integral].
     #[serde(default)]
     pub metrics: SpannedMap<Vec<MetricKind>>,
+    /// The vehicle's pose: which outputs place and orient it, for the `/tf` and `/track`
+    /// channels Foxglove's 3-D panel draws (docs/scale-out.md, "Looking at a flight").
+    pub pose: Option<Spanned<PoseFile>>,
+}
+
+/// `pose:` as written: the frame, and the Real output of each coordinate and Euler angle. Every
+/// key but `track_every` is checked for at plan time (a missing one is named), so all are
+/// optional here.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PoseFile {
+    /// `NED` (x north, y east, z down; roll, pitch, yaw of a body x forward, y starboard, z
+    /// down) or `ENU` (x east, y north, z up; body x forward, y port, z up).
+    pub frame: Option<Spanned<String>>,
+    pub x: Option<Spanned<String>>,
+    pub y: Option<Spanned<String>>,
+    pub z: Option<Spanned<String>>,
+    /// Euler ZYX angles, rad: yaw about z, then pitch about the new y, then roll about x.
+    pub roll: Option<Spanned<String>>,
+    pub pitch: Option<Spanned<String>>,
+    pub yaw: Option<Spanned<String>>,
+    /// A point of the track every this many recorded samples (default 10).
+    pub track_every: Option<Spanned<i64>>,
 }

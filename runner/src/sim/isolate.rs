@@ -135,6 +135,7 @@ pub struct PlanParts {
     pub fingerprint: String,
     /// The system's wiring (`None` for a single FMU).
     pub wiring: Option<Wiring>,
+    pub pose: Option<crate::scenario::pose::PoseSpec>,
 }
 
 impl PlanParts {
@@ -159,6 +160,7 @@ impl PlanParts {
             cases: p.cases.clone(),
             fingerprint: p.fingerprint.clone(),
             wiring: p.model.wiring.clone(),
+            pose: p.pose.clone(),
         }
     }
 
@@ -188,6 +190,7 @@ impl PlanParts {
             parameter_columns: self.parameter_columns,
             cases: self.cases,
             fingerprint: self.fingerprint,
+            pose: self.pose,
         }
     }
 }

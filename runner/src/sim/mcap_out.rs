@@ -10,9 +10,11 @@ use std::io::{BufWriter, Seek, Write};
 use std::path::PathBuf;
 
 use super::case::value_text;
+use super::foxglove;
 pub use super::record::{slots, Sample, Slot};
 use super::record::{Outcome, Point, RecordError, Recorder};
 use crate::fmu::VarType;
+use crate::scenario::pose::{Frame, PoseSpec};
 use crate::scenario::{Case, Compression, Format, Plan, Typed, VarRef};
 
 /// A ros2msg field name for an FMU variable name: lower case, `[a-z0-9_]`, starts with a
@@ -192,6 +194,102 @@ pub struct CaseWriter<W: Write + Seek> {
     streams: Vec<Stream>,
     format: Format,
     buf: Vec<u8>,
+    pose: Option<PoseStream>,
+}
+
+/// The Foxglove channels of a pose: where its six values sit in a sample, the two channels,
+/// and the track so far.
+struct PoseStream {
+    frame: Frame,
+    /// x, y, z, roll, pitch, yaw: indices into `Sample::reals`.
+    reals: [usize; 6],
+    tf: u16,
+    tf_sequence: u32,
+    track: u16,
+    track_sequence: u32,
+    path: foxglove::Track,
+}
+
+impl PoseStream {
+    fn new<W: Write + Seek>(
+        writer: &mut mcap::Writer<PosWriter<W>>,
+        p: &PoseSpec,
+        all_slots: &[Slot],
+        recorded: &[VarRef],
+    ) -> Result<Self, mcap::McapError> {
+        let mut reals = [0usize; 6];
+        for (k, &i) in p.recorded.iter().enumerate() {
+            match all_slots[i] {
+                Slot::Real(r) => reals[k] = r,
+                // The plan admits Real outputs only (scenario::pose::check).
+                _ => {
+                    return Err(mcap::McapError::Io(std::io::Error::other(format!(
+                        "the pose variable '{}' is not a Real",
+                        recorded[i].name
+                    ))))
+                }
+            }
+        }
+        let mut meta = BTreeMap::new();
+        meta.insert("pose.frame".to_string(), p.frame.as_str().to_string());
+        for (key, name) in crate::scenario::pose::KEYS.iter().zip(&p.variables) {
+            meta.insert(format!("pose.{key}"), name.clone());
+        }
+        meta.insert("world_frame".to_string(), format!("{} (ENU: x east, y north, z up)", foxglove::WORLD_FRAME));
+        let tf_schema = writer.add_schema(
+            foxglove::FRAME_TRANSFORM,
+            "jsonschema",
+            foxglove::FRAME_TRANSFORM_SCHEMA.trim_end().as_bytes(),
+        )?;
+        let tf = writer.add_channel(tf_schema, foxglove::TF_TOPIC, "json", &meta)?;
+        let track_schema = writer.add_schema(
+            foxglove::SCENE_UPDATE,
+            "jsonschema",
+            foxglove::SCENE_UPDATE_SCHEMA.trim_end().as_bytes(),
+        )?;
+        meta.insert("track_every".to_string(), p.track_every.to_string());
+        meta.insert("track_max_points".to_string(), foxglove::TRACK_MAX_POINTS.to_string());
+        let track = writer.add_channel(track_schema, foxglove::TRACK_TOPIC, "json", &meta)?;
+        Ok(PoseStream {
+            frame: p.frame,
+            reals,
+            tf,
+            tf_sequence: 0,
+            track,
+            track_sequence: 0,
+            path: foxglove::Track::new(p.track_every),
+        })
+    }
+
+    /// The transform at `ns`, and the track when a point joined it or at an edge of the run.
+    fn write<W: Write + Seek>(
+        &mut self,
+        writer: &mut mcap::Writer<PosWriter<W>>,
+        ns: u64,
+        sample: &Sample,
+        edge: bool,
+    ) -> Result<(), mcap::McapError> {
+        let v = |k: usize| sample.reals[self.reals[k]];
+        let position = foxglove::world_position(self.frame, [v(0), v(1), v(2)]);
+        let rotation = foxglove::world_rotation(self.frame, v(3), v(4), v(5));
+        let header = |channel_id, sequence| mcap::records::MessageHeader {
+            channel_id,
+            sequence,
+            log_time: ns,
+            publish_time: ns,
+        };
+        writer.write_to_known_channel(
+            &header(self.tf, self.tf_sequence),
+            &foxglove::frame_transform(ns, position, rotation),
+        )?;
+        self.tf_sequence += 1;
+        if self.path.push(position) || edge {
+            let msg = foxglove::track_update(ns, &self.path.through(position));
+            writer.write_to_known_channel(&header(self.track, self.track_sequence), &msg)?;
+            self.track_sequence += 1;
+        }
+        Ok(())
+    }
 }
 
 /// One channel and the part of each sample it carries.
@@ -373,6 +471,23 @@ impl<W: Write + Seek> CaseWriter<W> {
         topics: &[Topic],
         model_identifier: &str,
     ) -> Result<Self, mcap::McapError> {
+        Self::with_pose(out, format, compression, framing, recorded, topics, model_identifier, None)
+    }
+
+    /// [`CaseWriter::with_topics`], and with a pose the Foxglove channels [`foxglove::TF_TOPIC`]
+    /// and [`foxglove::TRACK_TOPIC`] after the topics' (JSON in either format; a ros2msg file
+    /// with them has no `ros2` profile, whose channels are CDR only).
+    #[allow(clippy::too_many_arguments)]
+    pub fn with_pose(
+        out: W,
+        format: Format,
+        compression: Compression,
+        framing: Framing,
+        recorded: &[VarRef],
+        topics: &[Topic],
+        model_identifier: &str,
+        pose: Option<&PoseSpec>,
+    ) -> Result<Self, mcap::McapError> {
         let opts = mcap::WriteOptions::new()
             .compression(match compression {
                 Compression::Zstd => Some(mcap::Compression::Zstd),
@@ -385,9 +500,9 @@ impl<W: Write + Seek> CaseWriter<W> {
             .calculate_chunk_crcs(framing.chunk_crcs)
             .emit_message_indexes(framing.message_indexes)
             .calculate_data_section_crc(true)
-            .profile(match format {
-                Format::Ros2msg => "ros2",
-                Format::Json => "",
+            .profile(match (format, pose) {
+                (Format::Ros2msg, None) => "ros2",
+                _ => "",
             })
             .library(format!("fmurunner {}", env!("CARGO_PKG_VERSION")));
         let mut writer = opts.create(PosWriter::new(out))?;
@@ -443,12 +558,25 @@ impl<W: Write + Seek> CaseWriter<W> {
             let json_keys = if format == Format::Json { json_keys(&slots, &sub) } else { Vec::new() };
             streams.push(Stream { channel, sequence: 0, slots, json_keys });
         }
-        Ok(Self { writer, streams, format, buf: Vec::with_capacity(256) })
+        let pose = match pose {
+            None => None,
+            Some(p) => Some(PoseStream::new(&mut writer, p, &all_slots, recorded)?),
+        };
+        Ok(Self { writer, streams, format, buf: Vec::with_capacity(256), pose })
     }
 
     /// One message per topic at `time`.
     pub fn write_sample(&mut self, time: f64, sample: &Sample) -> Result<(), mcap::McapError> {
+        self.write_point(time, sample, false)
+    }
+
+    /// [`CaseWriter::write_sample`]; `edge`: the first or last point of the run (the track
+    /// ends there).
+    pub fn write_point(&mut self, time: f64, sample: &Sample, edge: bool) -> Result<(), mcap::McapError> {
         let ns = log_time_ns(time);
+        if let Some(p) = &mut self.pose {
+            p.write(&mut self.writer, ns, sample, edge)?;
+        }
         for st in &mut self.streams {
             match self.format {
                 Format::Ros2msg => encode_cdr(time, sample, &st.slots, &mut self.buf),
@@ -517,7 +645,7 @@ impl Recorder for McapRecorder {
         let file = File::create(&self.path).map_err(|e| RecordError::io(self.path.display(), &e))?;
         let at = |e: mcap::McapError| RecordError::from(e).at(&self.path);
         let (format, compression, framing) = (plan.format, plan.compression, Framing::default());
-        let mut writer = CaseWriter::with_topics(
+        let mut writer = CaseWriter::with_pose(
             file,
             format,
             compression,
@@ -525,6 +653,7 @@ impl Recorder for McapRecorder {
             &plan.recorded,
             &topics(plan),
             model_identifier,
+            plan.pose.as_ref(),
         )
         .map_err(at)?;
         writer.metadata("case", case_metadata(plan, case, model_identifier)).map_err(at)?;
@@ -548,7 +677,7 @@ impl Recorder for McapRecorder {
     fn sample(&mut self, at: Point, values: &Sample) -> Result<(), RecordError> {
         if self.every.is_some_and(|n| at.edge || at.step.is_multiple_of(n)) {
             let path = self.path.clone();
-            self.writer()?.write_sample(at.time, values).map_err(|e| RecordError::from(e).at(&path))?;
+            self.writer()?.write_point(at.time, values, at.edge).map_err(|e| RecordError::from(e).at(&path))?;
         }
         Ok(())
     }

@@ -5,6 +5,7 @@
 pub mod case;
 pub mod claim;
 pub mod executor;
+pub mod foxglove;
 pub mod isolate;
 pub mod mcap_out;
 pub mod merge;
