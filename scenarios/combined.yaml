@@ -8,6 +8,9 @@ output_interval: 10.0
 timeout_s: 300
 format: json
 outputs: [depth, position.x, attitude.pitch, flow.speed, movable_mass.position, engine.offset, phase]
+# The vehicle in Foxglove's 3-D panel: /tf and /track in every case file (docs/scale-out.md,
+# "Looking at a flight").
+pose: {frame: NED, x: position.x, y: position.y, z: depth, roll: attitude.roll, pitch: attitude.pitch, yaw: attitude.heading}
 parameters:
   vehicle.preset: 1                 # KMOU
   autopilot.mode: 1                 # CGSM

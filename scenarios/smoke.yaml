@@ -8,6 +8,9 @@ stop_time: 600.0
 step: 1.0                         # communication step, s
 output_interval: 1.0              # s, a multiple of step
 timeout_s: 120
+# The vehicle in Foxglove's 3-D panel: /tf and /track in every case file (docs/scale-out.md,
+# "Looking at a flight").
+pose: {frame: NED, x: position.x, y: position.y, z: depth, roll: attitude.roll, pitch: attitude.pitch, yaw: attitude.heading}
 matrix:
   product:
     autopilot.dive_pitch: [-0.35, -0.45]   # rad

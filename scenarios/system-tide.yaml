@@ -36,6 +36,9 @@ stop_time: 4000.0
 step: 1.0
 timeout_s: 300
 outputs: [plant.depth, plant.position.x, plant.attitude.pitch, plant.flow.speed, autopilot.phase, ocean.temperature, ocean.density]
+# The vehicle in Foxglove's 3-D panel: /tf and /track in every case file (docs/scale-out.md,
+# "Looking at a flight").
+pose: {frame: NED, x: plant.position.x, y: plant.position.y, z: plant.depth, roll: plant.attitude.roll, pitch: plant.attitude.pitch, yaw: plant.attitude.heading}
 parameters:
   plant.vehicle.preset: 1             # KMOU
   plant.autopilot.mode: 4             # guided: the commands come from the autopilot

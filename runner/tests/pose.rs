@@ -222,3 +222,23 @@ fn a_bad_pose_is_refused_at_plan_naming_the_key() {
         }
     }
 }
+
+/// `fmu-runner export` of a study with a pose: the outputs' table alone, as without a pose (the
+/// Foxglove channels are views of the outputs; their JSON has no `time` to be a table's).
+#[test]
+fn export_leaves_the_foxglove_channels_out() {
+    let d = tempfile::tempdir().unwrap();
+    for (name, pose) in [("with", POSE), ("without", "")] {
+        let base = BASE.replace("FORMAT", "ros2msg");
+        run_case(d.path(), name, &format!("{base}{pose}"));
+        let (out, csv) = (d.path().join(name).join("out"), d.path().join(name).join("csv"));
+        let o = runner(&["export", out.to_str().unwrap(), "-o", csv.to_str().unwrap()]);
+        assert!(o.status.success(), "{name}: {}", String::from_utf8_lossy(&o.stderr));
+    }
+    let tables = |name: &str| files(&d.path().join(name).join("csv"));
+    assert_eq!(tables("with"), tables("without"));
+    for t in tables("with").iter().filter(|t| t.ends_with(".csv")) {
+        let read = |name: &str| std::fs::read_to_string(d.path().join(name).join("csv").join(t)).unwrap();
+        assert_eq!(read("with"), read("without"), "{t}");
+    }
+}

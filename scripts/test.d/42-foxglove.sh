@@ -5,7 +5,9 @@
 # of file the runner writes and decodes every message (tests/foxglove/check.mjs): both formats
 # under each compression, a system's file, failed cases' files (an fmi2Error, a stalled glider),
 # a metrics-only file, the glider's, and every framing setting of the logging benchmark. The
-# settings without message indexes are refused by that reader, and the check must say so.
+# settings without message indexes are refused by that reader, and the check must say so. The
+# glider's and the system's files carry a pose (/tf, /track): each message validates against
+# npm @foxglove/schemas (ajv), and the transforms equal the pose of the outputs (--pose).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 OUT=target/foxglove-check
@@ -59,6 +61,7 @@ stop_time: 6.0
 step: 0.5
 format: $format
 parameters: { a.u: 1.0, a.x0: 1.0, b.k: 3.0 }
+pose: { frame: $([ "$format" = json ] && echo NED || echo ENU), x: a.x, y: b.y, z: g1.y, roll: a.x, pitch: b.y, yaw: g1.y, track_every: 2 }
 YAML
   "$R" run "$OUT/fixtures/chain-$format.yaml" -o "$OUT/chain-$format"
 done
@@ -80,13 +83,18 @@ log_samples: false
 YAML
 "$R" run "$OUT/fixtures/metrics-only.yaml" -o "$OUT/metrics-only"
 
-# The glider: ten minutes of the default mission, and a stalled one (a failed case, FailsCase).
+# The glider: one cycle of the default mission turned east by its heading loop at 600 s (rolled
+# up to 33 degrees, the heading from 0 to 1.5 rad: every angle of the pose moves), and a stalled
+# one (a failed case, FailsCase).
 cargo run --release -p glider --bin pack-fmu -- target/fmu/Glider.fmu
 cat > "$OUT/glider.yaml" <<YAML
 fmu: $PWD/target/fmu/Glider.fmu
 stop_time: 40000.0
 step: 10.0
 parameters: { autopilot.max_cycles: 1 }
+events:
+  - { time: 600.0, set: { control.heading_hold: true, control.heading: 1.5 } }
+pose: { frame: NED, x: position.x, y: position.y, z: depth, roll: attitude.roll, pitch: attitude.pitch, yaw: attitude.heading }
 matrix:
   cases:
     - { name: preset, set: {} }
@@ -96,7 +104,7 @@ YAML
 "$R" run "$OUT/glider.yaml" -o "$OUT/glider" || true
 grep ',stalls,' "$OUT/glider/summary.csv" | grep -q ',failed,'
 
-"${CHECK[@]}" "$OUT"/mixed-* "$OUT"/chain-* "$OUT/failer" "$OUT/metrics-only" "$OUT/glider"
+"${CHECK[@]}" "$OUT"/mixed-* "$OUT/failer" "$OUT/metrics-only" --pose "$OUT"/chain-* "$OUT/glider"
 
 # Every framing setting of the logging benchmark (the writer the runner uses, on glider samples).
 # The ones without message indexes are the framing Foxglove refuses.

@@ -2,9 +2,10 @@
 //! sample a `foxglove.FrameTransform` on [`TF_TOPIC`] (the body frame [`BODY_FRAME`] in the
 //! world frame [`WORLD_FRAME`]), and every few samples a `foxglove.SceneUpdate` on
 //! [`TRACK_TOPIC`] with the path flown so far as a line. JSON messages, `jsonschema` schemas:
-//! the schema texts are `@foxglove/schemas`' own (version 2.1.0, copied into
-//! runner/src/sim/foxglove/; stage scripts/test.d/42-foxglove.sh checks each message against the
-//! package's schema).
+//! the schema texts are `@foxglove/schemas`' own (version 2.1.0) without their `description`
+//! texts (which would add 15 kB to every file: a schema is written twice), copied into
+//! runner/src/sim/foxglove/; stage scripts/test.d/42-foxglove.sh checks that they are the
+//! package's schemas less the descriptions, and every message against the package's schema.
 //!
 //! Foxglove's scene is right-handed with z up, so the world frame is ENU (x east, y north, z
 //! up) and the body frame x forward, y port, z up. A pose given in NED (x north, y east, z down;
@@ -15,9 +16,9 @@ use std::f64::consts::FRAC_PI_2;
 
 use crate::scenario::pose::Frame;
 
-/// `@foxglove/schemas` 2.1.0, `jsonschema` export, `FrameTransform`.
+/// `@foxglove/schemas` 2.1.0, `jsonschema` export, `FrameTransform` (without descriptions).
 pub const FRAME_TRANSFORM_SCHEMA: &str = include_str!("foxglove/FrameTransform.json");
-/// `@foxglove/schemas` 2.1.0, `jsonschema` export, `SceneUpdate`.
+/// `@foxglove/schemas` 2.1.0, `jsonschema` export, `SceneUpdate` (without descriptions).
 pub const SCENE_UPDATE_SCHEMA: &str = include_str!("foxglove/SceneUpdate.json");
 pub const FRAME_TRANSFORM: &str = "foxglove.FrameTransform";
 pub const SCENE_UPDATE: &str = "foxglove.SceneUpdate";

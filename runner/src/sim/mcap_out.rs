@@ -208,6 +208,8 @@ struct PoseStream {
     track: u16,
     track_sequence: u32,
     path: foxglove::Track,
+    /// The last sample's time and world position, and whether it joined the track.
+    last: Option<(u64, [f64; 3], bool)>,
 }
 
 impl PoseStream {
@@ -258,16 +260,16 @@ impl PoseStream {
             track,
             track_sequence: 0,
             path: foxglove::Track::new(p.track_every),
+            last: None,
         })
     }
 
-    /// The transform at `ns`, and the track when a point joined it or at an edge of the run.
+    /// The transform at `ns`, and the track when a point joined it.
     fn write<W: Write + Seek>(
         &mut self,
         writer: &mut mcap::Writer<PosWriter<W>>,
         ns: u64,
         sample: &Sample,
-        edge: bool,
     ) -> Result<(), mcap::McapError> {
         let v = |k: usize| sample.reals[self.reals[k]];
         let position = foxglove::world_position(self.frame, [v(0), v(1), v(2)]);
@@ -283,12 +285,37 @@ impl PoseStream {
             &foxglove::frame_transform(ns, position, rotation),
         )?;
         self.tf_sequence += 1;
-        if self.path.push(position) || edge {
-            let msg = foxglove::track_update(ns, &self.path.through(position));
-            writer.write_to_known_channel(&header(self.track, self.track_sequence), &msg)?;
-            self.track_sequence += 1;
+        let joined = self.path.push(position);
+        self.last = Some((ns, position, joined));
+        if joined {
+            self.write_track(writer, ns, position)?;
         }
         Ok(())
+    }
+
+    fn write_track<W: Write + Seek>(
+        &mut self,
+        writer: &mut mcap::Writer<PosWriter<W>>,
+        ns: u64,
+        position: [f64; 3],
+    ) -> Result<(), mcap::McapError> {
+        let msg = foxglove::track_update(ns, &self.path.through(position));
+        let header = mcap::records::MessageHeader {
+            channel_id: self.track,
+            sequence: self.track_sequence,
+            log_time: ns,
+            publish_time: ns,
+        };
+        self.track_sequence += 1;
+        writer.write_to_known_channel(&header, &msg)
+    }
+
+    /// The track through the last sample, unless its message was written with it.
+    fn close<W: Write + Seek>(&mut self, writer: &mut mcap::Writer<PosWriter<W>>) -> Result<(), mcap::McapError> {
+        match self.last.take() {
+            Some((ns, position, false)) => self.write_track(writer, ns, position),
+            _ => Ok(()),
+        }
     }
 }
 
@@ -565,17 +592,11 @@ impl<W: Write + Seek> CaseWriter<W> {
         Ok(Self { writer, streams, format, buf: Vec::with_capacity(256), pose })
     }
 
-    /// One message per topic at `time`.
+    /// One message per topic at `time` (and a pose's transform, and its track every few).
     pub fn write_sample(&mut self, time: f64, sample: &Sample) -> Result<(), mcap::McapError> {
-        self.write_point(time, sample, false)
-    }
-
-    /// [`CaseWriter::write_sample`]; `edge`: the first or last point of the run (the track
-    /// ends there).
-    pub fn write_point(&mut self, time: f64, sample: &Sample, edge: bool) -> Result<(), mcap::McapError> {
         let ns = log_time_ns(time);
         if let Some(p) = &mut self.pose {
-            p.write(&mut self.writer, ns, sample, edge)?;
+            p.write(&mut self.writer, ns, sample)?;
         }
         for st in &mut self.streams {
             match self.format {
@@ -608,8 +629,12 @@ impl<W: Write + Seek> CaseWriter<W> {
         })
     }
 
-    /// Writes the summary section and flushes; the file is complete after this.
+    /// Writes the summary section and flushes; the file is complete after this. A pose's track
+    /// gets its last message first, ending at the last sample, however the run ended.
     pub fn finish(mut self) -> Result<W, std::io::Error> {
+        if let Some(p) = &mut self.pose {
+            p.close(&mut self.writer).map_err(std::io::Error::other)?;
+        }
         self.writer.finish().map_err(std::io::Error::other)?;
         self.writer.into_inner().into_inner()
     }
@@ -677,7 +702,7 @@ impl Recorder for McapRecorder {
     fn sample(&mut self, at: Point, values: &Sample) -> Result<(), RecordError> {
         if self.every.is_some_and(|n| at.edge || at.step.is_multiple_of(n)) {
             let path = self.path.clone();
-            self.writer()?.write_point(at.time, values, at.edge).map_err(|e| RecordError::from(e).at(&path))?;
+            self.writer()?.write_sample(at.time, values).map_err(|e| RecordError::from(e).at(&path))?;
         }
         Ok(())
     }
