@@ -157,11 +157,14 @@ pub fn log_time_ns(t: f64) -> u64 {
 pub struct PosWriter<W: Write + Seek> {
     inner: BufWriter<W>,
     pos: u64,
+    /// Set: the bytes written from here on are also kept, from `captured.0` on.
+    capturing: std::sync::Arc<std::sync::atomic::AtomicBool>,
+    captured: Option<(u64, Vec<u8>)>,
 }
 
 impl<W: Write + Seek> PosWriter<W> {
     pub fn new(inner: W) -> Self {
-        Self { inner: BufWriter::with_capacity(1 << 20, inner), pos: 0 }
+        Self { inner: BufWriter::with_capacity(1 << 20, inner), pos: 0, capturing: Default::default(), captured: None }
     }
     pub fn into_inner(self) -> Result<W, std::io::Error> {
         self.inner.into_inner().map_err(|e| e.into_error())
@@ -171,6 +174,10 @@ impl<W: Write + Seek> PosWriter<W> {
 impl<W: Write + Seek> Write for PosWriter<W> {
     fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
         let n = self.inner.write(buf)?;
+        if self.capturing.load(std::sync::atomic::Ordering::Relaxed) {
+            let at = self.pos;
+            self.captured.get_or_insert_with(|| (at, Vec::new())).1.extend_from_slice(&buf[..n]);
+        }
         self.pos += n as u64;
         Ok(n)
     }
@@ -191,6 +198,8 @@ impl<W: Write + Seek> Seek for PosWriter<W> {
 
 pub struct CaseWriter<W: Write + Seek> {
     writer: mcap::Writer<PosWriter<W>>,
+    /// The writer's [`PosWriter::capturing`]: on for the summary section.
+    capturing: std::sync::Arc<std::sync::atomic::AtomicBool>,
     streams: Vec<Stream>,
     format: Format,
     buf: Vec<u8>,
@@ -532,7 +541,9 @@ impl<W: Write + Seek> CaseWriter<W> {
                 _ => "",
             })
             .library(format!("fmurunner {}", env!("CARGO_PKG_VERSION")));
-        let mut writer = opts.create(PosWriter::new(out))?;
+        let out = PosWriter::new(out);
+        let capturing = out.capturing.clone();
+        let mut writer = opts.create(out)?;
         let (all_slots, _) = slots(recorded);
         let mut streams = Vec::new();
         for t in topics {
@@ -589,7 +600,7 @@ impl<W: Write + Seek> CaseWriter<W> {
             None => None,
             Some(p) => Some(PoseStream::new(&mut writer, p, &all_slots, recorded)?),
         };
-        Ok(Self { writer, streams, format, buf: Vec::with_capacity(256), pose })
+        Ok(Self { writer, capturing, streams, format, buf: Vec::with_capacity(256), pose })
     }
 
     /// One message per topic at `time` (and a pose's transform, and its track every few).
@@ -635,9 +646,85 @@ impl<W: Write + Seek> CaseWriter<W> {
         if let Some(p) = &mut self.pose {
             p.close(&mut self.writer).map_err(std::io::Error::other)?;
         }
+        // The last chunk out, then the summary section kept as it is written, to be put in
+        // order (the mcap crate writes its schemas and channels in a hash map's order, which
+        // differs from one writer to the next: a rerun must give the same bytes).
+        self.writer.flush().map_err(std::io::Error::other)?;
+        self.capturing.store(true, std::sync::atomic::Ordering::Relaxed);
         self.writer.finish().map_err(std::io::Error::other)?;
-        self.writer.into_inner().into_inner()
+        let mut out = self.writer.into_inner();
+        out.capturing.store(false, std::sync::atomic::Ordering::Relaxed);
+        if let Some((start, tail)) = out.captured.take() {
+            if let Some((at, bytes)) = ordered_summary(start, &tail) {
+                out.seek(std::io::SeekFrom::Start(at))?;
+                out.write_all(&bytes)?;
+            }
+        }
+        out.into_inner()
     }
+}
+
+/// The end of a file, `tail` (written from offset `start` on, through the footer and the closing
+/// magic), with the schema and channel records of its summary section each in the order of their
+/// ids and the footer's summary CRC recomputed: the offset and the bytes that replace those from
+/// there up to the end of the footer's CRC. `None` if there is nothing to reorder or the tail is
+/// not the end of an MCAP file with its summary in it. The groups keep their places and lengths,
+/// so the summary offsets stay right.
+pub fn ordered_summary(start: u64, tail: &[u8]) -> Option<(u64, Vec<u8>)> {
+    const MAGIC: usize = 8;
+    const FOOTER: usize = 1 + 8 + 8 + 8 + 4;
+    let footer_at = tail.len().checked_sub(MAGIC + FOOTER)?;
+    let footer = &tail[footer_at..tail.len() - MAGIC];
+    let u64_at = |b: &[u8], i: usize| u64::from_le_bytes(b[i..i + 8].try_into().expect("8 bytes"));
+    if footer[0] != 0x02 || u64_at(footer, 1) != 20 {
+        return None;
+    }
+    let summary_start = u64_at(footer, 9);
+    let from = usize::try_from(summary_start.checked_sub(start)?).ok()?;
+    if summary_start == 0 || from > footer_at {
+        return None;
+    }
+    let summary = &tail[from..footer_at];
+    // The records: (opcode, its bytes).
+    let mut records: Vec<(u8, &[u8])> = Vec::new();
+    let mut i = 0;
+    while i < summary.len() {
+        let len = usize::try_from(u64_at(summary.get(i..i + 9)?, 1)).ok()?;
+        let end = (i + 9).checked_add(len).filter(|&e| e <= summary.len())?;
+        records.push((summary[i], &summary[i..end]));
+        i = end;
+    }
+    let id = |r: &[u8]| u16::from_le_bytes([r[9], r[10]]);
+    let mut out = Vec::with_capacity(summary.len() + FOOTER);
+    let mut k = 0;
+    while k < records.len() {
+        let op = records[k].0;
+        let run = records[k..].iter().take_while(|r| r.0 == op).count();
+        let mut group: Vec<&[u8]> = records[k..k + run].iter().map(|r| r.1).collect();
+        // Schema (0x03) and channel (0x04) records begin with their u16 id.
+        if op == 0x03 || op == 0x04 {
+            group.sort_by_key(|r| id(r));
+        }
+        group.iter().for_each(|r| out.extend_from_slice(r));
+        k += run;
+    }
+    out.extend_from_slice(&footer[..FOOTER - 4]);
+    let old_crc = u32::from_le_bytes(footer[FOOTER - 4..].try_into().expect("4 bytes"));
+    let crc = if old_crc == 0 { 0 } else { crc32(&out) };
+    out.extend_from_slice(&crc.to_le_bytes());
+    Some((summary_start, out))
+}
+
+/// CRC-32 (IEEE 802.3, reflected, as MCAP's CRCs are).
+fn crc32(bytes: &[u8]) -> u32 {
+    let mut c = !0u32;
+    for &b in bytes {
+        c ^= b as u32;
+        for _ in 0..8 {
+            c = if c & 1 != 0 { (c >> 1) ^ 0xEDB8_8320 } else { c >> 1 };
+        }
+    }
+    !c
 }
 
 /// The [`Recorder`] of `fmu-runner run`: one case's MCAP file at `path`, created at `start` with
@@ -927,6 +1014,63 @@ mod tests {
                 assert_ne!(data_end.data_section_crc, 0, "{name}: the data section's CRC");
             }
         }
+    }
+
+    /// Files with many channels are the same bytes from one writer to the next (the mcap crate
+    /// lists schemas and channels in its summary in a hash map's order, different each time:
+    /// the runner puts them in id order), and read back whole with their summary CRC.
+    #[test]
+    fn the_summary_lists_schemas_and_channels_in_id_order_every_time() {
+        assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
+        let rec: Vec<VarRef> = (0..12).map(|k| v(&format!("i{k}.x"), VarType::Real)).collect();
+        let topics: Vec<Topic> = (0..12)
+            .map(|k| Topic {
+                topic: format!("/i{k}/outputs"),
+                message_type: format!("I{k}"),
+                fields: vec![(k, "x".into())],
+            })
+            .collect();
+        let write = || {
+            let mut w = CaseWriter::with_topics(
+                std::io::Cursor::new(Vec::new()),
+                Format::Ros2msg,
+                Compression::Lz4,
+                Framing::default(),
+                &rec,
+                &topics,
+                "T",
+            )
+            .unwrap();
+            let s = Sample { reals: (0..12).map(f64::from).collect(), ..Default::default() };
+            w.write_sample(0.0, &s).unwrap();
+            w.finish().unwrap().into_inner()
+        };
+        let first = write();
+        for _ in 0..4 {
+            assert!(write() == first, "the same bytes");
+        }
+        let summary = mcap::Summary::read(&first).unwrap().unwrap();
+        assert_eq!(summary.channels.len(), 12);
+        let ids: Vec<(u8, u16)> = mcap::read::LinearReader::new(&first)
+            .unwrap()
+            .map(|r| r.unwrap())
+            .skip_while(|r| !matches!(r, mcap::records::Record::DataEnd(_)))
+            .filter_map(|r| match r {
+                mcap::records::Record::Schema { header, .. } => Some((3, header.id)),
+                mcap::records::Record::Channel(c) => Some((4, c.id)),
+                _ => None,
+            })
+            .collect();
+        let mut sorted = ids.clone();
+        sorted.sort();
+        assert_eq!(ids, sorted);
+        assert_eq!(ids.len(), 24);
+        // The footer's CRC is the summary section's and the footer's first fields'.
+        let n = first.len();
+        let summary_start = u64::from_le_bytes(first[n - 8 - 29 + 9..n - 8 - 29 + 17].try_into().unwrap()) as usize;
+        let crc = u32::from_le_bytes(first[n - 8 - 4..n - 8].try_into().unwrap());
+        assert_ne!(crc, 0);
+        assert_eq!(crc32(&first[summary_start..n - 8 - 4]), crc);
     }
 
     #[test]
