@@ -242,3 +242,21 @@ fn export_leaves_the_foxglove_channels_out() {
         assert_eq!(read("with"), read("without"), "{t}");
     }
 }
+
+/// Metrics only (`log_samples: false`): no samples, so no pose channels either; the file is the
+/// one without a pose.
+#[test]
+fn metrics_only_files_have_no_pose_channels() {
+    let d = tempfile::tempdir().unwrap();
+    let base = format!("log_samples: false\n{}", BASE.replace("FORMAT", "ros2msg"));
+    let with = run_case(d.path(), "with", &format!("{base}{POSE}"));
+    let without = run_case(d.path(), "without", &base);
+    let topics = |b: &[u8]| {
+        let s = mcap::Summary::read(b).unwrap().unwrap();
+        let mut t: Vec<String> = s.channels.values().map(|c| c.topic.clone()).collect();
+        t.sort();
+        t
+    };
+    assert_eq!(topics(&with), ["/outputs"]);
+    assert_eq!(topics(&with), topics(&without));
+}

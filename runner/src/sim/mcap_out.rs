@@ -691,6 +691,9 @@ pub fn ordered_summary(start: u64, tail: &[u8]) -> Option<(u64, Vec<u8>)> {
     while i < summary.len() {
         let len = usize::try_from(u64_at(summary.get(i..i + 9)?, 1)).ok()?;
         let end = (i + 9).checked_add(len).filter(|&e| e <= summary.len())?;
+        if matches!(summary[i], 0x03 | 0x04) && len < 2 {
+            return None; // a schema or channel record without its id
+        }
         records.push((summary[i], &summary[i..end]));
         i = end;
     }
@@ -765,7 +768,8 @@ impl Recorder for McapRecorder {
             &plan.recorded,
             &topics(plan),
             model_identifier,
-            plan.pose.as_ref(),
+            // No samples (`log_samples: false`), no pose channels.
+            plan.pose.as_ref().filter(|_| self.every.is_some()),
         )
         .map_err(at)?;
         writer.metadata("case", case_metadata(plan, case, model_identifier)).map_err(at)?;
