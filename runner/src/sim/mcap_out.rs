@@ -626,7 +626,12 @@ impl<W: Write + Seek> CaseWriter<W> {
         Ok(())
     }
 
+    /// A metadata record. A pose's track gets its message through the last sample first, so a
+    /// case's track ends in the data before the `result` record (in the same chunk as the samples).
     pub fn metadata(&mut self, name: &str, metadata: BTreeMap<String, String>) -> Result<(), mcap::McapError> {
+        if let Some(p) = &mut self.pose {
+            p.close(&mut self.writer)?;
+        }
         self.writer.write_metadata(&mcap::records::Metadata { name: name.to_string(), metadata })
     }
 
