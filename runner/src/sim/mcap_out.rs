@@ -10,9 +10,11 @@ use std::io::{BufWriter, Seek, Write};
 use std::path::PathBuf;
 
 use super::case::value_text;
+use super::foxglove;
 pub use super::record::{slots, Sample, Slot};
 use super::record::{Outcome, Point, RecordError, Recorder};
 use crate::fmu::VarType;
+use crate::scenario::pose::{Frame, PoseSpec};
 use crate::scenario::{Case, Compression, Format, Plan, Typed, VarRef};
 
 /// A ros2msg field name for an FMU variable name: lower case, `[a-z0-9_]`, starts with a
@@ -155,11 +157,14 @@ pub fn log_time_ns(t: f64) -> u64 {
 pub struct PosWriter<W: Write + Seek> {
     inner: BufWriter<W>,
     pos: u64,
+    /// Set: the bytes written from here on are also kept, from `captured.0` on.
+    capturing: std::sync::Arc<std::sync::atomic::AtomicBool>,
+    captured: Option<(u64, Vec<u8>)>,
 }
 
 impl<W: Write + Seek> PosWriter<W> {
     pub fn new(inner: W) -> Self {
-        Self { inner: BufWriter::with_capacity(1 << 20, inner), pos: 0 }
+        Self { inner: BufWriter::with_capacity(1 << 20, inner), pos: 0, capturing: Default::default(), captured: None }
     }
     pub fn into_inner(self) -> Result<W, std::io::Error> {
         self.inner.into_inner().map_err(|e| e.into_error())
@@ -169,6 +174,10 @@ impl<W: Write + Seek> PosWriter<W> {
 impl<W: Write + Seek> Write for PosWriter<W> {
     fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
         let n = self.inner.write(buf)?;
+        if self.capturing.load(std::sync::atomic::Ordering::Relaxed) {
+            let at = self.pos;
+            self.captured.get_or_insert_with(|| (at, Vec::new())).1.extend_from_slice(&buf[..n]);
+        }
         self.pos += n as u64;
         Ok(n)
     }
@@ -189,9 +198,134 @@ impl<W: Write + Seek> Seek for PosWriter<W> {
 
 pub struct CaseWriter<W: Write + Seek> {
     writer: mcap::Writer<PosWriter<W>>,
+    /// The writer's [`PosWriter::capturing`]: on for the summary section.
+    capturing: std::sync::Arc<std::sync::atomic::AtomicBool>,
     streams: Vec<Stream>,
     format: Format,
     buf: Vec<u8>,
+    pose: Option<PoseStream>,
+}
+
+/// The Foxglove channels of a pose: where its six values sit in a sample, the two channels,
+/// and the track so far.
+struct PoseStream {
+    frame: Frame,
+    /// x, y, z, roll, pitch, yaw: indices into `Sample::reals`.
+    reals: [usize; 6],
+    tf: u16,
+    tf_sequence: u32,
+    track: u16,
+    track_sequence: u32,
+    path: foxglove::Track,
+    /// The last sample's time and world position, and whether it joined the track.
+    last: Option<(u64, [f64; 3], bool)>,
+}
+
+impl PoseStream {
+    fn new<W: Write + Seek>(
+        writer: &mut mcap::Writer<PosWriter<W>>,
+        p: &PoseSpec,
+        all_slots: &[Slot],
+        recorded: &[VarRef],
+    ) -> Result<Self, mcap::McapError> {
+        let mut reals = [0usize; 6];
+        for (k, &i) in p.recorded.iter().enumerate() {
+            match all_slots[i] {
+                Slot::Real(r) => reals[k] = r,
+                // The plan admits Real outputs only (scenario::pose::check).
+                _ => {
+                    return Err(mcap::McapError::Io(std::io::Error::other(format!(
+                        "the pose variable '{}' is not a Real",
+                        recorded[i].name
+                    ))))
+                }
+            }
+        }
+        let mut meta = BTreeMap::new();
+        meta.insert("pose.frame".to_string(), p.frame.as_str().to_string());
+        for (key, name) in crate::scenario::pose::KEYS.iter().zip(&p.variables) {
+            meta.insert(format!("pose.{key}"), name.clone());
+        }
+        meta.insert("world_frame".to_string(), format!("{} (ENU: x east, y north, z up)", foxglove::WORLD_FRAME));
+        let tf_schema = writer.add_schema(
+            foxglove::FRAME_TRANSFORM,
+            "jsonschema",
+            foxglove::FRAME_TRANSFORM_SCHEMA.trim_end().as_bytes(),
+        )?;
+        let tf = writer.add_channel(tf_schema, foxglove::TF_TOPIC, "json", &meta)?;
+        let track_schema = writer.add_schema(
+            foxglove::SCENE_UPDATE,
+            "jsonschema",
+            foxglove::SCENE_UPDATE_SCHEMA.trim_end().as_bytes(),
+        )?;
+        meta.insert("track_every".to_string(), p.track_every.to_string());
+        meta.insert("track_max_points".to_string(), foxglove::TRACK_MAX_POINTS.to_string());
+        let track = writer.add_channel(track_schema, foxglove::TRACK_TOPIC, "json", &meta)?;
+        Ok(PoseStream {
+            frame: p.frame,
+            reals,
+            tf,
+            tf_sequence: 0,
+            track,
+            track_sequence: 0,
+            path: foxglove::Track::new(p.track_every),
+            last: None,
+        })
+    }
+
+    /// The transform at `ns`, and the track when a point joined it.
+    fn write<W: Write + Seek>(
+        &mut self,
+        writer: &mut mcap::Writer<PosWriter<W>>,
+        ns: u64,
+        sample: &Sample,
+    ) -> Result<(), mcap::McapError> {
+        let v = |k: usize| sample.reals[self.reals[k]];
+        let position = foxglove::world_position(self.frame, [v(0), v(1), v(2)]);
+        let rotation = foxglove::world_rotation(self.frame, v(3), v(4), v(5));
+        let header = |channel_id, sequence| mcap::records::MessageHeader {
+            channel_id,
+            sequence,
+            log_time: ns,
+            publish_time: ns,
+        };
+        writer.write_to_known_channel(
+            &header(self.tf, self.tf_sequence),
+            &foxglove::frame_transform(ns, position, rotation),
+        )?;
+        self.tf_sequence += 1;
+        let joined = self.path.push(position);
+        self.last = Some((ns, position, joined));
+        if joined {
+            self.write_track(writer, ns, position)?;
+        }
+        Ok(())
+    }
+
+    fn write_track<W: Write + Seek>(
+        &mut self,
+        writer: &mut mcap::Writer<PosWriter<W>>,
+        ns: u64,
+        position: [f64; 3],
+    ) -> Result<(), mcap::McapError> {
+        let msg = foxglove::track_update(ns, &self.path.through(position));
+        let header = mcap::records::MessageHeader {
+            channel_id: self.track,
+            sequence: self.track_sequence,
+            log_time: ns,
+            publish_time: ns,
+        };
+        self.track_sequence += 1;
+        writer.write_to_known_channel(&header, &msg)
+    }
+
+    /// The track through the last sample, unless its message was written with it.
+    fn close<W: Write + Seek>(&mut self, writer: &mut mcap::Writer<PosWriter<W>>) -> Result<(), mcap::McapError> {
+        match self.last.take() {
+            Some((ns, position, false)) => self.write_track(writer, ns, position),
+            _ => Ok(()),
+        }
+    }
 }
 
 /// One channel and the part of each sample it carries.
@@ -373,6 +507,23 @@ impl<W: Write + Seek> CaseWriter<W> {
         topics: &[Topic],
         model_identifier: &str,
     ) -> Result<Self, mcap::McapError> {
+        Self::with_pose(out, format, compression, framing, recorded, topics, model_identifier, None)
+    }
+
+    /// [`CaseWriter::with_topics`], and with a pose the Foxglove channels [`foxglove::TF_TOPIC`]
+    /// and [`foxglove::TRACK_TOPIC`] after the topics' (JSON in either format; a ros2msg file
+    /// with them has no `ros2` profile, whose channels are CDR only).
+    #[allow(clippy::too_many_arguments)]
+    pub fn with_pose(
+        out: W,
+        format: Format,
+        compression: Compression,
+        framing: Framing,
+        recorded: &[VarRef],
+        topics: &[Topic],
+        model_identifier: &str,
+        pose: Option<&PoseSpec>,
+    ) -> Result<Self, mcap::McapError> {
         let opts = mcap::WriteOptions::new()
             .compression(match compression {
                 Compression::Zstd => Some(mcap::Compression::Zstd),
@@ -385,12 +536,14 @@ impl<W: Write + Seek> CaseWriter<W> {
             .calculate_chunk_crcs(framing.chunk_crcs)
             .emit_message_indexes(framing.message_indexes)
             .calculate_data_section_crc(true)
-            .profile(match format {
-                Format::Ros2msg => "ros2",
-                Format::Json => "",
+            .profile(match (format, pose) {
+                (Format::Ros2msg, None) => "ros2",
+                _ => "",
             })
             .library(format!("fmurunner {}", env!("CARGO_PKG_VERSION")));
-        let mut writer = opts.create(PosWriter::new(out))?;
+        let out = PosWriter::new(out);
+        let capturing = out.capturing.clone();
+        let mut writer = opts.create(out)?;
         let (all_slots, _) = slots(recorded);
         let mut streams = Vec::new();
         for t in topics {
@@ -443,12 +596,19 @@ impl<W: Write + Seek> CaseWriter<W> {
             let json_keys = if format == Format::Json { json_keys(&slots, &sub) } else { Vec::new() };
             streams.push(Stream { channel, sequence: 0, slots, json_keys });
         }
-        Ok(Self { writer, streams, format, buf: Vec::with_capacity(256) })
+        let pose = match pose {
+            None => None,
+            Some(p) => Some(PoseStream::new(&mut writer, p, &all_slots, recorded)?),
+        };
+        Ok(Self { writer, capturing, streams, format, buf: Vec::with_capacity(256), pose })
     }
 
-    /// One message per topic at `time`.
+    /// One message per topic at `time` (and a pose's transform, and its track every few).
     pub fn write_sample(&mut self, time: f64, sample: &Sample) -> Result<(), mcap::McapError> {
         let ns = log_time_ns(time);
+        if let Some(p) = &mut self.pose {
+            p.write(&mut self.writer, ns, sample)?;
+        }
         for st in &mut self.streams {
             match self.format {
                 Format::Ros2msg => encode_cdr(time, sample, &st.slots, &mut self.buf),
@@ -466,7 +626,12 @@ impl<W: Write + Seek> CaseWriter<W> {
         Ok(())
     }
 
+    /// A metadata record. A pose's track gets its message through the last sample first, so a
+    /// case's track ends in the data before the `result` record (in the same chunk as the samples).
     pub fn metadata(&mut self, name: &str, metadata: BTreeMap<String, String>) -> Result<(), mcap::McapError> {
+        if let Some(p) = &mut self.pose {
+            p.close(&mut self.writer)?;
+        }
         self.writer.write_metadata(&mcap::records::Metadata { name: name.to_string(), metadata })
     }
 
@@ -480,11 +645,94 @@ impl<W: Write + Seek> CaseWriter<W> {
         })
     }
 
-    /// Writes the summary section and flushes; the file is complete after this.
+    /// Writes the summary section and flushes; the file is complete after this. A pose's track
+    /// gets its last message first, ending at the last sample, however the run ended.
     pub fn finish(mut self) -> Result<W, std::io::Error> {
+        if let Some(p) = &mut self.pose {
+            p.close(&mut self.writer).map_err(std::io::Error::other)?;
+        }
+        // The last chunk out, then the summary section kept as it is written, to be put in
+        // order (the mcap crate writes its schemas and channels in a hash map's order, which
+        // differs from one writer to the next: a rerun must give the same bytes).
+        self.writer.flush().map_err(std::io::Error::other)?;
+        self.capturing.store(true, std::sync::atomic::Ordering::Relaxed);
         self.writer.finish().map_err(std::io::Error::other)?;
-        self.writer.into_inner().into_inner()
+        let mut out = self.writer.into_inner();
+        out.capturing.store(false, std::sync::atomic::Ordering::Relaxed);
+        if let Some((start, tail)) = out.captured.take() {
+            if let Some((at, bytes)) = ordered_summary(start, &tail) {
+                out.seek(std::io::SeekFrom::Start(at))?;
+                out.write_all(&bytes)?;
+            }
+        }
+        out.into_inner()
     }
+}
+
+/// The end of a file, `tail` (written from offset `start` on, through the footer and the closing
+/// magic), with the schema and channel records of its summary section each in the order of their
+/// ids and the footer's summary CRC recomputed: the offset and the bytes that replace those from
+/// there up to the end of the footer's CRC. `None` if there is nothing to reorder or the tail is
+/// not the end of an MCAP file with its summary in it. The groups keep their places and lengths,
+/// so the summary offsets stay right.
+pub fn ordered_summary(start: u64, tail: &[u8]) -> Option<(u64, Vec<u8>)> {
+    const MAGIC: usize = 8;
+    const FOOTER: usize = 1 + 8 + 8 + 8 + 4;
+    let footer_at = tail.len().checked_sub(MAGIC + FOOTER)?;
+    let footer = &tail[footer_at..tail.len() - MAGIC];
+    let u64_at = |b: &[u8], i: usize| u64::from_le_bytes(b[i..i + 8].try_into().expect("8 bytes"));
+    if footer[0] != 0x02 || u64_at(footer, 1) != 20 {
+        return None;
+    }
+    let summary_start = u64_at(footer, 9);
+    let from = usize::try_from(summary_start.checked_sub(start)?).ok()?;
+    if summary_start == 0 || from > footer_at {
+        return None;
+    }
+    let summary = &tail[from..footer_at];
+    // The records: (opcode, its bytes).
+    let mut records: Vec<(u8, &[u8])> = Vec::new();
+    let mut i = 0;
+    while i < summary.len() {
+        let len = usize::try_from(u64_at(summary.get(i..i + 9)?, 1)).ok()?;
+        let end = (i + 9).checked_add(len).filter(|&e| e <= summary.len())?;
+        if matches!(summary[i], 0x03 | 0x04) && len < 2 {
+            return None; // a schema or channel record without its id
+        }
+        records.push((summary[i], &summary[i..end]));
+        i = end;
+    }
+    let id = |r: &[u8]| u16::from_le_bytes([r[9], r[10]]);
+    let mut out = Vec::with_capacity(summary.len() + FOOTER);
+    let mut k = 0;
+    while k < records.len() {
+        let op = records[k].0;
+        let run = records[k..].iter().take_while(|r| r.0 == op).count();
+        let mut group: Vec<&[u8]> = records[k..k + run].iter().map(|r| r.1).collect();
+        // Schema (0x03) and channel (0x04) records begin with their u16 id.
+        if op == 0x03 || op == 0x04 {
+            group.sort_by_key(|r| id(r));
+        }
+        group.iter().for_each(|r| out.extend_from_slice(r));
+        k += run;
+    }
+    out.extend_from_slice(&footer[..FOOTER - 4]);
+    let old_crc = u32::from_le_bytes(footer[FOOTER - 4..].try_into().expect("4 bytes"));
+    let crc = if old_crc == 0 { 0 } else { crc32(&out) };
+    out.extend_from_slice(&crc.to_le_bytes());
+    Some((summary_start, out))
+}
+
+/// CRC-32 (IEEE 802.3, reflected, as MCAP's CRCs are).
+fn crc32(bytes: &[u8]) -> u32 {
+    let mut c = !0u32;
+    for &b in bytes {
+        c ^= b as u32;
+        for _ in 0..8 {
+            c = if c & 1 != 0 { (c >> 1) ^ 0xEDB8_8320 } else { c >> 1 };
+        }
+    }
+    !c
 }
 
 /// The [`Recorder`] of `fmu-runner run`: one case's MCAP file at `path`, created at `start` with
@@ -517,7 +765,7 @@ impl Recorder for McapRecorder {
         let file = File::create(&self.path).map_err(|e| RecordError::io(self.path.display(), &e))?;
         let at = |e: mcap::McapError| RecordError::from(e).at(&self.path);
         let (format, compression, framing) = (plan.format, plan.compression, Framing::default());
-        let mut writer = CaseWriter::with_topics(
+        let mut writer = CaseWriter::with_pose(
             file,
             format,
             compression,
@@ -525,6 +773,8 @@ impl Recorder for McapRecorder {
             &plan.recorded,
             &topics(plan),
             model_identifier,
+            // No samples (`log_samples: false`), no pose channels.
+            plan.pose.as_ref().filter(|_| self.every.is_some()),
         )
         .map_err(at)?;
         writer.metadata("case", case_metadata(plan, case, model_identifier)).map_err(at)?;
@@ -773,6 +1023,63 @@ mod tests {
                 assert_ne!(data_end.data_section_crc, 0, "{name}: the data section's CRC");
             }
         }
+    }
+
+    /// Files with many channels are the same bytes from one writer to the next (the mcap crate
+    /// lists schemas and channels in its summary in a hash map's order, different each time:
+    /// the runner puts them in id order), and read back whole with their summary CRC.
+    #[test]
+    fn the_summary_lists_schemas_and_channels_in_id_order_every_time() {
+        assert_eq!(crc32(b"123456789"), 0xCBF4_3926);
+        let rec: Vec<VarRef> = (0..12).map(|k| v(&format!("i{k}.x"), VarType::Real)).collect();
+        let topics: Vec<Topic> = (0..12)
+            .map(|k| Topic {
+                topic: format!("/i{k}/outputs"),
+                message_type: format!("I{k}"),
+                fields: vec![(k, "x".into())],
+            })
+            .collect();
+        let write = || {
+            let mut w = CaseWriter::with_topics(
+                std::io::Cursor::new(Vec::new()),
+                Format::Ros2msg,
+                Compression::Lz4,
+                Framing::default(),
+                &rec,
+                &topics,
+                "T",
+            )
+            .unwrap();
+            let s = Sample { reals: (0..12).map(f64::from).collect(), ..Default::default() };
+            w.write_sample(0.0, &s).unwrap();
+            w.finish().unwrap().into_inner()
+        };
+        let first = write();
+        for _ in 0..4 {
+            assert!(write() == first, "the same bytes");
+        }
+        let summary = mcap::Summary::read(&first).unwrap().unwrap();
+        assert_eq!(summary.channels.len(), 12);
+        let ids: Vec<(u8, u16)> = mcap::read::LinearReader::new(&first)
+            .unwrap()
+            .map(|r| r.unwrap())
+            .skip_while(|r| !matches!(r, mcap::records::Record::DataEnd(_)))
+            .filter_map(|r| match r {
+                mcap::records::Record::Schema { header, .. } => Some((3, header.id)),
+                mcap::records::Record::Channel(c) => Some((4, c.id)),
+                _ => None,
+            })
+            .collect();
+        let mut sorted = ids.clone();
+        sorted.sort();
+        assert_eq!(ids, sorted);
+        assert_eq!(ids.len(), 24);
+        // The footer's CRC is the summary section's and the footer's first fields'.
+        let n = first.len();
+        let summary_start = u64::from_le_bytes(first[n - 8 - 29 + 9..n - 8 - 29 + 17].try_into().unwrap()) as usize;
+        let crc = u32::from_le_bytes(first[n - 8 - 4..n - 8].try_into().unwrap());
+        assert_ne!(crc, 0);
+        assert_eq!(crc32(&first[summary_start..n - 8 - 4]), crc);
     }
 
     #[test]
