@@ -46,6 +46,8 @@ stop_time: 40000.0
 step: 1.0
 timeout_s: 600
 outputs: [plant.depth, plant.position.x, plant.position.y, plant.attitude.pitch, plant.attitude.roll, plant.attitude.heading, plant.flow.speed, autopilot.phase, autopilot.nav.active, autopilot.nav.dr_north, autopilot.nav.dr_east, autopilot.nav.current_north, autopilot.nav.current_east, autopilot.control.heading, ocean.current.x, ocean.current.y]
+# the vehicle's pose and track for Foxglove's 3-D panel (README, "Look at a flight")
+pose: {frame: NED, x: plant.position.x, y: plant.position.y, z: plant.depth, roll: plant.attitude.roll, pitch: plant.attitude.pitch, yaw: plant.attitude.heading}
 parameters:
   plant.vehicle.preset: 0             # Petrel-L
   plant.autopilot.mode: 4             # guided: the commands come from the autopilot
