@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{d1c84b94-4a1f-b45b-3fcf-d0d4de82a63d}" description="Underwater glider in three dimensions (Leonard-Graver equations with a servo-positioned movable mass that also rolls the vehicle, a rudder, lateral hydrodynamics), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{5085538c-7c72-ecdb-9af7-45d1de530701}" description="Underwater glider in three dimensions (Leonard-Graver equations with a servo-positioned movable mass that also rolls the vehicle, a rudder, lateral hydrodynamics), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -548,11 +548,11 @@
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 94 -->
-    <ScalarVariable name="control.movable_mass" valueReference="200" description="Movable-mass position command r_p1, used in autopilot.mode = 0 (external); clamped to the travel" causality="input" variability="continuous">
+    <ScalarVariable name="control.movable_mass" valueReference="200" description="Movable-mass position command r_p1, used in autopilot.mode = 0 (external) or 4 (guided); clamped to the travel" causality="input" variability="continuous">
       <Real unit="m" min="-1" max="1" start="0"/>
     </ScalarVariable>
     <!-- 95 -->
-    <ScalarVariable name="control.buoyancy" valueReference="201" description="Buoyancy-engine command as offset from neutral in the engine unit (oil bladder m3, + = buoyant; piston m, + = heavier; water pump kg, + = heavier), used in autopilot.mode = 0; clamped to the engine limits" causality="input" variability="continuous">
+    <ScalarVariable name="control.buoyancy" valueReference="201" description="Buoyancy-engine command as offset from neutral at the surface in the engine's own unit and sense (oil bladder m3, + = buoyant; piston m, + = heavier; water pump kg, + = heavier; engine.kind_used says which), used in autopilot.mode = 0 or 4 with autopilot.buoyancy_command = 0; clamped to the engine limits. control.net_buoyancy is the same command in kg, one sign for every engine" causality="input" variability="continuous">
       <Real start="0"/>
     </ScalarVariable>
     <!-- 96 -->
@@ -1608,75 +1608,87 @@
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 359 -->
-    <ScalarVariable name="autopilot.heading_gains" valueReference="1252" description="Heading-loop gains (docs/physics.md §17): 0 designed for the vehicle when first needed (see heading.gain), 1 the given autopilot.heading_k_dive/heading_k_climb, checked at initialisation (the closed loop stable and damped at the dive and climb trims) and refused naming the gain if not" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="autopilot.buoyancy_command" valueReference="1252" description="The input that commands the buoyancy engine in autopilot.mode = 0 or 4: 0 control.buoyancy (the engine's own unit and sense), 1 control.net_buoyancy (kg of net buoyancy at the surface, + = buoyant, for every engine)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 360 -->
-    <ScalarVariable name="autopilot.heading_k_dive" valueReference="1253" description="Heading loop: roll-actuator command per rad of heading error in the dive (the actuator's unit per rad; used with autopilot.heading_gains = 1); its sign must be the turn gain's (heading.turn_gain)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="-1000" max="1000" start="0"/>
+    <ScalarVariable name="control.net_buoyancy" valueReference="213" description="Buoyancy-engine command with autopilot.buoyancy_command = 1 (autopilot.mode = 0 or 4): the net buoyancy at the surface, + = buoyant, the same sign for every engine; the engine is driven to the state that gives it (clamped to its limits). 0 is neutral at the surface" causality="input" variability="continuous">
+      <Real unit="kg" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- 361 -->
-    <ScalarVariable name="autopilot.heading_k_climb" valueReference="1254" description="Heading loop: roll-actuator command per rad of heading error in the climb (used with autopilot.heading_gains = 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="-1000" max="1000" start="0"/>
+    <ScalarVariable name="engine.kind_used" valueReference="3000" description="The buoyancy engine flown: 1 oil bladder, 2 piston ballast tank, 3 water ballast pump (engine.kind resolved: 0 there means the preset's)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- 362 -->
-    <ScalarVariable name="trim.movable_mass" valueReference="3000" description="Trim of the first glide: movable-mass position r_p1" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="autopilot.heading_gains" valueReference="1253" description="Heading-loop gains (docs/physics.md §17): 0 designed for the vehicle when first needed (see heading.gain), 1 the given autopilot.heading_k_dive/heading_k_climb, checked at initialisation (the closed loop stable and damped at the dive and climb trims) and refused naming the gain if not" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 363 -->
-    <ScalarVariable name="trim.ballast" valueReference="3001" description="Trim of the first glide: engine state, engine unit" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real/>
+    <ScalarVariable name="autopilot.heading_k_dive" valueReference="1254" description="Heading loop: roll-actuator command per rad of heading error in the dive (the actuator's unit per rad; used with autopilot.heading_gains = 1); its sign must be the turn gain's (heading.turn_gain)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- 364 -->
-    <ScalarVariable name="trim.pitch" valueReference="3002" description="Trim of the first glide: pitch theta" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="autopilot.heading_k_climb" valueReference="1255" description="Heading loop: roll-actuator command per rad of heading error in the climb (used with autopilot.heading_gains = 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- 365 -->
-    <ScalarVariable name="trim.angle_of_attack" valueReference="3003" description="Trim of the first glide: angle of attack alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="trim.movable_mass" valueReference="3001" description="Trim of the first glide: movable-mass position r_p1" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 366 -->
-    <ScalarVariable name="trim.speed" valueReference="3004" description="Trim of the first glide: speed through the water" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="trim.ballast" valueReference="3002" description="Trim of the first glide: engine state, engine unit" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- 367 -->
-    <ScalarVariable name="trim.max_real_eigenvalue" valueReference="3005" description="Trim of the first glide: largest real part of the linearisation's eigenvalues (&gt; 0: unstable)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real/>
+    <ScalarVariable name="trim.pitch" valueReference="3003" description="Trim of the first glide: pitch theta" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 368 -->
-    <ScalarVariable name="trim.stable" valueReference="3006" description="Trim of the first glide is stable (all eigenvalues in the left half-plane)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="trim.angle_of_attack" valueReference="3004" description="Trim of the first glide: angle of attack alpha" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- 369 -->
-    <ScalarVariable name="pitch.kp" valueReference="3007" description="Pitch PID flown: proportional gain (designed, or autopilot.kp)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m/rad"/>
+    <ScalarVariable name="trim.speed" valueReference="3005" description="Trim of the first glide: speed through the water" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- 370 -->
-    <ScalarVariable name="pitch.ki" valueReference="3008" description="Pitch PID flown: integral gain" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m/(rad.s)"/>
-    </ScalarVariable>
-    <!-- 371 -->
-    <ScalarVariable name="pitch.kd" valueReference="3009" description="Pitch PID flown: derivative gain" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m.s/rad"/>
-    </ScalarVariable>
-    <!-- 372 -->
-    <ScalarVariable name="pitch.loop_max_real_eigenvalue" valueReference="3010" description="Pitch loop flown: largest real part of its closed-loop eigenvalues at the dive and climb trims (&lt; 0: stable), 1/s" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="trim.max_real_eigenvalue" valueReference="3006" description="Trim of the first glide: largest real part of the linearisation's eigenvalues (&gt; 0: unstable)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
+    <!-- 371 -->
+    <ScalarVariable name="trim.stable" valueReference="3007" description="Trim of the first glide is stable (all eigenvalues in the left half-plane)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- 372 -->
+    <ScalarVariable name="pitch.kp" valueReference="3008" description="Pitch PID flown: proportional gain (designed, or autopilot.kp)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/rad"/>
+    </ScalarVariable>
     <!-- 373 -->
-    <ScalarVariable name="solver.step_used" valueReference="3011" description="Solver step: RK4's substep (solver.step, or less where the fastest mode of the trims and the pitch loop needs it for RK4's stability); the error-controlled integrator's last step" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="s"/>
+    <ScalarVariable name="pitch.ki" valueReference="3009" description="Pitch PID flown: integral gain" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m/(rad.s)"/>
     </ScalarVariable>
     <!-- 374 -->
-    <ScalarVariable name="nav.waypoints" valueReference="1255" description="Waypoint route as text (docs/physics.md §18.2), in place of nav.count and nav.north[i], nav.east[i] (both at once are refused): waypoints separated by ';', each 'north,east' in metres about the origin of position.x, position.y (e.g. '2000,0; 2000,1500'), or after the prefix 'geo:' each 'latitude,longitude' in decimal degrees converted on the flat earth at nav.origin_latitude, nav.origin_longitude (e.g. 'geo: 45.01,-5; 45.01,-4.98'); whitespace allowed around numbers and separators; at most 16 waypoints; empty: no route" causality="parameter" variability="fixed" initial="exact">
-      <String start=""/>
+    <ScalarVariable name="pitch.kd" valueReference="3010" description="Pitch PID flown: derivative gain" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m.s/rad"/>
     </ScalarVariable>
     <!-- 375 -->
-    <ScalarVariable name="nav.origin_latitude" valueReference="1256" description="Latitude of the origin of position.x, position.y, in degrees north, for geographic waypoints of nav.waypoints" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="deg" min="-90" max="90" start="0"/>
+    <ScalarVariable name="pitch.loop_max_real_eigenvalue" valueReference="3011" description="Pitch loop flown: largest real part of its closed-loop eigenvalues at the dive and climb trims (&lt; 0: stable), 1/s" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- 376 -->
-    <ScalarVariable name="nav.origin_longitude" valueReference="1257" description="Longitude of the origin of position.x, position.y, in degrees east, for geographic waypoints of nav.waypoints" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step_used" valueReference="3012" description="Solver step: RK4's substep (solver.step, or less where the fastest mode of the trims and the pitch loop needs it for RK4's stability); the error-controlled integrator's last step" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <!-- 377 -->
+    <ScalarVariable name="nav.waypoints" valueReference="1256" description="Waypoint route as text (docs/physics.md §18.2), in place of nav.count and nav.north[i], nav.east[i] (both at once are refused): waypoints separated by ';', each 'north,east' in metres about the origin of position.x, position.y (e.g. '2000,0; 2000,1500'), or after the prefix 'geo:' each 'latitude,longitude' in decimal degrees converted on the flat earth at nav.origin_latitude, nav.origin_longitude (e.g. 'geo: 45.01,-5; 45.01,-4.98'); whitespace allowed around numbers and separators; at most 16 waypoints; empty: no route" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- 378 -->
+    <ScalarVariable name="nav.origin_latitude" valueReference="1257" description="Latitude of the origin of position.x, position.y, in degrees north, for geographic waypoints of nav.waypoints" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="deg" min="-90" max="90" start="0"/>
+    </ScalarVariable>
+    <!-- 379 -->
+    <ScalarVariable name="nav.origin_longitude" valueReference="1258" description="Longitude of the origin of position.x, position.y, in degrees east, for geographic waypoints of nav.waypoints" causality="parameter" variability="fixed" initial="exact">
       <Real unit="deg" min="-180" max="180" start="0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1868,9 +1880,7 @@
       <Unknown index="91"/>
       <Unknown index="92"/>
       <Unknown index="93"/>
-      <Unknown index="362"/>
-      <Unknown index="363"/>
-      <Unknown index="364"/>
+      <Unknown index="361"/>
       <Unknown index="365"/>
       <Unknown index="366"/>
       <Unknown index="367"/>
@@ -1880,6 +1890,9 @@
       <Unknown index="371"/>
       <Unknown index="372"/>
       <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

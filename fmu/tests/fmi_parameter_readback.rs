@@ -264,6 +264,8 @@ fn plant_value(g: &Glider, s: &GliderSlave, name: &str, set: &dyn Fn(&str) -> f6
         // the inputs: what the FMU passes to Glider::step
         "control.movable_mass" => Value(s.inputs.movable_mass_cmd_m),
         "control.buoyancy" => Value(s.inputs.buoyancy_cmd),
+        "control.net_buoyancy" => Value(s.inputs.net_buoyancy_kg),
+        "autopilot.buoyancy_command" => Value(ap.buoyancy_command as i32 as f64),
         "current.added_x" => Value(s.inputs.current_add_x_m_s),
         "current.added_z" => Value(s.inputs.current_add_z_m_s),
         "current.added_y" => Value(s.inputs.current_add_y_m_s),
@@ -442,6 +444,7 @@ fn discrete_value(name: &str, preset: Preset, variant: Variant) -> Option<f64> {
         "autopilot.deployment_yoyos" => pick(13.0, 17.0),
         "autopilot.max_cycles" => pick(9.0, 11.0),
         "autopilot.gains" => pick(1.0, 1.0),
+        "autopilot.buoyancy_command" => pick(1.0, 1.0),
         // designed: a given gain near 0 would leave the heading neutral, and be refused
         "autopilot.heading_gains" => pick(0.0, 0.0),
         "autopilot.refuse_unstable" => pick(0.0, 0.0),

@@ -147,6 +147,17 @@ fn guided_inputs(h: &mut Host, _: bool) {
     let _ = h.set_real("current.added_z", if hold { 0.0 } else { 0.003 });
 }
 
+/// The guided dive with the engine commanded by `control.net_buoyancy` (kg, at the surface):
+/// neutral until 160 s, then 0.3 kg heavy.
+fn guided_kg_start(h: &mut Host) {
+    h.ok(h.set_int("autopilot.buoyancy_command", 1), "buoyancy_command");
+    guided_start(h);
+}
+fn guided_kg_inputs(h: &mut Host, first: bool) {
+    guided_inputs(h, first);
+    let _ = h.set_real("control.net_buoyancy", if h.t < 160.0 - 1e-9 { 0.0 } else { -0.3 });
+}
+
 /// Turning (docs/physics.md §15): the movable mass rotated 0.3 rad to port, the rudder (given
 /// 0.3 rad of travel) at 0.1 rad, an east current added; every command within its travel, so a
 /// changed command is a changed command in force.
@@ -375,6 +386,16 @@ fn scenarios() -> Vec<Scenario> {
             name: "guided dive",
             start: guided_start,
             before_step: guided_inputs,
+            save_at: |h| h.t >= 300.0,
+            step_s: 5.0,
+            after: 20,
+            in_initialization: false,
+        },
+        // Guided mid-dive, the engine commanded in kg of net buoyancy.
+        Scenario {
+            name: "guided dive in kg",
+            start: guided_kg_start,
+            before_step: guided_kg_inputs,
             save_at: |h| h.t >= 300.0,
             step_s: 5.0,
             after: 20,
@@ -732,6 +753,7 @@ const PLANT: &[Field] = &[
     // (the heading error is still large at the save, the command at its limit: a setpoint on the
     // other side shows in the command in force)
     f("input heading", F64, Acts("heading hold", Real(|v| v - 2.0))),
+    f("input net buoyancy", F64, Acts("guided dive in kg", Real(|v| v - 0.2))),
     // the last leg of each cycle kind (autopilot::AutopilotState::leg_reals), by kind code
     f("leg 0 range", F64, Inert(KIND_0)),
     f("leg 0 energy", F64, Inert(KIND_0)),

@@ -110,6 +110,8 @@ pub struct Autopilot {
     pub nav_speed_dive_m_s: f64,
     pub nav_speed_climb_m_s: f64,
     pub mode: AutopilotMode,
+    /// Which input commands the engine in the external and guided modes.
+    pub buoyancy_command: crate::config::autopilot::BuoyancyCommand,
     pub dive_pitch_rad: f64,
     pub climb_pitch_rad: f64,
     pub pump_start_depth_m: f64,
@@ -496,7 +498,13 @@ impl Autopilot {
                 } else {
                     ShifterCommand::Fixed(inputs.movable_mass_cmd_m)
                 };
-                c.engine_target = self.neutral_engine + inputs.buoyancy_cmd;
+                c.engine_target = match self.buoyancy_command {
+                    crate::config::autopilot::BuoyancyCommand::EngineUnit => self.neutral_engine + inputs.buoyancy_cmd,
+                    // net buoyancy B at the surface: net mass -B there
+                    crate::config::autopilot::BuoyancyCommand::NetBuoyancyKg => {
+                        plant.engine_state_for_net_mass(0.0, -inputs.net_buoyancy_kg)
+                    }
+                };
                 c.hold = inputs.surface_hold;
                 c.communication_power_w = inputs.communication_power_w;
             }

@@ -54,6 +54,10 @@ pub struct Inputs {
     /// more oil out = more buoyant), piston m `d_p1` (positive = heavier), water pump kg
     /// (positive = heavier). Clamped to the engine limits.
     pub buoyancy_cmd: f64,
+    /// Engine command in the engine-independent unit, with `autopilot.buoyancy_command` = 1: the
+    /// net buoyancy at the surface, kg (positive = buoyant, for every engine); the engine is
+    /// driven to the state that gives it ([`Plant::engine_state_for_net_mass`]).
+    pub net_buoyancy_kg: f64,
     /// Current added on top of the profile, inertial north / east / down, m/s.
     pub current_add_x_m_s: f64,
     pub current_add_y_m_s: f64,
@@ -203,6 +207,8 @@ pub struct Outputs {
     /// constants, for a controller to check that it is configured for the same vehicle.
     pub vehicle_preset: i32,
     pub vehicle_wing_case: i32,
+    /// The buoyancy engine flown: 1 oil bladder, 2 piston, 3 water pump.
+    pub engine_kind_used: i32,
     pub vehicle_tag: i32,
     /// The solver step: RK4's substep, or the error-controlled integrator's last accepted step, s.
     pub solver_step_s: f64,
@@ -378,7 +384,7 @@ const N_F64: usize = 1 + STATE_LEN + STATE_REALS + N_INPUT_F64 + STATE_LEG_REALS
 /// The autopilot's integers, the integrator's Jacobian flag and age, the inputs' Booleans.
 const N_I32: usize = STATE_INTEGERS + 2 + 3 + 1;
 /// The inputs' Real part in the saved state.
-const N_INPUT_F64: usize = 10;
+const N_INPUT_F64: usize = 11;
 /// Length of a saved state, bytes.
 pub const STATE_BYTES: usize = 8 + 4 + 8 + 8 * N_F64 + 4 * N_I32;
 
@@ -823,6 +829,11 @@ impl Glider {
             nav_ferry_angle_rad: self.nav_steering().map_or(0.0, |(course, heading)| course - heading),
             vehicle_preset: self.cfg.vehicle.preset.code(),
             vehicle_wing_case: self.cfg.vehicle.wing_case as i32,
+            engine_kind_used: match self.plant.engine {
+                crate::physics::buoyancy_engine::Engine::OilBladder(_) => 1,
+                crate::physics::buoyancy_engine::Engine::Piston(_) => 2,
+                crate::physics::buoyancy_engine::Engine::WaterPump(_) => 3,
+            },
             vehicle_tag: vehicle_tag(&self.plant),
             water_north_m_s: aux.water_velocity_m_s[0],
             water_east_m_s: aux.water_velocity_m_s[1],
@@ -882,6 +893,7 @@ impl Glider {
             i.roll_cmd,
             i.rudder_cmd_rad,
             i.heading_cmd_rad,
+            i.net_buoyancy_kg,
         ]);
         f.extend_from_slice(&a.leg_reals());
         let ad = &self.adaptive;
@@ -962,6 +974,7 @@ impl Glider {
             roll_cmd: r[7],
             rudder_cmd_rad: r[8],
             heading_cmd_rad: r[9],
+            net_buoyancy_kg: r[10],
             heading_hold: iv[STATE_INTEGERS + 4] != 0,
             pitch_hold: iv[STATE_INTEGERS + 2] != 0,
             surface_hold: iv[STATE_INTEGERS + 3] != 0,

@@ -9,6 +9,7 @@
 //! each description. Optional values (`None` in the config) read the value the plant uses until
 //! the host sets them; only `envelope.max_depth` keeps `0 = the mode's default depth`.
 
+use crate::config::autopilot::BuoyancyCommand;
 use crate::fmi::GliderSlave;
 use crate::model::*;
 use crate::physics::currents::PROFILE_MAX;
@@ -281,6 +282,19 @@ impl T {
             Variability::Fixed,
             Some(Initial::Calculated),
             Self::real_kind(r, get, None),
+        );
+    }
+    fn icalc(&mut self, name: &str, desc: &str, get: fn(&S) -> i32) {
+        let vr = self.next_calc;
+        self.next_calc += 1;
+        self.push(
+            name,
+            vr,
+            desc,
+            Causality::CalculatedParameter,
+            Variability::Fixed,
+            Some(Initial::Calculated),
+            Kind::Integer { get, set: None, min: None, max: None },
         );
     }
     fn bcalc(&mut self, name: &str, desc: &str, get: fn(&S) -> bool) {
@@ -718,12 +732,12 @@ pub fn variables() -> Vec<Variable<S>> {
     // ---- inputs
     t.input(
         "control.movable_mass",
-        "Movable-mass position command r_p1, used in autopilot.mode = 0 (external); clamped to the travel",
+        "Movable-mass position command r_p1, used in autopilot.mode = 0 (external) or 4 (guided); clamped to the travel",
         u("m").range(-1.0, 1.0),
         |s| s.inputs.movable_mass_cmd_m,
         |s, v| s.inputs.movable_mass_cmd_m = v,
     );
-    t.input("control.buoyancy", "Buoyancy-engine command as offset from neutral in the engine unit (oil bladder m3, + = buoyant; piston m, + = heavier; water pump kg, + = heavier), used in autopilot.mode = 0; clamped to the engine limits", NOUNIT, |s| s.inputs.buoyancy_cmd, |s, v| s.inputs.buoyancy_cmd = v);
+    t.input("control.buoyancy", "Buoyancy-engine command as offset from neutral at the surface in the engine's own unit and sense (oil bladder m3, + = buoyant; piston m, + = heavier; water pump kg, + = heavier; engine.kind_used says which), used in autopilot.mode = 0 or 4 with autopilot.buoyancy_command = 0; clamped to the engine limits. control.net_buoyancy is the same command in kg, one sign for every engine", NOUNIT, |s| s.inputs.buoyancy_cmd, |s, v| s.inputs.buoyancy_cmd = v);
     t.input(
         "current.added_x",
         "Current added on top of the profile, inertial x (all modes)",
@@ -1662,6 +1676,29 @@ pub fn variables() -> Vec<Variable<S>> {
         "Route: dead-reckon and steer with the current estimated at each GPS fix (the heading corrected by the ferry angle); false: as if there were no current",
         |s| s.config.nav.current_correction,
         |s, v| s.config.nav.current_correction = v,
+    );
+    t.ipar(
+        "autopilot.buoyancy_command",
+        "The input that commands the buoyancy engine in autopilot.mode = 0 or 4: 0 control.buoyancy (the engine's own unit and sense), 1 control.net_buoyancy (kg of net buoyancy at the surface, + = buoyant, for every engine)",
+        0,
+        1,
+        |s| s.config.autopilot.buoyancy_command as i32,
+        |s, v| {
+            s.config.autopilot.buoyancy_command =
+                if v == 1 { BuoyancyCommand::NetBuoyancyKg } else { BuoyancyCommand::EngineUnit }
+        },
+    );
+    t.input(
+        "control.net_buoyancy",
+        "Buoyancy-engine command with autopilot.buoyancy_command = 1 (autopilot.mode = 0 or 4): the net buoyancy at the surface, + = buoyant, the same sign for every engine; the engine is driven to the state that gives it (clamped to its limits). 0 is neutral at the surface",
+        u("kg").range(-100.0, 100.0),
+        |s| s.inputs.net_buoyancy_kg,
+        |s, v| s.inputs.net_buoyancy_kg = v,
+    );
+    t.icalc(
+        "engine.kind_used",
+        "The buoyancy engine flown: 1 oil bladder, 2 piston ballast tank, 3 water ballast pump (engine.kind resolved: 0 there means the preset's)",
+        |s| s.out.engine_kind_used,
     );
     t.ipar(
         "autopilot.heading_gains",

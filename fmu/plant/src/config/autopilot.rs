@@ -77,6 +77,8 @@ pub struct AutopilotConfig {
     /// Stall: vertical progress below this speed for longer than `stall_time_s`.
     pub stall_speed_m_s: f64,
     pub stall_time_s: f64,
+    /// Which input commands the engine in the external and guided modes.
+    pub buoyancy_command: BuoyancyCommand,
     /// Where the heading loop's gains come from (default: designed for the vehicle when first
     /// needed), and the host's, roll-actuator command per rad of heading error in the dive and in
     /// the climb (docs/physics.md §17).
@@ -89,6 +91,17 @@ pub struct AutopilotConfig {
     /// unstable or does not recover from a small disturbance (CGSM/HGSM), an open-loop unstable
     /// trim (steady glide). `false` flies it anyway (the flight envelope then ends the run).
     pub refuse_unstable: bool,
+}
+
+/// The input that commands the buoyancy engine in the external and guided modes; the `i32`
+/// code is the FMU parameter `autopilot.buoyancy_command`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum BuoyancyCommand {
+    /// `control.buoyancy`: an offset from neutral in the engine's own unit and sense.
+    #[default]
+    EngineUnit = 0,
+    /// `control.net_buoyancy`: the net buoyancy at the surface, kg, positive buoyant.
+    NetBuoyancyKg = 1,
 }
 
 /// Source of the pitch-PID gains.
@@ -122,6 +135,7 @@ impl Default for AutopilotConfig {
             kd_m_s_rad: 0.1,
             stall_speed_m_s: 0.01,
             stall_time_s: 600.0,
+            buoyancy_command: BuoyancyCommand::EngineUnit,
             heading_gains: GainSource::Designed,
             heading_k_dive: 0.0,
             heading_k_climb: 0.0,
@@ -219,6 +233,7 @@ pub fn build(
 ) -> Autopilot {
     Autopilot {
         mode: a.mode,
+        buoyancy_command: a.buoyancy_command,
         dive_pitch_rad: m.dive_pitch_rad,
         climb_pitch_rad: m.climb_pitch_rad,
         pump_start_depth_m: m.pump_start_depth_m(),
