@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The studies campaign: every trade study of scenarios/*.yaml at full size (the combined matrix,
 # the wing cases, seed-000 Table 3, the sensor-power sweep, both optimisations of every sensor
-# power, the seed-000 differences, the currents), run by `glider-studies run --docs`, which
+# power, the seed-000 differences, the currents, the waypoints in a cross current), run by `glider-studies run --docs`, which
 # regenerates docs/studies.md, docs/plots/, the README's trade-study section and the committed
 # result rows scenarios/studies/results/ that the test command's stage 50 (`glider-studies
 # check`) compares its re-run rows against. Then it says what differs from the commit: "no diff"
@@ -23,7 +23,7 @@ target/release/glider-studies run --docs -o "$OUT" -j "${JOBS:-2}" || status=$?
 
 # What the run changed against the commit. docs/studies.md counts without its speed section
 # (the heading is glider_studies::docs::SPEED_HEADING).
-without_speed() { sed '/^## 7\. Speed of this run/,$d'; }
+without_speed() { sed '/^## 8\. Speed of this run/,$d'; }
 changed=()
 while IFS= read -r line; do
   f=${line:3}

@@ -6,8 +6,8 @@
 # gives, number for number, and its key numbers must hold (Table 4 piston offsets, flown steady
 # glides, the shifter-travel trend, range per energy falling with power, the optima feasible and
 # not worse than the start, ballast growing with power, the ±0.1 m/s current shift, the
-# speed-peak glide angle); then the current FMU flies every case of the batch studies and of the
-# seed-difference runs again and optimises the lowest-power case of each strategy again in full,
+# speed-peak glide angle, the waypoint missions dived and level); then the current FMU flies every case of the batch studies and of the
+# seed-difference runs again, the waypoint study's check cases (waypoints::CHECK_CASES) again, and optimises the lowest-power case of each strategy again in full,
 # and every fresh row must be its committed row byte for byte (a physics constant changed moves
 # the last digits of some row). Then: scenarios/wing-cases.yaml must match the plant's trims, and
 # the runner's `optimize` command on one case is checked from its optimum.csv.

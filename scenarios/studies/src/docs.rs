@@ -11,7 +11,7 @@ pub const README_END: &str = "<!-- end of the generated trade studies -->";
 
 /// The heading of the report's section on how fast the run was: machine-dependent, left out of
 /// the comparison.
-pub const SPEED_HEADING: &str = "## 7. Speed of this run";
+pub const SPEED_HEADING: &str = "## 8. Speed of this run";
 
 /// The README with its generated section replaced by `section`.
 pub fn readme_with_section(readme: &str, section: &str) -> Result<String, String> {

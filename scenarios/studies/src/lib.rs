@@ -8,6 +8,7 @@ pub mod report;
 pub mod results;
 pub mod seeds;
 pub mod studies;
+pub mod waypoints;
 
 /// The runner's generic optimiser.
 pub use fmu_runner::optimize;

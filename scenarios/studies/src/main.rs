@@ -18,6 +18,7 @@ use std::process::ExitCode;
 use anyhow::{anyhow, Context, Result};
 use glider_studies::optimize::{Optimization, OptimizeObserver};
 use glider_studies::studies::{self, PowerRow};
+use glider_studies::waypoints;
 use glider_studies::{repo_root, report, run_scenario};
 
 struct Args {
@@ -140,23 +141,29 @@ fn real_main() -> Result<bool> {
     let sc = root.join("scenarios");
     match a.cmd.as_str() {
         "gen" => {
-            let text = studies::wing_yaml()?;
-            let path = sc.join("wing-cases.yaml");
-            if a.check {
-                let old = std::fs::read_to_string(&path).unwrap_or_default();
-                if old != text {
-                    eprintln!(
-                        "{} is out of date with the plant's trims: run `cargo run -p glider-studies -- gen`",
-                        path.display()
-                    );
-                    return Ok(false);
+            let mut ok = true;
+            for (file, text, source) in [
+                ("wing-cases.yaml", studies::wing_yaml()?, "the plant's trims"),
+                (waypoints::SCENARIO, waypoints::waypoint_yaml(), "scenarios/studies/src/waypoints.rs"),
+            ] {
+                let path = sc.join(file);
+                if a.check {
+                    let old = std::fs::read_to_string(&path).unwrap_or_default();
+                    if old != text {
+                        eprintln!(
+                            "{} is out of date with {source}: run `cargo run -p glider-studies -- gen`",
+                            path.display()
+                        );
+                        ok = false;
+                    } else {
+                        println!("{} is up to date", path.display());
+                    }
+                } else {
+                    std::fs::write(&path, text).with_context(|| format!("{}", path.display()))?;
+                    println!("wrote {}", path.display());
                 }
-                println!("{} is up to date", path.display());
-            } else {
-                std::fs::write(&path, text).with_context(|| format!("{}", path.display()))?;
-                println!("wrote {}", path.display());
             }
-            Ok(true)
+            Ok(ok)
         }
         "run" => run(&a, &sc),
         "check" => check(&a, &sc),
@@ -277,10 +284,24 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
     let crow = studies::current_rows(&cur);
     studies::current_plots(&crow, &plots)?;
     r.currents = crow;
-    r.wall = [("combined matrix", &comb), ("wing cases", &wing), ("sensor power", &sp), ("currents", &cur)]
-        .into_iter()
-        .map(|(study, run)| report::StudyWall { study: study.into(), cases: run.results.len(), wall_s: run.wall_s })
-        .collect();
+
+    // Waypoints in a cross current: the smoke run flies the check's cases.
+    let wp_yaml = sc.join(waypoints::SCENARIO);
+    let only = if a.smoke { Some(waypoint_check_cases(&wp_yaml)?) } else { None };
+    let wp = run_scenario(&wp_yaml, &out.join(waypoints::STEM), a.threads, only, waypoints::LABEL)?;
+    let wrows = waypoints::waypoint_rows(&wp);
+    waypoints::waypoint_plots(&wp, &wrows, &plots)?;
+    r.waypoints = wrows;
+    r.wall = [
+        ("combined matrix", &comb),
+        ("wing cases", &wing),
+        ("sensor power", &sp),
+        ("currents", &cur),
+        (waypoints::LABEL, &wp),
+    ]
+    .into_iter()
+    .map(|(study, run)| report::StudyWall { study: study.into(), cases: run.results.len(), wall_s: run.wall_s })
+    .collect();
 
     let text = r.markdown();
     std::fs::write(out.join("studies.md"), &text)?;
@@ -336,6 +357,22 @@ fn committed_docs_differences(report: &str, readme_section: &str) -> Result<Vec<
     Ok(out)
 }
 
+/// The indices of the waypoint study's cases that `check` (and the smoke run) fly again: every
+/// case named in [`waypoints::CHECK_CASES`]; an error if one of those names is not in the plan.
+fn waypoint_check_cases(scenario: &Path) -> Result<Vec<usize>> {
+    let plan = fmu_runner::scenario::Plan::from_yaml_file(scenario).map_err(|e| anyhow!("{e}"))?;
+    let mut only = Vec::new();
+    for name in waypoints::CHECK_CASES {
+        let found: Vec<usize> =
+            plan.cases.iter().filter(|c| c.name.as_deref() == Some(name)).map(|c| c.index).collect();
+        if found.is_empty() {
+            return Err(anyhow!("{}: no case named {name} (waypoints::CHECK_CASES)", scenario.display()));
+        }
+        only.extend(found);
+    }
+    Ok(only)
+}
+
 /// Each strategy's best known settings at the lowest power (the envelope's first point and the
 /// optimum it was priced from): the settings seed 000's choices are flown at, one at a time.
 fn seed_difference_settings(r: &report::Report) -> Option<(f64, [f64; 4], [f64; 4])> {
@@ -380,6 +417,8 @@ fn commit_results(r: &report::Report, out: &Path) -> Result<()> {
         commit_table(&out.join(stem).join("summary.csv"), &dir.join(format!("{stem}.csv")))?;
     }
     commit_table(&out.join("seed-differences/out/summary.csv"), &dir.join(format!("{SEED_DIFFERENCES}.csv")))?;
+    let stem = waypoints::STEM;
+    commit_table(&out.join(stem).join("summary.csv"), &dir.join(format!("{stem}.csv")))?;
     for (name, _) in OPTIMISATIONS {
         for table in ["optimum", "summary"] {
             commit_table(
@@ -431,6 +470,21 @@ fn check(a: &Args, sc: &Path) -> Result<bool> {
                 &run.out.join("summary.csv"),
             )?);
         }
+        // The waypoint study: every strategy and correction of the check's currents.
+        let wp_yaml = sc.join(waypoints::SCENARIO);
+        let wp = run_scenario(
+            &wp_yaml,
+            &out.join(waypoints::STEM),
+            a.threads,
+            Some(waypoint_check_cases(&wp_yaml)?),
+            waypoints::LABEL,
+        )?;
+        cases += wp.results.len();
+        failures.extend(file_differences(
+            &format!("{RESULTS_DIR}/{}.csv", waypoints::STEM),
+            &dir.join(format!("{}.csv", waypoints::STEM)),
+            &wp.out.join("summary.csv"),
+        )?);
         if let Some((p, xc, xh)) = seed_difference_settings(&committed) {
             let sd_dir = out.join("seed-differences");
             let yaml = write_seed_difference_scenario(&sd_dir, p, xc, xh, &mut committed)?;

@@ -24,14 +24,18 @@ pub struct Series {
     pub markers: bool,
     /// Dashed look (drawn with markers only and a thinner line).
     pub thin: bool,
+    /// Drawn as a dashed line.
+    pub dashed: bool,
+    /// The palette's colour of this index (default: the series' own index).
+    pub color: Option<usize>,
 }
 
 impl Series {
     pub fn line(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Series { name: name.into(), points, markers: false, thin: false }
+        Series { name: name.into(), points, markers: false, thin: false, dashed: false, color: None }
     }
     pub fn marked(name: impl Into<String>, points: Vec<(f64, f64)>) -> Self {
-        Series { name: name.into(), points, markers: true, thin: false }
+        Series { name: name.into(), points, markers: true, thin: false, dashed: false, color: None }
     }
 }
 
@@ -94,14 +98,10 @@ where
         .draw()
         .map_err(|e| anyhow!("{e:?}"))?;
     for (i, s) in c.series.iter().enumerate() {
-        let color = Palette99::pick(i).to_rgba();
+        let color = Palette99::pick(s.color.unwrap_or(i)).to_rgba();
         let width = if s.thin { 1 } else { 2 };
         let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
-        chart
-            .draw_series(LineSeries::new(pts.clone(), color.stroke_width(width)))
-            .map_err(|e| anyhow!("{e:?}"))?
-            .label(s.name.clone())
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2)));
+        draw_polyline(&mut chart, s, pts.clone(), color.stroke_width(width))?;
         if s.markers {
             chart.draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.filled()))).map_err(|e| anyhow!("{e:?}"))?;
         }
@@ -117,6 +117,139 @@ where
             .map_err(|e| anyhow!("{e:?}"))?;
     }
     root.present().map_err(|e| anyhow!("{e:?}"))?;
+    Ok(())
+}
+
+type Chart<'a, DB> =
+    ChartContext<'a, DB, Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>>;
+
+/// Draws one series' line, solid or dashed, with its legend entry.
+fn draw_polyline<'a, DB: DrawingBackend + 'a>(
+    chart: &mut Chart<'a, DB>,
+    s: &Series,
+    pts: Vec<(f64, f64)>,
+    style: ShapeStyle,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let entry = if s.dashed {
+        chart.draw_series(DashedLineSeries::new(pts, 8, 5, style)).map_err(|e| anyhow!("{e:?}"))?
+    } else {
+        chart.draw_series(LineSeries::new(pts, style)).map_err(|e| anyhow!("{e:?}"))?
+    };
+    let dashed = s.dashed;
+    entry.label(s.name.clone()).legend(move |(x, y)| {
+        // a dashed entry: two short strokes
+        let segs: Vec<(i32, i32)> = if dashed { vec![(x, y), (x + 7, y)] } else { vec![(x, y), (x + 20, y)] };
+        let more: Vec<(i32, i32)> = if dashed { vec![(x + 12, y), (x + 20, y)] } else { vec![] };
+        EmptyElement::at((x, y)) + PathElement::new(segs, style) + PathElement::new(more, style)
+    });
+    Ok(())
+}
+
+/// A plan view: tracks over ground (x east, y north, metres, equal scales) and the waypoints
+/// with their acceptance circles.
+pub struct PlanView<'a> {
+    pub title: &'a str,
+    /// (east, north) points per track.
+    pub tracks: Vec<Series>,
+    /// (east, north) of each waypoint, in route order.
+    pub waypoints: Vec<(f64, f64)>,
+    pub radius_m: f64,
+}
+
+/// The square (east, north) ranges, km, that hold every point and circle with a margin.
+fn plan_bounds(v: &PlanView) -> ((f64, f64), (f64, f64)) {
+    let mut e = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut n = (f64::INFINITY, f64::NEG_INFINITY);
+    let pts = v.tracks.iter().flat_map(|t| t.points.iter().copied());
+    let circles =
+        v.waypoints.iter().flat_map(|&(x, y)| [(x - v.radius_m, y - v.radius_m), (x + v.radius_m, y + v.radius_m)]);
+    for (x, y) in pts.chain(circles).filter(|p| p.0.is_finite() && p.1.is_finite()) {
+        e = (e.0.min(x), e.1.max(x));
+        n = (n.0.min(y), n.1.max(y));
+    }
+    if !e.0.is_finite() {
+        return ((-1.0, 1.0), (-1.0, 1.0));
+    }
+    let half = 0.55 * (e.1 - e.0).max(n.1 - n.0).max(1.0) / 1000.0;
+    let (ce, cn) = ((e.0 + e.1) / 2000.0, (n.0 + n.1) / 2000.0);
+    ((ce - half, ce + half), (cn - half, cn + half))
+}
+
+fn draw_plan<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, v: &PlanView) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(|e| anyhow!("{e:?}"))?;
+    let ((e0, e1), (n0, n1)) = plan_bounds(v);
+    let (plot, legend_area) = root.split_horizontally(root.dim_in_pixel().1);
+    let mut chart = ChartBuilder::on(&plot)
+        .caption(v.title, ("sans-serif", 15))
+        .margin(14)
+        .x_label_area_size(44)
+        .y_label_area_size(56)
+        .build_cartesian_2d(e0..e1, n0..n1)
+        .map_err(|e| anyhow!("{e:?}"))?;
+    chart
+        .configure_mesh()
+        .x_desc("east (km)")
+        .y_desc("north (km)")
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 16))
+        .draw()
+        .map_err(|e| anyhow!("{e:?}"))?;
+    let km = |p: &(f64, f64)| (p.0 / 1000.0, p.1 / 1000.0);
+    for (k, w) in v.waypoints.iter().enumerate() {
+        let circle: Vec<(f64, f64)> = (0..=72)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::TAU / 72.0;
+                km(&(w.0 + v.radius_m * a.cos(), w.1 + v.radius_m * a.sin()))
+            })
+            .collect();
+        chart.draw_series(LineSeries::new(circle, BLACK.stroke_width(1))).map_err(|e| anyhow!("{e:?}"))?;
+        let c = km(w);
+        chart.draw_series([Cross::new(c, 5, BLACK.stroke_width(2))]).map_err(|e| anyhow!("{e:?}"))?;
+        chart
+            .draw_series([Text::new(format!("{}", k + 1), (c.0 + 0.04 * (e1 - e0), c.1), ("sans-serif", 15))])
+            .map_err(|e| anyhow!("{e:?}"))?;
+    }
+    for (i, s) in v.tracks.iter().enumerate() {
+        let color = Palette99::pick(s.color.unwrap_or(i)).to_rgba();
+        let pts: Vec<(f64, f64)> = s.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite()).map(km).collect();
+        draw_polyline(&mut chart, s, pts, color.stroke_width(if s.dashed { 1 } else { 2 }))?;
+    }
+    // the legend beside the square plot
+    for (i, s) in v.tracks.iter().enumerate() {
+        let color = Palette99::pick(s.color.unwrap_or(i)).to_rgba();
+        let y = 40 + 22 * i as i32;
+        let style = color.stroke_width(2);
+        if s.dashed {
+            legend_area.draw(&PathElement::new(vec![(10, y), (17, y)], style)).map_err(|e| anyhow!("{e:?}"))?;
+            legend_area.draw(&PathElement::new(vec![(23, y), (30, y)], style)).map_err(|e| anyhow!("{e:?}"))?;
+        } else {
+            legend_area.draw(&PathElement::new(vec![(10, y), (30, y)], style)).map_err(|e| anyhow!("{e:?}"))?;
+        }
+        legend_area.draw(&Text::new(s.name.clone(), (38, y - 7), ("sans-serif", 14))).map_err(|e| anyhow!("{e:?}"))?;
+    }
+    root.present().map_err(|e| anyhow!("{e:?}"))?;
+    Ok(())
+}
+
+/// Writes `<stem>.png` and `<stem>.svg` of a plan view.
+pub fn plan_view(stem: &Path, v: &PlanView) -> Result<()> {
+    register_font();
+    let png = stem.with_extension("png");
+    let svg = stem.with_extension("svg");
+    {
+        let root = BitMapBackend::new(&png, (1240, 860)).into_drawing_area();
+        draw_plan(&root, v).map_err(|e| anyhow!("{}: {e}", png.display()))?;
+    }
+    {
+        let root = SVGBackend::new(&svg, (1240, 860)).into_drawing_area();
+        draw_plan(&root, v).map_err(|e| anyhow!("{}: {e}", svg.display()))?;
+    }
     Ok(())
 }
 

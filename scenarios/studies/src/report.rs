@@ -3,8 +3,10 @@ use std::fmt::Write as _;
 
 use serde::{Deserialize, Serialize};
 
+use crate::docs::SPEED_HEADING;
 use crate::seeds::*;
 use crate::studies::{crossings, crossover, peak_angle, CurrentRow, DiffRow, PowerRow, WingRow, SEED_VARIANTS};
+use crate::waypoints::{self, WaypointRow};
 use crate::Run;
 
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
@@ -185,6 +187,9 @@ pub struct Report {
     pub optima: Vec<OptRow>,
     pub optimizer_speed: Vec<OptimizerSpeed>,
     pub currents: Vec<CurrentRow>,
+    /// Waypoints in a cross current, one row a case.
+    #[serde(default)]
+    pub waypoints: Vec<WaypointRow>,
     pub wall: Vec<StudyWall>,
 }
 
@@ -323,9 +328,10 @@ impl Report {
             "The same run writes the result rows this report is made from to `scenarios/studies/results/`: each study's \
              `summary.csv` (no wall times), each optimisation's optima and the runs at them, and the derived report \
              (`report.yaml`, every number as the run gave it). The test command checks them in seconds with \
-             `glider-studies check` (stage `scripts/test.d/50-studies.sh`): this report's sections 1–6 and the README's \
+             `glider-studies check` (stage `scripts/test.d/50-studies.sh`): this report's sections 1–7 and the README's \
              trade-study section must be what the committed report gives, its key-number checks must pass, and the \
-             current FMU, flying every case of the batch studies and of the seed-difference runs again and optimising \
+             current FMU, flying every case of the batch studies and of the seed-difference runs again, the waypoint \
+             study's cases in still water, 0.1 m/s toward 090° and 0.3 m/s toward 180° again, and optimising \
              the lowest-power case of each strategy again in full, must give every committed row byte for byte. The \
              full run is the studies campaign (`scripts/campaign.d/studies.sh`), recorded in `docs/campaigns/studies.md`.\n"
         );
@@ -336,6 +342,7 @@ impl Report {
         self.optimiser_section(&mut s);
         self.currents_section(&mut s);
         self.combined_section(&mut s);
+        self.waypoints_section(&mut s);
         self.speed_section(&mut s);
         s
     }
@@ -752,9 +759,16 @@ impl Report {
         }
     }
 
+    /// Waypoints in a cross current.
+    fn waypoints_section(&self, s: &mut String) {
+        if !self.waypoints.is_empty() {
+            s.push_str(&waypoints::section(&self.waypoints));
+        }
+    }
+
     /// How fast the studies ran.
     fn speed_section(&self, s: &mut String) {
-        let _ = writeln!(s, "## 7. Speed of this run\n\n| study | cases | wall (s) | cases/s |\n|---|---|---|---|");
+        let _ = writeln!(s, "{SPEED_HEADING}\n\n| study | cases | wall (s) | cases/s |\n|---|---|---|---|");
         for w in &self.wall {
             let (n, k, t) = (&w.study, w.cases, w.wall_s);
             let _ = writeln!(s, "| {n} | {k} | {} | {} |", f(t, 2), f(k as f64 / t.max(1e-9), 1));
@@ -1267,6 +1281,7 @@ impl Report {
                 }
             }
         }
+        bad.extend(waypoints::checks(&self.waypoints));
         if let Some(c) = &self.combined {
             for w in [1, 5, 6] {
                 if c.failed_wing_cases.contains(&w) {

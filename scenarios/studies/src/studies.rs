@@ -358,6 +358,8 @@ pub fn power_plots(
                 points: pts.clone(),
                 markers: false,
                 thin: true,
+                dashed: false,
+                color: None,
             });
         }
     }
