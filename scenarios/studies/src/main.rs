@@ -2,7 +2,7 @@
 //! the seed comparisons, draws the plots and writes the findings report.
 //!
 //!   glider-studies gen [--check]            write (or check) scenarios/wing-cases.yaml
-//!   glider-studies run [--smoke] [--docs | --check-docs] [-o DIR] [-j N] [--only-combined]
+//!   glider-studies run [--smoke] [--docs | --check-docs] [-o DIR] [-j N] [--only-combined | --only-waypoints]
 //!   glider-studies check [-o DIR] [-j N]
 //!
 //! `--smoke` runs a reduced version of every study and checks its key numbers (exit 1 if one
@@ -28,6 +28,7 @@ struct Args {
     check_docs: bool,
     check: bool,
     only_combined: bool,
+    only_waypoints: bool,
     out: PathBuf,
     threads: usize,
 }
@@ -36,7 +37,7 @@ fn parse() -> Result<Args> {
     let mut it = std::env::args().skip(1);
     let cmd = it.next().ok_or_else(|| {
         anyhow!(
-            "usage: glider-studies gen [--check] | run [--smoke] [--docs | --check-docs] [--only-combined] [-o DIR] [-j N] | check [-o DIR] [-j N]"
+            "usage: glider-studies gen [--check] | run [--smoke] [--docs | --check-docs] [--only-combined | --only-waypoints] [-o DIR] [-j N] | check [-o DIR] [-j N]"
         )
     })?;
     let mut a = Args {
@@ -45,6 +46,7 @@ fn parse() -> Result<Args> {
         check_docs: false,
         check: false,
         only_combined: false,
+        only_waypoints: false,
         // the check's re-runs go beside a full run's folder, not into it
         out: repo_root().join(if cmd == "check" { "target/studies-check" } else { "target/studies" }),
         threads: 0,
@@ -57,6 +59,7 @@ fn parse() -> Result<Args> {
             "--check-docs" => a.check_docs = true,
             "--check" => a.check = true,
             "--only-combined" => a.only_combined = true,
+            "--only-waypoints" => a.only_waypoints = true,
             "-o" | "--out" => a.out = PathBuf::from(it.next().ok_or_else(|| anyhow!("-o needs a folder"))?),
             "-j" | "--threads" => {
                 let v = it.next().ok_or_else(|| anyhow!("-j needs a number"))?;
@@ -68,7 +71,12 @@ fn parse() -> Result<Args> {
     if a.docs && a.smoke {
         return Err(anyhow!("--docs writes the committed result rows of a full run: it goes without --smoke"));
     }
-    if a.check_docs && (a.smoke || a.docs || a.only_combined) {
+    if a.docs && (a.only_combined || a.only_waypoints) {
+        return Err(anyhow!(
+            "--docs writes every study's rows and documents: it goes without --only-combined and --only-waypoints"
+        ));
+    }
+    if a.check_docs && (a.smoke || a.docs || a.only_combined || a.only_waypoints) {
         return Err(anyhow!("--check-docs compares a full run: it goes without --smoke, --docs and --only-combined"));
     }
     Ok(a)
@@ -177,6 +185,17 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
     let plots = out.join("plots");
     std::fs::create_dir_all(&plots)?;
     let mut r = report::Report { smoke: a.smoke, ..Default::default() };
+    if a.only_waypoints {
+        // The waypoint study alone: its plots and its section of the report, to look at.
+        let wp = run_waypoints(a, sc, out, &plots)?;
+        let path = out.join("waypoints.md");
+        std::fs::write(&path, waypoints::section(&wp))?;
+        for f in waypoints::checks(&wp) {
+            eprintln!("CHECK FAILED: {f}");
+        }
+        eprintln!("{} written, plots in {}", path.display(), plots.display());
+        return Ok(true);
+    }
 
     // Combined matrix (the README's main job): full in a normal run, a slice in the smoke run.
     let comb_plan_len = 180;
@@ -285,12 +304,7 @@ fn run(a: &Args, sc: &Path) -> Result<bool> {
     studies::current_plots(&crow, &plots)?;
     r.currents = crow;
 
-    // Waypoints in a cross current: the smoke run flies the check's cases.
-    let wp_yaml = sc.join(waypoints::SCENARIO);
-    let only = if a.smoke { Some(waypoint_check_cases(&wp_yaml)?) } else { None };
-    let wp = run_scenario(&wp_yaml, &out.join(waypoints::STEM), a.threads, only, waypoints::LABEL)?;
-    let wrows = waypoints::waypoint_rows(&wp);
-    waypoints::waypoint_plots(&wp, &wrows, &plots)?;
+    let (wrows, wp) = run_waypoints_rows(a, sc, out, &plots)?;
     r.waypoints = wrows;
     r.wall = [
         ("combined matrix", &comb),
@@ -355,6 +369,25 @@ fn committed_docs_differences(report: &str, readme_section: &str) -> Result<Vec<
         out.push("the committed documents are not what the model gives now: `cargo run --release -p glider-studies -- run --docs`".into());
     }
     Ok(out)
+}
+
+/// The waypoint study (the smoke run flies the check's cases only), its rows and plots.
+fn run_waypoints_rows(
+    a: &Args,
+    sc: &Path,
+    out: &Path,
+    plots: &Path,
+) -> Result<(Vec<waypoints::WaypointRow>, glider_studies::Run)> {
+    let wp_yaml = sc.join(waypoints::SCENARIO);
+    let only = if a.smoke { Some(waypoint_check_cases(&wp_yaml)?) } else { None };
+    let wp = run_scenario(&wp_yaml, &out.join(waypoints::STEM), a.threads, only, waypoints::LABEL)?;
+    let rows = waypoints::waypoint_rows(&wp);
+    waypoints::waypoint_plots(&wp, &rows, plots)?;
+    Ok((rows, wp))
+}
+
+fn run_waypoints(a: &Args, sc: &Path, out: &Path, plots: &Path) -> Result<Vec<waypoints::WaypointRow>> {
+    Ok(run_waypoints_rows(a, sc, out, plots)?.0)
 }
 
 /// The indices of the waypoint study's cases that `check` (and the smoke run) fly again: every

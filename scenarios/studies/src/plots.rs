@@ -141,8 +141,9 @@ where
     let dashed = s.dashed;
     entry.label(s.name.clone()).legend(move |(x, y)| {
         // a dashed entry: two short strokes
-        let segs: Vec<(i32, i32)> = if dashed { vec![(x, y), (x + 7, y)] } else { vec![(x, y), (x + 20, y)] };
-        let more: Vec<(i32, i32)> = if dashed { vec![(x + 12, y), (x + 20, y)] } else { vec![] };
+        // (the strokes are placed relative to the entry's anchor)
+        let segs: Vec<(i32, i32)> = if dashed { vec![(0, 0), (7, 0)] } else { vec![(0, 0), (20, 0)] };
+        let more: Vec<(i32, i32)> = if dashed { vec![(12, 0), (20, 0)] } else { vec![] };
         EmptyElement::at((x, y)) + PathElement::new(segs, style) + PathElement::new(more, style)
     });
     Ok(())

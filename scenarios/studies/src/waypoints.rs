@@ -182,11 +182,18 @@ pub fn failure_text(e: &str) -> String {
         let k = s.split_once("waypoint ").and_then(|(_, r)| number(r).parse::<usize>().ok());
         k.map_or("?".into(), |k| format!("{} of {}", k + 1, ROUTE_M.len()))
     };
+    let seconds = |s: &str| number(s).parse::<f64>().map_or("?".into(), |t| format!("{t:.0}"));
     if let Some(r) = after("the route makes no progress at t = ") {
-        return format!("no progress toward waypoint {} (failed at t = {} s)", waypoint(r), number(r));
+        let closest = r.split_once("came no closer than ").map_or("?".into(), |(_, c)| number(c));
+        let since = r.split_once(" m in the last ").map_or("?".into(), |(_, c)| number(c));
+        return format!(
+            "no progress toward waypoint {}: closest {closest} m, then none for {since} s (failed at t = {} s)",
+            waypoint(r),
+            seconds(r)
+        );
     }
     if let Some(r) = after("the route cannot be flown at t = ") {
-        return format!("current too strong: no headway toward waypoint {} (t = {} s)", waypoint(r), number(r));
+        return format!("current too strong: no headway toward waypoint {} (t = {} s)", waypoint(r), seconds(r));
     }
     e.chars().take(100).collect()
 }
@@ -490,44 +497,77 @@ fn findings(rows: &[WaypointRow]) -> String {
             f(off.time_s / 3600.0, 2)
         ));
     }
-    for mode in [1, 2] {
-        let (a, b) = (group(rows, 0.1, mode, true), group(rows, 0.1, mode, false));
-        let wm = |g: &[&WaypointRow]| mean(g.iter().filter(|r| r.completed).map(|r| r.worst_miss_m));
-        let ct = |g: &[&WaypointRow]| largest(g.iter().filter(|r| r.completed).map(|r| r.max_cross_track_m));
-        out.push(format!(
-            "Over the eight directions at 0.1 m/s the {} passes its waypoints {} m off on average with the correction and {} m \
-             without, its largest cross-track error {} m against {} m.",
-            mode_name(mode),
-            f(wm(&a), 0),
-            f(wm(&b), 0),
-            f(ct(&a), 0),
-            f(ct(&b), 0)
-        ));
-    }
-    for mode in [1, 2] {
-        let text = |c: bool| match speed_limit(rows, mode, c) {
-            (Some(v), Some((next, n))) => format!("every direction up to {v} m/s, {n} of 8 at {next} m/s"),
-            (Some(v), None) => format!("every direction up to {v} m/s, the fastest flown"),
-            (None, Some((next, n))) => format!("{n} of 8 directions already at {next} m/s"),
-            (None, None) => "no case".into(),
-        };
-        out.push(format!(
-            "The {} completes the box in {} with the correction, and in {} without.",
-            mode_name(mode),
-            text(true),
-            text(false)
-        ));
-    }
-    let still = |mode: i32| find("still", mode, true).map_or(f64::NAN, |r| r.energy_j / 1000.0);
+    let wm =
+        |mode: i32, c: bool| mean(group(rows, 0.1, mode, c).iter().filter(|r| r.completed).map(|r| r.worst_miss_m));
     out.push(format!(
-        "In still water the box costs the CGSM {} kJ and the HGSM {} kJ: yo-yos of {} m between surfacings pump at every turn \
-         of the yo-yo, and a GPS fix comes only every {} yo-yos, so the HGSM's dead reckoning runs longer between fixes.",
-        f(still(1), 1),
-        f(still(2), 1),
-        DIVE_DEPTH_M - HGSM_TOP_DEPTH_M,
+        "Over the eight directions at 0.1 m/s the correction brings the mean worst miss from {} to {} m for the CGSM and from \
+         {} to {} m for the HGSM, whose dead reckoning runs {} yo-yos between fixes.",
+        f(wm(1, false), 0),
+        f(wm(1, true), 0),
+        f(wm(2, false), 0),
+        f(wm(2, true), 0),
         HGSM_YOYOS
     ));
+    let limit = |mode: i32, c: bool| match speed_limit(rows, mode, c) {
+        (Some(v), Some((next, n))) => format!("up to {v} m/s ({n} of 8 at {next} m/s)"),
+        (Some(v), None) => format!("up to {v} m/s, the fastest flown"),
+        (None, Some((next, n))) => format!("at no speed ({n} of 8 at {next} m/s)"),
+        (None, None) => "at no speed".into(),
+    };
+    out.push(format!(
+        "Every direction completes the box {} for the CGSM and {} for the HGSM with the correction, {} and {} without it.",
+        limit(1, true),
+        limit(2, true),
+        limit(1, false),
+        limit(2, false)
+    ));
+    let at_stop: Vec<&WaypointRow> =
+        rows.iter().filter(|r| r.outcome.starts_with("not completed by the stop time")).collect();
+    let closest = |r: &WaypointRow| -> f64 {
+        r.outcome
+            .split_once("closest ")
+            .and_then(|(_, c)| c.split(' ').next())
+            .and_then(|c| c.parse().ok())
+            .unwrap_or(f64::NAN)
+    };
+    let passed_by: Vec<&WaypointRow> =
+        rows.iter().filter(|r| r.outcome.starts_with("no progress") && closest(r) < ACCEPTANCE_RADIUS_M).collect();
+    if !at_stop.is_empty() || !passed_by.is_empty() {
+        out.push(format!(
+            "Of the cases not completed, {} are still under way at the stop time (at {} m/s), and {} fail the plant's patience \
+             check on a waypoint they had come within {} m of: the current carried them across it before a fix, their dead \
+             reckoning did not count it reached, and the check counts progress only below that closest true approach \
+             (docs/physics.md §18), which no later approach can beat, so the clock runs out on the way back.",
+            at_stop.len(),
+            join_speeds(&at_stop),
+            passed_by.len(),
+            f(largest(passed_by.iter().map(|r| closest(r))), 0)
+        ));
+    }
+    let still = |mode: i32| find("still", mode, true);
+    let kj = |r: Option<&WaypointRow>| r.map_or(f64::NAN, |r| r.energy_j / 1000.0);
+    // the energy of one CGSM cycle: still water against 0.05 m/s toward 000, one fix (cycle) apart
+    let step = match (still(1), find(&case_name(0.05, 0.0), 1, true)) {
+        (Some(a), Some(b)) if b.fixes - a.fixes == 1.0 => (b.energy_j - a.energy_j) / 1000.0,
+        _ => f64::NAN,
+    };
+    out.push(format!(
+        "In still water the box costs the CGSM {} kJ and the HGSM {} kJ (yo-yos of {} m pump at every turn); the energy moves in \
+         steps of a cycle (about {} kJ for the CGSM), since a mission ends at a surfacing.",
+        f(kj(still(1)), 1),
+        f(kj(still(2)), 1),
+        DIVE_DEPTH_M - HGSM_TOP_DEPTH_M,
+        f(step, 0)
+    ));
     out.join(" ") + "\n"
+}
+
+/// The distinct speeds of some rows, "0.2, 0.3".
+fn join_speeds(rows: &[&WaypointRow]) -> String {
+    let mut v: Vec<f64> = rows.iter().map(|r| r.speed_m_s).collect();
+    v.sort_by(f64::total_cmp);
+    v.dedup();
+    v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", ")
 }
 
 /// The study's key numbers: every completed case is a real flight (it reached its depth, its
@@ -629,7 +669,13 @@ mod tests {
             case("v0.30-d090", CaseStatus::Passed, "stop_time", &FLOWN, None),
             // the FMU ended it, but not with the mission complete
             case("v0.30-d090", CaseStatus::Passed, "terminated by the FMU", &at_stop, None),
-            case("v0.30-d090", CaseStatus::Failed, "failed", &[], Some("fmi2DoStep: the route makes no progress at t = 15688.3 s: waypoint 0 (counted from 0) came no closer than 6 m")),
+            case(
+                "v0.30-d090",
+                CaseStatus::Failed,
+                "failed",
+                &[],
+                Some("fmi2DoStep: the route makes no progress at t = 15688.343423175877 s: waypoint 0 (counted from 0) came no closer than 6 m in the last 10803 s (nav.patience = 10800 s"),
+            ),
         ];
         for c in &unfinished {
             let r = waypoint_row(c);
@@ -650,7 +696,10 @@ mod tests {
         let r = waypoint_row(&unfinished[0]);
         assert_eq!(r.outcome, "not completed by the stop time (150000 s): 3 of 4 waypoints");
         let r = waypoint_row(&unfinished[3]);
-        assert_eq!(r.outcome, "no progress toward waypoint 1 of 4 (failed at t = 15688.3 s)");
+        assert_eq!(
+            r.outcome,
+            "no progress toward waypoint 1 of 4: closest 6 m, then none for 10803 s (failed at t = 15688 s)"
+        );
         let too_strong = "the route cannot be flown at t = 2693 s: the current estimated at the GPS fix (north +0.000, east -0.603 m/s) leaves no headway toward waypoint 0 (counted from 0; course 90°)";
         assert_eq!(failure_text(too_strong), "current too strong: no headway toward waypoint 1 of 4 (t = 2693 s)");
     }
