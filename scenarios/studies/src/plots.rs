@@ -101,7 +101,7 @@ where
         let color = Palette99::pick(s.color.unwrap_or(i)).to_rgba();
         let width = if s.thin { 1 } else { 2 };
         let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()).collect();
-        draw_polyline(&mut chart, s, pts.clone(), color.stroke_width(width))?;
+        draw_polyline(&mut chart, s, pts.clone(), color.stroke_width(width), color.stroke_width(2))?;
         if s.markers {
             chart.draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.filled()))).map_err(|e| anyhow!("{e:?}"))?;
         }
@@ -129,6 +129,7 @@ fn draw_polyline<'a, DB: DrawingBackend + 'a>(
     s: &Series,
     pts: Vec<(f64, f64)>,
     style: ShapeStyle,
+    legend_style: ShapeStyle,
 ) -> Result<()>
 where
     DB::ErrorType: 'static,
@@ -138,14 +139,17 @@ where
     } else {
         chart.draw_series(LineSeries::new(pts, style)).map_err(|e| anyhow!("{e:?}"))?
     };
-    let dashed = s.dashed;
-    entry.label(s.name.clone()).legend(move |(x, y)| {
-        // a dashed entry: two short strokes
-        // (the strokes are placed relative to the entry's anchor)
-        let segs: Vec<(i32, i32)> = if dashed { vec![(0, 0), (7, 0)] } else { vec![(0, 0), (20, 0)] };
-        let more: Vec<(i32, i32)> = if dashed { vec![(12, 0), (20, 0)] } else { vec![] };
-        EmptyElement::at((x, y)) + PathElement::new(segs, style) + PathElement::new(more, style)
-    });
+    let entry = entry.label(s.name.clone());
+    if s.dashed {
+        // two short strokes, placed relative to the entry's anchor
+        entry.legend(move |(x, y)| {
+            EmptyElement::at((x, y))
+                + PathElement::new(vec![(0, 0), (7, 0)], legend_style)
+                + PathElement::new(vec![(12, 0), (20, 0)], legend_style)
+        });
+    } else {
+        entry.legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], legend_style));
+    }
     Ok(())
 }
 
@@ -219,7 +223,7 @@ where
     for (i, s) in v.tracks.iter().enumerate() {
         let color = Palette99::pick(s.color.unwrap_or(i)).to_rgba();
         let pts: Vec<(f64, f64)> = s.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite()).map(km).collect();
-        draw_polyline(&mut chart, s, pts, color.stroke_width(if s.dashed { 1 } else { 2 }))?;
+        draw_polyline(&mut chart, s, pts, color.stroke_width(if s.dashed { 1 } else { 2 }), color.stroke_width(2))?;
     }
     // the legend beside the square plot
     for (i, s) in v.tracks.iter().enumerate() {
