@@ -736,6 +736,11 @@ const PLANT: &[Field] = &[
     f("current estimate east", F64, Acts("route", Real(|c| c + 0.05))),
     f("last fix time", F64, Acts("route", Real(|t| t - 100.0))),
     f("worst miss", F64, Acts("route", Real(|m| m + 10.0))),
+    // where the interval's water speed is measured from, and that speed: read at the next fix,
+    // which the route scenario's run after the save does not reach
+    f("last known north", F64, Inert("read at the next GPS fix only (the water speed), after the scenario's run")),
+    f("last known east", F64, Inert("read at the next GPS fix only (the water speed), after the scenario's run")),
+    f("water speed", F64, Inert("written at each fix, read only in the message of a current too strong")),
     // the last inputs the plant stepped with
     f("input movable mass", F64, Acts("guided dive", Real(|v| v + 0.01))),
     f("input buoyancy", F64, Acts("guided dive", Real(bump))),

@@ -283,6 +283,7 @@ impl AutopilotSlave {
         // the start position is known
         self.dr_m = [self.observed.x_m, self.observed.y_m];
         self.aps.last_fix_time_s = start_time_s;
+        self.aps.last_known_m = self.dr_m;
         self.controls = r.controls(&self.aps, &self.observed, self.dr_m);
         Ok(())
     }
@@ -468,7 +469,7 @@ fn route_failure(ap: &Autopilot, aps: &AutopilotState, dr_m: [f64; 2], t_s: f64)
             north_m_s: aps.current_estimate_m_s[0],
             east_m_s: aps.current_estimate_m_s[1],
             course_deg: course.to_degrees(),
-            speed_m_s: 0.5 * (ap.nav_speed_dive_m_s + ap.nav_speed_climb_m_s),
+            speed_m_s: aps.water_speed_m_s,
         });
     }
     let (waypoint, closest_m, since_s) = ap.route_stalled(aps, t_s)?;

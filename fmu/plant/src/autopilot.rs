@@ -206,10 +206,14 @@ pub struct AutopilotState {
     /// The last fix showed a current the vehicle cannot make headway against toward the active
     /// waypoint (with the current correction on).
     pub current_unstemmable: bool,
+    /// Where the vehicle was last known to be (the last fix, or the start), m, and its mean
+    /// horizontal speed through the water since the fix before (0 before the first), m/s.
+    pub last_known_m: [f64; 2],
+    pub water_speed_m_s: f64,
 }
 
 /// Reals of [`AutopilotState::reals`].
-pub const STATE_REALS: usize = 19;
+pub const STATE_REALS: usize = 22;
 /// Reals of [`AutopilotState::leg_reals`].
 pub const STATE_LEG_REALS: usize = 3 * CYCLE_KINDS;
 /// Integers of [`AutopilotState::integers`].
@@ -243,6 +247,9 @@ impl AutopilotState {
             self.current_estimate_m_s[1],
             self.last_fix_time_s,
             self.worst_miss_m,
+            self.last_known_m[0],
+            self.last_known_m[1],
+            self.water_speed_m_s,
         ]
     }
 
@@ -320,6 +327,8 @@ impl AutopilotState {
             current_estimate_m_s: [r[15], r[16]],
             last_fix_time_s: r[17],
             worst_miss_m: r[18],
+            last_known_m: [r[19], r[20]],
+            water_speed_m_s: r[21],
             fix_count: u32::try_from(iv[8 + CYCLE_KINDS]).ok()?,
             current_unstemmable: iv[9 + CYCLE_KINDS] != 0,
         })
@@ -436,12 +445,12 @@ impl Autopilot {
     }
 
     /// The speed the vehicle makes toward the active waypoint from its own position `p` through
-    /// the estimated current, steering the ferry heading (at the mean of the dive's and climb's
-    /// horizontal speeds), m/s; the course to it, rad.
+    /// the estimated current, steering the ferry heading at the mean horizontal speed through the
+    /// water it made since the fix before (surface time, turns and yo-yos included), m/s; the
+    /// course to it, rad.
     pub fn progress_toward_waypoint(&self, aps: &AutopilotState, p: [f64; 2]) -> (f64, f64) {
         let course = self.route.guidance(aps.waypoint as usize, p).bearing_rad;
-        let speed = 0.5 * (self.nav_speed_dive_m_s + self.nav_speed_climb_m_s);
-        (crate::navigation::progress_speed_m_s(course, aps.current_estimate_m_s, speed), course)
+        (crate::navigation::progress_speed_m_s(course, aps.current_estimate_m_s, aps.water_speed_m_s), course)
     }
 
     /// The GPS fix at the end of the acquisition (docs/physics.md §18): the true position off by
@@ -452,14 +461,12 @@ impl Autopilot {
         let e = crate::navigation::fix_error_m(&self.route.gps, aps.fix_count);
         let fix = [s.x_m + e[0], s.y_m + e[1]];
         let interval_s = time_s - aps.last_fix_time_s;
+        let (dr, used) = ([s.dr_north_m, s.dr_east_m], self.current_used_m_s(aps));
         if interval_s > 0.0 {
-            aps.current_estimate_m_s = crate::navigation::current_estimate_m_s(
-                self.current_used_m_s(aps),
-                fix,
-                [s.dr_north_m, s.dr_east_m],
-                interval_s,
-            );
+            aps.current_estimate_m_s = crate::navigation::current_estimate_m_s(used, fix, dr, interval_s);
+            aps.water_speed_m_s = crate::navigation::water_speed_m_s(dr, aps.last_known_m, used, interval_s);
         }
+        aps.last_known_m = fix;
         s.dr_north_m = fix[0];
         s.dr_east_m = fix[1];
         aps.last_fix_time_s = time_s;
@@ -681,7 +688,9 @@ impl Autopilot {
                 aps.waypoint_best_m = f64::INFINITY;
                 aps.waypoint_best_time_s = time_s;
             } else {
-                let d = self.route.guidance(aps.waypoint as usize, p).distance_m;
+                // progress by its own position: a true approach it could not know of (carried
+                // across the waypoint before a fix) must not stand as a record it cannot beat
+                let d = self.route.guidance(aps.waypoint as usize, own).distance_m;
                 if d < aps.waypoint_best_m - crate::navigation::PROGRESS_M {
                     aps.waypoint_best_m = d;
                     aps.waypoint_best_time_s = time_s;
@@ -849,6 +858,8 @@ mod tests {
             fix_count: 27,
             worst_miss_m: 29.0,
             current_unstemmable: true,
+            last_known_m: [30.0, 31.0],
+            water_speed_m_s: 32.0,
         };
         assert_eq!(AutopilotState::from_parts(&s.reals(), &s.leg_reals(), &s.integers()), Some(s));
         let mut bad = s.integers();

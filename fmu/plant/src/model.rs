@@ -281,8 +281,8 @@ pub enum SimError {
     /// The route made no progress: the vehicle came no closer to the active waypoint for longer
     /// than `nav.patience`.
     #[error(
-        "the route makes no progress at t = {time_s} s: waypoint {waypoint} (counted from 0) came no closer than \
-         {closest_m:.0} m in the last {since_s:.0} s (nav.patience = {patience_s} s, nav.acceptance_radius = \
+        "the route makes no progress at t = {time_s:.0} s: waypoint {waypoint} (counted from 0) came no closer, by \
+         the vehicle's own position, than {closest_m:.0} m in the last {since_s:.0} s (nav.patience = {patience_s} s, nav.acceptance_radius = \
          {radius_m} m): a current the vehicle cannot stem, or a turn it cannot make (docs/physics.md §18)"
     )]
     RouteStalled { time_s: f64, waypoint: u32, closest_m: f64, since_s: f64, patience_s: f64, radius_m: f64 },
@@ -291,8 +291,8 @@ pub enum SimError {
     #[error(
         "the route cannot be flown at t = {time_s:.0} s: the current estimated at the GPS fix (north {north_m_s:+.3}, \
          east {east_m_s:+.3} m/s) leaves no headway toward waypoint {waypoint} (counted from 0; course \
-         {course_deg:.0}°) at the vehicle's horizontal speed through the water of {speed_m_s:.3} m/s (docs/physics.md \
-         §18)"
+         {course_deg:.0}°) at the mean horizontal speed through the water it made since the fix before, \
+         {speed_m_s:.3} m/s (docs/physics.md §18)"
     )]
     CurrentTooStrong { time_s: f64, waypoint: u32, north_m_s: f64, east_m_s: f64, course_deg: f64, speed_m_s: f64 },
     /// `control.heading_hold` on a vehicle for which no heading loop could be designed.

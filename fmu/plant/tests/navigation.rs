@@ -309,3 +309,44 @@ fn a_route_given_both_ways_is_refused_naming_both() {
     let e = Glider::new(&cfg).map(|_| ()).unwrap_err().to_string();
     assert!(e.contains("nav.waypoints") && e.contains("heading loop"), "{e}");
 }
+
+/// A current that carries the vehicle past its first waypoint before its first fix, and that
+/// it cannot stem on the way back: Petrel-L's HGSM (three yo-yos between 100 and 200 m) in
+/// 0.2 m/s along the first leg passes 4 m from the waypoint, unknown to its dead reckoning. Its
+/// fixes then measure what it makes through the water over a whole interval, surface drift,
+/// turns and yo-yos included (0.19 m/s, not the trim's 0.50), and the fix that shows the current
+/// stronger ends the run with that reason, at 13 015 s. (Judged by the true closest approach, a
+/// record the vehicle could not know of and never beat, and the trim's speed, it used to run on
+/// until the patience failed it at 16 458 s.)
+#[test]
+fn a_current_that_carried_the_vehicle_past_its_waypoint_ends_the_run_at_the_fix_that_shows_it() {
+    use glider_plant::config::current::CurrentKind;
+    use glider_plant::model::AutopilotMode;
+    let box_m = [(3000.0, 0.0), (3000.0, 3000.0), (0.0, 3000.0), (0.0, 0.0)];
+    let mut cfg = route_mission(Preset::PetrelL, &box_m, 150.0);
+    cfg.autopilot.mode = AutopilotMode::Hgsm;
+    cfg.autopilot.hgsm_top_depth_m = 100.0;
+    cfg.autopilot.hgsm_yoyos = 3;
+    cfg.current.kind = CurrentKind::Uniform;
+    cfg.current.uniform_x_m_s = 0.2;
+    let mut g = Glider::new(&cfg).unwrap();
+    let (mut passed_at, mut first_fix) = (None, None);
+    let err = loop {
+        match g.step(30.0, &Inputs::default()) {
+            Ok(_) if g.time_s() < 150_000.0 => {}
+            Ok(_) => panic!("no failure by t = {}", g.time_s()),
+            Err(e) => break e.to_string(),
+        }
+        let o = g.outputs();
+        if passed_at.is_none() && (o.x_m - 3000.0).hypot(o.y_m) < 20.0 {
+            passed_at = Some(o.time_s);
+        }
+        if first_fix.is_none() && o.nav_fix_count > 0 {
+            first_fix = Some(o.time_s);
+        }
+    };
+    eprintln!("passed waypoint 0 at {passed_at:?} s, first fix {first_fix:?} s; {err}");
+    assert!(passed_at.unwrap() < first_fix.unwrap(), "the case no longer passes its waypoint before the first fix");
+    assert!(err.contains("cannot be flown") && err.contains("waypoint 0"), "{err}");
+    assert!(g.time_s() < 16_000.0, "the run ended at {} s", g.time_s());
+}

@@ -154,7 +154,7 @@ impl Glider {
                 north_m_s: a.current_estimate_m_s[0],
                 east_m_s: a.current_estimate_m_s[1],
                 course_deg: course.to_degrees(),
-                speed_m_s: 0.5 * (self.ap.nav_speed_dive_m_s + self.ap.nav_speed_climb_m_s),
+                speed_m_s: a.water_speed_m_s,
             });
         }
         if let Some((waypoint, closest_m, since_s)) = self.ap.route_stalled(&self.aps, time_s) {
