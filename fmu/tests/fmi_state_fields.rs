@@ -713,6 +713,7 @@ const PLANT: &[Field] = &[
     // the dead-reckoned position: the line of sight is steered from it
     f("dead-reckoned north", F64, Acts("route", Real(|x| x + 300.0))),
     f("dead-reckoned east", F64, Acts("route", Real(|y| y + 300.0))),
+    f("path through the water", F64, Inert("read at the next GPS fix only (the interval's mean speed), after the scenario's run")),
     // the autopilot's reals (autopilot::AutopilotState::reals)
     f("phase time", F64, Acts("hgsm surfacing", Real(|t| t + 30.0))),
     f("cycle start x", F64, Acts("cgsm", Real(|x| x + 10.0))),
@@ -738,8 +739,7 @@ const PLANT: &[Field] = &[
     f("worst miss", F64, Acts("route", Real(|m| m + 10.0))),
     // where the interval's water speed is measured from, and that speed: read at the next fix,
     // which the route scenario's run after the save does not reach
-    f("last known north", F64, Inert("read at the next GPS fix only (the water speed), after the scenario's run")),
-    f("last known east", F64, Inert("read at the next GPS fix only (the water speed), after the scenario's run")),
+    f("path at the last fix", F64, Inert("read at the next GPS fix only (the interval's mean speed), after the scenario's run")),
     f("water speed", F64, Inert("written at each fix, read only in the message of a current too strong")),
     // the last inputs the plant stepped with
     f("input movable mass", F64, Acts("guided dive", Real(|v| v + 0.01))),

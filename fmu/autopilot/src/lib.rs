@@ -194,7 +194,7 @@ impl Resolved {
     /// The plant's state as far as the autopilot's logic reads it from `o`: position, depth,
     /// pitch, engine, movable mass, and the energy (as one booked total), with the autopilot's
     /// own dead-reckoned position `dr_m`.
-    pub fn state(&self, o: &Observation, dr_m: [f64; 2]) -> State {
+    pub fn state(&self, o: &Observation, dr_m: [f64; 2], path_m: f64) -> State {
         State {
             x_m: o.x_m,
             y_m: o.y_m,
@@ -205,6 +205,7 @@ impl Resolved {
             pump_j: o.energy_j,
             dr_north_m: dr_m[0],
             dr_east_m: dr_m[1],
+            water_path_m: path_m,
             ..State::default()
         }
     }
@@ -213,7 +214,7 @@ impl Resolved {
     /// at `dr_m`.
     pub fn controls(&self, aps: &AutopilotState, o: &Observation, dr_m: [f64; 2]) -> Controls {
         let ap = &self.autopilot;
-        let s = self.state(o, dr_m);
+        let s = self.state(o, dr_m, 0.0);
         let c = ap.commands(aps, &self.plant, &s, &Inputs::default());
         let heading = c.heading.and_then(|h| Some(h.route_heading_rad(&h.leg?, &s)));
         let (pitch_hold, pitch_rad, movable_mass_m) = match c.shifter {
@@ -244,8 +245,9 @@ pub struct AutopilotSlave {
     pub last: Observation,
     pub last_time_s: f64,
     pub aps: AutopilotState,
-    /// The dead-reckoned position (north, east), m (docs/physics.md §18).
+    /// The dead-reckoned position (north, east) and the path through the water, m (docs/physics.md §18).
     pub dr_m: [f64; 2],
+    pub path_m: f64,
     pub controls: Controls,
     /// The resolution and the configuration it was made from (kept while that is unchanged).
     pub resolved: Option<(Config, Resolved)>,
@@ -261,6 +263,7 @@ impl AutopilotSlave {
             last_time_s: 0.0,
             aps: AutopilotState::default(),
             dr_m: [0.0; 2],
+            path_m: 0.0,
             controls: Controls::default(),
             resolved: None,
         }
@@ -283,7 +286,8 @@ impl AutopilotSlave {
         // the start position is known
         self.dr_m = [self.observed.x_m, self.observed.y_m];
         self.aps.last_fix_time_s = start_time_s;
-        self.aps.last_known_m = self.dr_m;
+        self.path_m = 0.0;
+        self.aps.path_at_fix_m = 0.0;
         self.controls = r.controls(&self.aps, &self.observed, self.dr_m);
         Ok(())
     }
@@ -325,9 +329,11 @@ impl Fmi2Slave for AutopilotSlave {
         }
         // the inputs of fmi2DoStep(t, h) are the plant at t: the sample is dated t
         let dt_s = t_s - self.last_time_s;
-        let old = r.state(&self.last, self.dr_m);
+        let old = r.state(&self.last, self.dr_m, self.path_m);
         self.dr_m = dead_reckon(self.dr_m, &self.last, &self.observed, ap.current_used_m_s(&self.aps), dt_s);
-        let mut now = r.state(&self.observed, self.dr_m);
+        let (w0, w1) = (self.last.water_m_s, self.observed.water_m_s);
+        self.path_m += 0.5 * (w0[0].hypot(w0[1]) + w1[0].hypot(w1[1])) * dt_s;
+        let mut now = r.state(&self.observed, self.dr_m, self.path_m);
         let was_stalled = self.aps.stalled;
         // the state edits of the logic (the surface hold, the release) are the plant's, on the
         // commands below; a GPS fix resets the dead-reckoned position
@@ -371,6 +377,7 @@ impl Fmi2Slave for AutopilotSlave {
             .into_iter()
             .chain(o(&self.last))
             .chain(self.dr_m)
+            .chain([self.path_m])
             .chain(self.aps.reals())
             .chain(self.aps.leg_reals());
         for v in reals {
@@ -383,7 +390,7 @@ impl Fmi2Slave for AutopilotSlave {
     }
     fn restore_state(&mut self, bytes: &[u8]) -> Result<(), String> {
         const N_OBSERVED: usize = 10;
-        const N_REALS: usize = 1 + N_OBSERVED + 2 + STATE_REALS + STATE_LEG_REALS;
+        const N_REALS: usize = 1 + N_OBSERVED + 3 + STATE_REALS + STATE_LEG_REALS;
         let want = 8 * N_REALS + 4 * STATE_INTEGERS;
         if bytes.len() != want {
             return Err(format!("the Autopilot state is {want} bytes, got {}", bytes.len()));
@@ -394,7 +401,7 @@ impl Fmi2Slave for AutopilotSlave {
             *v = i32::from_le_bytes(c.try_into().unwrap());
         }
         let (mut reals, mut legs) = ([0.0; STATE_REALS], [0.0; STATE_LEG_REALS]);
-        let at = 1 + N_OBSERVED + 2;
+        let at = 1 + N_OBSERVED + 3;
         reals.copy_from_slice(&f[at..at + STATE_REALS]);
         legs.copy_from_slice(&f[at + STATE_REALS..]);
         let aps =
@@ -412,6 +419,7 @@ impl Fmi2Slave for AutopilotSlave {
             water_m_s: [f[9], f[10]],
         };
         self.dr_m = [f[11], f[12]];
+        self.path_m = f[13];
         self.aps = aps;
         // parameters and inputs were restored first: a fresh instance resolves the mission now
         if self.resolved.is_none() {

@@ -206,14 +206,14 @@ pub struct AutopilotState {
     /// The last fix showed a current the vehicle cannot make headway against toward the active
     /// waypoint (with the current correction on).
     pub current_unstemmable: bool,
-    /// Where the vehicle was last known to be (the last fix, or the start), m, and its mean
-    /// horizontal speed through the water since the fix before (0 before the first), m/s.
-    pub last_known_m: [f64; 2],
+    /// The path through the water at the last fix (or the start), m, and the mean horizontal
+    /// speed through the water over the interval before it (0 before the first fix), m/s.
+    pub path_at_fix_m: f64,
     pub water_speed_m_s: f64,
 }
 
 /// Reals of [`AutopilotState::reals`].
-pub const STATE_REALS: usize = 22;
+pub const STATE_REALS: usize = 21;
 /// Reals of [`AutopilotState::leg_reals`].
 pub const STATE_LEG_REALS: usize = 3 * CYCLE_KINDS;
 /// Integers of [`AutopilotState::integers`].
@@ -247,8 +247,7 @@ impl AutopilotState {
             self.current_estimate_m_s[1],
             self.last_fix_time_s,
             self.worst_miss_m,
-            self.last_known_m[0],
-            self.last_known_m[1],
+            self.path_at_fix_m,
             self.water_speed_m_s,
         ]
     }
@@ -327,8 +326,8 @@ impl AutopilotState {
             current_estimate_m_s: [r[15], r[16]],
             last_fix_time_s: r[17],
             worst_miss_m: r[18],
-            last_known_m: [r[19], r[20]],
-            water_speed_m_s: r[21],
+            path_at_fix_m: r[19],
+            water_speed_m_s: r[20],
             fix_count: u32::try_from(iv[8 + CYCLE_KINDS]).ok()?,
             current_unstemmable: iv[9 + CYCLE_KINDS] != 0,
         })
@@ -446,8 +445,8 @@ impl Autopilot {
 
     /// The speed the vehicle makes toward the active waypoint from its own position `p` through
     /// the estimated current, steering the ferry heading at the mean horizontal speed through the
-    /// water it made since the fix before (surface time, turns and yo-yos included), m/s; the
-    /// course to it, rad.
+    /// water it made over the last interval between fixes (its path through the water over the
+    /// time: surface time and yo-yo turns included), m/s; the course to it, rad.
     pub fn progress_toward_waypoint(&self, aps: &AutopilotState, p: [f64; 2]) -> (f64, f64) {
         let course = self.route.guidance(aps.waypoint as usize, p).bearing_rad;
         (crate::navigation::progress_speed_m_s(course, aps.current_estimate_m_s, aps.water_speed_m_s), course)
@@ -464,9 +463,9 @@ impl Autopilot {
         let (dr, used) = ([s.dr_north_m, s.dr_east_m], self.current_used_m_s(aps));
         if interval_s > 0.0 {
             aps.current_estimate_m_s = crate::navigation::current_estimate_m_s(used, fix, dr, interval_s);
-            aps.water_speed_m_s = crate::navigation::water_speed_m_s(dr, aps.last_known_m, used, interval_s);
+            aps.water_speed_m_s = (s.water_path_m - aps.path_at_fix_m) / interval_s;
         }
-        aps.last_known_m = fix;
+        aps.path_at_fix_m = s.water_path_m;
         s.dr_north_m = fix[0];
         s.dr_east_m = fix[1];
         aps.last_fix_time_s = time_s;
@@ -858,8 +857,8 @@ mod tests {
             fix_count: 27,
             worst_miss_m: 29.0,
             current_unstemmable: true,
-            last_known_m: [30.0, 31.0],
-            water_speed_m_s: 32.0,
+            path_at_fix_m: 30.0,
+            water_speed_m_s: 31.0,
         };
         assert_eq!(AutopilotState::from_parts(&s.reals(), &s.leg_reals(), &s.integers()), Some(s));
         let mut bad = s.integers();

@@ -269,14 +269,6 @@ pub fn current_estimate_m_s(used_m_s: [f64; 2], fix_m: [f64; 2], dr_m: [f64; 2],
     [used_m_s[0] + (fix_m[0] - dr_m[0]) / interval_s, used_m_s[1] + (fix_m[1] - dr_m[1]) / interval_s]
 }
 
-/// The mean horizontal speed through the water over an interval, m/s: how far the dead
-/// reckoning `dr_m` went from where the interval began, `from_m`, less what the current it
-/// added, `used_m_s`, carried it, over the interval.
-pub fn water_speed_m_s(dr_m: [f64; 2], from_m: [f64; 2], used_m_s: [f64; 2], interval_s: f64) -> f64 {
-    let d = [dr_m[0] - from_m[0] - used_m_s[0] * interval_s, dr_m[1] - from_m[1] - used_m_s[1] * interval_s];
-    d[0].hypot(d[1]) / interval_s
-}
-
 pub fn distance(p: [f64; 2], q: [f64; 2]) -> f64 {
     (q[0] - p[0]).hypot(q[1] - p[1])
 }

@@ -834,7 +834,7 @@ fn with_nothing_lateral_the_lateral_states_stay_exactly_zero() {
         assert!(run.len() > 10, "{preset:?}: the mission ended after {} steps", run.len());
         for (k, (s, o)) in run.iter().enumerate() {
             let a = s.to_array();
-            let lateral = [&a[14..22], &a[23..]].concat();
+            let lateral = [&a[14..22], &a[23..24]].concat();
             assert!(lateral.iter().all(|x| *x == 0.0), "{preset:?}, step {k}: lateral states {lateral:?}");
             let outputs = [o.sideslip_rad, o.turn_rate_rad_s, o.side_force_n, o.current_y_m_s];
             assert!(outputs.iter().all(|x| *x == 0.0), "{preset:?}, step {k}: lateral outputs {outputs:?}");

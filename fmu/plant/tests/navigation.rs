@@ -310,16 +310,16 @@ fn a_route_given_both_ways_is_refused_naming_both() {
     assert!(e.contains("nav.waypoints") && e.contains("heading loop"), "{e}");
 }
 
-/// A current that carries the vehicle past its first waypoint before its first fix, and that
-/// it cannot stem on the way back: Petrel-L's HGSM (three yo-yos between 100 and 200 m) in
-/// 0.2 m/s along the first leg passes 4 m from the waypoint, unknown to its dead reckoning. Its
-/// fixes then measure what it makes through the water over a whole interval, surface drift,
-/// turns and yo-yos included (0.19 m/s, not the trim's 0.50), and the fix that shows the current
-/// stronger ends the run with that reason, at 13 015 s. (Judged by the true closest approach, a
-/// record the vehicle could not know of and never beat, and the trim's speed, it used to run on
-/// until the patience failed it at 16 458 s.)
+/// Progress is judged by the vehicle's own position, and headway against the current by the
+/// speed it made through the water: Petrel-L's HGSM (three yo-yos between 100 and 200 m) carried
+/// by 0.2 m/s along its first leg passes 4 m from the first waypoint before its first fix,
+/// unknown to its dead reckoning, and has to come back against the current. It makes headway:
+/// its mean speed through the water over an interval, surface time and yo-yo turns included, is
+/// more than the current, and it reaches the waypoint by its own position. (Judged by the true
+/// closest approach, a record it could not know of and never beat, the patience failed it at
+/// 16 458 s on the way back.)
 #[test]
-fn a_current_that_carried_the_vehicle_past_its_waypoint_ends_the_run_at_the_fix_that_shows_it() {
+fn a_vehicle_carried_past_its_waypoint_before_a_fix_comes_back_to_it() {
     use glider_plant::config::current::CurrentKind;
     use glider_plant::model::AutopilotMode;
     let box_m = [(3000.0, 0.0), (3000.0, 3000.0), (0.0, 3000.0), (0.0, 0.0)];
@@ -331,12 +331,9 @@ fn a_current_that_carried_the_vehicle_past_its_waypoint_ends_the_run_at_the_fix_
     cfg.current.uniform_x_m_s = 0.2;
     let mut g = Glider::new(&cfg).unwrap();
     let (mut passed_at, mut first_fix) = (None, None);
-    let err = loop {
-        match g.step(30.0, &Inputs::default()) {
-            Ok(_) if g.time_s() < 150_000.0 => {}
-            Ok(_) => panic!("no failure by t = {}", g.time_s()),
-            Err(e) => break e.to_string(),
-        }
+    while g.outputs().nav_active == 0 {
+        g.step(30.0, &Inputs::default()).unwrap_or_else(|e| panic!("t = {}: {e}", g.time_s()));
+        assert!(g.time_s() < 150_000.0, "waypoint 0 not reached by t = {}", g.time_s());
         let o = g.outputs();
         if passed_at.is_none() && (o.x_m - 3000.0).hypot(o.y_m) < 20.0 {
             passed_at = Some(o.time_s);
@@ -344,9 +341,9 @@ fn a_current_that_carried_the_vehicle_past_its_waypoint_ends_the_run_at_the_fix_
         if first_fix.is_none() && o.nav_fix_count > 0 {
             first_fix = Some(o.time_s);
         }
-    };
-    eprintln!("passed waypoint 0 at {passed_at:?} s, first fix {first_fix:?} s; {err}");
+    }
+    let o = g.outputs();
+    eprintln!("passed waypoint 0 at {passed_at:?} s, first fix {first_fix:?} s, reached it (by its own position) at {:.0} s, {} fixes", o.time_s, o.nav_fix_count);
     assert!(passed_at.unwrap() < first_fix.unwrap(), "the case no longer passes its waypoint before the first fix");
-    assert!(err.contains("cannot be flown") && err.contains("waypoint 0"), "{err}");
-    assert!(g.time_s() < 16_000.0, "the run ended at {} s", g.time_s());
+    assert!(o.time_s > 16_458.0, "reached at {} s: before the old failure, the case no longer tests it", o.time_s);
 }

@@ -184,10 +184,14 @@ pub fn failure_text(e: &str) -> String {
     };
     let seconds = |s: &str| number(s).parse::<f64>().map_or("?".into(), |t| format!("{t:.0}"));
     if let Some(r) = after("the route makes no progress at t = ") {
-        let closest = r.split_once("came no closer than ").map_or("?".into(), |(_, c)| number(c));
+        // "came no closer, by the vehicle's own position, than X m"
+        let closest = r
+            .split_once("came no closer")
+            .and_then(|(_, c)| c.split_once("than "))
+            .map_or("?".into(), |(_, c)| number(c));
         let since = r.split_once(" m in the last ").map_or("?".into(), |(_, c)| number(c));
         return format!(
-            "no progress toward waypoint {}: closest {closest} m, then none for {since} s (failed at t = {} s)",
+            "no progress toward waypoint {}: by its own position no closer than {closest} m for {since} s (failed at t = {} s)",
             waypoint(r),
             seconds(r)
         );
@@ -523,25 +527,20 @@ fn findings(rows: &[WaypointRow]) -> String {
     ));
     let at_stop: Vec<&WaypointRow> =
         rows.iter().filter(|r| r.outcome.starts_with("not completed by the stop time")).collect();
-    let closest = |r: &WaypointRow| -> f64 {
-        r.outcome
-            .split_once("closest ")
-            .and_then(|(_, c)| c.split(' ').next())
-            .and_then(|c| c.parse().ok())
-            .unwrap_or(f64::NAN)
-    };
-    let passed_by: Vec<&WaypointRow> =
-        rows.iter().filter(|r| r.outcome.starts_with("no progress") && closest(r) < ACCEPTANCE_RADIUS_M).collect();
-    if !at_stop.is_empty() || !passed_by.is_empty() {
+    let too_strong: Vec<&WaypointRow> = rows.iter().filter(|r| r.outcome.starts_with("current too strong")).collect();
+    let no_progress: Vec<&WaypointRow> = rows.iter().filter(|r| r.outcome.starts_with("no progress")).collect();
+    if !at_stop.is_empty() || !too_strong.is_empty() || !no_progress.is_empty() {
         out.push(format!(
-            "Of the cases not completed, {} are still under way at the stop time (at {} m/s), and {} fail the plant's patience \
-             check on a waypoint they had come within {} m of: the current carried them across it before a fix, their dead \
-             reckoning did not count it reached, and the check counts progress only below that closest true approach \
-             (docs/physics.md §18), which no later approach can beat, so the clock runs out on the way back.",
+            "Of the cases not completed, {} are still under way at the stop time (at {} m/s); {} end at the GPS fix that \
+             shows a current leaving no headway toward a waypoint at the mean speed through the water the vehicle made \
+             over the interval (at {} m/s); {} end by the patience, no progress by the vehicle's own position for 3 h \
+             (at {} m/s; docs/physics.md §18.1).",
             at_stop.len(),
             join_speeds(&at_stop),
-            passed_by.len(),
-            f(largest(passed_by.iter().map(|r| closest(r))), 0)
+            too_strong.len(),
+            join_speeds(&too_strong),
+            no_progress.len(),
+            join_speeds(&no_progress)
         ));
     }
     let still = |mode: i32| find("still", mode, true);
@@ -674,7 +673,7 @@ mod tests {
                 CaseStatus::Failed,
                 "failed",
                 &[],
-                Some("fmi2DoStep: the route makes no progress at t = 15688.343423175877 s: waypoint 0 (counted from 0) came no closer than 6 m in the last 10803 s (nav.patience = 10800 s"),
+                Some("fmi2DoStep: the route makes no progress at t = 15688 s: waypoint 0 (counted from 0) came no closer, by the vehicle's own position, than 6 m in the last 10803 s (nav.patience = 10800 s"),
             ),
         ];
         for c in &unfinished {
@@ -698,7 +697,7 @@ mod tests {
         let r = waypoint_row(&unfinished[3]);
         assert_eq!(
             r.outcome,
-            "no progress toward waypoint 1 of 4: closest 6 m, then none for 10803 s (failed at t = 15688 s)"
+            "no progress toward waypoint 1 of 4: by its own position no closer than 6 m for 10803 s (failed at t = 15688 s)"
         );
         let too_strong = "the route cannot be flown at t = 2693 s: the current estimated at the GPS fix (north +0.000, east -0.603 m/s) leaves no headway toward waypoint 0 (counted from 0; course 90°)";
         assert_eq!(failure_text(too_strong), "current too strong: no headway toward waypoint 1 of 4 (t = 2693 s)");

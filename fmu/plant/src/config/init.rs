@@ -81,7 +81,6 @@ pub fn initial_state(ini: &InitConfig, mode: AutopilotMode, m: &Mission, op: &Op
         cycle_start_x_m: s.x_m,
         cycle_heading_rad: s.psi_rad,
         waypoint_best_m: f64::INFINITY,
-        last_known_m: [s.x_m, s.y_m],
         ..Default::default()
     };
     (s, aps)

@@ -93,13 +93,16 @@ pub struct State {
     /// its velocity through the water and the current it estimates (docs/physics.md §18).
     pub dr_north_m: f64,
     pub dr_east_m: f64,
+    /// The horizontal path through the water, m: `∫ |(R v)_horizontal| dt`, what the vehicle
+    /// makes through the water (its mean speed between fixes, docs/physics.md §18.1).
+    pub water_path_m: f64,
 }
 
 /// Number of f64 values in a [`State`].
-pub const STATE_LEN: usize = 24;
-/// The components the step-size control measures: all but the dead-reckoned position, the
-/// vehicle's estimate of what `x, y` integrate, which nothing of the motion depends on but the
-/// route's guidance ([`crate::solver::control::error_norm`]).
+pub const STATE_LEN: usize = 25;
+/// The components the step-size control measures: all but the dead-reckoned position and the
+/// path through the water, the vehicle's estimates of what `x, y` integrate, which nothing of
+/// the motion depends on but the route's guidance ([`crate::solver::control::error_norm`]).
 pub const CONTROLLED_LEN: usize = 22;
 /// The vertical-plane components come first; the error norm is normalised by their number, so
 /// that lateral components at zero leave the step-size control as it was
@@ -113,7 +116,7 @@ pub const PLANAR_LEN: usize = 14;
 pub const RHS_READS: [usize; 15] = [1, 2, 3, 4, 5, 6, 7, 8, 15, 16, 17, 18, 19, 20, 21];
 /// The other components: pure integrals of the motion (the horizontal position and the energy
 /// accumulators), which grow along a mission while their rates stay bounded.
-pub const ACCUMULATORS: [usize; STATE_LEN - RHS_READS.len()] = [0, 9, 10, 11, 12, 13, 14, 22, 23];
+pub const ACCUMULATORS: [usize; STATE_LEN - RHS_READS.len()] = [0, 9, 10, 11, 12, 13, 14, 22, 23, 24];
 
 impl State {
     pub fn to_array(&self) -> [f64; STATE_LEN] {
@@ -142,6 +145,7 @@ impl State {
             self.rudder_rad,
             self.dr_north_m,
             self.dr_east_m,
+            self.water_path_m,
         ]
     }
     pub fn from_array(a: &[f64; STATE_LEN]) -> State {
@@ -170,6 +174,7 @@ impl State {
             rudder_rad: a[21],
             dr_north_m: a[22],
             dr_east_m: a[23],
+            water_path_m: a[24],
         }
     }
     /// `self + h * d` field by field.
@@ -713,6 +718,7 @@ impl Plant {
             d.z_m = ground[2] + c.cz_m_s;
             d.dr_north_m = ground[0] + cmd.current_estimate_m_s[0];
             d.dr_east_m = ground[1] + cmd.current_estimate_m_s[1];
+            d.water_path_m = ground[0].hypot(ground[1]);
             d.theta_rad = euler[1];
             d.phi_rad = euler[0];
             d.psi_rad = euler[2];

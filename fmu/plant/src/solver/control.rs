@@ -42,6 +42,7 @@ pub fn component_scales(engine_range: f64, roll_range: f64) -> [f64; STATE_LEN] 
         rudder_rad: 0.1,
         dr_north_m: 1.0,
         dr_east_m: 1.0,
+        water_path_m: 1.0,
     };
     s.to_array()
 }
