@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{5085538c-7c72-ecdb-9af7-45d1de530701}" description="Underwater glider in three dimensions (Leonard-Graver equations with a servo-positioned movable mass that also rolls the vehicle, a rudder, lateral hydrodynamics), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Glider" guid="{c6a50db2-abaa-7d35-87ca-074b833ca92d}" description="Underwater glider in three dimensions (Leonard-Graver equations with a servo-positioned movable mass that also rolls the vehicle, a rudder, lateral hydrodynamics), buoyancy engines (oil bladder, piston, water pump), depth-dependent sea water and hull compression, currents, built-in CGSM/HGSM autopilot and energy model. Default: Petrel-L, CGSM to 1000 m." author="glider-suite contributors" version="0.1.0" license="MIT OR Apache-2.0" generationTool="glider gen-model-description (fmi2-export)" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Glider" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="rad">
@@ -1580,7 +1580,7 @@
       <Real unit="m" min="0" start="500"/>
     </ScalarVariable>
     <!-- 352 -->
-    <ScalarVariable name="nav.patience" valueReference="1245" description="The longest the vehicle may go without coming closer to the active waypoint (by 1 m); then the step fails with fmi2Error, naming the waypoint (a current it cannot stem, a waypoint it circles)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="nav.patience" valueReference="1245" description="Route: at a GPS fix no closer (by 1 m) to the active waypoint than at a fix longer than this before, the step fails with fmi2Error, naming the waypoint (a current it cannot stem, a waypoint it circles)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" start="10800"/>
     </ScalarVariable>
     <!-- 353 -->

@@ -728,8 +728,8 @@ const PLANT: &[Field] = &[
     f("attitude charged", F64, Acts("paper booking, pump", Real(bump))),
     f("cycle start y", F64, Acts("cgsm heading east", Real(|y| y + 10.0))),
     f("cycle heading", F64, Acts("cgsm heading east", Real(|h| h - 0.3))),
-    // a closest distance of 0 m: every later step is no progress, and the patience runs out
-    f("waypoint closest", F64, Acts("route", Real(|_| 0.0))),
+    // the record a fix must beat: read at the next fix only
+    f("waypoint closest", F64, Inert("read at the next GPS fix only (the record it must beat), after the scenario's run")),
     // the time of the closest approach moved back past the patience: the next step fails
     f("waypoint closest time", F64, Acts("route", Real(|t| t - 20_000.0))),
     // a current estimate the dead reckoning adds and the ferry angle corrects for

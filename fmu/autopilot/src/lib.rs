@@ -480,7 +480,7 @@ fn route_failure(ap: &Autopilot, aps: &AutopilotState, dr_m: [f64; 2], t_s: f64)
             speed_m_s: aps.water_speed_m_s,
         });
     }
-    let (waypoint, closest_m, since_s) = ap.route_stalled(aps, t_s)?;
+    let (waypoint, closest_m, since_s) = ap.route_stalled(aps)?;
     Some(SimError::RouteStalled {
         time_s: t_s,
         waypoint,

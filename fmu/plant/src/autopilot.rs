@@ -422,10 +422,13 @@ impl Autopilot {
         }
     }
 
-    /// The route makes no progress at `time_s`: the vehicle has not come closer to the active
-    /// waypoint for longer than the route's patience (`None`: it has, or there is no route).
-    pub fn route_stalled(&self, aps: &AutopilotState, time_s: f64) -> Option<(u32, f64, f64)> {
-        let since = time_s - aps.waypoint_best_time_s;
+    /// The route makes no progress: at its last fix the vehicle had come no closer to the active
+    /// waypoint than at a fix longer than the route's patience before (`None`: it had, or there
+    /// is no route). Judged at the fixes only, where the vehicle knows where it is, so that an
+    /// interval between fixes longer than the patience (an HGSM's yo-yos) is not a failure by
+    /// itself.
+    pub fn route_stalled(&self, aps: &AutopilotState) -> Option<(u32, f64, f64)> {
+        let since = aps.last_fix_time_s - aps.waypoint_best_time_s;
         (self.navigates() && (aps.waypoint as usize) < self.route.n && since > self.route.patience_s).then_some((
             aps.waypoint,
             aps.waypoint_best_m,
@@ -470,6 +473,16 @@ impl Autopilot {
         s.dr_east_m = fix[1];
         aps.last_fix_time_s = time_s;
         aps.fix_count += 1;
+        // Progress is judged where the vehicle knows where it is, at its fixes: a true approach it
+        // could not know of (carried across the waypoint before a fix), or a dead reckoning that
+        // had not yet learnt the current, must not stand as a record it can never beat.
+        if (aps.waypoint as usize) < self.route.n {
+            let d = crate::navigation::distance(fix, self.route.waypoint(aps.waypoint as usize));
+            if d < aps.waypoint_best_m - crate::navigation::PROGRESS_M {
+                aps.waypoint_best_m = d;
+                aps.waypoint_best_time_s = time_s;
+            }
+        }
         if self.route.current_correction && (aps.waypoint as usize) < self.route.n {
             aps.current_unstemmable = self.progress_toward_waypoint(aps, fix).0 <= 0.0;
         }
@@ -686,14 +699,6 @@ impl Autopilot {
                 aps.waypoint += 1;
                 aps.waypoint_best_m = f64::INFINITY;
                 aps.waypoint_best_time_s = time_s;
-            } else {
-                // progress by its own position: a true approach it could not know of (carried
-                // across the waypoint before a fix) must not stand as a record it cannot beat
-                let d = self.route.guidance(aps.waypoint as usize, own).distance_m;
-                if d < aps.waypoint_best_m - crate::navigation::PROGRESS_M {
-                    aps.waypoint_best_m = d;
-                    aps.waypoint_best_time_s = time_s;
-                }
             }
         }
         let de = s.engine - old.engine;

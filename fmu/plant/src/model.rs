@@ -281,8 +281,8 @@ pub enum SimError {
     /// The route made no progress: the vehicle came no closer to the active waypoint for longer
     /// than `nav.patience`.
     #[error(
-        "the route makes no progress at t = {time_s:.0} s: waypoint {waypoint} (counted from 0) came no closer, by \
-         the vehicle's own position, than {closest_m:.0} m in the last {since_s:.0} s (nav.patience = {patience_s} s, nav.acceptance_radius = \
+        "the route makes no progress at t = {time_s:.0} s: waypoint {waypoint} (counted from 0) came no closer, at \
+         the vehicle's GPS fixes, than {closest_m:.0} m in the last {since_s:.0} s (nav.patience = {patience_s} s, nav.acceptance_radius = \
          {radius_m} m): a current the vehicle cannot stem, or a turn it cannot make (docs/physics.md §18)"
     )]
     RouteStalled { time_s: f64, waypoint: u32, closest_m: f64, since_s: f64, patience_s: f64, radius_m: f64 },
@@ -360,6 +360,8 @@ pub struct Glider {
     inputs: Inputs,
     envelope: Envelope,
     config_tag: u64,
+    /// [`vehicle_tag`] of the plant (computed once: the outputs allocate nothing).
+    vehicle_tag: i32,
     /// The heading loop's design: not yet made, made (in `ap.heading`), or why none could be.
     heading: HeadingDesign,
     /// The mission's dive and climb trims, which the heading loop is designed at.
@@ -536,6 +538,7 @@ impl Glider {
         // the first step: RK4's stable substep, which the error control then lengthens
         let adaptive = Adaptive::new(step_s.min(cfg.solver.max_step_s));
         let (time_s, inputs, envelope, cfg) = (0.0, Inputs::default(), flight_envelope, cfg.clone());
+        let tag = vehicle_tag(&plant);
         let mut g = Glider {
             cfg,
             plant,
@@ -552,6 +555,7 @@ impl Glider {
             inputs,
             envelope,
             config_tag,
+            vehicle_tag: tag,
             heading: HeadingDesign::NotYet,
             heading_trims,
         };
@@ -834,7 +838,7 @@ impl Glider {
                 crate::physics::buoyancy_engine::Engine::Piston(_) => 2,
                 crate::physics::buoyancy_engine::Engine::WaterPump(_) => 3,
             },
-            vehicle_tag: vehicle_tag(&self.plant),
+            vehicle_tag: self.vehicle_tag,
             water_north_m_s: aux.water_velocity_m_s[0],
             water_east_m_s: aux.water_velocity_m_s[1],
             heading_gain: if s.theta_rad < 0.0 { self.ap.heading.k_dive } else { self.ap.heading.k_climb },

@@ -42,8 +42,8 @@ pub struct NavConfig {
     pub acceptance_radius_m: f64,
     /// Line-of-sight lookahead along the leg, m.
     pub lookahead_m: f64,
-    /// The longest the vehicle may go without coming closer to the active waypoint, s: then the
-    /// run fails (a current it cannot stem, a waypoint it circles).
+    /// The longest the vehicle may go without a GPS fix closer to the active waypoint, s: then
+    /// the run fails at the fix (a current it cannot stem, a waypoint it circles).
     pub patience_s: f64,
     pub gps: GpsConfig,
     /// Steer and dead-reckon with the estimated current (false: as if there were none).

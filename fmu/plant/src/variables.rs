@@ -1630,7 +1630,7 @@ pub fn variables() -> Vec<Variable<S>> {
     );
     t.par(
         "nav.patience",
-        "The longest the vehicle may go without coming closer to the active waypoint (by 1 m); then the step fails with fmi2Error, naming the waypoint (a current it cannot stem, a waypoint it circles)",
+        "Route: at a GPS fix no closer (by 1 m) to the active waypoint than at a fix longer than this before, the step fails with fmi2Error, naming the waypoint (a current it cannot stem, a waypoint it circles)",
         u("s").min(0.0),
         |s| s.config.nav.patience_s,
         |s, v| s.config.nav.patience_s = v,

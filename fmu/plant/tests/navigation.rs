@@ -310,16 +310,16 @@ fn a_route_given_both_ways_is_refused_naming_both() {
     assert!(e.contains("nav.waypoints") && e.contains("heading loop"), "{e}");
 }
 
-/// Progress is judged by the vehicle's own position, and headway against the current by the
-/// speed it made through the water: Petrel-L's HGSM (three yo-yos between 100 and 200 m) carried
-/// by 0.2 m/s along its first leg passes 4 m from the first waypoint before its first fix,
-/// unknown to its dead reckoning, and has to come back against the current. It makes headway:
-/// its mean speed through the water over an interval, surface time and yo-yo turns included, is
-/// more than the current, and it reaches the waypoint by its own position. (Judged by the true
-/// closest approach, a record it could not know of and never beat, the patience failed it at
-/// 16 458 s on the way back.)
+/// Progress is judged at the GPS fixes, where the vehicle knows where it is: Petrel-L's HGSM
+/// (three yo-yos between 100 and 200 m) carried by 0.2 m/s along its first leg passes 4 m from
+/// the first waypoint before its first fix, unknown to its dead reckoning, and has to come back
+/// against the current. Its first fix, 609 m past the waypoint, is the record; the next, 6488 s
+/// later (the interval of three yo-yos), is no better (764 m); it reaches the waypoint by its own
+/// position at 17 580 s, before another fix. (Judged by the true closest approach, 4 m, a record it
+/// could never beat, the patience failed it at 16 458 s; judged between fixes, 3 h after the
+/// record, at 17 327 s, on its way in.)
 #[test]
-fn a_vehicle_carried_past_its_waypoint_before_a_fix_comes_back_to_it() {
+fn a_vehicle_carried_past_its_waypoint_before_a_fix_is_judged_from_its_fixes() {
     use glider_plant::config::current::CurrentKind;
     use glider_plant::model::AutopilotMode;
     let box_m = [(3000.0, 0.0), (3000.0, 3000.0), (0.0, 3000.0), (0.0, 0.0)];
@@ -330,7 +330,7 @@ fn a_vehicle_carried_past_its_waypoint_before_a_fix_comes_back_to_it() {
     cfg.current.kind = CurrentKind::Uniform;
     cfg.current.uniform_x_m_s = 0.2;
     let mut g = Glider::new(&cfg).unwrap();
-    let (mut passed_at, mut first_fix) = (None, None);
+    let (mut passed_at, mut fixes) = (None, vec![]);
     while g.outputs().nav_active == 0 {
         g.step(30.0, &Inputs::default()).unwrap_or_else(|e| panic!("t = {}: {e}", g.time_s()));
         assert!(g.time_s() < 150_000.0, "waypoint 0 not reached by t = {}", g.time_s());
@@ -338,12 +338,15 @@ fn a_vehicle_carried_past_its_waypoint_before_a_fix_comes_back_to_it() {
         if passed_at.is_none() && (o.x_m - 3000.0).hypot(o.y_m) < 20.0 {
             passed_at = Some(o.time_s);
         }
-        if first_fix.is_none() && o.nav_fix_count > 0 {
-            first_fix = Some(o.time_s);
+        if o.nav_fix_count as usize > fixes.len() {
+            fixes.push((o.nav_fix_time_s, (o.nav_dr_north_m - 3000.0).hypot(o.nav_dr_east_m)));
         }
     }
     let o = g.outputs();
-    eprintln!("passed waypoint 0 at {passed_at:?} s, first fix {first_fix:?} s, reached it (by its own position) at {:.0} s, {} fixes", o.time_s, o.nav_fix_count);
-    assert!(passed_at.unwrap() < first_fix.unwrap(), "the case no longer passes its waypoint before the first fix");
-    assert!(o.time_s > 16_458.0, "reached at {} s: before the old failure, the case no longer tests it", o.time_s);
+    eprintln!("passed waypoint 0 at {passed_at:?} s, fixes (time, distance) {fixes:.0?}, reached it (by its own position) at {:.0} s", o.time_s);
+    assert!(passed_at.unwrap() < fixes[0].0, "the case no longer passes its waypoint before the first fix");
+    assert!(
+        o.time_s - fixes[0].0 > cfg.nav.patience_s,
+        "it no longer arrives more than the patience after its record: {fixes:?}"
+    );
 }

@@ -191,7 +191,7 @@ pub fn failure_text(e: &str) -> String {
             .map_or("?".into(), |(_, c)| number(c));
         let since = r.split_once(" m in the last ").map_or("?".into(), |(_, c)| number(c));
         return format!(
-            "no progress toward waypoint {}: by its own position no closer than {closest} m for {since} s (failed at t = {} s)",
+            "no progress toward waypoint {}: no fix closer than {closest} m for {since} s (failed at t = {} s)",
             waypoint(r),
             seconds(r)
         );
@@ -533,7 +533,7 @@ fn findings(rows: &[WaypointRow]) -> String {
         out.push(format!(
             "Of the cases not completed, {} are still under way at the stop time (at {} m/s); {} end at the GPS fix that \
              shows a current leaving no headway toward a waypoint at the mean speed through the water the vehicle made \
-             over the interval (at {} m/s); {} end by the patience, no progress by the vehicle's own position for 3 h \
+             over the interval (at {} m/s); {} end by the patience, no GPS fix closer to the active waypoint for 3 h \
              (at {} m/s; docs/physics.md §18.1).",
             at_stop.len(),
             join_speeds(&at_stop),
@@ -673,7 +673,7 @@ mod tests {
                 CaseStatus::Failed,
                 "failed",
                 &[],
-                Some("fmi2DoStep: the route makes no progress at t = 15688 s: waypoint 0 (counted from 0) came no closer, by the vehicle's own position, than 6 m in the last 10803 s (nav.patience = 10800 s"),
+                Some("fmi2DoStep: the route makes no progress at t = 15688 s: waypoint 0 (counted from 0) came no closer, at the vehicle's GPS fixes, than 6 m in the last 10803 s (nav.patience = 10800 s"),
             ),
         ];
         for c in &unfinished {
@@ -697,7 +697,7 @@ mod tests {
         let r = waypoint_row(&unfinished[3]);
         assert_eq!(
             r.outcome,
-            "no progress toward waypoint 1 of 4: by its own position no closer than 6 m for 10803 s (failed at t = 15688 s)"
+            "no progress toward waypoint 1 of 4: no fix closer than 6 m for 10803 s (failed at t = 15688 s)"
         );
         let too_strong = "the route cannot be flown at t = 2693 s: the current estimated at the GPS fix (north +0.000, east -0.603 m/s) leaves no headway toward waypoint 0 (counted from 0; course 90°)";
         assert_eq!(failure_text(too_strong), "current too strong: no headway toward waypoint 1 of 4 (t = 2693 s)");

@@ -157,7 +157,7 @@ impl Glider {
                 speed_m_s: a.water_speed_m_s,
             });
         }
-        if let Some((waypoint, closest_m, since_s)) = self.ap.route_stalled(&self.aps, time_s) {
+        if let Some((waypoint, closest_m, since_s)) = self.ap.route_stalled(&self.aps) {
             let r = &self.ap.route;
             return Err(SimError::RouteStalled {
                 time_s,
