@@ -529,19 +529,27 @@ fn findings(rows: &[WaypointRow]) -> String {
         rows.iter().filter(|r| r.outcome.starts_with("not completed by the stop time")).collect();
     let too_strong: Vec<&WaypointRow> = rows.iter().filter(|r| r.outcome.starts_with("current too strong")).collect();
     let no_progress: Vec<&WaypointRow> = rows.iter().filter(|r| r.outcome.starts_with("no progress")).collect();
-    if !at_stop.is_empty() || !too_strong.is_empty() || !no_progress.is_empty() {
-        out.push(format!(
-            "Of the cases not completed, {} are still under way at the stop time (at {} m/s); {} end at the GPS fix that \
-             shows a current leaving no headway toward a waypoint at the mean speed through the water the vehicle made \
-             over the interval (at {} m/s); {} end by the patience, no GPS fix closer to the active waypoint for 3 h \
-             (at {} m/s; docs/physics.md §18.1).",
-            at_stop.len(),
-            join_speeds(&at_stop),
+    let mut ends = vec![];
+    if !at_stop.is_empty() {
+        ends.push(format!("{} are still under way at the stop time (at {} m/s)", at_stop.len(), join_speeds(&at_stop)));
+    }
+    if !too_strong.is_empty() {
+        ends.push(format!(
+            "{} end at the GPS fix that shows a current leaving no headway toward a waypoint at the mean speed through \
+             the water the vehicle made over the interval (at {} m/s)",
             too_strong.len(),
-            join_speeds(&too_strong),
+            join_speeds(&too_strong)
+        ));
+    }
+    if !no_progress.is_empty() {
+        ends.push(format!(
+            "{} end by the patience, no GPS fix closer to the active waypoint for 3 h (at {} m/s)",
             no_progress.len(),
             join_speeds(&no_progress)
         ));
+    }
+    if !ends.is_empty() {
+        out.push(format!("Of the cases not completed, {} (docs/physics.md §18.1).", ends.join("; ")));
     }
     let still = |mode: i32| find("still", mode, true);
     let kj = |r: Option<&WaypointRow>| r.map_or(f64::NAN, |r| r.energy_j / 1000.0);
