@@ -2513,18 +2513,18 @@ waypoints:
   direction_deg: 0.0
   mode: 2
   correction: true
-  completed: false
-  outcome: "no progress toward waypoint 1 of 4: closest 4 m, then none for 10802 s (failed at t = 16458 s)"
-  time_s: .nan
-  energy_j: .nan
-  range_per_energy_m_per_j: .nan
-  max_cross_track_m: .nan
-  worst_miss_m: .nan
-  fixes: .nan
+  completed: true
+  outcome: completed
+  time_s: 59370.0
+  energy_j: 1042302.4882579995
+  range_per_energy_m_per_j: 0.011512972611295982
+  max_cross_track_m: 664.0921348845953
+  worst_miss_m: 164.59186186331877
+  fixes: 9.0
   pitch_deg:
-  - .nan
-  - .nan
-  depth_max_m: .nan
+  - -22.30653939038481
+  - 18.198332675425434
+  depth_max_m: 192.9630815541412
 - case: v0.20-d000
   speed_m_s: 0.2
   direction_deg: 0.0
@@ -3041,7 +3041,7 @@ waypoints:
   mode: 1
   correction: false
   completed: false
-  outcome: "no progress toward waypoint 1 of 4: closest 6 m, then none for 10803 s (failed at t = 15688 s)"
+  outcome: "no progress toward waypoint 1 of 4: no fix closer than 561 m for 11099 s (failed at t = 16698 s)"
   time_s: .nan
   energy_j: .nan
   range_per_energy_m_per_j: .nan
@@ -3058,7 +3058,7 @@ waypoints:
   mode: 2
   correction: true
   completed: false
-  outcome: "no progress toward waypoint 1 of 4: closest 1 m, then none for 10801 s (failed at t = 15524 s)"
+  outcome: "no progress toward waypoint 1 of 4: no fix closer than 1260 m for 13087 s (failed at t = 19614 s)"
   time_s: .nan
   energy_j: .nan
   range_per_energy_m_per_j: .nan
@@ -3074,18 +3074,18 @@ waypoints:
   direction_deg: 0.0
   mode: 2
   correction: false
-  completed: false
-  outcome: "no progress toward waypoint 1 of 4: closest 1 m, then none for 10804 s (failed at t = 15527 s)"
-  time_s: .nan
-  energy_j: .nan
-  range_per_energy_m_per_j: .nan
-  max_cross_track_m: .nan
-  worst_miss_m: .nan
-  fixes: .nan
+  completed: true
+  outcome: completed
+  time_s: 118470.0
+  energy_j: 2083606.4220885793
+  range_per_energy_m_per_j: 0.00575924506316858
+  max_cross_track_m: 2341.440471552569
+  worst_miss_m: 2045.3888535384983
+  fixes: 18.0
   pitch_deg:
-  - .nan
-  - .nan
-  depth_max_m: .nan
+  - -22.30653948063336
+  - 18.142600286106944
+  depth_max_m: 192.8693152762965
 - case: v0.30-d045
   speed_m_s: 0.3
   direction_deg: 45.0
@@ -3125,18 +3125,18 @@ waypoints:
   direction_deg: 45.0
   mode: 2
   correction: true
-  completed: false
-  outcome: "no progress toward waypoint 1 of 4: closest 1081 m, then none for 10804 s (failed at t = 15623 s)"
-  time_s: .nan
-  energy_j: .nan
-  range_per_energy_m_per_j: .nan
-  max_cross_track_m: .nan
-  worst_miss_m: .nan
-  fixes: .nan
+  completed: true
+  outcome: completed
+  time_s: 144960.0
+  energy_j: 2546849.6772803986
+  range_per_energy_m_per_j: 0.004711703288595327
+  max_cross_track_m: 1516.9399643703548
+  worst_miss_m: 158.41040027132047
+  fixes: 22.0
   pitch_deg:
-  - .nan
-  - .nan
-  depth_max_m: .nan
+  - -22.30653940177411
+  - 18.039848724677224
+  depth_max_m: 192.9248406212202
 - case: v0.30-d045
   speed_m_s: 0.3
   direction_deg: 45.0
@@ -3533,18 +3533,18 @@ waypoints:
   direction_deg: 315.0
   mode: 2
   correction: true
-  completed: false
-  outcome: "no progress toward waypoint 1 of 4: closest 1081 m, then none for 10804 s (failed at t = 15623 s)"
-  time_s: .nan
-  energy_j: .nan
-  range_per_energy_m_per_j: .nan
-  max_cross_track_m: .nan
-  worst_miss_m: .nan
-  fixes: .nan
+  completed: true
+  outcome: completed
+  time_s: 145020.0
+  energy_j: 2546715.711401403
+  range_per_energy_m_per_j: 0.004711951140159518
+  max_cross_track_m: 1516.9414722118572
+  worst_miss_m: 170.06233573265013
+  fixes: 22.0
   pitch_deg:
-  - .nan
-  - .nan
-  depth_max_m: .nan
+  - -22.306539401759395
+  - 18.103872864804362
+  depth_max_m: 192.76658321757213
 - case: v0.30-d315
   speed_m_s: 0.3
   direction_deg: 315.0
