@@ -106,7 +106,7 @@ pub struct Autopilot {
     /// The waypoint route the mission steers along (empty: none).
     pub route: crate::navigation::Route,
     /// The horizontal speeds through the water at the dive and climb trims, m/s: what the ferry
-    /// angle and the check of a current that cannot be stemmed take the vehicle to make.
+    /// angle takes the vehicle to make in each glide.
     pub nav_speed_dive_m_s: f64,
     pub nav_speed_climb_m_s: f64,
     pub mode: AutopilotMode,
@@ -691,7 +691,7 @@ impl Autopilot {
     ) -> u32 {
         aps.phase_time_s += h_s;
         if self.navigates() && (aps.waypoint as usize) < self.route.n {
-            // the vehicle judges by its own position; the run's progress is judged by the true one
+            // the vehicle judges its arrival by its own position; how far it truly was is kept
             let (own, p) = ([s.dr_north_m, s.dr_east_m], [s.x_m, s.y_m]);
             if self.route.reached(aps.waypoint as usize, own) {
                 let miss = crate::navigation::distance(p, self.route.waypoint(aps.waypoint as usize));
