@@ -37,7 +37,7 @@ use fmi2_export::{
 use glider_plant::autopilot::CycleKind;
 use glider_plant::autopilot::{Autopilot, AutopilotState, STATE_INTEGERS, STATE_LEG_REALS, STATE_REALS};
 use glider_plant::config::{AutopilotMode, Config};
-use glider_plant::model::{autopilot_of, vehicle_tag, Inputs, SimError};
+use glider_plant::model::{autopilot_of, vehicle_tag, Inputs};
 use glider_plant::navigation::NavConfig;
 use glider_plant::physics::dynamics::{Plant, ShifterCommand, State};
 use glider_plant::vehicles::{Preset, Vehicle};
@@ -293,12 +293,20 @@ impl AutopilotSlave {
     }
 }
 
-/// The dead-reckoned position `dr_m` carried from the sample `last` to `now`, `dt_s` later: the
-/// velocity through the water by the trapezoidal rule, plus the current `c_m_s` the route's
-/// correction adds (north, east), m.
-fn dead_reckon(dr_m: [f64; 2], last: &Observation, now: &Observation, c_m_s: [f64; 2], dt_s: f64) -> [f64; 2] {
+/// The dead-reckoned position `dr_m` and the path through the water `path_m` carried from the
+/// sample `last` to `now`, `dt_s` later, by the trapezoidal rule: the velocity through the water
+/// plus the current `c_m_s` the route's correction adds (north, east), and the speed through the
+/// water, m.
+fn dead_reckon(
+    (dr_m, path_m): ([f64; 2], f64),
+    last: &Observation,
+    now: &Observation,
+    c_m_s: [f64; 2],
+    dt_s: f64,
+) -> ([f64; 2], f64) {
     let (w0, w1) = (last.water_m_s, now.water_m_s);
-    [0, 1].map(|i| dr_m[i] + 0.5 * (w0[i] + w1[i]) * dt_s + c_m_s[i] * dt_s)
+    let dr = [0, 1].map(|i| dr_m[i] + 0.5 * (w0[i] + w1[i]) * dt_s + c_m_s[i] * dt_s);
+    (dr, path_m + 0.5 * (w0[0].hypot(w0[1]) + w1[0].hypot(w1[1])) * dt_s)
 }
 
 impl Fmi2Slave for AutopilotSlave {
@@ -330,9 +338,8 @@ impl Fmi2Slave for AutopilotSlave {
         // the inputs of fmi2DoStep(t, h) are the plant at t: the sample is dated t
         let dt_s = t_s - self.last_time_s;
         let old = r.state(&self.last, self.dr_m, self.path_m);
-        self.dr_m = dead_reckon(self.dr_m, &self.last, &self.observed, ap.current_used_m_s(&self.aps), dt_s);
-        let (w0, w1) = (self.last.water_m_s, self.observed.water_m_s);
-        self.path_m += 0.5 * (w0[0].hypot(w0[1]) + w1[0].hypot(w1[1])) * dt_s;
+        let c = ap.current_used_m_s(&self.aps);
+        (self.dr_m, self.path_m) = dead_reckon((self.dr_m, self.path_m), &self.last, &self.observed, c, dt_s);
         let mut now = r.state(&self.observed, self.dr_m, self.path_m);
         let was_stalled = self.aps.stalled;
         // the state edits of the logic (the surface hold, the release) are the plant's, on the
@@ -342,7 +349,7 @@ impl Fmi2Slave for AutopilotSlave {
         self.last = self.observed;
         self.last_time_s = t_s;
         self.controls = r.controls(&self.aps, &self.observed, self.dr_m);
-        if let Some(e) = route_failure(ap, &self.aps, self.dr_m, t_s) {
+        if let Some(e) = ap.route_failure(&self.aps, self.dr_m, t_s) {
             return Err(StepError::Error(e.to_string()));
         }
         if self.aps.finished {
@@ -463,31 +470,6 @@ fn vehicle_mismatch(mission: &Mission, own_tag: i32, plant: &PlantVehicle) -> Op
             plant.tag,
             name(own)
         )
-    })
-}
-
-/// How the route fails at `t_s`, as the plant's built-in autopilot fails it (docs/physics.md
-/// §18): a current the last fix showed cannot be stemmed, or no progress for `nav.patience`.
-fn route_failure(ap: &Autopilot, aps: &AutopilotState, dr_m: [f64; 2], t_s: f64) -> Option<SimError> {
-    if aps.current_unstemmable {
-        let (_, course) = ap.progress_toward_waypoint(aps, dr_m);
-        return Some(SimError::CurrentTooStrong {
-            time_s: t_s,
-            waypoint: aps.waypoint,
-            north_m_s: aps.current_estimate_m_s[0],
-            east_m_s: aps.current_estimate_m_s[1],
-            course_deg: course.to_degrees(),
-            speed_m_s: aps.water_speed_m_s,
-        });
-    }
-    let (waypoint, closest_m, since_s) = ap.route_stalled(aps)?;
-    Some(SimError::RouteStalled {
-        time_s: t_s,
-        waypoint,
-        closest_m,
-        since_s,
-        patience_s: ap.route.patience_s,
-        radius_m: ap.route.acceptance_radius_m,
     })
 }
 

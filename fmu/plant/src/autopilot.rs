@@ -427,13 +427,41 @@ impl Autopilot {
     /// is no route). Judged at the fixes only, where the vehicle knows where it is, so that an
     /// interval between fixes longer than the patience (an HGSM's yo-yos) is not a failure by
     /// itself.
-    pub fn route_stalled(&self, aps: &AutopilotState) -> Option<(u32, f64, f64)> {
+    fn route_stalled(&self, aps: &AutopilotState) -> Option<(u32, f64, f64)> {
         let since = aps.last_fix_time_s - aps.waypoint_best_time_s;
         (self.navigates() && (aps.waypoint as usize) < self.route.n && since > self.route.patience_s).then_some((
             aps.waypoint,
             aps.waypoint_best_m,
             since,
         ))
+    }
+
+    /// How the route fails at `time_s`, the vehicle's own position at `own_m` (docs/physics.md
+    /// §18): a current the last fix showed it cannot make headway against, or no progress at its
+    /// fixes for `nav.patience` (`None`: neither). One place for the plant's built-in autopilot and
+    /// the Autopilot FMU.
+    pub fn route_failure(&self, aps: &AutopilotState, own_m: [f64; 2], time_s: f64) -> Option<crate::model::SimError> {
+        use crate::model::SimError;
+        if aps.current_unstemmable {
+            let (_, course) = self.progress_toward_waypoint(aps, own_m);
+            return Some(SimError::CurrentTooStrong {
+                time_s,
+                waypoint: aps.waypoint,
+                north_m_s: aps.current_estimate_m_s[0],
+                east_m_s: aps.current_estimate_m_s[1],
+                course_deg: course.to_degrees(),
+                speed_m_s: aps.water_speed_m_s,
+            });
+        }
+        let (waypoint, closest_m, since_s) = self.route_stalled(aps)?;
+        Some(SimError::RouteStalled {
+            time_s,
+            waypoint,
+            closest_m,
+            since_s,
+            patience_s: self.route.patience_s,
+            radius_m: self.route.acceptance_radius_m,
+        })
     }
 
     /// The current the vehicle's dead reckoning and heading account for: its estimate along a
@@ -473,18 +501,18 @@ impl Autopilot {
         s.dr_east_m = fix[1];
         aps.last_fix_time_s = time_s;
         aps.fix_count += 1;
-        // Progress is judged where the vehicle knows where it is, at its fixes: a true approach it
-        // could not know of (carried across the waypoint before a fix), or a dead reckoning that
-        // had not yet learnt the current, must not stand as a record it can never beat.
         if (aps.waypoint as usize) < self.route.n {
+            // Progress is judged where the vehicle knows where it is, at its fixes: a true approach
+            // it could not know of (carried across the waypoint before a fix), or a dead reckoning
+            // that had not yet learnt the current, must not stand as a record it can never beat.
             let d = crate::navigation::distance(fix, self.route.waypoint(aps.waypoint as usize));
             if d < aps.waypoint_best_m - crate::navigation::PROGRESS_M {
                 aps.waypoint_best_m = d;
                 aps.waypoint_best_time_s = time_s;
             }
-        }
-        if self.route.current_correction && (aps.waypoint as usize) < self.route.n {
-            aps.current_unstemmable = self.progress_toward_waypoint(aps, fix).0 <= 0.0;
+            if self.route.current_correction {
+                aps.current_unstemmable = self.progress_toward_waypoint(aps, fix).0 <= 0.0;
+            }
         }
     }
 

@@ -758,6 +758,7 @@ impl Glider {
         let (d, aux) = self.evaluate();
         let en = self.energy();
         let aps = &self.aps;
+        let (guidance, steering) = (self.nav_guidance(), self.nav_steering());
         Outputs {
             time_s: self.time_s,
             x_m: s.x_m,
@@ -820,8 +821,8 @@ impl Glider {
             pitch_loop_max_real_eigenvalue: self.pitch_loop.poles.max_real_1_s,
             heading_time_constant_s: self.ap.heading.time_constant_s,
             nav_active: aps.waypoint as i32,
-            nav_distance_m: self.nav_guidance().map_or(0.0, |g| g.distance_m),
-            nav_cross_track_m: self.nav_guidance().map_or(0.0, |g| g.cross_track_m),
+            nav_distance_m: guidance.map_or(0.0, |g| g.distance_m),
+            nav_cross_track_m: guidance.map_or(0.0, |g| g.cross_track_m),
             nav_dr_north_m: s.dr_north_m,
             nav_dr_east_m: s.dr_east_m,
             nav_current_north_m_s: aps.current_estimate_m_s[0],
@@ -829,8 +830,8 @@ impl Glider {
             nav_fix_count: aps.fix_count as i32,
             nav_fix_time_s: aps.last_fix_time_s,
             nav_worst_miss_m: aps.worst_miss_m,
-            nav_course_rad: self.nav_steering().map_or(0.0, |(course, _)| course),
-            nav_ferry_angle_rad: self.nav_steering().map_or(0.0, |(course, heading)| course - heading),
+            nav_course_rad: steering.map_or(0.0, |(course, _)| course),
+            nav_ferry_angle_rad: steering.map_or(0.0, |(course, heading)| course - heading),
             vehicle_preset: self.cfg.vehicle.preset.code(),
             vehicle_wing_case: self.cfg.vehicle.wing_case as i32,
             engine_kind_used: match self.plant.engine {

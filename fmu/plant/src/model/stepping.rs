@@ -144,29 +144,9 @@ impl Glider {
         report.cycles_completed += self.ap.update(&mut self.aps, old, &mut s, z_dot, h_s, time_s);
         self.state = s;
         self.time_s = time_s;
-        if self.aps.current_unstemmable {
-            let a = &self.aps;
-            let own = [self.state.dr_north_m, self.state.dr_east_m];
-            let (_, course) = self.ap.progress_toward_waypoint(a, own);
-            return Err(SimError::CurrentTooStrong {
-                time_s,
-                waypoint: a.waypoint,
-                north_m_s: a.current_estimate_m_s[0],
-                east_m_s: a.current_estimate_m_s[1],
-                course_deg: course.to_degrees(),
-                speed_m_s: a.water_speed_m_s,
-            });
-        }
-        if let Some((waypoint, closest_m, since_s)) = self.ap.route_stalled(&self.aps) {
-            let r = &self.ap.route;
-            return Err(SimError::RouteStalled {
-                time_s,
-                waypoint,
-                closest_m,
-                since_s,
-                patience_s: r.patience_s,
-                radius_m: r.acceptance_radius_m,
-            });
+        let own = [self.state.dr_north_m, self.state.dr_east_m];
+        if let Some(e) = self.ap.route_failure(&self.aps, own, time_s) {
+            return Err(e);
         }
         Ok(())
     }
